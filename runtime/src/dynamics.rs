@@ -4,6 +4,8 @@
 use generated::Multibody;
 use nalgebra::{SMatrix, SVector};
 
+use crate::integrate::{Linearization, Lu};
+
 /// Why accelerations could not be computed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum DynamicsError {
@@ -102,5 +104,112 @@ impl<S> StateSpace<S> {
         *dq = *u;
         *du = self.accelerations(q, u, tau)?;
         Ok(())
+    }
+}
+
+/// The linear stiffness and damping of the equations of motion about a state:
+/// K = −∂f/∂q and D = −∂f/∂q̇ at fixed generalized torques, by central differences of the
+/// emitted `forces`. For a flexible shaft K holds the elastic stiffness (constant: the strain
+/// energy is quadratic in the shaft coordinates) plus gravity's and the joints' much smaller
+/// terms, and D the structural damping: together with M they are the stiff part of the
+/// Jacobian that a Rosenbrock–W step needs ([`MechanicalJacobian`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stiffness<const N: usize> {
+    /// K (row-major).
+    pub k: [[f64; N]; N],
+    /// D (row-major).
+    pub d: [[f64; N]; N],
+}
+
+impl<const N: usize> Stiffness<N> {
+    /// K and D at (q, q̇) with zero generalized torques. The difference step is 1e-7 of each
+    /// coordinate's size (at least 1e-7): f is smooth, so central differences are accurate to
+    /// about 1e-9 relative, far more than a W-matrix needs.
+    pub fn at<S: Multibody<N>>(model: &S, q: &[f64; N], u: &[f64; N]) -> Self {
+        let tau = [0.0; N];
+        let mut k = [[0.0; N]; N];
+        let mut d = [[0.0; N]; N];
+        let column = |x: &[f64; N], j: usize, eval: &mut dyn FnMut(&[f64; N], &mut [f64; N])| {
+            let h = 1e-7 * x[j].abs().max(1.0);
+            let (mut plus, mut minus) = (*x, *x);
+            plus[j] += h;
+            minus[j] -= h;
+            let (mut f_plus, mut f_minus) = ([0.0; N], [0.0; N]);
+            eval(&plus, &mut f_plus);
+            eval(&minus, &mut f_minus);
+            std::array::from_fn::<f64, N, _>(|i| -(f_plus[i] - f_minus[i]) / (2.0 * h))
+        };
+        for j in 0..N {
+            let kj = column(q, j, &mut |q, f| model.forces(q, u, &tau, f));
+            let dj = column(u, j, &mut |u, f| model.forces(q, u, &tau, f));
+            for i in 0..N {
+                k[i][j] = kj[i];
+                d[i][j] = dj[i];
+            }
+        }
+        Self { k, d }
+    }
+}
+
+/// The Rosenbrock–W matrix of y = (q, q̇), ẏ = (q̇, M⁻¹f): W = [[0, I], [−M⁻¹K, −M⁻¹D]] with
+/// M(q) evaluated at each step's start and K, D fixed ([`Stiffness`]). W leaves out ∂M⁻¹/∂q·f
+/// and the velocity-dependent inertial terms, which are not stiff; a W-method keeps its order
+/// with any W.
+///
+/// The 2N × 2N system (I − γhW)(x, v) = (r₁, r₂) reduces to one N × N solve:
+/// (M + γhD + γ²h²K) v = M r₂ − γhK r₁, then x = r₁ + γh v.
+pub struct MechanicalJacobian<'a, S, const N: usize, const M: usize> {
+    model: &'a S,
+    stiffness: &'a Stiffness<N>,
+    mass: [[f64; N]; N],
+    gamma_h: f64,
+    lu: Option<Lu<N>>,
+}
+
+impl<'a, S: Multibody<N>, const N: usize, const M: usize> MechanicalJacobian<'a, S, N, M> {
+    /// W for `model` with `stiffness`; the state y = (q, q̇) has M = 2N entries.
+    pub fn new(model: &'a S, stiffness: &'a Stiffness<N>) -> Self {
+        const { assert!(M == 2 * N, "the state holds q and q̇: M must be 2N") };
+        Self { model, stiffness, mass: [[0.0; N]; N], gamma_h: 0.0, lu: None }
+    }
+}
+
+impl<S: Multibody<N>, const N: usize, const M: usize> Linearization<M>
+    for MechanicalJacobian<'_, S, N, M>
+{
+    type Error = DynamicsError;
+
+    fn update(&mut self, _t: f64, y: &[f64; M]) -> Result<(), DynamicsError> {
+        let q: [f64; N] = std::array::from_fn(|i| y[i]);
+        self.model.mass_matrix(&q, &mut self.mass);
+        if self.mass.iter().flatten().all(|x| x.is_finite()) {
+            Ok(())
+        } else {
+            Err(DynamicsError::NotFinite { q: q.to_vec(), u: y[N..].to_vec() })
+        }
+    }
+
+    fn factor(&mut self, gamma_h: f64) -> bool {
+        let Stiffness { k, d } = self.stiffness;
+        let a = std::array::from_fn(|r| {
+            std::array::from_fn(|c| self.mass[r][c] + gamma_h * (d[r][c] + gamma_h * k[r][c]))
+        });
+        self.gamma_h = gamma_h;
+        self.lu = Lu::new(a);
+        self.lu.is_some()
+    }
+
+    fn solve(&self, x: &mut [f64; M]) {
+        let Some(lu) = &self.lu else { return };
+        let gh = self.gamma_h;
+        let k = &self.stiffness.k;
+        let mut v: [f64; N] = std::array::from_fn(|r| {
+            (0..N).map(|c| self.mass[r][c] * x[N + c] - gh * k[r][c] * x[c]).sum()
+        });
+        lu.solve(&mut v);
+        for (xi, vi) in x[..N].iter_mut().zip(&v) {
+            *xi += gh * vi;
+        }
+        x[N..].copy_from_slice(&v);
     }
 }

@@ -38,7 +38,7 @@ use generated::{Club, ClubheadState};
 use model_spec::Model;
 use thiserror::Error;
 
-use crate::dynamics::{DynamicsError, StateSpace};
+use crate::dynamics::{DynamicsError, MechanicalJacobian, StateSpace, Stiffness};
 use crate::equilibrium::{Equilibrium, EquilibriumError, EquilibriumOptions, static_equilibrium};
 use crate::integrate::{Direction, IntegrateError, Options, Recorder, Solver, Stats, Stop};
 use crate::muscle::{MuscleError, MuscleSet, Timing, switch_times};
@@ -149,6 +149,32 @@ pub struct Swing<S, const N: usize, const M: usize> {
     options: Options,
     address: ClubheadState,
     equilibrium: Option<Equilibrium<N>>,
+    method: Method,
+    stiffness: Stiffness<N>,
+    /// Coordinates from this index on are the shaft's.
+    first_shaft_coordinate: usize,
+}
+
+/// Absolute integration tolerance on the shaft's coordinates (m, or rad for twist): a
+/// micrometre at the tip. Far below what moves the metrics (mm and 0.01°), and large against
+/// the axial mode's oscillation (about 0.1 µm), which the Rosenbrock–W steps can then damp
+/// instead of resolve.
+pub const SHAFT_POSITION_TOLERANCE: f64 = 1e-6;
+
+/// Absolute integration tolerance on the shaft's coordinate rates (m/s, rad/s): a millimetre
+/// per second at the tip, against clubhead speeds reported to 0.01 m/s.
+pub const SHAFT_RATE_TOLERANCE: f64 = 1e-3;
+
+/// The integration method of a swing.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    /// Dormand–Prince 5(4): the default for a rigid club, whose equations are not stiff.
+    DormandPrince,
+    /// Rosenbrock–W ROS34PW2 with W from the mass matrix and the stiffness at the initial
+    /// state ([`MechanicalJacobian`]): the default with a flexible shaft, whose axial mode
+    /// (about 950 Hz for the blue shaft in the golfer's hands) would otherwise be resolved
+    /// step by step.
+    RosenbrockW,
 }
 
 impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
@@ -189,22 +215,29 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
         };
         let mut address = ClubheadState::default();
         simulator.clubhead(&[0.0; N], &[0.0; N], &mut address);
+        let method = if joints < N { Method::RosenbrockW } else { Method::DormandPrince };
+        let stiffness = Stiffness::at(&simulator, &q0, &u0);
         let swing = Self {
             dynamics: StateSpace::new(simulator),
             muscles: MuscleSet::new(&model.torque_generators),
             q0,
             u0,
             max_time: objective.max_time,
-            options: Options::default(),
+            options: if joints < N { flexible_options() } else { Options::default() },
             address,
             equilibrium,
+            method,
+            stiffness,
+            first_shaft_coordinate: joints,
         };
         swing.with_max_time(objective.max_time)
     }
 
     /// Replaces the initial state (top of the backswing). The shaft is then wherever `q0` puts
-    /// it: [`equilibrium`](Self::equilibrium) becomes `None`.
+    /// it: [`equilibrium`](Self::equilibrium) becomes `None`. The Rosenbrock–W stiffness is
+    /// taken about the new state.
     pub fn with_initial_state(mut self, q0: [f64; N], u0: [f64; N]) -> Self {
+        self.stiffness = Stiffness::at(&self.dynamics.model, &q0, &u0);
         self.q0 = q0;
         self.u0 = u0;
         self.equilibrium = None;
@@ -218,6 +251,18 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
         }
         self.max_time = max_time;
         Ok(self)
+    }
+
+    /// Replaces the integration method (default: [`Method::RosenbrockW`] with a flexible shaft,
+    /// [`Method::DormandPrince`] with a rigid club).
+    pub fn with_method(mut self, method: Method) -> Self {
+        self.method = method;
+        self
+    }
+
+    /// The integration method.
+    pub fn method(&self) -> Method {
+        self.method
     }
 
     /// Replaces the integrator settings (defaults: [`Options::default`]).
@@ -332,7 +377,13 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
         let mut recorder = Recorder::<M>::at_times(&grid);
         let recording = sample_interval.is_some();
         let mut max_tip_deflection = 0.0_f64;
-        let solution = Solver::new(self.options)
+        let mut atol = [self.options.atol; M];
+        for i in self.first_shaft_coordinate..N {
+            atol[i] = atol[i].max(SHAFT_POSITION_TOLERANCE);
+            atol[N + i] = atol[N + i].max(SHAFT_RATE_TOLERANCE);
+        }
+        let solver = Solver::new(self.options)
+            .absolute_tolerances(atol)
             .breakpoints(&switch_times(&timings))
             .event(Direction::Rising, impact_plane)
             .observer(|step| {
@@ -342,8 +393,14 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
                     recorder.record(step);
                 }
                 ControlFlow::Continue(())
-            })
-            .solve(rhs, 0.0, y0, self.max_time)?;
+            });
+        let solution = match self.method {
+            Method::DormandPrince => solver.solve(rhs, 0.0, y0, self.max_time)?,
+            Method::RosenbrockW => {
+                let w = MechanicalJacobian::<S, N, M>::new(simulator, &self.stiffness);
+                solver.solve_stiff(rhs, w, 0.0, y0, self.max_time)?
+            }
+        };
         if solution.stop != (Stop::Event { index: 0 }) {
             return Err(SwingError::NoImpact { max_time_s: self.max_time });
         }
@@ -380,6 +437,17 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
             trajectory,
         })
     }
+}
+
+/// The integrator settings of a swing with a flexible shaft: [`Method::RosenbrockW`] at a
+/// relative tolerance of 1e-4 (with [`SHAFT_POSITION_TOLERANCE`] and [`SHAFT_RATE_TOLERANCE`]
+/// on the shaft's coordinates). Against a Dormand–Prince solve at 1e-10, the blue shaft's
+/// swing from [`crate::study::DEFAULT_START`] lands 6e-7 s late with the clubhead speed 2e-4
+/// m/s low and the face normal 3e-5 off (0.002°), far inside what is reported, in a quarter
+/// of the right-hand-side evaluations that 1e-6 needs (measured 3542 against 14190; see the
+/// swing tests).
+pub fn flexible_options() -> Options {
+    Options { rtol: 1e-4, ..Options::default() }
 }
 
 /// (q, q̇) from the solver's state y.

@@ -138,3 +138,39 @@ fn optimised_blue_swing_is_square_in_time_and_proximal_to_distal() {
     let (torso, shoulder, wrist) = (peak(0), peak(1), peak(3));
     assert!(torso < shoulder && shoulder < wrist, "peaks at {torso}, {shoulder}, {wrist} s");
 }
+
+#[test]
+fn rosenbrock_swing_matches_a_tight_dormand_prince_swing_in_fewer_evaluations() {
+    use generated::models::golfer_blue::Simulator as Blue;
+    use runtime::integrate::Options;
+    use runtime::swing::{Method, Swing};
+    let swing = Swing::<Blue, 10, 20>::new(Blue, &model()).unwrap();
+    assert_eq!(swing.method(), Method::RosenbrockW);
+    let fast = swing.simulate(&DEFAULT_START).unwrap();
+    let reference = swing
+        .clone()
+        .with_method(Method::DormandPrince)
+        .with_options(Options { rtol: 1e-10, atol: 1e-12, ..Options::default() })
+        .simulate(&DEFAULT_START)
+        .unwrap();
+    let speed = |h: &generated::ClubheadState| {
+        h.face_centre_velocity.iter().map(|v| v * v).sum::<f64>().sqrt()
+    };
+    // Measured: 6e-7 s, 2e-4 m/s and 3e-5 in the face normal; the bounds are what the reported
+    // precision needs (1 µs, 0.01 m/s, 0.01° ≈ 1.7e-4).
+    assert!((fast.impact_time - reference.impact_time).abs() < 1e-6);
+    assert!((speed(&fast.clubhead) - speed(&reference.clubhead)).abs() < 1e-2);
+    for k in 0..3 {
+        let d = fast.clubhead.face_normal[k] - reference.clubhead.face_normal[k];
+        assert!(d.abs() < 1.7e-4, "face normal {k}: {d}");
+    }
+    // The explicit solver at the same tolerances is bound by the 950 Hz axial mode.
+    let explicit =
+        swing.clone().with_method(Method::DormandPrince).simulate(&DEFAULT_START).unwrap();
+    assert!(
+        2 * fast.stats.rhs_evaluations < explicit.stats.rhs_evaluations,
+        "Rosenbrock–W {:?}, Dormand–Prince {:?}",
+        fast.stats,
+        explicit.stats
+    );
+}

@@ -1,6 +1,7 @@
 //! `swingsim`: the command-line edge of the simulator. Errors are reported here, once, in
 //! one line; exit code 2 means bad input, 1 a failure during the run.
 
+use clap::error::ErrorKind;
 use clap::{Parser, Subcommand};
 use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use nalgebra::Vector3;
@@ -8,6 +9,7 @@ use runtime::ball::{
     BallProperties, ClubheadAtImpact, ClubheadConditions, ClubheadGeometry, Flight,
     FlightParameters, ImpactParameters, Launch, simulate_flight, solve_impact,
 };
+use runtime::muscle::MuscleSet;
 use runtime::optimize::NelderMeadOptions;
 use runtime::study::{DEFAULT_START, Job, Outcome, Progress, Shaft, StudyError, run_shafts};
 use runtime::swing::SwingError;
@@ -31,10 +33,10 @@ enum Command {
     /// Impact and flight from clubhead conditions at impact (angles in degrees).
     Ball {
         /// Clubhead CM speed (m/s).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         speed_mps: f64,
         /// Dynamic loft: elevation of the face normal (degrees).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         loft_deg: f64,
         /// Attack angle: elevation of the clubhead velocity, positive up (degrees).
         #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
@@ -52,7 +54,7 @@ enum Command {
     /// Flight alone from launch conditions, as a launch monitor reports them.
     Flight {
         /// Ball speed (m/s).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         ball_speed_mps: f64,
         /// Launch angle above the horizontal (degrees).
         #[arg(long, allow_hyphen_values = true)]
@@ -137,7 +139,20 @@ enum Failure {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        // Help and version (and the help shown for a bare `swingsim`) print as clap has them.
+        Err(e)
+            if !e.use_stderr()
+                || e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand =>
+        {
+            e.exit()
+        }
+        Err(e) => {
+            eprintln!("error: {}", usage_error(&e));
+            return ExitCode::from(2);
+        }
+    };
     match run(cli.command) {
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure::Input(m)) => {
@@ -149,6 +164,17 @@ fn main() -> ExitCode {
             ExitCode::from(1)
         }
     }
+}
+
+/// A command-line usage error as one line, like every other error: clap's message and tips
+/// without the usage synopsis and the pointer to `--help` that it appends.
+fn usage_error(e: &clap::Error) -> String {
+    let text = e.render().to_string();
+    let kept: Vec<&str> = text
+        .split("\n\n")
+        .take_while(|p| !p.starts_with("Usage:") && !p.starts_with("For more information"))
+        .collect();
+    one_line(kept.join("; ").trim_start_matches("error:"))
 }
 
 fn finite(name: &str, v: f64) -> Result<f64, Failure> {
@@ -167,9 +193,15 @@ fn run(command: Command) -> Result<(), Failure> {
             if finite("speed-mps", speed_mps)? <= 0.0 {
                 return Err(Failure::Input("--speed-mps must be positive".into()));
             }
+            // Checked here too so that the message names the flag and its unit (degrees).
+            if finite("loft-deg", loft_deg)?.abs() >= 90.0 {
+                return Err(Failure::Input(
+                    "--loft-deg must be strictly between -90 and 90".into(),
+                ));
+            }
             let conditions = ClubheadConditions {
                 speed_m_s: speed_mps,
-                dynamic_loft_rad: finite("loft-deg", loft_deg)?.to_radians(),
+                dynamic_loft_rad: loft_deg.to_radians(),
                 attack_angle_rad: finite("attack-deg", attack_deg)?.to_radians(),
                 face_angle_rad: finite("face-deg", face_deg)?.to_radians(),
                 path_angle_rad: finite("path-deg", path_deg)?.to_radians(),
@@ -214,7 +246,7 @@ fn run(command: Command) -> Result<(), Failure> {
         Command::Simulate { timings, common } => {
             let shaft = parse_shaft(&common.shaft)?;
             let model = load_model(common.model.as_deref())?;
-            let timings = read_timings(&timings)?;
+            let timings = read_timings(&timings, &model)?;
             let [run] = execute(&[shaft], &model, Job::Simulate(timings), common.json)?;
             print_swing(&run, common.json);
         }
@@ -222,7 +254,7 @@ fn run(command: Command) -> Result<(), Failure> {
             let shaft = parse_shaft(&common.shaft)?;
             let model = load_model(common.model.as_deref())?;
             let start = match start {
-                Some(path) => read_timings(&path)?,
+                Some(path) => read_timings(&path, &model)?,
                 None => DEFAULT_START.to_vec(),
             };
             let job = Job::Optimise { start, options: NelderMeadOptions::default() };
@@ -247,13 +279,15 @@ fn run(command: Command) -> Result<(), Failure> {
                 list
             };
             let model = load_model(model.as_deref())?;
+            // Before the optimisations, which can take minutes: an unusable directory is bad
+            // input, not a result lost at the end.
+            std::fs::create_dir_all(&out).map_err(|e| {
+                Failure::Input(format!("cannot create output directory {}: {e}", out.display()))
+            })?;
             let clock = Instant::now();
             let job = Job::Optimise { start: DEFAULT_START.to_vec(), options: Default::default() };
             let runs = execute_all(&shafts, &model, job, json)?;
             let wall = clock.elapsed();
-            std::fs::create_dir_all(&out).map_err(|e| {
-                Failure::Run(format!("cannot create output directory {}: {e}", out.display()))
-            })?;
             let results: Vec<Value> = runs.iter().map(|r| r.report.to_json()).collect();
             write_atomically(
                 &out.join("results.json"),
@@ -333,8 +367,9 @@ fn one_line(message: &str) -> String {
     message.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
-/// Timings from a JSON file: `[…8 numbers…]` or `{"timings": […]}`.
-fn read_timings(path: &Path) -> Result<Vec<f64>, Failure> {
+/// Timings from a JSON file: `[…8 numbers…]` or `{"timings": […]}`, checked against the model's
+/// generators (two per generator, `0 ≤ t_on ≤ t_off`) here so that the error names the file.
+fn read_timings(path: &Path, model: &model_spec::Model) -> Result<Vec<f64>, Failure> {
     let bad = |m: String| Failure::Input(format!("{}: {m}", path.display()));
     let text = std::fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
     let value: Value = serde_json::from_str(&text).map_err(|e| bad(e.to_string()))?;
@@ -346,7 +381,9 @@ fn read_timings(path: &Path) -> Result<Vec<f64>, Failure> {
         .as_array()
         .and_then(|a| a.iter().map(Value::as_f64).collect::<Option<Vec<f64>>>())
         .ok_or_else(|| bad("expected an array of numbers or an object with `timings`".into()))?;
-    Ok(exact_numbers(&text, &numbers))
+    let numbers = exact_numbers(&text, &numbers);
+    MuscleSet::new(&model.torque_generators).timings(&numbers).map_err(|e| bad(e.to_string()))?;
+    Ok(numbers)
 }
 
 /// The timings re-read with the standard library's correctly rounded parser. serde_json without
@@ -655,15 +692,14 @@ fn print_timings(runs: &[Run], wall: Duration) {
 }
 
 /// Writes `text` to a temporary file next to `path` and renames it into place, so a reader
-/// never sees a half-written file.
+/// never sees a half-written file; the temporary file is removed if either step fails (a write
+/// can fail midway, on a full disk).
 fn write_atomically(path: &Path, text: &str) -> Result<(), Failure> {
-    let fail = |e: std::io::Error| Failure::Run(format!("cannot write {}: {e}", path.display()));
     let mut tmp = path.as_os_str().to_owned();
     tmp.push(format!(".tmp{}", std::process::id()));
     let tmp = PathBuf::from(tmp);
-    std::fs::write(&tmp, text).map_err(fail)?;
-    std::fs::rename(&tmp, path).map_err(|e| {
+    std::fs::write(&tmp, text).and_then(|()| std::fs::rename(&tmp, path)).map_err(|e| {
         let _ = std::fs::remove_file(&tmp);
-        fail(e)
+        Failure::Run(format!("cannot write {}: {e}", path.display()))
     })
 }

@@ -8,6 +8,11 @@
 //! state, so it is the first stage of the next step (FSAL): six right-hand-side evaluations per
 //! step.
 
+use super::control::{
+    Halt, Span, Tolerances, all_finite, error_norm, initial_step, next_span, non_finite, rhs_error,
+    too_many_steps, underflow,
+};
+use super::dense::Dense;
 use super::{IntegrateError, Options, Stats};
 
 /// Stage rows of the Butcher matrix, row s giving stage s + 1 (the first stage is f(t, y)).
@@ -64,62 +69,6 @@ const MIN_ERR_OLD: f64 = 1e-4;
 /// estimate says nothing then, so cut hard.
 const NON_FINITE_SHRINK: f64 = 0.25;
 
-/// The continuous extension of one accepted step: fourth-order accurate for any t in the step,
-/// exact at both ends (Hairer's `contd5`).
-#[derive(Debug, Clone)]
-pub(crate) struct Dense<const N: usize> {
-    t0: f64,
-    h: f64,
-    r: [[f64; N]; 5],
-}
-
-impl<const N: usize> Dense<N> {
-    /// A zero-length "step" at a point, so the initial state can be shown to an observer like
-    /// any other step.
-    pub(crate) fn point(t: f64, y: &[f64; N]) -> Self {
-        Self { t0: t, h: 0.0, r: [*y, [0.0; N], [0.0; N], [0.0; N], [0.0; N]] }
-    }
-
-    /// Start of the step.
-    pub(crate) fn t_start(&self) -> f64 {
-        self.t0
-    }
-
-    /// The interpolated state at t (extrapolated, with no accuracy promise, outside the step).
-    pub(crate) fn eval(&self, t: f64) -> [f64; N] {
-        if self.h == 0.0 {
-            return self.r[0];
-        }
-        let theta = (t - self.t0) / self.h;
-        let theta1 = 1.0 - theta;
-        let r = &self.r;
-        std::array::from_fn(|i| {
-            r[0][i] + theta * (r[1][i] + theta1 * (r[2][i] + theta * (r[3][i] + theta1 * r[4][i])))
-        })
-    }
-}
-
-/// Why the stages of a trial step could not all be computed.
-pub(crate) enum Halt<E, const N: usize> {
-    /// The right-hand side refused the stage point.
-    Rhs { t: f64, y: [f64; N], source: E },
-    /// A stage derivative or the new state is not finite.
-    NonFinite { t: f64, y: [f64; N] },
-}
-
-fn all_finite<const N: usize>(v: &[f64; N]) -> bool {
-    v.iter().all(|x| x.is_finite())
-}
-
-/// A trial step: from `t` to `t_new` = t + h, the end passed separately so that a step can land
-/// exactly on a given time despite rounding in t + h.
-#[derive(Clone, Copy)]
-struct Span {
-    t: f64,
-    h: f64,
-    t_new: f64,
-}
-
 /// Computes stages 2 to 7 of a step from (t, y), given `k[0] = f(t, y)`. On success `y_new` holds
 /// the fifth-order solution and `k[6] = f(t_new, y_new)`.
 fn stages<const N: usize, E, F>(
@@ -161,33 +110,6 @@ where
 /// The embedded error estimate h Σ E_j k_j.
 fn error_estimate<const N: usize>(h: f64, k: &[[f64; N]; 7]) -> [f64; N] {
     std::array::from_fn(|i| h * E.iter().zip(k).map(|(e, kj)| e * kj[i]).sum::<f64>())
-}
-
-/// The scaled RMS norm of Hairer's codes: a step is acceptable when it is at most 1.
-fn error_norm<const N: usize>(
-    err: &[f64; N],
-    y: &[f64; N],
-    y_new: &[f64; N],
-    options: &Options,
-) -> f64 {
-    if N == 0 {
-        return 0.0;
-    }
-    let sum: f64 = (0..N)
-        .map(|i| {
-            let scale = options.atol + options.rtol * y[i].abs().max(y_new[i].abs());
-            (err[i] / scale).powi(2)
-        })
-        .sum();
-    (sum / N as f64).sqrt()
-}
-
-fn rhs_error<E, const N: usize>(t: f64, y: &[f64; N], source: E) -> IntegrateError<E> {
-    IntegrateError::Rhs { t, y: y.to_vec(), source }
-}
-
-fn non_finite<E, const N: usize>(t: f64, y: &[f64; N]) -> IntegrateError<E> {
-    IntegrateError::NonFinite { t, y: y.to_vec() }
 }
 
 /// One fixed step of the Dormand–Prince pair from (t, y) with step h, with no error control:
@@ -255,6 +177,7 @@ impl<const N: usize> Dopri5<N> {
         y0: [f64; N],
         t_end: f64,
         options: &Options,
+        tol: &Tolerances<N>,
     ) -> Result<Self, IntegrateError<E>>
     where
         F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
@@ -270,7 +193,15 @@ impl<const N: usize> Dopri5<N> {
         let mut stats = Stats { rhs_evaluations: 1, ..Stats::default() };
         let h = match options.initial_step {
             Some(h) => h,
-            None => initial_step(rhs, t0, &y0, &k[0], t_end, options, &mut stats)?,
+            None => initial_step(
+                rhs,
+                t0,
+                &y0,
+                &k[0],
+                options.max_step.min(t_end - t0),
+                tol,
+                &mut stats,
+            )?,
         };
         Ok(Self {
             t: t0,
@@ -308,13 +239,13 @@ impl<const N: usize> Dopri5<N> {
     }
 
     /// Takes one accepted step towards `target` without passing it, landing on it exactly when
-    /// it is near: within 10 % more than the proposed step (so no sliver of a step is left
-    /// over), but never more than the maximum step.
+    /// it is near ([`next_span`]).
     pub(crate) fn step<E, F>(
         &mut self,
         rhs: &mut F,
         target: f64,
         options: &Options,
+        tol: &Tolerances<N>,
     ) -> Result<(), IntegrateError<E>>
     where
         F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
@@ -322,29 +253,12 @@ impl<const N: usize> Dopri5<N> {
         let mut y_new = [0.0; N];
         loop {
             if self.stats.accepted_steps + self.stats.rejected_steps >= options.max_steps {
-                return Err(IntegrateError::TooManySteps {
-                    t: self.t,
-                    max_steps: options.max_steps,
-                    y: self.y.to_vec(),
-                });
+                return Err(too_many_steps(self.t, &self.y, options));
             }
-            let h_prop = self.h.min(options.max_step);
-            let remaining = target - self.t;
-            let (h, t_new) = if remaining <= (1.1 * h_prop).min(options.max_step) {
-                (remaining, target)
-            } else {
-                (h_prop, self.t + h_prop)
+            let Some(span) = next_span(self.t, self.h, target, options) else {
+                return Err(underflow(self.non_finite.take(), self.t, self.h, &self.y));
             };
-            // Below this the step no longer changes t in a meaningful way (Hairer's test, with
-            // a margin); a landing step may be shorter, it only closes a gap.
-            let h_min = 16.0 * f64::EPSILON * self.t.abs().max(target.abs());
-            if t_new != target && h <= h_min {
-                return Err(match self.non_finite.take() {
-                    Some((t, y)) => non_finite(t, &y),
-                    None => IntegrateError::StepSizeUnderflow { t: self.t, h, y: self.y.to_vec() },
-                });
-            }
-            let span = Span { t: self.t, h, t_new };
+            let Span { h, t_new, .. } = span;
             let outcome = stages(
                 rhs,
                 span,
@@ -364,7 +278,7 @@ impl<const N: usize> Dopri5<N> {
                     continue;
                 }
             }
-            let err = error_norm(&error_estimate(h, &self.k), &self.y, &y_new, options);
+            let err = error_norm(&error_estimate(h, &self.k), &self.y, &y_new, tol);
             let fac11 = err.powf(ALPHA);
             if err <= 1.0 {
                 // PI control: shrink the step when the error grew since the last step.
@@ -408,44 +322,4 @@ impl<const N: usize> Dopri5<N> {
         }
         self.dense = Dense { t0: self.t, h, r };
     }
-}
-
-/// Hairer's starting-step heuristic (`hinit` of DOPRI5): a step with an explicit-Euler error of
-/// about 1 % of the tolerance, refined with one more evaluation to estimate the second
-/// derivative, so that the first step is neither wasted nor rejected many times.
-fn initial_step<const N: usize, E, F>(
-    rhs: &mut F,
-    t0: f64,
-    y0: &[f64; N],
-    f0: &[f64; N],
-    t_end: f64,
-    options: &Options,
-    stats: &mut Stats,
-) -> Result<f64, IntegrateError<E>>
-where
-    F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
-{
-    let scale: [f64; N] = std::array::from_fn(|i| options.atol + options.rtol * y0[i].abs());
-    let norm2 = |v: &[f64; N]| -> f64 { (0..N).map(|i| (v[i] / scale[i]).powi(2)).sum() };
-    let (dnf, dny) = (norm2(f0), norm2(y0));
-    let h_max = options.max_step.min(t_end - t0);
-    let h0 = if dnf <= 1e-10 || dny <= 1e-10 {
-        1e-6_f64.min(h_max)
-    } else {
-        ((dny / dnf).sqrt() * 0.01).min(h_max)
-    };
-    let y1: [f64; N] = std::array::from_fn(|i| y0[i] + h0 * f0[i]);
-    let mut f1 = [0.0; N];
-    stats.rhs_evaluations += 1;
-    rhs(t0 + h0, &y1, &mut f1).map_err(|source| rhs_error(t0 + h0, &y1, source))?;
-    let diff: [f64; N] = std::array::from_fn(|i| f1[i] - f0[i]);
-    let der2 = norm2(&diff).sqrt() / h0;
-    if !der2.is_finite() {
-        // The trial point is outside the right-hand side's domain: start small, let the
-        // controller grow the step.
-        return Ok(h0 * 1e-3);
-    }
-    let der12 = der2.max(dnf.sqrt());
-    let h1 = if der12 <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / der12).powf(0.2) };
-    Ok((100.0 * h0).min(h1).min(h_max))
 }

@@ -28,20 +28,29 @@
 //! leave the right-hand side's domain); if that does not help before the step size underflows,
 //! the error names the point where the values went non-finite.
 
+mod control;
+mod dense;
 mod dopri5;
+mod lu;
 mod record;
 mod rk4;
 mod root;
+mod rosenbrock;
 
 use std::ops::ControlFlow;
 
 use thiserror::Error;
 
-use dopri5::{Dense, Dopri5};
+use control::Tolerances;
+use dense::Dense;
+use dopri5::Dopri5;
 pub use dopri5::{Dopri5Step, dopri5_step};
+pub use lu::Lu;
 pub use record::Recorder;
 pub use rk4::rk4_step;
 pub use root::find_root;
+use rosenbrock::RosenbrockW;
+pub use rosenbrock::{DenseJacobian, Linearization, RosenbrockStep, ros34pw2_step};
 
 /// Solver settings. The defaults suit the swing: states are angles (rad), rates (rad/s) and
 /// shaft deflections (mm-sized, in m), so an absolute tolerance of 1e-9 is well below anything
@@ -88,6 +97,11 @@ pub struct Stats {
     pub rhs_evaluations: usize,
     /// Event-function evaluations, including those of root finding.
     pub event_evaluations: usize,
+    /// Updates of the Rosenbrock–W matrix W (one per accepted step and one at the start; 0
+    /// for Dormand–Prince).
+    pub jacobian_updates: usize,
+    /// Factorizations of I − γhW (one per step attempt; 0 for Dormand–Prince).
+    pub factorizations: usize,
 }
 
 /// Which sign changes of an event function count.
@@ -271,6 +285,7 @@ type Observer<'a, const N: usize> = Box<dyn FnMut(&Step<'_, N>) -> ControlFlow<(
 /// ```
 pub struct Solver<'a, const N: usize> {
     options: Options,
+    atol: Option<[f64; N]>,
     breakpoints: Vec<f64>,
     events: Vec<(Direction, EventFn<'a, N>)>,
     observer: Option<Observer<'a, N>>,
@@ -279,7 +294,27 @@ pub struct Solver<'a, const N: usize> {
 impl<'a, const N: usize> Solver<'a, N> {
     /// A solver with these settings, no events, breakpoints or observer.
     pub fn new(options: Options) -> Self {
-        Self { options, breakpoints: Vec::new(), events: Vec::new(), observer: None }
+        Self { options, atol: None, breakpoints: Vec::new(), events: Vec::new(), observer: None }
+    }
+
+    /// Replaces [`Options::atol`] by one absolute tolerance per state component, for states
+    /// whose components have different scales (angles beside millimetre deflections).
+    pub fn absolute_tolerances(mut self, atol: [f64; N]) -> Self {
+        self.atol = Some(atol);
+        self
+    }
+
+    /// The error norm's tolerances, once the options and the interval are checked.
+    fn tolerances<E>(&self, t0: f64, t_end: f64) -> Result<Tolerances<N>, IntegrateError<E>> {
+        check_problem(&self.options, t0, t_end)?;
+        let atol = self.atol.unwrap_or([self.options.atol; N]);
+        if let Some(&bad) = atol.iter().find(|a| !(a.is_finite() && **a >= 0.0)) {
+            return Err(IntegrateError::InvalidOption { option: "atol", value: bad });
+        }
+        if self.options.rtol == 0.0 && atol.contains(&0.0) {
+            return Err(IntegrateError::InvalidOption { option: "atol", value: 0.0 });
+        }
+        Ok(Tolerances { rtol: self.options.rtol, atol })
     }
 
     /// Adds times at which a step must end and the controller restart: kinks of the right-hand
@@ -314,12 +349,13 @@ impl<'a, const N: usize> Solver<'a, N> {
         self
     }
 
-    /// Integrates y' = rhs(t, y) from (t0, y0) until `t_end`, an event or the observer stops it.
+    /// Integrates y' = rhs(t, y) from (t0, y0) until `t_end`, an event or the observer stops it,
+    /// with the Dormand–Prince method.
     ///
     /// `rhs(t, y, dy)` writes the derivative into `dy`; an `Err` aborts the solve with
     /// [`IntegrateError::Rhs`].
     pub fn solve<E, F>(
-        mut self,
+        self,
         mut rhs: F,
         t0: f64,
         y0: [f64; N],
@@ -328,12 +364,42 @@ impl<'a, const N: usize> Solver<'a, N> {
     where
         F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
     {
+        let tol = self.tolerances(t0, t_end)?;
+        let method = Dopri5::new(&mut rhs, t0, y0, t_end, &self.options, &tol)?;
+        self.drive(Explicit { method, rhs }, &tol, t0, y0, t_end)
+    }
+
+    /// As [`solve`](Self::solve), with the linearly implicit Rosenbrock–W method ROS34PW2 for
+    /// stiff problems, `w` giving its approximate Jacobian and the linear solves. The stiff
+    /// modes are damped instead of resolved (the method is L-stable), so the step follows the
+    /// slow part of the solution only; the dense output is third-order (cubic Hermite).
+    pub fn solve_stiff<E, F, W>(
+        self,
+        mut rhs: F,
+        mut w: W,
+        t0: f64,
+        y0: [f64; N],
+        t_end: f64,
+    ) -> Result<Solution<N>, IntegrateError<E>>
+    where
+        F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
+        W: Linearization<N, Error = E>,
+    {
+        let tol = self.tolerances(t0, t_end)?;
+        let method = RosenbrockW::new(&mut rhs, &mut w, t0, y0, t_end, &self.options, &tol)?;
+        self.drive(LinearlyImplicit { method, rhs, w }, &tol, t0, y0, t_end)
+    }
+
+    /// The solve loop common to both methods: steps, breakpoints, events and the observer.
+    fn drive<E, St: Stepper<N, E>>(
+        mut self,
+        mut stepper: St,
+        tol: &Tolerances<N>,
+        t0: f64,
+        y0: [f64; N],
+        t_end: f64,
+    ) -> Result<Solution<N>, IntegrateError<E>> {
         let options = self.options;
-        validate(&options)?;
-        // Written to reject NaN too.
-        if !(t0.is_finite() && t_end.is_finite() && t_end > t0) {
-            return Err(IntegrateError::InvalidInterval { t0, t_end });
-        }
         let mut breakpoints: Vec<f64> =
             self.breakpoints.iter().copied().filter(|&b| b > t0 && b < t_end).collect();
         breakpoints.sort_by(f64::total_cmp);
@@ -346,12 +412,11 @@ impl<'a, const N: usize> Solver<'a, N> {
             g_prev.push(finite_event(g(t0, &y0), index, t0)?);
         }
 
-        let mut stepper = Dopri5::new(&mut rhs, t0, y0, t_end, &options)?;
-        let finish = |t, y, stop, stepper: &Dopri5<N>, event_evaluations| Solution {
+        let finish = |t, y, stop, stepper: &St, event_evaluations| Solution {
             t,
             y,
             stop,
-            stats: Stats { event_evaluations, ..stepper.stats },
+            stats: Stats { event_evaluations, ..stepper.stats() },
         };
         if let Some(observer) = &mut self.observer {
             let start = Step { dense: stepper.dense(), t_end: t0, y_end: &y0 };
@@ -363,7 +428,7 @@ impl<'a, const N: usize> Solver<'a, N> {
         let mut next_breakpoint = 0;
         loop {
             let target = breakpoints.get(next_breakpoint).copied().unwrap_or(t_end);
-            stepper.step(&mut rhs, target, &options)?;
+            stepper.step(target, &options, tol)?;
             let (dense, t_b, y_b) = (stepper.dense(), stepper.t(), stepper.y());
 
             // The earliest event crossing in this step, if any.
@@ -413,6 +478,104 @@ impl<'a, const N: usize> Solver<'a, N> {
             }
         }
     }
+}
+
+/// What the solve loop needs from a method: accepted steps towards a target, the current point,
+/// the last step's continuous extension, a controller restart and the work done.
+trait Stepper<const N: usize, E> {
+    fn step(
+        &mut self,
+        target: f64,
+        options: &Options,
+        tol: &Tolerances<N>,
+    ) -> Result<(), IntegrateError<E>>;
+    fn t(&self) -> f64;
+    fn y(&self) -> &[f64; N];
+    fn dense(&self) -> &Dense<N>;
+    fn restart(&mut self);
+    fn stats(&self) -> Stats;
+}
+
+/// Dormand–Prince with its right-hand side.
+struct Explicit<F, const N: usize> {
+    method: Dopri5<N>,
+    rhs: F,
+}
+
+impl<E, F, const N: usize> Stepper<N, E> for Explicit<F, N>
+where
+    F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
+{
+    fn step(
+        &mut self,
+        target: f64,
+        options: &Options,
+        tol: &Tolerances<N>,
+    ) -> Result<(), IntegrateError<E>> {
+        self.method.step(&mut self.rhs, target, options, tol)
+    }
+    fn t(&self) -> f64 {
+        self.method.t()
+    }
+    fn y(&self) -> &[f64; N] {
+        self.method.y()
+    }
+    fn dense(&self) -> &Dense<N> {
+        self.method.dense()
+    }
+    fn restart(&mut self) {
+        self.method.restart();
+    }
+    fn stats(&self) -> Stats {
+        self.method.stats
+    }
+}
+
+/// Rosenbrock–W with its right-hand side and linearization.
+struct LinearlyImplicit<F, W, const N: usize> {
+    method: RosenbrockW<N>,
+    rhs: F,
+    w: W,
+}
+
+impl<E, F, W, const N: usize> Stepper<N, E> for LinearlyImplicit<F, W, N>
+where
+    F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
+    W: Linearization<N, Error = E>,
+{
+    fn step(
+        &mut self,
+        target: f64,
+        options: &Options,
+        tol: &Tolerances<N>,
+    ) -> Result<(), IntegrateError<E>> {
+        self.method.step(&mut self.rhs, &mut self.w, target, options, tol)
+    }
+    fn t(&self) -> f64 {
+        self.method.t()
+    }
+    fn y(&self) -> &[f64; N] {
+        self.method.y()
+    }
+    fn dense(&self) -> &Dense<N> {
+        self.method.dense()
+    }
+    fn restart(&mut self) {
+        self.method.restart();
+    }
+    fn stats(&self) -> Stats {
+        self.method.stats
+    }
+}
+
+/// Options in range and a forward interval, before anything is evaluated.
+fn check_problem<E>(options: &Options, t0: f64, t_end: f64) -> Result<(), IntegrateError<E>> {
+    validate(options)?;
+    // Written to reject NaN too.
+    if !(t0.is_finite() && t_end.is_finite() && t_end > t0) {
+        return Err(IntegrateError::InvalidInterval { t0, t_end });
+    }
+    Ok(())
 }
 
 fn finite_event<E>(value: f64, event: usize, t: f64) -> Result<f64, IntegrateError<E>> {

@@ -1,0 +1,315 @@
+//! The `swingsim` command line on bad input and failed runs: each exits with 2 (bad input) or
+//! 1 (a failure during the run) and prints one readable `error: …` line naming what is wrong.
+//!
+//! Every swing here is the rigid club's (half a millisecond each); a flexible shaft is named
+//! only where the command fails before simulating. Each test works in its own temporary
+//! directory, which is also the binary's working directory.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use serde_json::Value;
+
+/// Starting timings that reach the ball with the rigid club (the default optimiser start).
+const GOOD_TIMINGS: &str = "[0.001, 0.30, 0.03, 0.30, 0.08, 0.30, 0.10, 0.30]";
+
+/// Text that betrays a panic or a Rust `Debug` dump rather than a message for the user.
+const NOT_FOR_USERS: [&str; 7] =
+    ["panicked", "backtrace", "Some(", "None", "Err(", "Os {", "kind: "];
+
+/// A fresh directory under the system's temporary directory, removed when dropped.
+struct Scratch(PathBuf);
+
+impl Scratch {
+    fn new(test: &str) -> Self {
+        let dir = std::env::temp_dir().join(format!("swingsim-cli-{}-{test}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).expect("create the scratch directory");
+        Self(dir)
+    }
+
+    /// Writes `text` to `name` in the directory and returns its path.
+    fn file(&self, name: &str, text: &str) -> PathBuf {
+        let path = self.0.join(name);
+        std::fs::write(&path, text).expect("write a scratch file");
+        path
+    }
+
+    /// The workspace's golfer model edited by `edit`, written to `name`. The shaft file is made
+    /// absolute, since it is resolved from the model file's directory.
+    fn model(&self, name: &str, edit: impl FnOnce(&mut Value)) -> PathBuf {
+        let models = Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models");
+        let text = std::fs::read_to_string(models.join("golfer.json")).expect("read the model");
+        let mut model: Value = serde_json::from_str(&text).expect("the model is JSON");
+        let shaft = model.pointer_mut("/club/shaft/file").expect("the model names a shaft file");
+        *shaft = Value::from(models.join("shafts/blue.json").to_str().expect("UTF-8 path"));
+        edit(&mut model);
+        self.file(name, &model.to_string())
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+/// The path as the command line gets it (and as the error message shows it).
+fn arg(path: &Path) -> &str {
+    path.to_str().expect("scratch paths are UTF-8")
+}
+
+/// Runs `swingsim args` in `dir` and checks that it failed with exit code `code`, printing
+/// nothing on stdout and one readable line on stderr that contains every one of `names`.
+fn fails(dir: &Scratch, args: &[&str], code: i32, names: &[&str]) {
+    let output = Command::new(env!("CARGO_BIN_EXE_swingsim"))
+        .args(args)
+        .current_dir(&dir.0)
+        .output()
+        .expect("run swingsim");
+    let stderr = String::from_utf8(output.stderr).expect("stderr is UTF-8");
+    assert_eq!(output.status.code(), Some(code), "swingsim {args:?}: exit code; stderr: {stderr}");
+    assert!(output.stdout.is_empty(), "swingsim {args:?} printed results although it failed");
+    let line = stderr.strip_suffix('\n').expect("stderr ends with a newline");
+    assert!(!line.contains('\n'), "swingsim {args:?}: more than one line on stderr:\n{stderr}");
+    let message = line.strip_prefix("error: ").expect("the line starts with `error: `");
+    assert!(!message.trim().is_empty(), "swingsim {args:?}: empty message");
+    for text in NOT_FOR_USERS {
+        assert!(!line.contains(text), "swingsim {args:?}: `{text}` in {line:?}");
+    }
+    for name in names {
+        assert!(line.contains(name), "swingsim {args:?}: {line:?} does not name `{name}`");
+    }
+}
+
+/// The names of the entries of `dir`, sorted.
+fn entries(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .expect("list the directory")
+        .map(|e| e.expect("a directory entry").file_name().into_string().expect("UTF-8 name"))
+        .collect();
+    names.sort();
+    names
+}
+
+#[test]
+fn unknown_shaft_in_simulate() {
+    let dir = Scratch::new("unknown_shaft_in_simulate");
+    let timings = dir.file("timings.json", GOOD_TIMINGS);
+    fails(&dir, &["simulate", "--shaft", "purple", "--timings", arg(&timings)], 2, &["`purple`"]);
+}
+
+#[test]
+fn unknown_shaft_in_compare() {
+    let dir = Scratch::new("unknown_shaft_in_compare");
+    let out = dir.0.join("out");
+    let args = ["compare", "--shaft", "green,purple", "--out", arg(&out)];
+    fails(&dir, &args, 2, &["`purple`"]);
+    assert!(!out.exists(), "the output directory was created for a command that was refused");
+}
+
+#[test]
+fn negative_timing() {
+    let dir = Scratch::new("negative_timing");
+    let timings = dir.file("timings.json", "[-0.1, 0.30, 0.03, 0.30, 0.08, 0.30, 0.10, 0.30]");
+    let args = ["simulate", "--shaft", "rigid", "--timings", arg(&timings)];
+    fails(&dir, &args, 2, &[arg(&timings), "t_on = -0.1 s"]);
+}
+
+#[test]
+fn reversed_timing() {
+    let dir = Scratch::new("reversed_timing");
+    let timings = dir.file("timings.json", "[0.001, 0.30, 0.03, 0.30, 0.08, 0.30, 0.30, 0.10]");
+    let args = ["simulate", "--shaft", "rigid", "--timings", arg(&timings)];
+    fails(&dir, &args, 2, &[arg(&timings), "t_on = 0.3 s, t_off = 0.1 s"]);
+}
+
+#[test]
+fn wrong_number_of_timings() {
+    let dir = Scratch::new("wrong_number_of_timings");
+    let timings = dir.file("timings.json", "[0.001, 0.30, 0.03, 0.30]");
+    let args = ["simulate", "--shaft", "rigid", "--timings", arg(&timings)];
+    fails(&dir, &args, 2, &[arg(&timings), "expected 8", "got 4"]);
+}
+
+#[test]
+fn non_numeric_timing() {
+    let dir = Scratch::new("non_numeric_timing");
+    let timings = dir.file("timings.json", r#"{"timings": [0.001, 0.30, "x", 0.30]}"#);
+    let args = ["simulate", "--shaft", "rigid", "--timings", arg(&timings)];
+    fails(&dir, &args, 2, &[arg(&timings), "array of numbers"]);
+}
+
+#[test]
+fn timings_file_not_json() {
+    let dir = Scratch::new("timings_file_not_json");
+    let timings = dir.file("timings.json", "[0.001, 0.30, abc]");
+    let args = ["simulate", "--shaft", "rigid", "--timings", arg(&timings)];
+    fails(&dir, &args, 2, &[arg(&timings), "line 1 column"]);
+}
+
+/// An invalid start is bad input, refused before the optimiser spends thousands of swings on it.
+#[test]
+fn reversed_starting_timing() {
+    let dir = Scratch::new("reversed_starting_timing");
+    let start = dir.file("start.json", "[0.001, 0.30, 0.03, 0.30, 0.08, 0.30, 0.30, 0.10]");
+    let args = ["optimize", "--shaft", "rigid", "--start", arg(&start)];
+    fails(&dir, &args, 2, &[arg(&start), "t_off = 0.1 s"]);
+}
+
+#[test]
+fn non_numeric_speed() {
+    let dir = Scratch::new("non_numeric_speed");
+    fails(&dir, &["ball", "--speed-mps", "abc", "--loft-deg", "10"], 2, &["--speed-mps", "'abc'"]);
+}
+
+#[test]
+fn negative_speed() {
+    let dir = Scratch::new("negative_speed");
+    fails(&dir, &["ball", "--speed-mps", "-5", "--loft-deg", "10"], 2, &["--speed-mps"]);
+}
+
+#[test]
+fn loft_beyond_vertical() {
+    let dir = Scratch::new("loft_beyond_vertical");
+    fails(&dir, &["ball", "--speed-mps", "40", "--loft-deg", "-100"], 2, &["--loft-deg", "90"]);
+}
+
+#[test]
+fn negative_ball_speed() {
+    let dir = Scratch::new("negative_ball_speed");
+    let args = ["flight", "--ball-speed-mps", "-3", "--launch-deg", "10", "--backspin-rpm", "2500"];
+    fails(&dir, &args, 2, &["--ball-speed-mps"]);
+}
+
+#[test]
+fn missing_flag() {
+    let dir = Scratch::new("missing_flag");
+    fails(&dir, &["ball", "--speed-mps", "40"], 2, &["--loft-deg"]);
+}
+
+#[test]
+fn misspelt_flag() {
+    let dir = Scratch::new("misspelt_flag");
+    let timings = dir.file("timings.json", GOOD_TIMINGS);
+    let args = ["simulate", "--shaf", "rigid", "--timings", arg(&timings)];
+    fails(&dir, &args, 2, &["'--shaf'", "'--shaft'"]);
+}
+
+#[test]
+fn negative_objective_weight() {
+    let dir = Scratch::new("negative_objective_weight");
+    let model = dir.model("model.json", |m| m["objective"]["weights"]["loft"] = Value::from(-1.0));
+    let timings = dir.file("timings.json", GOOD_TIMINGS);
+    let args = ["simulate", "--shaft", "rigid", "--model", arg(&model), "--timings", arg(&timings)];
+    fails(&dir, &args, 2, &[arg(&model), "$.objective.weights.loft"]);
+}
+
+#[test]
+fn non_numeric_objective_weight() {
+    let dir = Scratch::new("non_numeric_objective_weight");
+    let model = dir.model("model.json", |m| m["objective"]["weights"]["loft"] = Value::from("abc"));
+    let timings = dir.file("timings.json", GOOD_TIMINGS);
+    let args = ["simulate", "--shaft", "rigid", "--model", arg(&model), "--timings", arg(&timings)];
+    fails(&dir, &args, 2, &[arg(&model), "$.objective.weights.loft", "\"abc\""]);
+}
+
+#[test]
+fn missing_model_file() {
+    let dir = Scratch::new("missing_model_file");
+    let model = dir.0.join("no-such-model.json");
+    let timings = dir.file("timings.json", GOOD_TIMINGS);
+    let args = ["simulate", "--shaft", "rigid", "--model", arg(&model), "--timings", arg(&timings)];
+    fails(&dir, &args, 2, &[arg(&model)]);
+}
+
+#[test]
+fn missing_timings_file() {
+    let dir = Scratch::new("missing_timings_file");
+    let timings = dir.0.join("no-such-timings.json");
+    fails(&dir, &["simulate", "--shaft", "rigid", "--timings", arg(&timings)], 2, &[arg(&timings)]);
+}
+
+#[test]
+fn missing_shaft_file() {
+    let dir = Scratch::new("missing_shaft_file");
+    let shaft = dir.0.join("no-such-shaft.json");
+    let model = dir.model("model.json", |m| m["club"]["shaft"]["file"] = Value::from(arg(&shaft)));
+    let timings = dir.file("timings.json", GOOD_TIMINGS);
+    let args = ["simulate", "--shaft", "rigid", "--model", arg(&model), "--timings", arg(&timings)];
+    fails(&dir, &args, 2, &[arg(&model), "$.club.shaft.file", arg(&shaft)]);
+}
+
+/// A directory cannot be made under a regular file, whoever runs the test (root included).
+#[test]
+fn output_directory_under_a_file() {
+    let dir = Scratch::new("output_directory_under_a_file");
+    let file = dir.file("file.txt", "not a directory\n");
+    let out = file.join("sub");
+    fails(&dir, &["compare", "--out", arg(&out)], 2, &[arg(&out)]);
+    assert_eq!(std::fs::read_to_string(&file).expect("read"), "not a directory\n");
+    assert_eq!(entries(&dir.0), ["file.txt"]);
+}
+
+/// `results.json` is written first; when it cannot be, nothing half-written is left and the
+/// earlier time series stays as it was.
+#[test]
+fn unwritable_results_file() {
+    let dir = Scratch::new("unwritable_results_file");
+    let out = dir.0.join("out");
+    std::fs::create_dir_all(out.join("results.json")).expect("a directory in the file's place");
+    std::fs::write(out.join("rigid_timeseries.csv"), "earlier\n").expect("an earlier result");
+    let results = out.join("results.json");
+    fails(&dir, &["compare", "--out", arg(&out)], 1, &[arg(&results)]);
+    assert_eq!(entries(&out), ["results.json", "rigid_timeseries.csv"]);
+    let csv = std::fs::read_to_string(out.join("rigid_timeseries.csv")).expect("read");
+    assert_eq!(csv, "earlier\n");
+}
+
+#[test]
+fn save_file_under_a_file() {
+    let dir = Scratch::new("save_file_under_a_file");
+    let file = dir.file("file.txt", "not a directory\n");
+    let save = file.join("timings.json");
+    fails(&dir, &["optimize", "--shaft", "rigid", "--save", arg(&save)], 1, &[arg(&save)]);
+    assert_eq!(entries(&dir.0), ["file.txt"]);
+}
+
+/// A comparison whose optimisation fails writes nothing: the earlier results stay.
+#[test]
+fn failed_comparison_keeps_earlier_results() {
+    let dir = Scratch::new("failed_comparison_keeps_earlier_results");
+    let out = dir.0.join("out");
+    std::fs::create_dir_all(&out).expect("create the output directory");
+    std::fs::write(out.join("results.json"), "[]\n").expect("an earlier result");
+    // No swing reaches the ball in 10 ms, so every timing the optimiser tries is infeasible.
+    let model = dir.model("model.json", |m| m["objective"]["max_time_s"] = Value::from(0.01));
+    let args = ["compare", "--model", arg(&model), "--out", arg(&out)];
+    fails(&dir, &args, 1, &["rigid", "no feasible swing"]);
+    assert_eq!(entries(&out), ["results.json"]);
+    assert_eq!(std::fs::read_to_string(out.join("results.json")).expect("read"), "[]\n");
+}
+
+/// With t_on = t_off the generators never produce torque: the club only sags under gravity.
+#[test]
+fn generators_never_on() {
+    let dir = Scratch::new("generators_never_on");
+    let timings = dir.file("timings.json", "[0, 0, 0, 0, 0, 0, 0, 0]");
+    let args = ["simulate", "--shaft", "rigid", "--timings", arg(&timings)];
+    fails(&dir, &args, 1, &["rigid", "no impact before 0.5 s"]);
+}
+
+/// Generators a million times too strong whip the joints so fast that the integration fails
+/// long before impact; the line says where it stopped.
+#[test]
+fn integration_fails() {
+    let dir = Scratch::new("integration_fails");
+    let model = dir.model("model.json", |m| {
+        for generator in m["torque_generators"].as_array_mut().expect("an array of generators") {
+            generator["max_torque_nm"] = Value::from(1e9);
+        }
+    });
+    let timings = dir.file("timings.json", GOOD_TIMINGS);
+    let args = ["simulate", "--shaft", "rigid", "--model", arg(&model), "--timings", arg(&timings)];
+    fails(&dir, &args, 1, &["rigid", "integration failed", "t = "]);
+}
