@@ -50,6 +50,17 @@ pub const DEFAULT_START: [f64; 8] = [0.001, 0.30, 0.03, 0.30, 0.08, 0.30, 0.10, 
 /// The feasibility phase's cost of an infeasible swing, above any −M (M is a speed in m/s).
 const INFEASIBLE_RANK: f64 = 1e6;
 
+/// Onsets (s) and durations (s) of the arm generator tried by the distal scan
+/// ([`Study::optimise`]). A zero duration leaves the generator off (the joint passive); the
+/// onset still sets where the simplex starts.
+const SCAN_ARM: ([f64; 3], [f64; 4]) = ([0.03, 0.08, 0.12], [0.0, 0.02, 0.05, 0.22]);
+
+/// Onsets (s) and durations (s) of the wrist generator tried by the distal scan. A duration of
+/// 5 ms switches the generator off at a quarter of its maximum torque (τ_act = 20 ms): the
+/// wrist's full 90 N·m on the grip bends a flexible shaft far past the deflection limit
+/// (about 80 N on the clubhead against a static stiffness of about 250 N/m at the tip).
+const SCAN_WRIST: ([f64; 4], [f64; 5]) = ([0.0, 0.10, 0.15, 0.18], [0.0, 0.005, 0.02, 0.08, 0.2]);
+
 /// Why a study could not be set up or run.
 #[derive(Debug, Error)]
 pub enum StudyError {
@@ -106,9 +117,12 @@ pub struct Evaluation<const N: usize> {
 pub struct Optimised<const N: usize> {
     /// The optimiser's report (best timings, −M, evaluation counts, restarts).
     pub minimum: Minimum,
-    /// The feasibility phase's report, when the start deflected the shaft tip too far (see
-    /// [`Study::optimise`]).
+    /// The feasibility phase's report, when the start deflected the shaft tip too far and the
+    /// distal scan found no feasible swing (see [`Study::optimise`]).
     pub feasibility: Option<Minimum>,
+    /// Swings flown for the objective in all: the start's check, the distal scan, the
+    /// feasibility phase and the optimisation proper.
+    pub evaluations: usize,
     /// The best swing, flown again (with its trajectory if one was asked for).
     pub best: Evaluation<N>,
     /// Right-hand-side evaluations over the whole optimisation.
@@ -201,15 +215,23 @@ impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
     /// Optimises the timings from `start`. The best swing is flown again at the end, recording
     /// its trajectory every `sample_interval` seconds if one is given.
     ///
-    /// **Feasibility phase.** Timings that suit a rigid club (such as [`DEFAULT_START`]) whip a
-    /// flexible shaft's tip 0.35–0.41 m, beyond the deflection limit, and every vertex of the
-    /// first simplex around them is infeasible too: with +∞ everywhere Nelder–Mead has nothing
-    /// to compare. When the start reaches the ball but deflects the tip too far, a first
-    /// Nelder–Mead run (the same settings, no restarts) therefore minimises a ranking cost —
-    /// the largest tip deflection (m) plus 1e6 for an infeasible swing, −M for a feasible one
-    /// — and the optimisation proper (cost +∞ when infeasible) starts from its best point. The
-    /// phase is deterministic like the rest, and the first run stops once it is among feasible
-    /// swings only by its usual tests.
+    /// **Finding a feasible start.** Timings that suit a rigid club (such as [`DEFAULT_START`])
+    /// whip a flexible shaft's tip 0.35–0.41 m, beyond the deflection limit, and every vertex
+    /// of the first simplex around them is infeasible too: with +∞ everywhere Nelder–Mead has
+    /// nothing to compare. The full wrist torque on the grip is what bends the shaft that far
+    /// (measured: the deflection peaks while the wrist generator holds the club against its
+    /// lag, whatever its switch-off time). When the start reaches the ball but deflects the tip
+    /// too far:
+    ///
+    /// 1. the **distal scan** flies 240 variants of the start with the arm's and the wrist's
+    ///    timings from a fixed grid (short pulses and late onsets included) and the
+    ///    optimisation starts from the best feasible one;
+    /// 2. if none is feasible, a **feasibility phase**, a first Nelder–Mead run (the same
+    ///    settings, no restarts), minimises a ranking cost — the largest tip deflection (m)
+    ///    plus 1e6 for an infeasible swing, −M for a feasible one — and the optimisation proper
+    ///    (cost +∞ when infeasible) starts from its best point.
+    ///
+    /// Both are deterministic like the rest.
     pub fn optimise(
         &self,
         start: &[f64],
@@ -250,11 +272,11 @@ impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
             progress(&status);
             cost
         };
-        let too_flexible = match self.evaluate(start) {
-            Ok(e) => !e.objective.feasible,
-            Err(_) => false,
-        };
-        let feasibility = too_flexible.then(|| {
+        // 1 for a start that reaches the ball but deflects the tip too far, +∞ when it fails.
+        let too_flexible =
+            evaluate(start, &|e| if e.objective.feasible { 0.0 } else { 1.0 }) == 1.0;
+        let scanned = if too_flexible { self.distal_scan(start, &mut evaluate) } else { None };
+        let feasibility = (too_flexible && scanned.is_none()).then(|| {
             let phase = NelderMeadOptions { max_restarts: 0, ..*options };
             let rank = |e: &Evaluation<N>| {
                 if e.objective.feasible {
@@ -265,7 +287,11 @@ impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
             };
             minimize(|x| evaluate(x, &rank), start, &phase)
         });
-        let start = feasibility.as_ref().map_or(start, |m| &m.x[..]);
+        let start = match (&scanned, &feasibility) {
+            (Some(x), _) => &x[..],
+            (None, Some(m)) => &m.x[..],
+            (None, None) => start,
+        };
         let minimum = minimize(|x| evaluate(x, &|e| e.objective.cost()), start, options);
         if !minimum.fval.is_finite() {
             return Err(StudyError::NoFeasibleSwing { evaluations: minimum.evaluations });
@@ -274,7 +300,51 @@ impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
             Some(dt) => self.swing.simulate_recorded(&minimum.x, dt)?,
             None => self.swing.simulate(&minimum.x)?,
         };
-        Ok(Optimised { best: self.assess(swing), minimum, feasibility, rhs_evaluations })
+        let evaluations = status.evaluations;
+        Ok(Optimised {
+            best: self.assess(swing),
+            minimum,
+            feasibility,
+            evaluations,
+            rhs_evaluations,
+        })
+    }
+
+    /// The distal scan: the start with the last two generators' timings (arm and wrist: the
+    /// distal ones, which whip the shaft) replaced by each pair of [`SCAN_ARM`] and
+    /// [`SCAN_WRIST`] onsets and durations, 240 swings in a fixed order. Returns the feasible
+    /// timings with the lowest cost, the first of equals (deterministic), or `None` when none
+    /// is feasible or the model has fewer than two generators.
+    fn distal_scan(
+        &self,
+        start: &[f64],
+        evaluate: &mut dyn FnMut(&[f64], &dyn Fn(&Evaluation<N>) -> f64) -> f64,
+    ) -> Option<Vec<f64>> {
+        let n = start.len();
+        if n < 4 {
+            return None;
+        }
+        let mut best: Option<(f64, Vec<f64>)> = None;
+        for &arm_on in &SCAN_ARM.0 {
+            for &arm_for in &SCAN_ARM.1 {
+                for &wrist_on in &SCAN_WRIST.0 {
+                    for &wrist_for in &SCAN_WRIST.1 {
+                        let mut x = start.to_vec();
+                        x[n - 4..].copy_from_slice(&[
+                            arm_on,
+                            arm_on + arm_for,
+                            wrist_on,
+                            wrist_on + wrist_for,
+                        ]);
+                        let cost = evaluate(&x, &|e| e.objective.cost());
+                        if cost.is_finite() && best.as_ref().is_none_or(|(b, _)| cost < *b) {
+                            best = Some((cost, x));
+                        }
+                    }
+                }
+            }
+        }
+        best.map(|(_, x)| x)
     }
 
     /// The clubhead at impact as the ball model needs it (see [`clubhead_at_impact`]).
@@ -405,7 +475,8 @@ pub enum Job {
 pub struct OptimisationSummary {
     /// Objective evaluations (swings flown) over all runs, the feasibility phase's included.
     pub evaluations: usize,
-    /// Of those, the feasibility phase's (0 when the start was feasible).
+    /// Of those, the ones before the optimisation proper: the start's check, the distal scan
+    /// and the feasibility phase ([`Study::optimise`]).
     pub feasibility_evaluations: usize,
     /// Nelder–Mead restarts.
     pub restarts: usize,
@@ -479,10 +550,9 @@ impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
             }
             Job::Optimise { start, options } => {
                 let o = self.optimise_with_progress(start, options, sample_interval, progress)?;
-                let phase = o.feasibility.as_ref().map_or(0, |m| m.evaluations);
                 let summary = OptimisationSummary {
-                    evaluations: o.minimum.evaluations + phase,
-                    feasibility_evaluations: phase,
+                    evaluations: o.evaluations,
+                    feasibility_evaluations: o.evaluations - o.minimum.evaluations,
                     restarts: o.minimum.restarts,
                     rhs_evaluations: o.rhs_evaluations,
                 };

@@ -260,7 +260,7 @@ fn unwritable_results_file() {
     std::fs::create_dir_all(out.join("results.json")).expect("a directory in the file's place");
     std::fs::write(out.join("rigid_timeseries.csv"), "earlier\n").expect("an earlier result");
     let results = out.join("results.json");
-    fails(&dir, &["compare", "--out", arg(&out)], 1, &[arg(&results)]);
+    fails(&dir, &["compare", "--shaft", "rigid", "--out", arg(&out)], 1, &[arg(&results)]);
     assert_eq!(entries(&out), ["results.json", "rigid_timeseries.csv"]);
     let csv = std::fs::read_to_string(out.join("rigid_timeseries.csv")).expect("read");
     assert_eq!(csv, "earlier\n");
@@ -284,7 +284,7 @@ fn failed_comparison_keeps_earlier_results() {
     std::fs::write(out.join("results.json"), "[]\n").expect("an earlier result");
     // No swing reaches the ball in 10 ms, so every timing the optimiser tries is infeasible.
     let model = dir.model("model.json", |m| m["objective"]["max_time_s"] = Value::from(0.01));
-    let args = ["compare", "--model", arg(&model), "--out", arg(&out)];
+    let args = ["compare", "--shaft", "rigid", "--model", arg(&model), "--out", arg(&out)];
     fails(&dir, &args, 1, &["rigid", "no feasible swing"]);
     assert_eq!(entries(&out), ["results.json"]);
     assert_eq!(std::fs::read_to_string(out.join("results.json")).expect("read"), "[]\n");

@@ -114,8 +114,6 @@ fn plots_are_written_as_png_and_svg() {
 }
 
 #[test]
-#[ignore = "a full optimisation flies thousands of 10-DOF swings of ~0.25 s each in debug \
-            (~22,000 RHS evaluations per swing): far over a minute; run with --release --ignored"]
 fn optimised_blue_swing_is_square_in_time_and_proximal_to_distal() {
     let model = model();
     let job = Job::Optimise { start: DEFAULT_START.to_vec(), options: Default::default() };

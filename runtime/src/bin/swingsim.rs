@@ -99,9 +99,8 @@ enum Command {
     /// `torques.{png,svg}`) into the output directory.
     Compare {
         /// Shafts to compare: green, orange, red, blue, rigid (repeat the flag or separate by
-        /// commas). Default `rigid`: optimising a flexible shaft takes thousands of swings of
-        /// ~0.1 s each with the explicit integrator (its stiff axial mode bounds the step), so
-        /// the four flexible shafts run only when asked, e.g. `--shaft green,orange,red,blue`.
+        /// commas). Default: the four flexible shafts, as in the paper (a few minutes on two
+        /// cores: each optimisation flies two to six thousand swings of 15–30 ms).
         #[arg(long, value_delimiter = ',')]
         shaft: Vec<String>,
         /// Model file.
@@ -267,7 +266,7 @@ fn run(command: Command) -> Result<(), Failure> {
         }
         Command::Compare { shaft, model, out, json } => {
             let shafts = if shaft.is_empty() {
-                vec![Shaft::Rigid]
+                Shaft::FLEXIBLE.to_vec()
             } else {
                 let mut list = Vec::new();
                 for name in &shaft {
