@@ -6,6 +6,7 @@
 pub mod ball;
 pub mod dynamics;
 pub mod equilibrium;
+pub mod fit;
 pub mod integrate;
 pub mod metrics;
 pub mod muscle;

@@ -19,6 +19,10 @@
 //!
 //! [`minimize`](crate::optimize::minimize) minimises, so the optimiser sees
 //! [`ObjectiveTerms::cost`] = −M, and +∞ for an infeasible swing.
+//!
+//! The paper optimises the clubhead (M); its first future-work item is the drive itself.
+//! [`Goal::Carry`] puts the ball's impact and flight inside the optimisation instead: the score
+//! is the carry minus a weighted lateral deviation, in metres, with the same feasibility.
 
 use crate::metrics::ImpactMetrics;
 
@@ -60,6 +64,39 @@ impl ObjectiveTerms {
     /// What the optimiser minimises: −M, or +∞ when the swing is infeasible.
     pub fn cost(&self) -> f64 {
         if self.feasible { -self.value } else { f64::INFINITY }
+    }
+}
+
+/// What an optimisation maximises.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Goal {
+    /// The clubhead objective M of eq. 3 (m/s), as in the paper.
+    #[default]
+    Clubhead,
+    /// The drive: carry − `lateral_weight`·|lateral deviation| (m), from the impact and flight
+    /// models with their default ball and air. A weight of 1 makes a metre off line cost a
+    /// metre of carry.
+    Carry {
+        /// Metres of carry a metre of lateral deviation is worth (≥ 0).
+        lateral_weight: f64,
+    },
+}
+
+impl Goal {
+    /// The name used on the command line and in output files: `clubhead` or `carry`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Goal::Clubhead => "clubhead",
+            Goal::Carry { .. } => "carry",
+        }
+    }
+
+    /// The score of a drive under this goal (m), `None` for [`Goal::Clubhead`].
+    pub fn drive_score(self, carry_m: f64, lateral_m: f64) -> Option<f64> {
+        match self {
+            Goal::Clubhead => None,
+            Goal::Carry { lateral_weight } => Some(carry_m - lateral_weight * lateral_m.abs()),
+        }
     }
 }
 

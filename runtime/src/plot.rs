@@ -3,7 +3,10 @@
 //! - per shaft (`<shaft>_swing.{png,svg}`, the paper's Fig. 3): joint angles, clubhead CM
 //!   velocity components and generator torques against time, one panel each;
 //! - across shafts (`torques.{png,svg}`, Fig. 4): the torso, shoulder and wrist generator
-//!   torques, one panel per generator and one line per shaft.
+//!   torques, one panel per generator and one line per shaft;
+//! - the ball's flight from every shaft's impact (`trajectory.{png,svg}`): side and top views;
+//! - across golfers (`fit.{png,svg}`): each shaft's optimised objective, clubhead speed and
+//!   carry against the golfer's strength.
 //!
 //! Rendering uses plotters without system libraries: its SVG backend writes `<text>` elements
 //! itself, and its bitmap backend rasterises text with the pure-Rust `ab_glyph` font backend
@@ -63,12 +66,16 @@ struct Line {
     points: Vec<(f64, f64)>,
 }
 
-/// One panel: a chart with a caption, an axis label and lines.
+/// One panel: a chart with a caption, axis labels and lines.
 struct Panel {
     caption: String,
+    x_label: &'static str,
     y_label: &'static str,
     lines: Vec<Line>,
 }
+
+/// The x-axis label of every time-series panel.
+const TIME: &str = "time (s)";
 
 /// The colour a shaft is drawn in: its name's, black for the rigid club.
 fn shaft_colour(shaft: Shaft) -> RGBColor {
@@ -103,8 +110,29 @@ pub fn write_plots(outcomes: &[&Outcome], dir: &Path) -> Result<Vec<PathBuf>, Pl
     if !outcomes.is_empty() {
         let panels = overlay_panels(outcomes)?;
         written.extend(write_figure(dir, "torques", "Generator torques across shafts", &panels)?);
+        let panels = trajectory_panels(outcomes);
+        written.extend(write_figure(dir, "trajectory", "Ball flight", &panels)?);
     }
     Ok(written)
+}
+
+/// The ball's flight from each shaft's impact, seen from the side (height against
+/// down-range distance) and from above (lateral, positive left, against down-range).
+fn trajectory_panels(outcomes: &[&Outcome]) -> Vec<Panel> {
+    let view = |caption: &str, y_label: &'static str, k: usize| Panel {
+        caption: caption.to_owned(),
+        x_label: "down-range X (m)",
+        y_label,
+        lines: outcomes
+            .iter()
+            .map(|o| Line {
+                label: o.shaft.name().to_owned(),
+                colour: shaft_colour(o.shaft),
+                points: o.ball.flight.trajectory.iter().map(|(_, p)| (p[0], p[k])).collect(),
+            })
+            .collect(),
+    };
+    vec![view("Side view", "height Z (m)", 2), view("Top view", "lateral Y (m)", 1)]
 }
 
 /// One panel of labelled curves y(t), as `<stem>.png` and `<stem>.svg` in `dir`: for
@@ -126,8 +154,46 @@ pub fn write_time_series(
             points: points.to_vec(),
         })
         .collect();
-    let panel = Panel { caption: title.to_owned(), y_label, lines };
+    let panel = Panel { caption: title.to_owned(), x_label: TIME, y_label, lines };
     write_figure(dir, stem, title, &[panel])
+}
+
+/// The fitting study (`fit.{png,svg}`): the optimised score, clubhead speed and carry of each
+/// shaft against the golfer's strength (the factor on every Tm), one line per shaft.
+/// `golfers` holds each strength with its outcomes, in the order of the shafts.
+pub fn write_fit_plot(
+    golfers: &[(f64, Vec<&Outcome>)],
+    score_label: &'static str,
+    dir: &Path,
+) -> Result<[PathBuf; 2], PlotError> {
+    register_embedded_font()?;
+    let shafts: Vec<Shaft> =
+        golfers.first().map(|(_, o)| o.iter().map(|o| o.shaft).collect()).unwrap_or_default();
+    let panel = |caption: &str, y_label: &'static str, value: &dyn Fn(&Outcome) -> f64| Panel {
+        caption: caption.to_owned(),
+        x_label: "strength (factor on every Tm)",
+        y_label,
+        lines: shafts
+            .iter()
+            .map(|&shaft| Line {
+                label: shaft.name().to_owned(),
+                colour: shaft_colour(shaft),
+                points: golfers
+                    .iter()
+                    .filter_map(|(strength, outcomes)| {
+                        let o = outcomes.iter().find(|o| o.shaft == shaft)?;
+                        Some((*strength, value(o)))
+                    })
+                    .collect(),
+            })
+            .collect(),
+    };
+    let panels = [
+        panel("Optimised objective", score_label, &|o| o.score),
+        panel("Clubhead speed at impact", "speed (m/s)", &|o| o.metrics.speed),
+        panel("Carry", "carry (m)", &|o| o.ball.flight.carry_m),
+    ];
+    write_figure(dir, "fit", "Shaft fitting across golfer strengths", &panels)
 }
 
 /// Registers the embedded font once per process.
@@ -174,16 +240,19 @@ fn swing_panels(outcome: &Outcome) -> Result<Vec<Panel>, PlotError> {
     Ok(vec![
         Panel {
             caption: "Joint angles".into(),
+            x_label: TIME,
             y_label: "angle (deg)",
             lines: joint_lines(&series.q, 180.0 / std::f64::consts::PI),
         },
         Panel {
             caption: "Clubhead CM velocity".into(),
+            x_label: TIME,
             y_label: "velocity (m/s)",
             lines: velocity,
         },
         Panel {
             caption: "Generator torques".into(),
+            x_label: TIME,
             y_label: "torque (N m)",
             lines: joint_lines(&series.torques, 1.0),
         },
@@ -207,7 +276,12 @@ fn overlay_panels(outcomes: &[&Outcome]) -> Result<Vec<Panel>, PlotError> {
                 points: series.times.iter().zip(&series.torques).map(|(&t, r)| (t, r[i])).collect(),
             });
         }
-        panels.push(Panel { caption: format!("{name} torque"), y_label: "torque (N m)", lines });
+        panels.push(Panel {
+            caption: format!("{name} torque"),
+            x_label: TIME,
+            y_label: "torque (N m)",
+            lines,
+        });
     }
     Ok(panels)
 }
@@ -279,7 +353,7 @@ fn draw<DB: DrawingBackend>(
             .map_err(text)?;
         chart
             .configure_mesh()
-            .x_desc("time (s)")
+            .x_desc(panel.x_label)
             .y_desc(panel.y_label)
             .label_style(("sans-serif", 12))
             .draw()

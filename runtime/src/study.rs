@@ -32,7 +32,7 @@ use crate::ball::{
 };
 use crate::integrate::Stats;
 use crate::metrics::ImpactMetrics;
-use crate::objective::{Objective, ObjectiveTerms};
+use crate::objective::{Goal, Objective, ObjectiveTerms};
 use crate::optimize::{Minimum, NelderMeadOptions, minimize};
 use crate::swing::{Swing, SwingError, SwingResult, Trajectory};
 
@@ -46,6 +46,9 @@ use crate::swing::{Swing, SwingError, SwingResult, Trajectory};
 ///
 /// From the calibrated top-of-backswing posture this start reaches the ball (see the tests).
 pub const DEFAULT_START: [f64; 8] = [0.001, 0.30, 0.03, 0.30, 0.08, 0.30, 0.10, 0.30];
+
+/// How the optimisation ranks an evaluated swing (lower is better).
+type Rank<const N: usize> = dyn Fn(&Evaluation<N>) -> f64;
 
 /// The feasibility phase's cost of an infeasible swing, above any −M (M is a speed in m/s).
 const INFEASIBLE_RANK: f64 = 1e6;
@@ -110,6 +113,14 @@ pub struct Evaluation<const N: usize> {
     pub metrics: ImpactMetrics,
     /// The objective's terms and value M.
     pub objective: ObjectiveTerms,
+    /// The ball's launch and flight, when the goal needs them ([`Goal::Carry`]).
+    pub ball: Option<BallOutcome>,
+    /// The goal's value, larger is better: M (m/s) or the drive's score (m); computed for
+    /// infeasible swings too.
+    pub score: f64,
+    /// What the optimiser minimises: −score, or +∞ when the swing is infeasible (or, for the
+    /// carry goal, when the impact or flight fails).
+    pub cost: f64,
 }
 
 /// The outcome of an optimisation.
@@ -134,7 +145,8 @@ pub struct Optimised<const N: usize> {
 pub struct Progress {
     /// Objective evaluations so far.
     pub evaluations: usize,
-    /// The best feasible M so far (m/s), −∞ before the first feasible swing.
+    /// The best feasible score so far (M in m/s, or the drive's score in m for the carry
+    /// goal), −∞ before the first feasible swing.
     pub best_value: f64,
 }
 
@@ -153,6 +165,7 @@ pub struct Study<S, const N: usize, const M: usize> {
     swing: Swing<S, N, M>,
     objective: Objective,
     clubhead: Clubhead,
+    goal: Goal,
 }
 
 impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
@@ -170,7 +183,19 @@ impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
             swing: Swing::new(simulator, model)?,
             objective: Objective::from(objective),
             clubhead: club.clubhead.clone(),
+            goal: Goal::default(),
         })
+    }
+
+    /// Replaces what optimisations maximise (default: [`Goal::Clubhead`], eq. 3).
+    pub fn with_goal(mut self, goal: Goal) -> Self {
+        self.goal = goal;
+        self
+    }
+
+    /// What optimisations maximise.
+    pub fn goal(&self) -> Goal {
+        self.goal
     }
 
     /// Replaces the swing problem (e.g. with another initial state or solver settings).
@@ -194,11 +219,26 @@ impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
         &self.clubhead
     }
 
-    /// Metrics and objective of a simulated swing.
+    /// Metrics, objective and (for the carry goal) the ball of a simulated swing.
     pub fn assess(&self, swing: SwingResult<N>) -> Evaluation<N> {
+        self.assess_for(self.goal, swing)
+    }
+
+    fn assess_for(&self, goal: Goal, swing: SwingResult<N>) -> Evaluation<N> {
         let metrics = ImpactMetrics::new(&swing.clubhead, &self.swing.address().face_centre);
         let objective = self.objective.terms(&metrics, swing.max_tip_deflection_m);
-        Evaluation { swing, metrics, objective }
+        let (ball, score) = match goal {
+            Goal::Clubhead => (None, objective.value),
+            Goal::Carry { .. } => match self.ball(&swing.clubhead) {
+                Ok(b) => {
+                    let score = goal.drive_score(b.flight.carry_m, b.flight.lateral_m);
+                    (Some(b), score.unwrap_or(f64::NAN))
+                }
+                Err(_) => (None, f64::NAN),
+            },
+        };
+        let cost = if objective.feasible && score.is_finite() { -score } else { f64::INFINITY };
+        Evaluation { swing, metrics, objective, ball, score, cost }
     }
 
     /// Flies and assesses one swing.
@@ -206,30 +246,31 @@ impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
         Ok(self.assess(self.swing.simulate(timings)?))
     }
 
-    /// What the optimiser minimises: −M, or +∞ for infeasible timings or swings (including a
-    /// shaft tip deflecting beyond the limit).
+    /// What the optimiser minimises: −score, or +∞ for infeasible timings or swings
+    /// (including a shaft tip deflecting beyond the limit).
     pub fn cost(&self, timings: &[f64]) -> f64 {
-        self.evaluate(timings).map_or(f64::INFINITY, |e| e.objective.cost())
+        self.evaluate(timings).map_or(f64::INFINITY, |e| e.cost)
     }
 
     /// Optimises the timings from `start`. The best swing is flown again at the end, recording
     /// its trajectory every `sample_interval` seconds if one is given.
     ///
-    /// **Finding a feasible start.** Timings that suit a rigid club (such as [`DEFAULT_START`])
-    /// whip a flexible shaft's tip 0.35–0.41 m, beyond the deflection limit, and every vertex
-    /// of the first simplex around them is infeasible too: with +∞ everywhere Nelder–Mead has
-    /// nothing to compare. The full wrist torque on the grip is what bends the shaft that far
-    /// (measured: the deflection peaks while the wrist generator holds the club against its
-    /// lag, whatever its switch-off time). When the start reaches the ball but deflects the tip
-    /// too far:
+    /// **The start.** Nelder–Mead is local, and the timings' landscape has several optima: the
+    /// arm and wrist generators (the distal ones) can add speed, or bend a flexible shaft past
+    /// the deflection limit and twist the face (their full torque on the grip bends the shaft
+    /// about 0.3 m; timings that suit a rigid club, such as [`DEFAULT_START`], whip the tip
+    /// 0.35–0.41 m). So before the optimisation proper:
     ///
     /// 1. the **distal scan** flies 240 variants of the start with the arm's and the wrist's
-    ///    timings from a fixed grid (short pulses and late onsets included) and the
-    ///    optimisation starts from the best feasible one;
+    ///    timings from a fixed grid (off, short pulses, late onsets), and the optimisation
+    ///    starts from the best feasible swing among them and the start itself. Every shaft,
+    ///    the rigid club included, starts from the best of the same candidates, so the
+    ///    comparison between shafts is not a comparison of local optima found from different
+    ///    places;
     /// 2. if none is feasible, a **feasibility phase**, a first Nelder–Mead run (the same
     ///    settings, no restarts), minimises a ranking cost — the largest tip deflection (m)
-    ///    plus 1e6 for an infeasible swing, −M for a feasible one — and the optimisation proper
-    ///    (cost +∞ when infeasible) starts from its best point.
+    ///    plus 1e6 for an infeasible swing, the cost for a feasible one — from the start, and the
+    ///    optimisation proper (cost +∞ when infeasible) starts from its best point.
     ///
     /// Both are deterministic like the rest.
     pub fn optimise(
@@ -250,6 +291,17 @@ impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
         sample_interval: Option<f64>,
         progress: &mut dyn FnMut(&Progress),
     ) -> Result<Optimised<N>, StudyError> {
+        self.optimise_for(self.goal, start, options, sample_interval, progress)
+    }
+
+    fn optimise_for(
+        &self,
+        goal: Goal,
+        start: &[f64],
+        options: &NelderMeadOptions,
+        sample_interval: Option<f64>,
+        progress: &mut dyn FnMut(&Progress),
+    ) -> Result<Optimised<N>, StudyError> {
         let expected = 2 * self.swing.muscles().generators().len();
         if start.len() != expected {
             return Err(StudyError::InvalidStart { expected, found: start.len() });
@@ -257,12 +309,12 @@ impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
         let mut rhs_evaluations = 0;
         let mut status = Progress { evaluations: 0, best_value: f64::NEG_INFINITY };
         // One evaluation, counted and reported, mapped to a cost by `rank`.
-        let mut evaluate = |x: &[f64], rank: &dyn Fn(&Evaluation<N>) -> f64| -> f64 {
-            let cost = match self.evaluate(x) {
+        let mut evaluate = |x: &[f64], rank: &Rank<N>| -> f64 {
+            let cost = match self.swing.simulate(x).map(|swing| self.assess_for(goal, swing)) {
                 Ok(e) => {
                     rhs_evaluations += e.swing.stats.rhs_evaluations;
-                    if e.objective.feasible {
-                        status.best_value = status.best_value.max(e.objective.value);
+                    if e.cost.is_finite() {
+                        status.best_value = status.best_value.max(e.score);
                     }
                     rank(&e)
                 }
@@ -272,27 +324,29 @@ impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
             progress(&status);
             cost
         };
-        // 1 for a start that reaches the ball but deflects the tip too far, +∞ when it fails.
-        let too_flexible =
-            evaluate(start, &|e| if e.objective.feasible { 0.0 } else { 1.0 }) == 1.0;
-        let scanned = if too_flexible { self.distal_scan(start, &mut evaluate) } else { None };
-        let feasibility = (too_flexible && scanned.is_none()).then(|| {
+        let start_cost = evaluate(start, &|e| e.cost);
+        let scanned = self.distal_scan(start, &mut evaluate);
+        let feasible_start = match scanned {
+            Some((cost, x)) if cost < start_cost => Some(x),
+            _ => start_cost.is_finite().then(|| start.to_vec()),
+        };
+        let feasibility = feasible_start.is_none().then(|| {
             let phase = NelderMeadOptions { max_restarts: 0, ..*options };
             let rank = |e: &Evaluation<N>| {
-                if e.objective.feasible {
-                    -e.objective.value
+                if e.cost.is_finite() {
+                    e.cost
                 } else {
                     INFEASIBLE_RANK + e.swing.max_tip_deflection_m
                 }
             };
             minimize(|x| evaluate(x, &rank), start, &phase)
         });
-        let start = match (&scanned, &feasibility) {
+        let start = match (&feasible_start, &feasibility) {
             (Some(x), _) => &x[..],
             (None, Some(m)) => &m.x[..],
             (None, None) => start,
         };
-        let minimum = minimize(|x| evaluate(x, &|e| e.objective.cost()), start, options);
+        let minimum = minimize(|x| evaluate(x, &|e| e.cost), start, options);
         if !minimum.fval.is_finite() {
             return Err(StudyError::NoFeasibleSwing { evaluations: minimum.evaluations });
         }
@@ -302,7 +356,7 @@ impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
         };
         let evaluations = status.evaluations;
         Ok(Optimised {
-            best: self.assess(swing),
+            best: self.assess_for(goal, swing),
             minimum,
             feasibility,
             evaluations,
@@ -312,14 +366,14 @@ impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
 
     /// The distal scan: the start with the last two generators' timings (arm and wrist: the
     /// distal ones, which whip the shaft) replaced by each pair of [`SCAN_ARM`] and
-    /// [`SCAN_WRIST`] onsets and durations, 240 swings in a fixed order. Returns the feasible
-    /// timings with the lowest cost, the first of equals (deterministic), or `None` when none
+    /// [`SCAN_WRIST`] onsets and durations, 240 swings in a fixed order. Returns the lowest
+    /// feasible cost and its timings, the first of equals (deterministic), or `None` when none
     /// is feasible or the model has fewer than two generators.
     fn distal_scan(
         &self,
         start: &[f64],
-        evaluate: &mut dyn FnMut(&[f64], &dyn Fn(&Evaluation<N>) -> f64) -> f64,
-    ) -> Option<Vec<f64>> {
+        evaluate: &mut dyn FnMut(&[f64], &Rank<N>) -> f64,
+    ) -> Option<(f64, Vec<f64>)> {
         let n = start.len();
         if n < 4 {
             return None;
@@ -336,7 +390,7 @@ impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
                             wrist_on,
                             wrist_on + wrist_for,
                         ]);
-                        let cost = evaluate(&x, &|e| e.objective.cost());
+                        let cost = evaluate(&x, &|e| e.cost);
                         if cost.is_finite() && best.as_ref().is_none_or(|(b, _)| cost < *b) {
                             best = Some((cost, x));
                         }
@@ -344,7 +398,7 @@ impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
                 }
             }
         }
-        best.map(|(_, x)| x)
+        best
     }
 
     /// The clubhead at impact as the ball model needs it (see [`clubhead_at_impact`]).
@@ -355,15 +409,17 @@ impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
     /// Launch and flight of the ball from a simulated impact, with the default ball, contact
     /// law and air.
     pub fn ball(&self, state: &ClubheadState) -> Result<BallOutcome, StudyError> {
+        self.fly(state, false)
+    }
+
+    /// As [`ball`](Self::ball), keeping the flight's trajectory if `record`.
+    fn fly(&self, state: &ClubheadState, record: bool) -> Result<BallOutcome, StudyError> {
         let ball = BallProperties::default();
         let launch =
             solve_impact(&self.clubhead_at_impact(state), &ball, &ImpactParameters::default())?;
-        let flight = simulate_flight(
-            &launch.ball_velocity_m_s,
-            &launch.ball_spin_rad_s,
-            &ball,
-            &FlightParameters::default(),
-        )?;
+        let air = FlightParameters { record_trajectory: record, ..FlightParameters::default() };
+        let flight =
+            simulate_flight(&launch.ball_velocity_m_s, &launch.ball_spin_rad_s, &ball, &air)?;
         Ok(BallOutcome { launch, flight })
     }
 }
@@ -467,6 +523,8 @@ pub enum Job {
         start: Vec<f64>,
         /// Optimiser settings.
         options: NelderMeadOptions,
+        /// What to maximise.
+        goal: Goal,
     },
 }
 
@@ -518,6 +576,10 @@ pub struct Outcome {
     pub metrics: ImpactMetrics,
     /// Objective terms, M and feasibility (the tip deflection limit).
     pub objective: ObjectiveTerms,
+    /// What the optimisation maximised ([`Goal::Clubhead`] for a simulated swing).
+    pub goal: Goal,
+    /// The goal's value: M (m/s) or the drive's score (m).
+    pub score: f64,
     /// Integration work of this swing.
     pub stats: Stats,
     /// The shaft tip's static sag at the top of the backswing (m; 0 for the rigid club).
@@ -548,8 +610,8 @@ impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
                 };
                 (self.assess(swing), None)
             }
-            Job::Optimise { start, options } => {
-                let o = self.optimise_with_progress(start, options, sample_interval, progress)?;
+            Job::Optimise { start, options, goal } => {
+                let o = self.optimise_for(*goal, start, options, sample_interval, progress)?;
                 let summary = OptimisationSummary {
                     evaluations: o.evaluations,
                     feasibility_evaluations: o.evaluations - o.minimum.evaluations,
@@ -559,7 +621,12 @@ impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
                 (o.best, Some(summary))
             }
         };
-        let ball = self.ball(&evaluation.swing.clubhead)?;
+        // Flown again with its trajectory for the plots (tens of microseconds).
+        let ball = self.fly(&evaluation.swing.clubhead, true)?;
+        let goal = match job {
+            Job::Simulate(_) => Goal::Clubhead,
+            Job::Optimise { goal, .. } => *goal,
+        };
         let series = evaluation.swing.trajectory.as_ref().map(|t| self.series(t));
         let swing = evaluation.swing;
         Ok(Outcome {
@@ -569,6 +636,8 @@ impl<S: Club<N>, const N: usize, const M: usize> Study<S, N, M> {
             impact_time: swing.impact_time,
             metrics: evaluation.metrics,
             objective: evaluation.objective,
+            goal,
+            score: evaluation.score,
             stats: swing.stats,
             initial_tip_deflection_m: self.swing.initial_tip_deflection(),
             optimisation,

@@ -6,6 +6,7 @@ use runtime::ball::{
     ContactRegime, FlightError, FlightParameters, ImpactError, ImpactParameters, Launch,
     USGA_MIN_REYNOLDS, simulate_flight, solve_impact,
 };
+use std::process::Command;
 
 /// Relative error of `actual` against `expected`.
 fn rel(actual: f64, expected: f64) -> f64 {
@@ -19,6 +20,8 @@ fn conditions_deg(speed: f64, loft: f64, attack: f64, face: f64, path: f64) -> C
         attack_angle_rad: attack.to_radians(),
         face_angle_rad: face.to_radians(),
         path_angle_rad: path.to_radians(),
+        contact_toe_m: 0.0,
+        contact_up_m: 0.0,
     }
 }
 
@@ -328,9 +331,11 @@ fn flight_integrator_converges_at_fourth_order() {
     // halving a coarse step must cut the carry error by 2⁴ = 16. Measured: 16.0 from 32 to
     // 16 ms; a third-order slip (e.g. a wrong stage) would give 8. The [14, 18] window
     // allows the higher-order terms still visible at these coarse steps. The 1 ms reference's
-    // own error (extrapolated ~1e-14 m) and rounding (~1e-13 m) are far below the coarse
-    // errors (~1e-8 m). At the default 1 ms step the carry error is thus ~1e-14 m: the 1e-9 m
-    // check against a 0.5 ms run bounds it with margin for rounding.
+    // own error (extrapolated ~1e-14 m) and rounding (~1e-12 m over its 5,000 steps) are far
+    // below the coarse errors (~1e-9 and 1e-8 m); the 1e-9 m check against a 0.5 ms run bounds
+    // them with margin. The default 50 ms step's error follows from the 16 ms one times
+    // (50/16)⁴ ≈ 95, about 1e-7 m (measured 8e-8 m): the 1 µm check leaves a factor ten and is
+    // still 1e-4 of the centimetre to which carry is reported.
     let ball = BallProperties::default();
     let launch =
         solve_impact(&default_club(&blue_conditions()), &ball, &ImpactParameters::default())
@@ -349,6 +354,48 @@ fn flight_integrator_converges_at_fourth_order() {
     let ratio = (carry(32e-3) - reference) / (carry(16e-3) - reference);
     assert!((14.0..18.0).contains(&ratio), "error ratio {ratio}");
     assert!((reference - carry(5e-4)).abs() < 1e-9);
+    assert!((carry(FlightParameters::default().time_step_s) - reference).abs() < 1e-6);
+}
+
+#[test]
+fn default_flight_step_is_converged_across_shots() {
+    // From a chip to a fast drive, a hook and a 60° pop-up whose apex speed falls below the
+    // USGA lift term's Reynolds floor (a kink in C_L that lowers the method's order for a
+    // step). The 1 ms step is converged to ~1e-12 m (see the test above). Measured errors of
+    // the default step: at most 7e-5 m in carry, lateral and apex, 2e-6 s in flight time,
+    // 4e-7 rad in landing angle; the bounds are a millimetre (a tenth of the centimetre carry
+    // is reported to), 1e-4 s and 1e-5 rad, well above rounding yet far below what a wrong
+    // stage or interpolant would give (the 32 ms errors of a third-order slip are ~centimetres).
+    let ball = BallProperties::default();
+    let rpm = std::f64::consts::PI / 30.0;
+    // Ball speed (m/s), launch angle and direction (degrees), backspin and sidespin (rpm).
+    let shots = [
+        (58.6, 11.0, 1.0, 2600.0, 300.0),
+        (80.0, 10.0, 0.0, 2000.0, 0.0),
+        (70.0, 5.0, 0.0, 4000.0, 0.0),
+        (65.0, 12.0, -2.0, 3000.0, -1500.0),
+        (45.0, 20.0, 0.0, 5000.0, 0.0),
+        (40.0, 25.0, 0.0, 4500.0, 0.0),
+        (50.0, 60.0, 0.0, 3000.0, 0.0),
+        (15.0, 40.0, 0.0, 5000.0, 0.0),
+    ];
+    for (speed, launch_deg, direction_deg, backspin_rpm, sidespin_rpm) in shots {
+        let (elevation, direction) = (f64::to_radians(launch_deg), f64::to_radians(direction_deg));
+        let heading = Vector3::new(direction.cos(), -direction.sin(), 0.0);
+        let velocity = speed * (elevation.cos() * heading + elevation.sin() * Vector3::z());
+        let spin =
+            backspin_rpm * rpm * heading.cross(&Vector3::z()) - sidespin_rpm * rpm * Vector3::z();
+        let default = simulate_flight(&velocity, &spin, &ball, &FlightParameters::default());
+        let fine = FlightParameters { time_step_s: 1e-3, ..FlightParameters::default() };
+        let (default, fine) =
+            (default.unwrap(), simulate_flight(&velocity, &spin, &ball, &fine).unwrap());
+        let shot = format!("{speed} m/s at {launch_deg} deg, {backspin_rpm} rpm");
+        assert!((default.carry_m - fine.carry_m).abs() < 1e-3, "{shot}: carry");
+        assert!((default.lateral_m - fine.lateral_m).abs() < 1e-3, "{shot}: lateral");
+        assert!((default.apex_m - fine.apex_m).abs() < 1e-3, "{shot}: apex");
+        assert!((default.flight_time_s - fine.flight_time_s).abs() < 1e-4, "{shot}: time");
+        assert!((default.landing_angle_rad - fine.landing_angle_rad).abs() < 1e-5, "{shot}: angle");
+    }
 }
 
 #[test]
@@ -369,8 +416,12 @@ fn trajectory_is_stored_only_when_asked() {
     // The landing point is found by bisection to full precision on the interpolant.
     assert!(p_last.z.abs() < 1e-9);
     assert!(points.windows(2).all(|w| w[1].0 > w[0].0));
+    // Samples are a step apart, so one lies within half a step of the apex, where the height
+    // is below the apex by at most ½ g (dt/2)²: the velocity is horizontal there, so drag has
+    // no vertical part and the lift only holds the ball up.
     let highest = points.iter().map(|(_, p)| p.z).fold(f64::MIN, f64::max);
-    assert!(highest <= recorded.apex_m && recorded.apex_m - highest < 1e-5);
+    let dt = params.time_step_s;
+    assert!(highest <= recorded.apex_m && recorded.apex_m - highest < 9.81 * dt * dt / 8.0);
     // Recording does not change the result.
     assert_eq!(quiet.carry_m, recorded.carry_m);
 }
@@ -444,4 +495,335 @@ fn invalid_or_impossible_inputs_give_typed_errors() {
         simulate_flight(&Vector3::new(30.0, 0.0, -3.0), &spin, &ball, &flight_params).unwrap();
     assert_eq!(topped.carry_m, 0.0);
     assert!(rel(topped.landing_angle_rad, 0.1_f64.atan()) < 1e-12);
+}
+
+/// The clubhead `from_conditions` built before the face could curve: the ball at the face
+/// centre F (the origin), the normal n_F from the loft and face angle, the CM `cg_depth_m`
+/// behind F and the principal axes on the face, written out operation for operation.
+fn centred_flat_club(c: &ClubheadConditions, g: &ClubheadGeometry) -> ClubheadAtImpact {
+    let (sin_l, cos_l) = c.dynamic_loft_rad.sin_cos();
+    let (sin_f, cos_f) = c.face_angle_rad.sin_cos();
+    let (sin_a, cos_a) = c.attack_angle_rad.sin_cos();
+    let (sin_p, cos_p) = c.path_angle_rad.sin_cos();
+    let normal = Vector3::new(cos_l * cos_f, -cos_l * sin_f, sin_l);
+    let behind = -normal;
+    let toe = normal.cross(&Vector3::z()).normalize();
+    ClubheadAtImpact {
+        cm_position_m: g.cg_depth_m * behind,
+        cm_velocity_m_s: c.speed_m_s * Vector3::new(cos_a * cos_p, -cos_a * sin_p, sin_a),
+        angular_velocity_rad_s: Vector3::zeros(),
+        orientation: Matrix3::from_columns(&[toe.cross(&behind), toe, behind]),
+        mass_kg: g.mass_kg,
+        principal_inertia_kg_m2: g.principal_inertia_kg_m2,
+        contact_point_m: Vector3::zeros(),
+        face_normal: normal,
+    }
+}
+
+/// Every number of a clubhead state, as bits.
+fn club_bits(c: &ClubheadAtImpact) -> Vec<u64> {
+    let vectors = [
+        c.cm_position_m,
+        c.cm_velocity_m_s,
+        c.angular_velocity_rad_s,
+        c.principal_inertia_kg_m2,
+        c.contact_point_m,
+        c.face_normal,
+    ];
+    vectors
+        .iter()
+        .flat_map(|v| v.iter())
+        .chain(c.orientation.iter())
+        .chain([&c.mass_kg])
+        .map(|x| x.to_bits())
+        .collect()
+}
+
+/// Every number of a launch, as bits.
+fn launch_bits(l: &Launch) -> Vec<u64> {
+    let vectors = [
+        l.ball_velocity_m_s,
+        l.ball_spin_rad_s,
+        l.clubhead_velocity_m_s,
+        l.clubhead_angular_velocity_rad_s,
+        l.impulse_n_s,
+    ];
+    let scalars = [
+        l.ball_speed_m_s,
+        l.launch_angle_rad,
+        l.launch_direction_rad,
+        l.backspin_rad_s,
+        l.sidespin_rad_s,
+        l.spin_axis_tilt_rad,
+    ];
+    vectors.iter().flat_map(|v| v.iter()).chain(scalars.iter()).map(|x| x.to_bits()).collect()
+}
+
+/// A 12 in bulge, Tutelman's typical driver (see `ClubheadGeometry::bulge_radius_m`).
+const BULGE_M: f64 = 0.3048;
+
+fn curved_geometry(bulge: Option<f64>, roll: Option<f64>) -> ClubheadGeometry {
+    ClubheadGeometry { bulge_radius_m: bulge, roll_radius_m: roll, ..ClubheadGeometry::default() }
+}
+
+fn at_contact(conditions: &ClubheadConditions, toe_m: f64, up_m: f64) -> ClubheadConditions {
+    ClubheadConditions { contact_toe_m: toe_m, contact_up_m: up_m, ..*conditions }
+}
+
+#[test]
+fn flat_face_default_reproduces_the_centred_clubhead_bit_for_bit() {
+    // No radius and no offset must leave the clubhead, and so the launch and all flown from it,
+    // exactly as they were before the face could curve: bits, not a tolerance.
+    let ball = BallProperties::default();
+    let geometry = ClubheadGeometry::default();
+    assert_eq!((geometry.bulge_radius_m, geometry.roll_radius_m), (None, None));
+    for conditions in [
+        blue_conditions(),
+        conditions_deg(40.0, 12.0, 2.0, 4.0, -3.0),
+        conditions_deg(35.0, 30.0, -3.0, -2.0, 1.0),
+        conditions_deg(45.0, 9.0, 0.0, 0.0, 0.0),
+    ] {
+        let club = ClubheadAtImpact::from_conditions(&conditions, &geometry).unwrap();
+        let reference = centred_flat_club(&conditions, &geometry);
+        assert_eq!(club_bits(&club), club_bits(&reference));
+        let launch = solve_impact(&club, &ball, &ImpactParameters::default()).unwrap();
+        let expected = solve_impact(&reference, &ball, &ImpactParameters::default()).unwrap();
+        assert_eq!(launch_bits(&launch), launch_bits(&expected));
+    }
+}
+
+#[test]
+fn centred_hit_on_a_curved_face_launches_as_on_a_flat_face() {
+    // At the face centre the curved face has the flat face's normal and point, so the launch
+    // is the same number for number (zero tilt: cos 0 = 1 and sin 0 = 0 exactly).
+    let ball = BallProperties::default();
+    let params = ImpactParameters::default();
+    let flat = solve_impact(&default_club(&blue_conditions()), &ball, &params).unwrap();
+    let curved_club = ClubheadAtImpact::from_conditions(
+        &blue_conditions(),
+        &curved_geometry(Some(BULGE_M), Some(0.25)),
+    )
+    .unwrap();
+    assert_eq!(solve_impact(&curved_club, &ball, &params).unwrap(), flat);
+}
+
+#[test]
+fn face_curvature_tilts_the_normal_by_offset_over_radius() {
+    // Hand values: a toe offset t on a bulge R turns the normal by t/R toward the toe, a high
+    // offset u on a roll R' by u/R' toward the crown, and the contact point lies on the circle
+    // (or, with both, the torus) whose radial direction is that normal. Everything is a few
+    // trigonometric and vector operations on unit vectors, so rounding is ~1e-16; 1e-13 leaves
+    // margin, while tilting by a sine or tangent instead of the angle would be off by ~α³/6 ≈
+    // 5e-5 rad here, and a wrong direction by O(α).
+    let conditions = blue_conditions();
+    let centre = default_club(&conditions);
+    let n_centre = centre.face_normal;
+    let toe = n_centre.cross(&Vector3::z()).normalize();
+    let up = toe.cross(&n_centre);
+    let tilt = |n: &Vector3<f64>| n_centre.cross(n).norm().atan2(n_centre.dot(n));
+    let tilt_direction = |n: &Vector3<f64>| (n - n.dot(&n_centre) * n_centre).normalize();
+    let club = |toe_m: f64, up_m: f64, bulge: Option<f64>, roll: Option<f64>| {
+        ClubheadAtImpact::from_conditions(
+            &at_contact(&conditions, toe_m, up_m),
+            &curved_geometry(bulge, roll),
+        )
+        .unwrap()
+    };
+    let (bulge, roll) = (BULGE_M, 0.25);
+    let (t, u) = (0.02, 0.015);
+
+    for (offset, direction) in [(t, toe), (-t, -toe)] {
+        let toe_hit = club(offset, 0.0, Some(bulge), None);
+        let n = toe_hit.face_normal;
+        assert!((tilt(&n) - t / bulge).abs() < 1e-13, "bulge tilt {}", tilt(&n));
+        assert!((tilt_direction(&n) - direction).norm() < 1e-13);
+        // On the bulge circle, centred R behind the face centre, with the normal radial.
+        let radial = toe_hit.contact_point_m - (centre.contact_point_m - bulge * n_centre);
+        assert!((radial - bulge * n).norm() < 1e-13 * bulge);
+        // A flat face leaves the normal alone and puts the point on the tangent plane.
+        let flat = club(offset, 0.0, None, Some(roll));
+        assert_eq!(flat.face_normal, n_centre);
+        assert!((flat.contact_point_m - offset * toe).norm() < 1e-15);
+    }
+
+    let high_hit = club(0.0, u, Some(bulge), Some(roll));
+    let n = high_hit.face_normal;
+    assert!((tilt(&n) - u / roll).abs() < 1e-13, "roll tilt {}", tilt(&n));
+    assert!((tilt_direction(&n) - up).norm() < 1e-13);
+    let radial = high_hit.contact_point_m - (centre.contact_point_m - roll * n_centre);
+    assert!((radial - roll * n).norm() < 1e-13 * roll);
+
+    // Both: n = cos(u/R') (cos(t/R) n_F + sin(t/R) toe) + sin(u/R') up, and the point is on the
+    // torus whose centre circle (radius R − R', about the axis `up` through the bulge centre)
+    // lies at R' along −n from it.
+    let both = club(t, u, Some(bulge), Some(roll));
+    let n = both.face_normal;
+    let (a, b) = (t / bulge, u / roll);
+    assert!((n.dot(&n_centre) - b.cos() * a.cos()).abs() < 1e-13);
+    assert!((n.dot(&toe) - b.cos() * a.sin()).abs() < 1e-13);
+    assert!((n.dot(&up) - b.sin()).abs() < 1e-13);
+    let bulge_centre = centre.contact_point_m - bulge * n_centre;
+    let from_axis = both.contact_point_m - bulge_centre;
+    let in_plane = (from_axis - from_axis.dot(&up) * up).normalize();
+    let on_centre_circle = bulge_centre + (bulge - roll) * in_plane;
+    assert!((both.contact_point_m - on_centre_circle - roll * n).norm() < 1e-13 * roll);
+}
+
+#[test]
+fn curved_face_on_a_rotation_free_head_acts_as_a_turned_face() {
+    // Without head rotation (inertia 1e30: the contact matrix's lever terms are ~1e-33 of its
+    // mass terms) the impact depends only on the normal and the head's velocity. So a toe hit
+    // on a bulge R of a face with no loft is a centred hit on a face open by t/R, and a high
+    // hit on a roll R' is one with t/R' more loft: a second route to the same numbers, equal
+    // to rounding (~1e-15 relative; 1e-12 as in the closed-form test above).
+    let ball = BallProperties::default();
+    let params = ImpactParameters::default();
+    let rotation_free = ClubheadGeometry {
+        principal_inertia_kg_m2: Vector3::repeat(1e30),
+        ..curved_geometry(Some(BULGE_M), Some(0.25))
+    };
+    let flat_rotation_free =
+        ClubheadGeometry { bulge_radius_m: None, roll_radius_m: None, ..rotation_free };
+    let launch = |conditions: &ClubheadConditions, geometry: &ClubheadGeometry| {
+        let club = ClubheadAtImpact::from_conditions(conditions, geometry).unwrap();
+        solve_impact(&club, &ball, &params).unwrap()
+    };
+    let (t, u) = (0.02, 0.015);
+    let cases = [
+        (
+            at_contact(&conditions_deg(40.0, 0.0, 2.0, 0.0, 0.0), t, 0.0),
+            conditions_deg(40.0, 0.0, 2.0, (t / BULGE_M).to_degrees(), 0.0),
+        ),
+        (
+            at_contact(&conditions_deg(40.0, 12.0, 2.0, 0.0, 0.0), 0.0, u),
+            conditions_deg(40.0, 12.0 + (u / 0.25).to_degrees(), 2.0, 0.0, 0.0),
+        ),
+    ];
+    for (curved, turned) in cases {
+        let on_curve = launch(&curved, &rotation_free);
+        let on_turned = launch(&turned, &flat_rotation_free);
+        let v = on_turned.ball_velocity_m_s;
+        let w = on_turned.ball_spin_rad_s;
+        assert!((on_curve.ball_velocity_m_s - v).norm() < 1e-12 * v.norm());
+        assert!((on_curve.ball_spin_rad_s - w).norm() < 1e-12 * w.norm());
+    }
+    // The toe hit starts right (open), the high hit higher, as the turned faces do.
+    let [(toe_hit, _), (high_hit, _)] = cases;
+    let centre = |c: &ClubheadConditions| launch(&at_contact(c, 0.0, 0.0), &rotation_free);
+    assert!(
+        launch(&toe_hit, &rotation_free).launch_direction_rad
+            > centre(&toe_hit).launch_direction_rad
+    );
+    assert!(
+        launch(&high_hit, &rotation_free).launch_angle_rad > centre(&high_hit).launch_angle_rad
+    );
+}
+
+#[test]
+fn bulge_starts_a_toe_hit_right_and_cancels_most_of_the_gear_effect_hook() {
+    // A toe hit turns the head open about its CM, and the gear effect spins the ball the other
+    // way: a hook (negative sidespin) on a flat face. The bulge tilts the normal toward the
+    // toe by α = t/R, which starts the ball right and adds slice spin, by design of the same
+    // size as the hook (Tutelman's 12 in example: 338 rpm against 553 for a ¼ in miss). The
+    // direction moves by less than α because the tangential impulse drags the ball toward the
+    // clubhead's path: in Penner's 2D form by atan(v_t/v_n) ≈ 0.18 α, so ≈ 0.82 α (measured
+    // 0.82 α); the [0.75, 0.9] window allows for the head's rotation, which the 2D form lacks.
+    let ball = BallProperties::default();
+    let params = ImpactParameters::default();
+    let square = conditions_deg(40.15, 15.28, -0.14, 0.0, 0.0);
+    let launch = |toe_m: f64, bulge: Option<f64>| {
+        let club = ClubheadAtImpact::from_conditions(
+            &at_contact(&square, toe_m, 0.0),
+            &curved_geometry(bulge, None),
+        )
+        .unwrap();
+        solve_impact(&club, &ball, &params).unwrap()
+    };
+    for toe_m in [0.00635, 0.02] {
+        let flat = launch(toe_m, None);
+        let bulged = launch(toe_m, Some(BULGE_M));
+        let alpha = toe_m / BULGE_M;
+        let turn = bulged.launch_direction_rad - flat.launch_direction_rad;
+        assert!((0.75 * alpha..0.9 * alpha).contains(&turn), "{toe_m} m: turn {turn} of {alpha}");
+        assert!(flat.sidespin_rad_s < 0.0, "{toe_m} m: flat-face toe hit should hook");
+        assert!(
+            flat.sidespin_rad_s < bulged.sidespin_rad_s && bulged.sidespin_rad_s < 0.0,
+            "{toe_m} m: sidespin flat {} bulged {}",
+            flat.sidespin_rad_s,
+            bulged.sidespin_rad_s
+        );
+        // The default head is mirror-symmetric, so a heel hit is the toe hit mirrored: starts
+        // left with a partly cancelled fade, to rounding (1e-12 as in the mirror test above).
+        let heel = launch(-toe_m, Some(BULGE_M));
+        assert!(rel(-heel.launch_direction_rad, bulged.launch_direction_rad) < 1e-12);
+        assert!(rel(-heel.sidespin_rad_s, bulged.sidespin_rad_s) < 1e-12);
+    }
+}
+
+#[test]
+fn invalid_face_radii_and_contact_offsets_give_typed_errors() {
+    let conditions = blue_conditions();
+    for bad in [0.0, -0.3, f64::NAN, f64::INFINITY] {
+        for (geometry, which) in [
+            (curved_geometry(Some(bad), None), "face bulge radius"),
+            (curved_geometry(Some(BULGE_M), Some(bad)), "face roll radius"),
+        ] {
+            let result = ClubheadAtImpact::from_conditions(&conditions, &geometry);
+            assert!(
+                matches!(result, Err(ImpactError::InvalidParameter { name, .. }) if name == which),
+                "{which} = {bad}: {result:?}"
+            );
+        }
+    }
+    for (contact, which) in [
+        (at_contact(&conditions, f64::NAN, 0.0), "contact toe offset"),
+        (at_contact(&conditions, 0.0, f64::NEG_INFINITY), "contact up offset"),
+    ] {
+        let result = ClubheadAtImpact::from_conditions(&contact, &ClubheadGeometry::default());
+        assert!(
+            matches!(result, Err(ImpactError::InvalidParameter { name, .. }) if name == which),
+            "{which}: {result:?}"
+        );
+    }
+}
+
+#[test]
+fn swingsim_ball_takes_face_radii_and_rejects_bad_ones() {
+    // The flags reach the library unchanged, and a bad radius is bad input: exit code 2 and one
+    // `error:` line naming the flag. Only the printing (degrees, rpm) and serde_json's default
+    // float parsing (within an ulp or so) stand between the two: 1e-14.
+    let swingsim = |extra: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_swingsim"))
+            .args(["ball", "--speed-mps", "40.15", "--loft-deg", "15.28", "--attack-deg", "-0.14"])
+            .args(["--face-deg", "0.7", "--contact-toe-m", "0.02"])
+            .args(extra)
+            .output()
+            .expect("run swingsim")
+    };
+    for (flag, value) in [("--bulge-m", "0"), ("--bulge-m", "nan"), ("--roll-m", "-0.25")] {
+        let output = swingsim(&[flag, value]);
+        let stderr = String::from_utf8(output.stderr).unwrap();
+        assert_eq!(output.status.code(), Some(2), "{flag} {value}: {stderr}");
+        assert!(output.stdout.is_empty());
+        let line = stderr.strip_suffix('\n').expect("one line");
+        assert!(
+            line.starts_with("error: ") && !line.contains('\n') && line.contains(flag),
+            "{line}"
+        );
+    }
+
+    let output = swingsim(&["--bulge-m", "0.3048", "--roll-m", "0.25", "--json"]);
+    assert_eq!(output.status.code(), Some(0), "{}", String::from_utf8_lossy(&output.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let conditions = at_contact(&blue_conditions(), 0.02, 0.0);
+    let club =
+        ClubheadAtImpact::from_conditions(&conditions, &curved_geometry(Some(BULGE_M), Some(0.25)))
+            .unwrap();
+    let launch =
+        solve_impact(&club, &BallProperties::default(), &ImpactParameters::default()).unwrap();
+    let field = |name: &str| report[name].as_f64().expect("a number");
+    assert!(rel(field("launch_direction_deg"), launch.launch_direction_rad.to_degrees()) < 1e-14);
+    assert!(
+        rel(field("sidespin_rpm"), launch.sidespin_rad_s * 30.0 / std::f64::consts::PI) < 1e-14
+    );
 }

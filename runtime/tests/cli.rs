@@ -313,3 +313,35 @@ fn integration_fails() {
     let args = ["simulate", "--shaft", "rigid", "--model", arg(&model), "--timings", arg(&timings)];
     fails(&dir, &args, 1, &["rigid", "integration failed", "t = "]);
 }
+
+#[test]
+fn negative_lateral_weight() {
+    let dir = Scratch::new("negative_lateral_weight");
+    let args = ["optimize", "--shaft", "rigid", "--objective", "carry", "--lateral-weight", "-1"];
+    fails(&dir, &args, 2, &["--lateral-weight"]);
+}
+
+#[test]
+fn unknown_objective() {
+    let dir = Scratch::new("unknown_objective");
+    fails(&dir, &["optimize", "--shaft", "rigid", "--objective", "distance"], 2, &["distance"]);
+}
+
+#[test]
+fn negative_strength() {
+    let dir = Scratch::new("negative_strength");
+    let out = dir.0.join("out");
+    fails(
+        &dir,
+        &["fit", "--shaft", "rigid", "--strength", "0.8,-1", "--out", arg(&out)],
+        2,
+        &["-1"],
+    );
+    assert!(!out.exists(), "the output directory was created for a command that was refused");
+}
+
+#[test]
+fn non_numeric_strength() {
+    let dir = Scratch::new("non_numeric_strength");
+    fails(&dir, &["fit", "--shaft", "rigid", "--strength", "strong"], 2, &["strong", "--strength"]);
+}

@@ -58,7 +58,7 @@ fn parallel_comparison_is_bit_identical_with_one_and_two_threads() {
     let model = model();
     let options =
         NelderMeadOptions { max_evaluations: Some(10), max_restarts: 0, ..Default::default() };
-    let job = Job::Optimise { start: DEFAULT_START.to_vec(), options };
+    let job = Job::Optimise { start: DEFAULT_START.to_vec(), options, goal: Default::default() };
     let shafts = [Shaft::Green, Shaft::Rigid];
     let run = |threads: usize| -> String {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
@@ -69,9 +69,9 @@ fn parallel_comparison_is_bit_identical_with_one_and_two_threads() {
         format!("{results:?}")
     };
     let one = run(1);
-    // Ten evaluations do not find the green shaft a feasible swing (the deflection phase has
-    // not got below the limit yet): that error is part of the result and must match too.
-    assert!(one.starts_with("[Err(NoFeasibleSwing") && one.contains("Ok(Outcome"));
+    // The distal scan (not bounded by the evaluation budget) gives the green shaft a feasible
+    // start, so both shafts have an outcome.
+    assert!(one.starts_with("[Ok(Outcome") && !one.contains("Err("), "{}", &one[..200]);
     let two = run(2);
     // Not assert_eq!: the strings are ~200 kB.
     assert!(one == two, "results differ between 1 and 2 threads");
@@ -90,7 +90,17 @@ fn plots_are_written_as_png_and_svg() {
     let written = runtime::plot::write_plots(&[&rigid], &dir).expect("plots are written");
     let names: Vec<String> =
         written.iter().map(|p| p.file_name().unwrap().to_string_lossy().into_owned()).collect();
-    assert_eq!(names, ["rigid_swing.png", "rigid_swing.svg", "torques.png", "torques.svg"]);
+    assert_eq!(
+        names,
+        [
+            "rigid_swing.png",
+            "rigid_swing.svg",
+            "torques.png",
+            "torques.svg",
+            "trajectory.png",
+            "trajectory.svg"
+        ]
+    );
     for path in &written {
         let bytes = std::fs::read(path).unwrap();
         assert!(bytes.len() > 1000, "{} is {} bytes", path.display(), bytes.len());
@@ -100,7 +110,9 @@ fn plots_are_written_as_png_and_svg() {
             let text = String::from_utf8(bytes).unwrap();
             // Text is kept as text in SVG: the axis label is there.
             assert!(text.starts_with("<svg"), "{}", path.display());
-            assert!(text.contains("time (s)"), "{}", path.display());
+            let trajectory = path.file_stem().unwrap() == "trajectory";
+            let x_label = if trajectory { "down-range X (m)" } else { "time (s)" };
+            assert!(text.contains(x_label), "{}", path.display());
         }
     }
     // No temporary file is left behind.
@@ -116,7 +128,11 @@ fn plots_are_written_as_png_and_svg() {
 #[test]
 fn optimised_blue_swing_is_square_in_time_and_proximal_to_distal() {
     let model = model();
-    let job = Job::Optimise { start: DEFAULT_START.to_vec(), options: Default::default() };
+    let job = Job::Optimise {
+        start: DEFAULT_START.to_vec(),
+        options: Default::default(),
+        goal: Default::default(),
+    };
     let blue = run_shaft(Shaft::Blue, &model, &job, Some(1e-4), &mut |_| {}).unwrap();
     assert!(blue.objective.feasible, "{:?}", blue.objective);
     assert!((0.20..=0.30).contains(&blue.impact_time), "impact at {} s", blue.impact_time);

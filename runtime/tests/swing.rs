@@ -254,8 +254,12 @@ fn optimised_swing_hits_square_in_the_papers_time_window() {
     assert!((0.20..=0.30).contains(&t), "impact at {t} s");
     let face = m.face_angle.to_degrees();
     assert!(face.abs() <= 1.0, "face angle {face}°");
-    // Paper: 39–40 m/s for a rigid-ish club with Table 2's generators.
-    assert!((35.0..=45.0).contains(&m.speed), "speed {} m/s", m.speed);
+    // Paper: 39–40 m/s with Table 2's generators. From the best of the distal scan's starts
+    // this optimum is faster (measured 45.5 m/s; the README discusses the difference), and it
+    // must beat the plain start's local optimum (39.3 m/s when the scan did not exist).
+    assert!((39.0..=50.0).contains(&m.speed), "speed {} m/s", m.speed);
+    let plain = study.evaluate(&DEFAULT_START).unwrap();
+    assert!(best.objective.value > plain.objective.value + 1.0, "{:?}", best.objective);
     // The optimum trades at most a little speed for the bands: penalties under 1 m/s.
     assert!(m.speed - best.objective.value < 1.0, "{:?}", best.objective);
     assert_eq!(-optimised.minimum.fval, best.objective.value);
@@ -264,4 +268,25 @@ fn optimised_swing_hits_square_in_the_papers_time_window() {
     let ball = study.ball(&best.swing.clubhead).unwrap();
     assert!(ball.launch.ball_speed_m_s > 1.3 * m.speed, "smash {}", ball.launch.ball_speed_m_s);
     assert!(ball.flight.carry_m > 150.0, "carry {} m", ball.flight.carry_m);
+}
+
+#[test]
+fn carry_goal_drives_farther_than_the_clubhead_objective() {
+    use runtime::objective::Goal;
+    let clubhead = study().optimise(&DEFAULT_START, &NelderMeadOptions::default(), None).unwrap();
+    let goal = Goal::Carry { lateral_weight: 1.0 };
+    let carry = study()
+        .with_goal(goal)
+        .optimise(&DEFAULT_START, &NelderMeadOptions::default(), None)
+        .unwrap();
+    let drive = carry.best.ball.as_ref().expect("the carry goal flies the ball");
+    let (c, l) = (drive.flight.carry_m, drive.flight.lateral_m);
+    // The score is the carry less the lateral deviation, and it is what was minimised.
+    assert_eq!(carry.best.score, c - l.abs());
+    assert_eq!(carry.minimum.fval, -carry.best.score);
+    // The clubhead objective's best drive, flown the same way, carries less: the carry goal
+    // trades the eq. 3 bands for launch (measured 219.4 m against 214.7 m).
+    let reference = study().ball(&clubhead.best.swing.clubhead).unwrap().flight;
+    assert!(c > reference.carry_m + 1.0, "{c} m against {} m", reference.carry_m);
+    assert!(clubhead.best.ball.is_none());
 }

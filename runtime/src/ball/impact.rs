@@ -27,8 +27,11 @@
 //!   through the off-diagonal terms of `K`), friction acts along the tangential impulse the
 //!   rolling solution asked for, which is the direction the contact would start to slip in.
 //!
-//! The face is flat: bulge and roll radii are not modelled, so an off-centre hit changes the
-//! launch only through the clubhead's rotation (the gear effect), not through a tilted normal.
+//! The impact itself takes the face normal at the contact point as given. A curved face (bulge
+//! and roll) enters through that normal and the contact point, which
+//! [`ClubheadAtImpact::from_conditions`] places on the face for an off-centre hit; a flat face,
+//! the default, tilts nothing, so an off-centre hit then changes the launch only through the
+//! clubhead's rotation (the gear effect).
 
 use nalgebra::{Matrix3, Vector3};
 use thiserror::Error;
@@ -107,6 +110,12 @@ pub struct ClubheadConditions {
     pub face_angle_rad: f64,
     /// Horizontal direction of V from +X, positive toward −Y (in-to-out for a right-hander).
     pub path_angle_rad: f64,
+    /// Where the ball meets the face: distance from the face centre toward the toe (m),
+    /// negative toward the heel, measured along the face.
+    pub contact_toe_m: f64,
+    /// Where the ball meets the face: distance up the face toward the crown (m), negative
+    /// toward the sole, measured along the face from the point `contact_toe_m` across.
+    pub contact_up_m: f64,
 }
 
 /// Rigid clubhead properties used by [`ClubheadAtImpact::from_conditions`].
@@ -120,17 +129,28 @@ pub struct ClubheadGeometry {
     pub principal_inertia_kg_m2: Vector3<f64>,
     /// Depth of the centre of mass behind the face centre, along −n_F (m).
     pub cg_depth_m: f64,
+    /// Bulge: radius of the face's convex curvature from heel to toe (m), or `None` for a face
+    /// flat across. It starts a toe hit right of the target (for the right-handed golfer of
+    /// N), so that the gear effect's hook brings it back; a typical driver's is 12 in, 0.305 m
+    /// (Tutelman 2009, "All about gear effect", part 1, tutelman.com).
+    pub bulge_radius_m: Option<f64>,
+    /// Roll: radius of the face's convex curvature from sole to crown (m), or `None` for a face
+    /// flat up and down. It adds loft to high hits and takes it from low ones; a driver's is
+    /// typically of the same order as its bulge.
+    pub roll_radius_m: Option<f64>,
 }
 
 impl Default for ClubheadGeometry {
     /// The paper's 200 g head with the model reference's reading of its inertia (sec. 2):
     /// 5.7e-4 about the shaft axis e1, 2.1e-4 about the toe axis e2, 4.2e-4 about e3; CG depth
-    /// 3.5 cm (McNally et al. 2016).
+    /// 3.5 cm (McNally et al. 2016); a flat face, as the paper's model has.
     fn default() -> Self {
         Self {
             mass_kg: 0.2,
             principal_inertia_kg_m2: Vector3::new(5.7e-4, 2.1e-4, 4.2e-4),
             cg_depth_m: 0.035,
+            bulge_radius_m: None,
+            roll_radius_m: None,
         }
     }
 }
@@ -250,9 +270,16 @@ const SLIP_ZERO_FRACTION: f64 = 1e-12;
 impl ClubheadAtImpact {
     /// Builds a clubhead state from the user-facing conditions of model reference sec. 5.
     ///
+    /// The loft and face angle give the normal n_F at the face centre F, placed at the origin
+    /// of N (only relative positions matter to the impact). The ball meets the face at the
+    /// contact offsets from F; on a curved face that point lies on a torus patch through F
+    /// whose curve across is a circle of the bulge radius and whose curves up the face are
+    /// circles of the roll radius, all convex. The offsets are arc lengths along these curves,
+    /// so the normal at the contact point is n_F turned toward the toe by `contact_toe_m /
+    /// bulge` and then toward the crown by `contact_up_m / roll` (radians); a missing radius
+    /// leaves that direction straight and the normal untilted by it.
+    ///
     /// Simplifications, all choices of this constructor rather than of the impact model:
-    /// * the ball meets the face at its centre F, placed at the origin of N (only relative
-    ///   positions matter to the impact);
     /// * the centre of mass lies `cg_depth_m` straight behind F along −n_F, so a centred hit
     ///   produces gear effect only through the depth (the real offsets of sec. 2 toward the toe
     ///   and up are ignored);
@@ -261,8 +288,9 @@ impl ClubheadAtImpact {
     /// * the head does not rotate at impact (zero angular velocity), so closing rate is
     ///   ignored.
     ///
-    /// Fails if the speed is not positive or the loft is not strictly between −90° and 90°
-    /// (the toe direction is undefined for a horizontal face).
+    /// Fails if the speed is not positive, the loft is not strictly between −90° and 90° (the
+    /// toe direction is undefined for a horizontal face), an offset is not finite or a face
+    /// radius that is given is not positive and finite.
     pub fn from_conditions(
         conditions: &ClubheadConditions,
         geometry: &ClubheadGeometry,
@@ -281,6 +309,18 @@ impl ClubheadAtImpact {
                 });
             }
         }
+        for (name, value) in [
+            ("contact toe offset", conditions.contact_toe_m),
+            ("contact up offset", conditions.contact_up_m),
+        ] {
+            if !value.is_finite() {
+                return Err(ImpactError::InvalidParameter {
+                    name,
+                    value,
+                    expected: "a finite distance",
+                });
+            }
+        }
         let loft = conditions.dynamic_loft_rad;
         if !loft.is_finite() || loft.abs() >= std::f64::consts::FRAC_PI_2 {
             return Err(ImpactError::InvalidParameter {
@@ -291,13 +331,28 @@ impl ClubheadAtImpact {
         }
         positive("clubhead mass", geometry.mass_kg)?;
         positive("clubhead CG depth", geometry.cg_depth_m)?;
+        for (name, radius) in [
+            ("face bulge radius", geometry.bulge_radius_m),
+            ("face roll radius", geometry.roll_radius_m),
+        ] {
+            if let Some(radius) = radius {
+                positive(name, radius)?;
+            }
+        }
 
-        let face_normal = elevation_direction(loft, conditions.face_angle_rad);
+        let centre_normal = elevation_direction(loft, conditions.face_angle_rad);
         let velocity = conditions.speed_m_s
             * elevation_direction(conditions.attack_angle_rad, conditions.path_angle_rad);
-        let behind = -face_normal;
-        let toe = face_normal.cross(&Vector3::z()).normalize();
+        let behind = -centre_normal;
+        let toe = centre_normal.cross(&Vector3::z()).normalize();
         let along_shaft = toe.cross(&behind);
+        // Up the face is the axis of the bulge circle, so it stays tangent all across the face.
+        let up_face = -along_shaft;
+        let (across, across_normal) =
+            along_face(conditions.contact_toe_m, geometry.bulge_radius_m, &centre_normal, &toe);
+        let (up, face_normal) =
+            along_face(conditions.contact_up_m, geometry.roll_radius_m, &across_normal, &up_face);
+        let face_centre = Vector3::zeros();
         Ok(Self {
             cm_position_m: geometry.cg_depth_m * behind,
             cm_velocity_m_s: velocity,
@@ -305,7 +360,7 @@ impl ClubheadAtImpact {
             orientation: Matrix3::from_columns(&[along_shaft, toe, behind]),
             mass_kg: geometry.mass_kg,
             principal_inertia_kg_m2: geometry.principal_inertia_kg_m2,
-            contact_point_m: Vector3::zeros(),
+            contact_point_m: face_centre + across + up,
             face_normal,
         })
     }
@@ -439,6 +494,24 @@ pub fn solve_impact(
         impulse_n_s: impulse,
         regime,
     })
+}
+
+/// Moves `arc` along the face from a point with outward unit normal `normal`, starting in the
+/// unit tangent direction `tangent`: along a convex circle of `radius` curving away behind the
+/// face, or a straight line for `None`. Returns the displacement and the normal at the end.
+fn along_face(
+    arc: f64,
+    radius: Option<f64>,
+    normal: &Vector3<f64>,
+    tangent: &Vector3<f64>,
+) -> (Vector3<f64>, Vector3<f64>) {
+    match radius {
+        None => (arc * tangent, *normal),
+        Some(radius) => {
+            let (sin, cos) = (arc / radius).sin_cos();
+            (radius * (sin * tangent - (1.0 - cos) * normal), cos * normal + sin * tangent)
+        }
+    }
 }
 
 /// Unit vector at `elevation` above the horizontal whose horizontal part points `heading`

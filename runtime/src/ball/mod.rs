@@ -3,7 +3,8 @@
 //! * [`impact`]: the clubhead and the ball as two free rigid bodies meeting at one point,
 //!   solved by impulse–momentum with Newton restitution along the face normal and rolling or
 //!   sliding friction tangentially (Petersen & McPhee 2008, 2009). It gives the ball's launch
-//!   velocity and spin, including the gear effect of the clubhead's rotation; for a centred,
+//!   velocity and spin, including the gear effect of the clubhead's rotation and, for an
+//!   off-centre hit on a face with bulge or roll, the tilt of the face normal; for a centred,
 //!   square hit by a point-mass head it reduces to Penner's (2001) closed form.
 //! * [`flight`]: the ball's three-dimensional trajectory under gravity, drag and Magnus lift
 //!   with spin decay, with the USGA regression of Quintavalla (2002) or the coefficients of
@@ -26,6 +27,8 @@
 //!     attack_angle_rad: 2f64.to_radians(),
 //!     face_angle_rad: 0.0,
 //!     path_angle_rad: 0.0,
+//!     contact_toe_m: 0.0,
+//!     contact_up_m: 0.0,
 //! };
 //! let club = ClubheadAtImpact::from_conditions(&conditions, &ClubheadGeometry::default())?;
 //! let ball = BallProperties::default();

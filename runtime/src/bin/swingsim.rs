@@ -10,6 +10,7 @@ use runtime::ball::{
     FlightParameters, ImpactParameters, Launch, simulate_flight, solve_impact,
 };
 use runtime::muscle::MuscleSet;
+use runtime::objective::Goal;
 use runtime::optimize::NelderMeadOptions;
 use runtime::study::{DEFAULT_START, Job, Outcome, Progress, Shaft, StudyError, run_shafts};
 use runtime::swing::SwingError;
@@ -47,6 +48,18 @@ enum Command {
         /// Path angle: horizontal direction of the velocity, positive right (degrees).
         #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
         path_deg: f64,
+        /// Contact point from the face centre toward the toe, negative toward the heel (m).
+        #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+        contact_toe_m: f64,
+        /// Contact point from the face centre up toward the crown, negative down (m).
+        #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+        contact_up_m: f64,
+        /// Bulge radius of the face, heel to toe (m); default flat.
+        #[arg(long, allow_hyphen_values = true)]
+        bulge_m: Option<f64>,
+        /// Roll radius of the face, sole to crown (m); default flat.
+        #[arg(long, allow_hyphen_values = true)]
+        roll_m: Option<f64>,
         /// Print the result as JSON on stdout.
         #[arg(long)]
         json: bool,
@@ -81,8 +94,8 @@ enum Command {
         #[command(flatten)]
         common: Common,
     },
-    /// Optimise the timings for the paper's objective (eq. 3) and report the best swing.
-    /// `rhs_evaluations` then counts the whole optimisation.
+    /// Optimise the timings for the paper's objective (eq. 3) or the carry, and report the
+    /// best swing. `rhs_evaluations` then counts the whole optimisation.
     Optimize {
         /// Starting timings (same format as `simulate --timings`); default: a
         /// proximal-to-distal sequence.
@@ -91,6 +104,8 @@ enum Command {
         /// Also write the optimised timings to this JSON file (usable by `simulate`).
         #[arg(long)]
         save: Option<PathBuf>,
+        #[command(flatten)]
+        goal: GoalArgs,
         #[command(flatten)]
         common: Common,
     },
@@ -112,7 +127,67 @@ enum Command {
         /// Print one JSON object per shaft on stdout instead of the table.
         #[arg(long)]
         json: bool,
+        #[command(flatten)]
+        goal: GoalArgs,
     },
+    /// Golfers of other strengths: scale every torque generator's Tm by each factor, optimise
+    /// every shaft for every golfer, print each golfer's results and best shaft, and write
+    /// `fit.json` and `fit.{png,svg}` into the output directory.
+    Fit {
+        /// Strength factors on every Tm (1 is the model's golfer), separated by commas.
+        #[arg(
+            long,
+            value_delimiter = ',',
+            default_value = "0.8,1.0,1.2",
+            allow_hyphen_values = true
+        )]
+        strength: Vec<f64>,
+        /// Shafts to fit (default: the four flexible shafts).
+        #[arg(long, value_delimiter = ',')]
+        shaft: Vec<String>,
+        /// Model file.
+        #[arg(long)]
+        model: Option<PathBuf>,
+        /// Output directory (created if missing).
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+        /// Print one JSON object per golfer on stdout instead of the table.
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        goal: GoalArgs,
+    },
+}
+
+/// What the optimisation maximises.
+#[derive(clap::Args)]
+struct GoalArgs {
+    /// `clubhead`: the paper's M of eq. 3 (m/s); `carry`: the drive's carry minus
+    /// `--lateral-weight` times its lateral deviation (m), with impact and flight inside the
+    /// optimisation.
+    #[arg(long, value_enum, default_value_t = GoalName::Clubhead)]
+    objective: GoalName,
+    /// Metres of carry one metre off line is worth, for `--objective carry` (≥ 0).
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    lateral_weight: f64,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum GoalName {
+    Clubhead,
+    Carry,
+}
+
+impl GoalArgs {
+    fn goal(&self) -> Result<Goal, Failure> {
+        if !(self.lateral_weight.is_finite() && self.lateral_weight >= 0.0) {
+            return Err(Failure::Input("--lateral-weight must be finite and not negative".into()));
+        }
+        Ok(match self.objective {
+            GoalName::Clubhead => Goal::Clubhead,
+            GoalName::Carry => Goal::Carry { lateral_weight: self.lateral_weight },
+        })
+    }
 }
 
 /// Options shared by `simulate` and `optimize`.
@@ -188,7 +263,18 @@ const RPM: f64 = std::f64::consts::PI / 30.0;
 
 fn run(command: Command) -> Result<(), Failure> {
     match command {
-        Command::Ball { speed_mps, loft_deg, attack_deg, face_deg, path_deg, json } => {
+        Command::Ball {
+            speed_mps,
+            loft_deg,
+            attack_deg,
+            face_deg,
+            path_deg,
+            contact_toe_m,
+            contact_up_m,
+            bulge_m,
+            roll_m,
+            json,
+        } => {
             if finite("speed-mps", speed_mps)? <= 0.0 {
                 return Err(Failure::Input("--speed-mps must be positive".into()));
             }
@@ -204,8 +290,21 @@ fn run(command: Command) -> Result<(), Failure> {
                 attack_angle_rad: finite("attack-deg", attack_deg)?.to_radians(),
                 face_angle_rad: finite("face-deg", face_deg)?.to_radians(),
                 path_angle_rad: finite("path-deg", path_deg)?.to_radians(),
+                contact_toe_m: finite("contact-toe-m", contact_toe_m)?,
+                contact_up_m: finite("contact-up-m", contact_up_m)?,
             };
-            let club = ClubheadAtImpact::from_conditions(&conditions, &ClubheadGeometry::default())
+            let radius = |name: &str, value: Option<f64>| match value {
+                Some(r) if finite(name, r)? <= 0.0 => {
+                    Err(Failure::Input(format!("--{name} must be positive")))
+                }
+                _ => Ok(value),
+            };
+            let geometry = ClubheadGeometry {
+                bulge_radius_m: radius("bulge-m", bulge_m)?,
+                roll_radius_m: radius("roll-m", roll_m)?,
+                ..ClubheadGeometry::default()
+            };
+            let club = ClubheadAtImpact::from_conditions(&conditions, &geometry)
                 .map_err(|e| Failure::Input(e.to_string()))?;
             let ball = BallProperties::default();
             let launch = solve_impact(&club, &ball, &ImpactParameters::default())
@@ -249,14 +348,15 @@ fn run(command: Command) -> Result<(), Failure> {
             let [run] = execute(&[shaft], &model, Job::Simulate(timings), common.json)?;
             print_swing(&run, common.json);
         }
-        Command::Optimize { start, save, common } => {
+        Command::Optimize { start, save, goal, common } => {
             let shaft = parse_shaft(&common.shaft)?;
             let model = load_model(common.model.as_deref())?;
             let start = match start {
                 Some(path) => read_timings(&path, &model)?,
                 None => DEFAULT_START.to_vec(),
             };
-            let job = Job::Optimise { start, options: NelderMeadOptions::default() };
+            let job =
+                Job::Optimise { start, options: NelderMeadOptions::default(), goal: goal.goal()? };
             let [run] = execute(&[shaft], &model, job, common.json)?;
             if let Some(path) = save {
                 let text = json!({ "timings": run.report.get("timings") }).to_string() + "\n";
@@ -264,27 +364,21 @@ fn run(command: Command) -> Result<(), Failure> {
             }
             print_swing(&run, common.json);
         }
-        Command::Compare { shaft, model, out, json } => {
-            let shafts = if shaft.is_empty() {
-                Shaft::FLEXIBLE.to_vec()
-            } else {
-                let mut list = Vec::new();
-                for name in &shaft {
-                    let s = parse_shaft(name)?;
-                    if !list.contains(&s) {
-                        list.push(s);
-                    }
-                }
-                list
-            };
+        Command::Fit { strength, shaft, model, out, json, goal } => {
+            let shafts = parse_shafts(&shaft)?;
             let model = load_model(model.as_deref())?;
-            // Before the optimisations, which can take minutes: an unusable directory is bad
-            // input, not a result lost at the end.
-            std::fs::create_dir_all(&out).map_err(|e| {
-                Failure::Input(format!("cannot create output directory {}: {e}", out.display()))
-            })?;
+            fit(&strength, &shafts, &model, goal.goal()?, &out, json)?;
+        }
+        Command::Compare { shaft, model, out, json, goal } => {
+            let shafts = parse_shafts(&shaft)?;
+            let model = load_model(model.as_deref())?;
+            create_output_dir(&out)?;
             let clock = Instant::now();
-            let job = Job::Optimise { start: DEFAULT_START.to_vec(), options: Default::default() };
+            let job = Job::Optimise {
+                start: DEFAULT_START.to_vec(),
+                options: Default::default(),
+                goal: goal.goal()?,
+            };
             let runs = execute_all(&shafts, &model, job, json)?;
             let wall = clock.elapsed();
             let results: Vec<Value> = runs.iter().map(|r| r.report.to_json()).collect();
@@ -477,6 +571,10 @@ fn execute_all(
         ProgressStyle::with_template("{spinner} {prefix:>7} {pos:>5} swings  {elapsed:>4}  {msg}")
             .expect("a valid progress template");
     let optimising = matches!(job, Job::Optimise { .. });
+    let unit = match job {
+        Job::Optimise { goal: Goal::Carry { .. }, .. } => "m (carry score)",
+        _ => "m/s (M)",
+    };
     let shaft_bars: Vec<ProgressBar> = shafts
         .iter()
         .map(|s| {
@@ -491,7 +589,7 @@ fn execute_all(
             let bar = &shaft_bars[i];
             bar.set_position(p.evaluations as u64);
             if p.best_value.is_finite() {
-                bar.set_message(format!("best M {:.3} m/s", p.best_value));
+                bar.set_message(format!("best {:.3} {unit}", p.best_value));
             } else if optimising {
                 bar.set_message("no feasible swing yet");
             }
@@ -534,6 +632,8 @@ fn report_of(o: &Outcome) -> SwingReport {
     put("initial_tip_deflection_m", json!(o.initial_tip_deflection_m));
     put("feasible", json!(o.objective.feasible));
     put("objective", json!(o.objective.value));
+    put("goal", json!(o.goal.name()));
+    put("score", json!(o.score));
     put("timings", json!(o.timings));
     let rhs = o.optimisation.map_or(o.stats.rhs_evaluations, |s| s.rhs_evaluations);
     put("rhs_evaluations", json!(rhs));
@@ -593,6 +693,108 @@ fn swing_failure(e: SwingError) -> Failure {
             Failure::Run(format!("swing: {e}"))
         }
     }
+}
+
+/// The shafts named on the command line, in order and without repeats; the four flexible
+/// shafts when none is named.
+fn parse_shafts(names: &[String]) -> Result<Vec<Shaft>, Failure> {
+    if names.is_empty() {
+        return Ok(Shaft::FLEXIBLE.to_vec());
+    }
+    let mut list = Vec::new();
+    for name in names {
+        let s = parse_shaft(name)?;
+        if !list.contains(&s) {
+            list.push(s);
+        }
+    }
+    Ok(list)
+}
+
+/// Creates the output directory before the optimisations, which can take minutes: an
+/// unusable directory is bad input, not a result lost at the end.
+fn create_output_dir(out: &Path) -> Result<(), Failure> {
+    std::fs::create_dir_all(out).map_err(|e| {
+        Failure::Input(format!("cannot create output directory {}: {e}", out.display()))
+    })
+}
+
+/// `swingsim fit`: every shaft optimised for every golfer strength, in the order given.
+fn fit(
+    strengths: &[f64],
+    shafts: &[Shaft],
+    model: &model_spec::Model,
+    goal: Goal,
+    out: &Path,
+    json: bool,
+) -> Result<(), Failure> {
+    let golfers = strengths
+        .iter()
+        .map(|&s| runtime::fit::with_strength(model, s).map_err(|e| Failure::Input(e.to_string())))
+        .collect::<Result<Vec<_>, _>>()?;
+    create_output_dir(out)?;
+    let job = Job::Optimise { start: DEFAULT_START.to_vec(), options: Default::default(), goal };
+    let mut results = Vec::new();
+    for (golfer, &strength) in golfers.iter().zip(strengths) {
+        let runs = execute_all(shafts, golfer, job.clone(), json).map_err(|f| match f {
+            Failure::Input(m) => Failure::Input(format!("strength {strength}: {m}")),
+            Failure::Run(m) => Failure::Run(format!("strength {strength}: {m}")),
+        })?;
+        results.push((strength, runs));
+    }
+    let report: Vec<Value> = results
+        .iter()
+        .map(|(strength, runs)| {
+            let best = runtime::fit::best_shaft(runs.iter().map(|r| &r.outcome));
+            json!({
+                "strength": strength,
+                "best_shaft": best.map(Shaft::name),
+                "shafts": runs.iter().map(|r| r.report.to_json()).collect::<Vec<_>>(),
+            })
+        })
+        .collect();
+    write_atomically(
+        &out.join("fit.json"),
+        &(serde_json::to_string_pretty(&report).expect("JSON values serialise")
+            + "
+"),
+    )?;
+    let golfers: Vec<(f64, Vec<&Outcome>)> =
+        results.iter().map(|(s, runs)| (*s, runs.iter().map(|r| &r.outcome).collect())).collect();
+    let score_label = match goal {
+        Goal::Clubhead => "M (m/s)",
+        Goal::Carry { .. } => "carry score (m)",
+    };
+    runtime::plot::write_fit_plot(&golfers, score_label, out)
+        .map_err(|e| Failure::Run(format!("plots: {e}")))?;
+    if json {
+        for r in &report {
+            println!("{r}");
+        }
+        return Ok(());
+    }
+    println!(
+        "{:<9} {:<8} {:>10} {:>10} {:>10} {:>10} {:>9}",
+        "strength", "shaft", "speed m/s", "score", "carry m", "lateral m", "feasible"
+    );
+    for ((strength, runs), r) in results.iter().zip(&report) {
+        for run in runs {
+            let o = &run.outcome;
+            let best = r["best_shaft"].as_str() == Some(o.shaft.name());
+            println!(
+                "{:<9} {:<8} {:>10.2} {:>10.2} {:>10.1} {:>10.2} {:>9}{}",
+                strength,
+                o.shaft.name(),
+                o.metrics.speed,
+                o.score,
+                o.ball.flight.carry_m,
+                o.ball.flight.lateral_m,
+                o.objective.feasible,
+                if best { "  ← best" } else { "" }
+            );
+        }
+    }
+    Ok(())
 }
 
 fn study_failure(e: StudyError) -> Failure {

@@ -1,0 +1,62 @@
+//! Golfers of other strengths: the scaled model, the stronger golfer's faster swing, and the
+//! choice of the best shaft.
+
+use std::path::Path;
+
+use runtime::fit::{FitError, best_shaft, with_strength};
+use runtime::study::{DEFAULT_START, Job, Shaft, run_shaft};
+
+fn model() -> model_spec::Model {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models/golfer.json");
+    model_spec::load_model(&path).expect("the golfer model loads")
+}
+
+#[test]
+fn strength_scales_every_maximum_torque_and_nothing_else() {
+    let model = model();
+    let strong = with_strength(&model, 1.25).unwrap();
+    for (a, b) in model.torque_generators.iter().zip(&strong.torque_generators) {
+        assert_eq!(b.max_torque, 1.25 * a.max_torque);
+        assert_eq!(
+            (b.activation_time, b.gamma, b.max_velocity),
+            (a.activation_time, a.gamma, a.max_velocity)
+        );
+    }
+    assert_eq!(with_strength(&model, 1.0).unwrap(), model);
+    for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let e = with_strength(&model, bad).unwrap_err();
+        assert!(matches!(e, FitError::InvalidStrength(v) if v.to_bits() == bad.to_bits()), "{e}");
+    }
+}
+
+#[test]
+fn a_stronger_golfer_swings_faster_and_the_best_shaft_is_a_feasible_one() {
+    let model = model();
+    let job = Job::Optimise {
+        start: DEFAULT_START.to_vec(),
+        options: Default::default(),
+        goal: Default::default(),
+    };
+    let optimised = |strength: f64| {
+        let golfer = with_strength(&model, strength).unwrap();
+        run_shaft(Shaft::Rigid, &golfer, &job, None, &mut |_| {}).unwrap()
+    };
+    let (weak, strong) = (optimised(0.8), optimised(1.2));
+    // Measured 41.9 and 49.3 m/s: more torque, more speed.
+    assert!(
+        strong.metrics.speed > weak.metrics.speed + 3.0,
+        "{} {}",
+        weak.metrics.speed,
+        strong.metrics.speed
+    );
+
+    // The rigid club's start whips the green shaft past the deflection limit: infeasible, so
+    // never the best, whatever its score.
+    let whipped =
+        run_shaft(Shaft::Green, &model, &Job::Simulate(DEFAULT_START.to_vec()), None, &mut |_| {})
+            .unwrap();
+    assert!(!whipped.objective.feasible);
+    assert_eq!(best_shaft([&whipped, &weak]), Some(Shaft::Rigid));
+    assert_eq!(best_shaft([&whipped]), None);
+    assert_eq!(best_shaft([&weak, &strong]), Some(Shaft::Rigid));
+}
