@@ -4,6 +4,7 @@
 #![warn(missing_docs)]
 
 pub mod ball;
+pub mod design;
 pub mod dynamics;
 pub mod equilibrium;
 pub mod fit;

@@ -144,6 +144,19 @@ pub fn write_time_series(
     y_label: &'static str,
     series: &[(&str, &[(f64, f64)])],
 ) -> Result<[PathBuf; 2], PlotError> {
+    write_curves(dir, stem, title, TIME, y_label, series)
+}
+
+/// One panel of labelled curves y(x) with the given axis labels, as `<stem>.png` and
+/// `<stem>.svg` in `dir`. Returns the files written.
+pub fn write_curves(
+    dir: &Path,
+    stem: &str,
+    title: &str,
+    x_label: &'static str,
+    y_label: &'static str,
+    series: &[(&str, &[(f64, f64)])],
+) -> Result<[PathBuf; 2], PlotError> {
     register_embedded_font()?;
     let lines = series
         .iter()
@@ -154,7 +167,7 @@ pub fn write_time_series(
             points: points.to_vec(),
         })
         .collect();
-    let panel = Panel { caption: title.to_owned(), x_label: TIME, y_label, lines };
+    let panel = Panel { caption: title.to_owned(), x_label, y_label, lines };
     write_figure(dir, stem, title, &[panel])
 }
 

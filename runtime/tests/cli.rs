@@ -345,3 +345,17 @@ fn non_numeric_strength() {
     let dir = Scratch::new("non_numeric_strength");
     fails(&dir, &["fit", "--shaft", "rigid", "--strength", "strong"], 2, &["strong", "--strength"]);
 }
+
+#[test]
+fn design_name_with_a_path() {
+    let dir = Scratch::new("design_name_with_a_path");
+    let out = dir.0.join("out");
+    fails(&dir, &["design", "--name", "../x", "--out", arg(&out)], 2, &["--name", "../x"]);
+    assert!(!out.exists(), "the output directory was created for a command that was refused");
+}
+
+#[test]
+fn design_for_a_zero_strength_golfer() {
+    let dir = Scratch::new("design_for_a_zero_strength_golfer");
+    fails(&dir, &["design", "--strength", "0"], 2, &["strength 0"]);
+}

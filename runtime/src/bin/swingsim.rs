@@ -130,6 +130,35 @@ enum Command {
         #[command(flatten)]
         goal: GoalArgs,
     },
+    /// Design a shaft for one golfer's carry: optimise the timings on the model's shaft (or
+    /// take them from a file), then the modulus changes at the butt, middle and tip (±50 % of
+    /// the mean, mass unchanged) with those timings. Writes the shaft file `<name>.json`
+    /// (accepted by `cargo xtask check` and, named in a model, by `cargo xtask gen`),
+    /// `design.json` and `design.{png,svg}` into the output directory.
+    Design {
+        /// Strength factor on every Tm (1 is the model's golfer).
+        #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+        strength: f64,
+        /// Timings to design for (same format as `simulate --timings`); default: optimised
+        /// for carry on the model's shaft first (one to two minutes).
+        #[arg(long)]
+        timings: Option<PathBuf>,
+        /// Metres of carry one metre off line is worth (≥ 0).
+        #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+        lateral_weight: f64,
+        /// Name of the designed shaft (and of its file).
+        #[arg(long, default_value = "designed")]
+        name: String,
+        /// Model file.
+        #[arg(long)]
+        model: Option<PathBuf>,
+        /// Output directory (created if missing).
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+        /// Print the result as JSON on stdout instead of the table.
+        #[arg(long)]
+        json: bool,
+    },
     /// Golfers of other strengths: scale every torque generator's Tm by each factor, optimise
     /// every shaft for every golfer, print each golfer's results and best shaft, and write
     /// `fit.json` and `fit.{png,svg}` into the output directory.
@@ -363,6 +392,23 @@ fn run(command: Command) -> Result<(), Failure> {
                 write_atomically(&path, &text)?;
             }
             print_swing(&run, common.json);
+        }
+        Command::Design { strength, timings, lateral_weight, name, model, out, json } => {
+            let goal = GoalArgs { objective: GoalName::Carry, lateral_weight }.goal()?;
+            if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
+                return Err(Failure::Input(format!(
+                    "--name `{name}` must be letters, digits and underscores"
+                )));
+            }
+            let model = load_model(model.as_deref())?;
+            let golfer = runtime::fit::with_strength(&model, strength)
+                .map_err(|e| Failure::Input(e.to_string()))?;
+            let timings = match timings {
+                Some(path) => Some(read_timings(&path, &model)?),
+                None => None,
+            };
+            create_output_dir(&out)?;
+            design_shaft(&golfer, timings, goal, &name, &out, json)?;
         }
         Command::Fit { strength, shaft, model, out, json, goal } => {
             let shafts = parse_shafts(&shaft)?;
@@ -717,6 +763,130 @@ fn create_output_dir(out: &Path) -> Result<(), Failure> {
     std::fs::create_dir_all(out).map_err(|e| {
         Failure::Input(format!("cannot create output directory {}: {e}", out.display()))
     })
+}
+
+/// `swingsim design`: the timings (given, or optimised for `goal` on the model's shaft), then
+/// the shaft's profile for them.
+fn design_shaft(
+    golfer: &model_spec::Model,
+    timings: Option<Vec<f64>>,
+    goal: Goal,
+    name: &str,
+    out: &Path,
+    json: bool,
+) -> Result<(), Failure> {
+    use runtime::design::{DesignError, design, parametric_study};
+    let design_failure = |e: DesignError| match e {
+        DesignError::Study(e) => study_failure(e),
+        other => Failure::Run(other.to_string()),
+    };
+    let base =
+        &golfer.club.as_ref().ok_or_else(|| Failure::Input("model has no club".into()))?.shaft;
+    let timings = match timings {
+        Some(t) => t,
+        None => {
+            let study = parametric_study(golfer, base).map_err(design_failure)?.with_goal(goal);
+            let bar = if json || !std::io::stderr().is_terminal() {
+                ProgressBar::hidden()
+            } else {
+                ProgressBar::new_spinner()
+            };
+            bar.set_message("optimising the timings on the base shaft");
+            let optimised = study
+                .optimise_with_progress(
+                    &DEFAULT_START,
+                    &NelderMeadOptions::default(),
+                    None,
+                    &mut |p| bar.set_position(p.evaluations as u64),
+                )
+                .map_err(study_failure)?;
+            bar.finish_and_clear();
+            optimised.minimum.x
+        }
+    };
+    let d = design(golfer, &timings, goal, &NelderMeadOptions::default(), name)
+        .map_err(design_failure)?;
+    let shaft_text = serde_json::to_string_pretty(&d.file).expect("a shaft file serialises") + "\n";
+    write_atomically(&out.join(format!("{name}.json")), &shaft_text)?;
+    let row = |label: &str, e: &runtime::study::Evaluation<10>, changes: [f64; 3]| {
+        let ball = e.ball.as_ref();
+        json!({
+            "shaft": label,
+            "butt_change": changes[0],
+            "mid_change": changes[1],
+            "tip_change": changes[2],
+            "clubhead_speed_mps": e.metrics.speed,
+            "carry_m": ball.map(|b| b.flight.carry_m),
+            "lateral_m": ball.map(|b| b.flight.lateral_m),
+            "score": e.score,
+            "max_tip_deflection_m": e.objective.max_tip_deflection,
+            "feasible": e.objective.feasible,
+        })
+    };
+    let p = d.profile;
+    let report = json!({
+        "timings": timings,
+        "evaluations": d.minimum.evaluations,
+        "base": row(&base.name, &d.base, [0.0; 3]),
+        "designed": row(name, &d.designed, [p.butt, p.mid, p.tip]),
+    });
+    write_atomically(
+        &out.join("design.json"),
+        &(serde_json::to_string_pretty(&report).expect("JSON values serialise") + "\n"),
+    )?;
+    let designed = runtime::design::validated(&d.file).map_err(|e| Failure::Run(e.to_string()))?;
+    let ei = |s: &model_spec::Shaft| -> Vec<(f64, f64)> {
+        (0..=100)
+            .map(|i| {
+                let xi = i as f64 / 100.0;
+                (xi, s.youngs_modulus.eval(xi) * s.second_moment.eval(xi))
+            })
+            .collect()
+    };
+    let (before, after) = (ei(base), ei(&designed));
+    runtime::plot::write_curves(
+        out,
+        "design",
+        "Bending stiffness along the shaft",
+        "xi = x/L from the hands",
+        "EI (N m^2)",
+        &[(base.name.as_str(), &before), (name, &after)],
+    )
+    .map_err(|e| Failure::Run(format!("plots: {e}")))?;
+    if json {
+        println!("{report}");
+        return Ok(());
+    }
+    println!(
+        "{:<10} {:>7} {:>7} {:>7} {:>10} {:>9} {:>10} {:>9} {:>10}",
+        "shaft",
+        "butt %",
+        "mid %",
+        "tip %",
+        "speed m/s",
+        "carry m",
+        "lateral m",
+        "score m",
+        "tip max m"
+    );
+    for key in ["base", "designed"] {
+        let r = &report[key];
+        let f = |k: &str| r[k].as_f64().unwrap_or(f64::NAN);
+        println!(
+            "{:<10} {:>7.1} {:>7.1} {:>7.1} {:>10.2} {:>9.1} {:>10.2} {:>9.1} {:>10.3}",
+            r["shaft"].as_str().unwrap_or(""),
+            100.0 * f("butt_change"),
+            100.0 * f("mid_change"),
+            100.0 * f("tip_change"),
+            f("clubhead_speed_mps"),
+            f("carry_m"),
+            f("lateral_m"),
+            f("score"),
+            f("max_tip_deflection_m"),
+        );
+    }
+    println!("shaft file: {}", out.join(format!("{name}.json")).display());
+    Ok(())
 }
 
 /// `swingsim fit`: every shaft optimised for every golfer strength, in the order given.
