@@ -32,6 +32,45 @@ pub struct ModelFile {
     /// State at the start of the simulation.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub initial_state: Option<InitialStateSpec>,
+    /// Coordinates whose motion is prescribed (driven joints): a spun-up hub, a club moved by
+    /// captured kinematics.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub drives: Vec<DriveSpec>,
+}
+
+/// A driven coordinate: its angle, rate and acceleration are functions of time.
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct DriveSpec {
+    /// The driven coordinate (not also moved by a torque generator).
+    pub coordinate: String,
+    /// Its motion.
+    pub motion: MotionSpec,
+    /// Where the motion comes from.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub source: Option<String>,
+}
+
+/// A prescribed motion θ(t), t ≥ 0 from the start of the simulation.
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum MotionSpec {
+    /// Kane, Ryan & Banerjee's (1987) spin-up from rest: θ̇ = (Ωs/T)(t − (T/2π) sin(2πt/T))
+    /// until T, Ωs after.
+    SpinUp {
+        /// Ωs (rad/s), positive.
+        final_rate_radps: f64,
+        /// T (s), positive.
+        duration_s: f64,
+    },
+    /// Captured kinematics: the natural cubic spline through the samples (rate and
+    /// acceleration from it); before the first and after the last sample, the end rate.
+    Samples {
+        /// Sample times (s), strictly increasing, at least two.
+        times_s: Vec<f64>,
+        /// Angles at those times (degrees).
+        angles_deg: Vec<f64>,
+    },
 }
 
 /// A right-handed frame placed in N at the address pose.

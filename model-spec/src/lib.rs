@@ -20,11 +20,13 @@ mod validate;
 
 pub use error::SpecError;
 pub use file::{
-    BasisSpec, BodySpec, ClubSpec, ClubheadSpec, FrameSpec, InitialStateSpec, JointKind, JointSpec,
-    ModelFile, ObjectiveSpec, ObjectiveWeights, ShaftRef, TorqueGeneratorSpec,
+    BasisSpec, BodySpec, ClubSpec, ClubheadSpec, DriveSpec, FrameSpec, InitialStateSpec, JointKind,
+    JointSpec, ModelFile, MotionSpec, ObjectiveSpec, ObjectiveWeights, ShaftRef,
+    TorqueGeneratorSpec,
 };
 pub use model::{
-    Basis, Body, Club, Clubhead, InitialState, Joint, Model, Objective, TorqueGenerator,
+    Basis, Body, Club, Clubhead, Drive, InitialState, Joint, Model, Motion, Objective,
+    TorqueGenerator,
 };
 pub use polynomial::Polynomial;
 pub use shaft::{Shaft, ShaftFile, ShaftProperty, ShaftPropertySet};

@@ -140,6 +140,36 @@ pub struct Model {
     pub objective: Option<Objective>,
     /// Initial state.
     pub initial_state: InitialState,
+    /// Driven coordinates.
+    pub drives: Vec<Drive>,
+}
+
+/// A driven coordinate, validated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Drive {
+    /// Index into [`Model::coordinates`].
+    pub coordinate: usize,
+    /// Its motion.
+    pub motion: Motion,
+}
+
+/// A prescribed motion, SI units.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Motion {
+    /// Kane, Ryan & Banerjee's spin-up to `final_rate` (rad/s) over `duration` (s).
+    SpinUp {
+        /// Ωs (rad/s).
+        final_rate: f64,
+        /// T (s).
+        duration: f64,
+    },
+    /// The natural cubic spline through `(times, angles)` (s, rad).
+    Samples {
+        /// Strictly increasing times (s).
+        times: Vec<f64>,
+        /// Angles (rad).
+        angles: Vec<f64>,
+    },
 }
 
 impl Model {

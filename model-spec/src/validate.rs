@@ -241,6 +241,33 @@ impl Validator<'_> {
 
         let objective = raw.objective.as_ref().map(|o| self.objective(o)).transpose()?;
         let initial_state = self.initial_state(raw.initial_state.as_ref(), &coordinates)?;
+        let mut drives: Vec<Drive> = Vec::new();
+        for (i, d) in raw.drives.iter().enumerate() {
+            let p = format!("$.drives[{i}]");
+            let coordinate =
+                coordinates.iter().position(|c| c == &d.coordinate).ok_or_else(|| {
+                    err(
+                        f,
+                        format!("{p}.coordinate"),
+                        format!(
+                            "unknown coordinate `{}`; known: {}",
+                            d.coordinate,
+                            coordinates.join(", ")
+                        ),
+                    )
+                })?;
+            if driven.contains(&coordinate) || drives.iter().any(|o| o.coordinate == coordinate) {
+                return Err(err(
+                    f,
+                    format!("{p}.coordinate"),
+                    format!(
+                        "coordinate `{}` is already moved by a torque generator or another drive",
+                        d.coordinate
+                    ),
+                ));
+            }
+            drives.push(Drive { coordinate, motion: self.motion(&d.motion, &p)? });
+        }
 
         Ok(Model {
             name: raw.name.clone(),
@@ -253,7 +280,46 @@ impl Validator<'_> {
             torque_generators,
             objective,
             initial_state,
+            drives,
         })
+    }
+
+    fn motion(&self, m: &MotionSpec, p: &str) -> Result<Motion, SpecError> {
+        let f = self.file;
+        match m {
+            MotionSpec::SpinUp { final_rate_radps, duration_s } => {
+                positive(f, &format!("{p}.motion.final_rate_radps"), *final_rate_radps, "rate")?;
+                positive(f, &format!("{p}.motion.duration_s"), *duration_s, "duration")?;
+                Ok(Motion::SpinUp { final_rate: *final_rate_radps, duration: *duration_s })
+            }
+            MotionSpec::Samples { times_s, angles_deg } => {
+                if times_s.len() < 2 || times_s.len() != angles_deg.len() {
+                    return Err(err(
+                        f,
+                        format!("{p}.motion"),
+                        format!(
+                            "need at least two samples and as many angles as times, got {} \
+                             times and {} angles",
+                            times_s.len(),
+                            angles_deg.len()
+                        ),
+                    ));
+                }
+                finite(f, &format!("{p}.motion.times_s"), times_s)?;
+                finite(f, &format!("{p}.motion.angles_deg"), angles_deg)?;
+                if let Some(k) = times_s.windows(2).position(|w| w[1] <= w[0]) {
+                    return Err(err(
+                        f,
+                        format!("{p}.motion.times_s[{}]", k + 1),
+                        "sample times must be strictly increasing",
+                    ));
+                }
+                Ok(Motion::Samples {
+                    times: times_s.clone(),
+                    angles: angles_deg.iter().map(|a| a.to_radians()).collect(),
+                })
+            }
+        }
     }
 
     fn body(&self, b: &BodySpec, p: &str) -> Result<Body, SpecError> {

@@ -185,3 +185,50 @@ fn foreshortening_is_on_unless_switched_off() {
     let off = parse_model(&v.to_string(), &golfer_path()).unwrap();
     assert!(!off.club.unwrap().foreshortening);
 }
+
+#[test]
+fn drives_are_checked_and_located() {
+    let spin = json!({ "type": "spin_up", "final_rate_radps": 6.0, "duration_s": 15.0 });
+    let samples = |t: Value, a: Value| json!({ "type": "samples", "times_s": t, "angles_deg": a });
+    let drive = |c: &str, m: Value| json!([{ "coordinate": c, "motion": m }]);
+    // Accepted: a wrist moved by captured kinematics once its generator is removed.
+    let mut v = golfer();
+    v["torque_generators"].as_array_mut().unwrap().pop();
+    v["drives"] = drive("wrist", samples(json!([0.0, 0.1, 0.2]), json!([-90.0, -60.0, 0.0])));
+    let m = parse_model(&v.to_string(), &golfer_path()).unwrap();
+    assert_eq!(m.drives.len(), 1);
+    assert_eq!(m.drives[0].coordinate, 3);
+
+    let e = reject(|v| v["drives"] = drive("elbow", spin.clone()));
+    assert_names(&e, "$.drives[0].coordinate", "unknown coordinate `elbow`");
+    let e = reject(|v| v["drives"] = drive("wrist", spin.clone()));
+    assert_names(&e, "$.drives[0].coordinate", "already moved by a torque generator");
+    let e = reject(|v| {
+        v["torque_generators"].as_array_mut().unwrap().pop();
+        v["drives"] = json!([{ "coordinate": "wrist", "motion": spin }, { "coordinate": "wrist", "motion": spin }]);
+    });
+    assert_names(&e, "$.drives[1].coordinate", "another drive");
+    let e = reject(|v| {
+        v["torque_generators"].as_array_mut().unwrap().pop();
+        v["drives"] = drive(
+            "wrist",
+            json!({ "type": "spin_up", "final_rate_radps": -6.0, "duration_s": 15.0 }),
+        );
+    });
+    assert_names(&e, "$.drives[0].motion.final_rate_radps", "positive");
+    let e = reject(|v| {
+        v["torque_generators"].as_array_mut().unwrap().pop();
+        v["drives"] = drive("wrist", samples(json!([0.0, 0.2, 0.1]), json!([0.0, 1.0, 2.0])));
+    });
+    assert_names(&e, "$.drives[0].motion.times_s[2]", "strictly increasing");
+    let e = reject(|v| {
+        v["torque_generators"].as_array_mut().unwrap().pop();
+        v["drives"] = drive("wrist", samples(json!([0.0, 0.2]), json!([0.0])));
+    });
+    assert_names(&e, "$.drives[0].motion", "as many angles as times");
+    let e = reject(|v| {
+        v["torque_generators"].as_array_mut().unwrap().pop();
+        v["drives"] = drive("wrist", json!({ "type": "wobble" }));
+    });
+    assert!(e.to_string().contains("$.drives[0].motion"), "{e}");
+}

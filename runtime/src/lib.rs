@@ -5,6 +5,7 @@
 
 pub mod ball;
 pub mod design;
+pub mod drive;
 pub mod dynamics;
 pub mod equilibrium;
 pub mod fit;

@@ -5,15 +5,19 @@
 
 use generated::Multibody;
 use generated::models::{spinup, spinup_no_foreshortening};
+use runtime::drive::Drives;
 use runtime::dynamics::StateSpace;
 
 const T: f64 = 15.0;
-const OMEGA_S: f64 = 6.0;
 const DOF: usize = spinup::DOF;
 
-/// Prescribed hub acceleration Ω̇(t).
-fn hub_acceleration(t: f64) -> f64 {
-    if t < T { OMEGA_S / T * (1.0 - (2.0 * std::f64::consts::PI * t / T).cos()) } else { 0.0 }
+/// The hub's prescribed motion, from the model file's `drives` (spin-up to 6 rad/s over T).
+fn hub_drive() -> Drives {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models/spinup.json");
+    let drives = Drives::new(&model_spec::load_model(&path).expect("the spin-up model loads"));
+    assert!(!drives.is_empty(), "the spin-up model drives its hub");
+    drives
 }
 
 /// In-plane tip deflection v(L) = Σ bend_toe amplitudes, sampled every 0.05 s to `end`;
@@ -23,8 +27,11 @@ fn simulate<S: Multibody<DOF> + Copy>(sim: S, end: f64) -> Vec<(f64, f64)> {
     let bend: Vec<usize> = (0..DOF).filter(|&i| names[i].starts_with("shaft_bend_toe")).collect();
     let sys = StateSpace::new(sim);
     let tau = [0.0; DOF];
+    let drive = hub_drive();
     let rhs = |t: f64, q: &[f64; DOF], u: &[f64; DOF]| {
-        sys.accelerations_driven(q, u, &tau, &[(0, hub_acceleration(t))]).map(|a| (*u, a))
+        let mut driven = [(0, 0.0); DOF];
+        let n = drive.accelerations(t, &mut driven);
+        sys.accelerations_driven(q, u, &tau, &driven[..n]).map(|a| (*u, a))
     };
     let (mut q, mut u) = ([0.0; DOF], [0.0; DOF]);
     // The stiffest Ritz mode is axial, ~2.4e3 rad/s: h = 2e-4 s keeps RK4 well inside its
