@@ -1,7 +1,17 @@
 //! What both adaptive methods share: the scaled error norm, the first-step heuristic, where a
 //! trial step ends, and the failures of a step.
 
+use super::dense::Dense;
 use super::{IntegrateError, Options, Stats};
+
+/// Where a stepper is: the end of its last accepted step, that step's continuous extension,
+/// and the work done so far.
+pub(super) struct Position<const N: usize> {
+    pub(super) t: f64,
+    pub(super) y: [f64; N],
+    pub(super) dense: Dense<N>,
+    pub(super) stats: Stats,
+}
 
 /// The tolerances of the error norm, with one absolute tolerance per state component.
 #[derive(Debug, Clone, Copy)]

@@ -9,11 +9,11 @@
 //! step.
 
 use super::control::{
-    Halt, Span, Tolerances, all_finite, error_norm, initial_step, next_span, non_finite, rhs_error,
-    too_many_steps, underflow,
+    Halt, Position, Span, Tolerances, all_finite, error_norm, initial_step, next_span, non_finite,
+    rhs_error, too_many_steps, underflow,
 };
 use super::dense::Dense;
-use super::{IntegrateError, Options, Stats};
+use super::{FixedStep, IntegrateError, Options, Stats};
 
 /// Stage rows of the Butcher matrix, row s giving stage s + 1 (the first stage is f(t, y)).
 /// The last row holds the fifth-order weights b: that "stage" is the new state (FSAL).
@@ -119,7 +119,7 @@ pub fn dopri5_step<const N: usize, E, F>(
     t: f64,
     y: &[f64; N],
     h: f64,
-) -> Result<Dopri5Step<N>, IntegrateError<E>>
+) -> Result<FixedStep<N>, IntegrateError<E>>
 where
     F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
 {
@@ -135,25 +135,14 @@ where
         Halt::Rhs { t, y, source } => rhs_error(t, &y, source),
         Halt::NonFinite { t, y } => non_finite(t, &y),
     })?;
-    Ok(Dopri5Step { y: y_new, error: error_estimate(h, &k) })
-}
-
-/// The result of [`dopri5_step`].
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Dopri5Step<const N: usize> {
-    /// The fifth-order solution at t + h.
-    pub y: [f64; N],
-    /// Fifth- minus embedded fourth-order solution: the local error estimate the adaptive
-    /// solver controls (O(h⁵)).
-    pub error: [f64; N],
+    Ok(FixedStep { y: y_new, error: error_estimate(h, &k) })
 }
 
 /// The adaptive stepper: current point, FSAL derivative, step-size controller state and the
 /// continuous extension of the last accepted step. Everything lives inline: a step allocates
 /// nothing.
 pub(crate) struct Dopri5<const N: usize> {
-    t: f64,
-    y: [f64; N],
+    pub(super) at: Position<N>,
     /// k[0] = f(t, y); the rest are scratch for the stages of the next step.
     k: [[f64; N]; 7],
     /// Proposed size of the next step.
@@ -164,8 +153,6 @@ pub(crate) struct Dopri5<const N: usize> {
     /// The point where the last rejected trial produced non-finite values, reported if the step
     /// size then underflows: the cause is more useful than the symptom.
     non_finite: Option<(f64, [f64; N])>,
-    dense: Dense<N>,
-    pub(crate) stats: Stats,
 }
 
 impl<const N: usize> Dopri5<N> {
@@ -204,31 +191,13 @@ impl<const N: usize> Dopri5<N> {
             )?,
         };
         Ok(Self {
-            t: t0,
-            y: y0,
+            at: Position { t: t0, y: y0, dense: Dense::point(t0, &y0), stats },
             k,
             h,
             err_old: MIN_ERR_OLD,
             rejected_last: false,
             non_finite: None,
-            dense: Dense::point(t0, &y0),
-            stats,
         })
-    }
-
-    /// Current time (end of the last accepted step).
-    pub(crate) fn t(&self) -> f64 {
-        self.t
-    }
-
-    /// Current state.
-    pub(crate) fn y(&self) -> &[f64; N] {
-        &self.y
-    }
-
-    /// Continuous extension of the last accepted step.
-    pub(crate) fn dense(&self) -> &Dense<N> {
-        &self.dense
     }
 
     /// Forgets the controller's memory after a discontinuity in the right-hand side's
@@ -252,33 +221,33 @@ impl<const N: usize> Dopri5<N> {
     {
         let mut y_new = [0.0; N];
         loop {
-            if self.stats.accepted_steps + self.stats.rejected_steps >= options.max_steps {
-                return Err(too_many_steps(self.t, &self.y, options));
+            if self.at.stats.accepted_steps + self.at.stats.rejected_steps >= options.max_steps {
+                return Err(too_many_steps(self.at.t, &self.at.y, options));
             }
-            let Some(span) = next_span(self.t, self.h, target, options) else {
-                return Err(underflow(self.non_finite.take(), self.t, self.h, &self.y));
+            let Some(span) = next_span(self.at.t, self.h, target, options) else {
+                return Err(underflow(self.non_finite.take(), self.at.t, self.h, &self.at.y));
             };
             let Span { h, t_new, .. } = span;
             let outcome = stages(
                 rhs,
                 span,
-                &self.y,
+                &self.at.y,
                 &mut self.k,
                 &mut y_new,
-                &mut self.stats.rhs_evaluations,
+                &mut self.at.stats.rhs_evaluations,
             );
             match outcome {
                 Ok(()) => {}
                 Err(Halt::Rhs { t, y, source }) => return Err(rhs_error(t, &y, source)),
                 Err(Halt::NonFinite { t, y }) => {
-                    self.stats.rejected_steps += 1;
+                    self.at.stats.rejected_steps += 1;
                     self.non_finite = Some((t, y));
                     self.rejected_last = true;
                     self.h = NON_FINITE_SHRINK * h;
                     continue;
                 }
             }
-            let err = error_norm(&error_estimate(h, &self.k), &self.y, &y_new, tol);
+            let err = error_norm(&error_estimate(h, &self.k), &self.at.y, &y_new, tol);
             let fac11 = err.powf(ALPHA);
             if err <= 1.0 {
                 // PI control: shrink the step when the error grew since the last step.
@@ -293,14 +262,14 @@ impl<const N: usize> Dopri5<N> {
                 self.rejected_last = false;
                 self.non_finite = None;
                 self.store_dense(h, &y_new);
-                self.t = t_new;
-                self.y = y_new;
+                self.at.t = t_new;
+                self.at.y = y_new;
                 self.k[0] = self.k[6];
                 self.h = h_next;
-                self.stats.accepted_steps += 1;
+                self.at.stats.accepted_steps += 1;
                 return Ok(());
             }
-            self.stats.rejected_steps += 1;
+            self.at.stats.rejected_steps += 1;
             self.rejected_last = true;
             self.non_finite = None;
             self.h = h / (fac11 / SAFETY).min(1.0 / SHRINK_LIMIT);
@@ -309,7 +278,7 @@ impl<const N: usize> Dopri5<N> {
 
     /// Builds the continuous extension of the step just computed (before t, y are advanced).
     fn store_dense(&mut self, h: f64, y_new: &[f64; N]) {
-        let (y, k) = (&self.y, &self.k);
+        let (y, k) = (&self.at.y, &self.k);
         let mut r = [[0.0; N]; 5];
         for i in 0..N {
             let dy = y_new[i] - y[i];
@@ -320,6 +289,6 @@ impl<const N: usize> Dopri5<N> {
             r[3][i] = dy - h * k[6][i] - bspl;
             r[4][i] = h * D.iter().zip(k).map(|(d, kj)| d * kj[i]).sum::<f64>();
         }
-        self.dense = Dense { t0: self.t, h, r };
+        self.at.dense = Dense { t0: self.at.t, h, r };
     }
 }

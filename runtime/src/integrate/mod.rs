@@ -41,16 +41,16 @@ use std::ops::ControlFlow;
 
 use thiserror::Error;
 
-use control::Tolerances;
+use control::{Position, Tolerances};
 use dense::Dense;
 use dopri5::Dopri5;
-pub use dopri5::{Dopri5Step, dopri5_step};
+pub use dopri5::dopri5_step;
 pub use lu::Lu;
 pub use record::Recorder;
 pub use rk4::rk4_step;
 pub use root::find_root;
 use rosenbrock::RosenbrockW;
-pub use rosenbrock::{DenseJacobian, Linearization, RosenbrockStep, ros34pw2_step};
+pub use rosenbrock::{DenseJacobian, Linearization, ros34pw2_step};
 
 /// Solver settings. The defaults suit the swing: states are angles (rad), rates (rad/s) and
 /// shaft deflections (mm-sized, in m), so an absolute tolerance of 1e-9 is well below anything
@@ -84,6 +84,17 @@ impl Default for Options {
             event_tolerance: 1e-12,
         }
     }
+}
+
+/// One fixed step of a method without error control ([`dopri5_step`], [`ros34pw2_step`]):
+/// for convergence tests and fixed-step use.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FixedStep<const N: usize> {
+    /// The solution at t + h (fifth order for Dormand–Prince, third for ROS34PW2).
+    pub y: [f64; N],
+    /// The solution minus the embedded one of one order less: the local error estimate the
+    /// adaptive solver controls (O(h⁵) and O(h³)).
+    pub error: [f64; N],
 }
 
 /// Work done by a solve.
@@ -416,10 +427,10 @@ impl<'a, const N: usize> Solver<'a, N> {
             t,
             y,
             stop,
-            stats: Stats { event_evaluations, ..stepper.stats() },
+            stats: Stats { event_evaluations, ..stepper.at().stats },
         };
         if let Some(observer) = &mut self.observer {
-            let start = Step { dense: stepper.dense(), t_end: t0, y_end: &y0 };
+            let start = Step { dense: &stepper.at().dense, t_end: t0, y_end: &y0 };
             if observer(&start).is_break() {
                 return Ok(finish(t0, y0, Stop::Observer, &stepper, event_evaluations));
             }
@@ -429,7 +440,8 @@ impl<'a, const N: usize> Solver<'a, N> {
         loop {
             let target = breakpoints.get(next_breakpoint).copied().unwrap_or(t_end);
             stepper.step(target, &options, tol)?;
-            let (dense, t_b, y_b) = (stepper.dense(), stepper.t(), stepper.y());
+            let at = stepper.at();
+            let (dense, t_b, y_b) = (&at.dense, at.t, &at.y);
 
             // The earliest event crossing in this step, if any.
             let mut fired: Option<(usize, f64)> = None;
@@ -480,8 +492,8 @@ impl<'a, const N: usize> Solver<'a, N> {
     }
 }
 
-/// What the solve loop needs from a method: accepted steps towards a target, the current point,
-/// the last step's continuous extension, a controller restart and the work done.
+/// What the solve loop needs from a method: accepted steps towards a target, where it is, and
+/// a controller restart.
 trait Stepper<const N: usize, E> {
     fn step(
         &mut self,
@@ -489,11 +501,8 @@ trait Stepper<const N: usize, E> {
         options: &Options,
         tol: &Tolerances<N>,
     ) -> Result<(), IntegrateError<E>>;
-    fn t(&self) -> f64;
-    fn y(&self) -> &[f64; N];
-    fn dense(&self) -> &Dense<N>;
+    fn at(&self) -> &Position<N>;
     fn restart(&mut self);
-    fn stats(&self) -> Stats;
 }
 
 /// Dormand–Prince with its right-hand side.
@@ -514,20 +523,11 @@ where
     ) -> Result<(), IntegrateError<E>> {
         self.method.step(&mut self.rhs, target, options, tol)
     }
-    fn t(&self) -> f64 {
-        self.method.t()
-    }
-    fn y(&self) -> &[f64; N] {
-        self.method.y()
-    }
-    fn dense(&self) -> &Dense<N> {
-        self.method.dense()
+    fn at(&self) -> &Position<N> {
+        &self.method.at
     }
     fn restart(&mut self) {
         self.method.restart();
-    }
-    fn stats(&self) -> Stats {
-        self.method.stats
     }
 }
 
@@ -551,20 +551,11 @@ where
     ) -> Result<(), IntegrateError<E>> {
         self.method.step(&mut self.rhs, &mut self.w, target, options, tol)
     }
-    fn t(&self) -> f64 {
-        self.method.t()
-    }
-    fn y(&self) -> &[f64; N] {
-        self.method.y()
-    }
-    fn dense(&self) -> &Dense<N> {
-        self.method.dense()
+    fn at(&self) -> &Position<N> {
+        &self.method.at
     }
     fn restart(&mut self) {
         self.method.restart();
-    }
-    fn stats(&self) -> Stats {
-        self.method.stats
     }
 }
 

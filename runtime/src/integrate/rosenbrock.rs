@@ -24,12 +24,12 @@
 //! next step's first stage): four right-hand-side evaluations per step.
 
 use super::control::{
-    Halt, Span, Tolerances, all_finite, error_norm, initial_step, next_span, non_finite, rhs_error,
-    too_many_steps, underflow,
+    Halt, Position, Span, Tolerances, all_finite, error_norm, initial_step, next_span, non_finite,
+    rhs_error, too_many_steps, underflow,
 };
 use super::dense::Dense;
 use super::lu::Lu;
-use super::{IntegrateError, Options, Stats};
+use super::{FixedStep, IntegrateError, Options, Stats};
 
 /// An approximation W of the Jacobian ∂F/∂y of y' = F(t, y), and solves with I − γhW.
 pub trait Linearization<const N: usize> {
@@ -258,7 +258,7 @@ pub fn ros34pw2_step<const N: usize, E, F, W>(
     t: f64,
     y: &[f64; N],
     h: f64,
-) -> Result<RosenbrockStep<N>, IntegrateError<E>>
+) -> Result<FixedStep<N>, IntegrateError<E>>
 where
     F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
     W: Linearization<N, Error = E>,
@@ -276,30 +276,18 @@ where
         Halt::Rhs { t, y, source } => rhs_error(t, &y, source),
         Halt::NonFinite { t, y } => non_finite(t, &y),
     })?;
-    Ok(RosenbrockStep { y: out.y_new, error: out.error })
-}
-
-/// The result of [`ros34pw2_step`].
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct RosenbrockStep<const N: usize> {
-    /// The third-order solution at t + h.
-    pub y: [f64; N],
-    /// Third- minus embedded second-order solution: the local error estimate (O(h³)).
-    pub error: [f64; N],
+    Ok(FixedStep { y: out.y_new, error: out.error })
 }
 
 /// The adaptive stepper: current point and F there, proposed step, and the continuous
 /// extension of the last accepted step. A step allocates nothing.
 pub(crate) struct RosenbrockW<const N: usize> {
-    t: f64,
-    y: [f64; N],
+    pub(super) at: Position<N>,
     f: [f64; N],
     h: f64,
     rejected_last: bool,
     /// Where the last rejected trial went non-finite, reported if the step size underflows.
     non_finite: Option<(f64, [f64; N])>,
-    dense: Dense<N>,
-    pub(crate) stats: Stats,
 }
 
 impl<const N: usize> RosenbrockW<N> {
@@ -334,27 +322,12 @@ impl<const N: usize> RosenbrockW<N> {
             }
         };
         Ok(Self {
-            t: t0,
-            y: y0,
+            at: Position { t: t0, y: y0, dense: Dense::point(t0, &y0), stats },
             f,
             h,
             rejected_last: false,
             non_finite: None,
-            dense: Dense::point(t0, &y0),
-            stats,
         })
-    }
-
-    pub(crate) fn t(&self) -> f64 {
-        self.t
-    }
-
-    pub(crate) fn y(&self) -> &[f64; N] {
-        &self.y
-    }
-
-    pub(crate) fn dense(&self) -> &Dense<N> {
-        &self.dense
     }
 
     /// Forgets the last rejection after a discontinuity in the right-hand side's derivatives.
@@ -377,31 +350,39 @@ impl<const N: usize> RosenbrockW<N> {
     {
         let mut out = StepOut { y_new: [0.0; N], error: [0.0; N], f_new: [0.0; N] };
         loop {
-            if self.stats.accepted_steps + self.stats.rejected_steps >= options.max_steps {
-                return Err(too_many_steps(self.t, &self.y, options));
+            if self.at.stats.accepted_steps + self.at.stats.rejected_steps >= options.max_steps {
+                return Err(too_many_steps(self.at.t, &self.at.y, options));
             }
-            let Some(span) = next_span(self.t, self.h, target, options) else {
-                return Err(underflow(self.non_finite.take(), self.t, self.h, &self.y));
+            let Some(span) = next_span(self.at.t, self.h, target, options) else {
+                return Err(underflow(self.non_finite.take(), self.at.t, self.h, &self.at.y));
             };
             let Span { h, t_new, .. } = span;
-            self.stats.factorizations += 1;
+            self.at.stats.factorizations += 1;
             let outcome = if w.factor(GAMMA * h) {
-                stages(rhs, w, span, &self.y, &self.f, &mut out, &mut self.stats.rhs_evaluations)
+                stages(
+                    rhs,
+                    w,
+                    span,
+                    &self.at.y,
+                    &self.f,
+                    &mut out,
+                    &mut self.at.stats.rhs_evaluations,
+                )
             } else {
-                Err(Halt::NonFinite { t: self.t, y: self.y })
+                Err(Halt::NonFinite { t: self.at.t, y: self.at.y })
             };
             match outcome {
                 Ok(()) => {}
                 Err(Halt::Rhs { t, y, source }) => return Err(rhs_error(t, &y, source)),
                 Err(Halt::NonFinite { t, y }) => {
-                    self.stats.rejected_steps += 1;
+                    self.at.stats.rejected_steps += 1;
                     self.non_finite = Some((t, y));
                     self.rejected_last = true;
                     self.h = NON_FINITE_SHRINK * h;
                     continue;
                 }
             }
-            let err = error_norm(&out.error, &self.y, &out.y_new, tol);
+            let err = error_norm(&out.error, &self.at.y, &out.y_new, tol);
             let factor = if err == 0.0 { GROW_LIMIT } else { SAFETY * err.powf(-EXPONENT) };
             let factor = factor.clamp(SHRINK_LIMIT, GROW_LIMIT);
             self.non_finite = None;
@@ -411,17 +392,19 @@ impl<const N: usize> RosenbrockW<N> {
                     h_next = h_next.min(h);
                 }
                 self.rejected_last = false;
-                self.dense = Dense::hermite(self.t, h, &self.y, &out.y_new, &self.f, &out.f_new);
-                self.t = t_new;
-                self.y = out.y_new;
+                self.at.dense =
+                    Dense::hermite(self.at.t, h, &self.at.y, &out.y_new, &self.f, &out.f_new);
+                self.at.t = t_new;
+                self.at.y = out.y_new;
                 self.f = out.f_new;
                 self.h = h_next;
-                self.stats.accepted_steps += 1;
-                self.stats.jacobian_updates += 1;
-                w.update(self.t, &self.y).map_err(|source| rhs_error(self.t, &self.y, source))?;
+                self.at.stats.accepted_steps += 1;
+                self.at.stats.jacobian_updates += 1;
+                w.update(self.at.t, &self.at.y)
+                    .map_err(|source| rhs_error(self.at.t, &self.at.y, source))?;
                 return Ok(());
             }
-            self.stats.rejected_steps += 1;
+            self.at.stats.rejected_steps += 1;
             self.rejected_last = true;
             self.h = h * factor.min(1.0);
         }
