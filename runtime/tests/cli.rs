@@ -359,3 +359,9 @@ fn design_for_a_zero_strength_golfer() {
     let dir = Scratch::new("design_for_a_zero_strength_golfer");
     fails(&dir, &["design", "--strength", "0"], 2, &["strength 0"]);
 }
+
+#[test]
+fn design_name_of_the_report() {
+    let dir = Scratch::new("design_name_of_the_report");
+    fails(&dir, &["design", "--name", "design"], 2, &["--name", "design.json"]);
+}

@@ -400,6 +400,12 @@ fn run(command: Command) -> Result<(), Failure> {
                     "--name `{name}` must be letters, digits and underscores"
                 )));
             }
+            // The report is design.json next to the shaft file.
+            if name == "design" {
+                return Err(Failure::Input(
+                    "--name `design` is taken by the report design.json".into(),
+                ));
+            }
             let model = load_model(model.as_deref())?;
             let golfer = runtime::fit::with_strength(&model, strength)
                 .map_err(|e| Failure::Input(e.to_string()))?;
