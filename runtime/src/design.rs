@@ -132,12 +132,9 @@ pub fn validated(file: &ShaftFile) -> Result<Shaft, model_spec::SpecError> {
     model_spec::parse_shaft(&text, std::path::Path::new(&format!("{}.json", file.name)))
 }
 
-/// The study of `model`'s golfer swinging `shaft` through the parametric simulator.
-pub fn parametric_study(
-    model: &Model,
-    shaft: &Shaft,
-) -> Result<Study<golfer_parametric::Simulator, 10, 20>, DesignError> {
-    let properties = ShaftProperties {
+/// A validated shaft's data as the parametric simulator takes them.
+pub fn shaft_properties(shaft: &Shaft) -> ShaftProperties<'_> {
+    ShaftProperties {
         length: shaft.length,
         density: shaft.density,
         area: &shaft.area.coefficients,
@@ -145,8 +142,15 @@ pub fn parametric_study(
         shear_modulus: &shaft.shear_modulus.coefficients,
         second_moment: &shaft.second_moment.coefficients,
         damping: shaft.damping,
-    };
-    let simulator = golfer_parametric::Simulator::new(&properties)
+    }
+}
+
+/// The study of `model`'s golfer swinging `shaft` through the parametric simulator.
+pub fn parametric_study(
+    model: &Model,
+    shaft: &Shaft,
+) -> Result<Study<golfer_parametric::Simulator, 10, 20>, DesignError> {
+    let simulator = golfer_parametric::Simulator::new(&shaft_properties(shaft))
         .ok_or(DesignError::UnsupportedShaft { length: shaft.length })?;
     Ok(Study::new(simulator, model)?)
 }

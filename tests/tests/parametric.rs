@@ -2,8 +2,9 @@
 //! was generated with that shaft folded in.
 
 use generated::models::{golfer_blue, golfer_parametric};
-use generated::{Club, ClubheadState, Multibody, ShaftProperties};
+use generated::{Club, ClubheadState, Multibody};
 use rand::{Rng, SeedableRng, rngs::StdRng};
+use runtime::design::shaft_properties;
 use std::path::Path;
 
 const DOF: usize = golfer_blue::DOF;
@@ -13,22 +14,10 @@ fn blue() -> model_spec::Shaft {
     model_spec::load_shaft(&path).unwrap()
 }
 
-fn properties(s: &model_spec::Shaft) -> ShaftProperties<'_> {
-    ShaftProperties {
-        length: s.length,
-        density: s.density,
-        area: &s.area.coefficients,
-        youngs_modulus: &s.youngs_modulus.coefficients,
-        shear_modulus: &s.shear_modulus.coefficients,
-        second_moment: &s.second_moment.coefficients,
-        damping: s.damping,
-    }
-}
-
 #[test]
 fn run_time_shaft_data_reproduce_the_folded_simulator() {
     let shaft = blue();
-    let sim = golfer_parametric::Simulator::new(&properties(&shaft)).unwrap();
+    let sim = golfer_parametric::Simulator::new(&shaft_properties(&shaft)).unwrap();
     let mut rng = StdRng::seed_from_u64(17);
     let mut worst = 0.0f64;
     for _ in 0..200 {
@@ -67,5 +56,5 @@ fn run_time_shaft_data_reproduce_the_folded_simulator() {
 fn a_shaft_of_another_length_is_refused() {
     let mut shaft = blue();
     shaft.length = 1.0;
-    assert!(golfer_parametric::Simulator::new(&properties(&shaft)).is_none());
+    assert!(golfer_parametric::Simulator::new(&shaft_properties(&shaft)).is_none());
 }

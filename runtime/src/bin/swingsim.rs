@@ -113,22 +113,8 @@ enum Command {
     /// `results.json`, `<shaft>_timeseries.csv` and the plots (`<shaft>_swing.{png,svg}`,
     /// `torques.{png,svg}`) into the output directory.
     Compare {
-        /// Shafts to compare: green, orange, red, blue, rigid (repeat the flag or separate by
-        /// commas). Default: the four flexible shafts, as in the paper (a few minutes on two
-        /// cores: each optimisation flies two to six thousand swings of 15–30 ms).
-        #[arg(long, value_delimiter = ',')]
-        shaft: Vec<String>,
-        /// Model file.
-        #[arg(long)]
-        model: Option<PathBuf>,
-        /// Output directory (created if missing).
-        #[arg(long, default_value = "out")]
-        out: PathBuf,
-        /// Print one JSON object per shaft on stdout instead of the table.
-        #[arg(long)]
-        json: bool,
         #[command(flatten)]
-        goal: GoalArgs,
+        study: StudyArgs,
     },
     /// Design a shaft for one golfer's carry: optimise the timings on the model's shaft (or
     /// take them from a file), then the modulus changes at the butt, middle and tip (±50 % of
@@ -171,21 +157,31 @@ enum Command {
             allow_hyphen_values = true
         )]
         strength: Vec<f64>,
-        /// Shafts to fit (default: the four flexible shafts).
-        #[arg(long, value_delimiter = ',')]
-        shaft: Vec<String>,
-        /// Model file.
-        #[arg(long)]
-        model: Option<PathBuf>,
-        /// Output directory (created if missing).
-        #[arg(long, default_value = "out")]
-        out: PathBuf,
-        /// Print one JSON object per golfer on stdout instead of the table.
-        #[arg(long)]
-        json: bool,
         #[command(flatten)]
-        goal: GoalArgs,
+        study: StudyArgs,
     },
+}
+
+/// What `compare` and `fit` study: the shafts, the model, where results go, and the goal.
+#[derive(clap::Args)]
+struct StudyArgs {
+    /// Shafts: green, orange, red, blue, rigid (repeat the flag or separate by commas).
+    /// Default: the four flexible shafts, as in the paper (each optimisation flies three to
+    /// five thousand swings of 12–13 ms).
+    #[arg(long, value_delimiter = ',')]
+    shaft: Vec<String>,
+    /// Model file.
+    #[arg(long)]
+    model: Option<PathBuf>,
+    /// Output directory (created if missing).
+    #[arg(long, default_value = "out")]
+    out: PathBuf,
+    /// Print JSON on stdout instead of the table: one object per shaft (`compare`) or per
+    /// golfer (`fit`).
+    #[arg(long)]
+    json: bool,
+    #[command(flatten)]
+    goal: GoalArgs,
 }
 
 /// What the optimisation maximises.
@@ -416,12 +412,12 @@ fn run(command: Command) -> Result<(), Failure> {
             create_output_dir(&out)?;
             design_shaft(&golfer, timings, goal, &name, &out, json)?;
         }
-        Command::Fit { strength, shaft, model, out, json, goal } => {
+        Command::Fit { strength, study: StudyArgs { shaft, model, out, json, goal } } => {
             let shafts = parse_shafts(&shaft)?;
             let model = load_model(model.as_deref())?;
             fit(&strength, &shafts, &model, goal.goal()?, &out, json)?;
         }
-        Command::Compare { shaft, model, out, json, goal } => {
+        Command::Compare { study: StudyArgs { shaft, model, out, json, goal } } => {
             let shafts = parse_shafts(&shaft)?;
             let model = load_model(model.as_deref())?;
             create_output_dir(&out)?;
