@@ -3,13 +3,16 @@
 //! [`straight_line`] walks the nodes an output needs in arena order (children before
 //! parents): a node used more than once becomes a `let` temporary, a node used once is
 //! inlined into its user, `sin`/`cos` of the same argument share one `sin_cos()` call.
-//! [`module`] assembles whole simulators from [`crate::mechanics::Equations`].
+//! [`module`] assembles whole simulators from [`crate::mechanics::Equations`], after
+//! [`reduce`] has cut the operation count of what they evaluate.
 
 mod module;
 mod ops;
+mod reduce;
 
 pub use module::{EmittedModel, FunctionStats, module};
 pub use ops::OpCount;
+pub use reduce::reduce;
 
 use crate::expr::{Arena, Id, Node, Symbol};
 use proc_macro2::{Literal, TokenStream};

@@ -1,7 +1,7 @@
 //! Assembly of a whole simulator module from derived equations.
 
-use super::{OpCount, Output, straight_line};
-use crate::expr::Symbol;
+use super::{OpCount, Output, reduce::reduce, straight_line};
+use crate::expr::{Arena, Id, Symbol};
 use crate::mechanics::Equations;
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
@@ -49,6 +49,9 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
     }
     let inputs = |s: Symbol| names[&s].clone();
     let idx = Literal::usize_unsuffixed;
+    let (arena, reduced) = reduced(eq);
+    let arena = &arena;
+    let value = |id: Id| reduced[&id];
 
     let mut functions = Vec::new();
     let mut stats = |name: &'static str, ops: OpCount| functions.push(FunctionStats { name, ops });
@@ -57,10 +60,11 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
     for j in 0..n {
         for k in 0..=j {
             let (jl, kl) = (idx(j), idx(k));
-            mass_outputs.push(Output { target: quote!(m[#jl][#kl]), value: eq.mass_matrix[j][k] });
+            mass_outputs
+                .push(Output { target: quote!(m[#jl][#kl]), value: value(eq.mass_matrix[j][k]) });
         }
     }
-    let (mass_body, ops) = straight_line(&eq.arena, &inputs, &mass_outputs);
+    let (mass_body, ops) = straight_line(arena, &inputs, &mass_outputs);
     stats("mass_matrix", ops);
     let mirror: Vec<TokenStream> = (0..n)
         .flat_map(|j| (0..j).map(move |k| (j, k)))
@@ -73,10 +77,10 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
     let force_outputs: Vec<Output> = (0..n)
         .map(|j| {
             let jl = idx(j);
-            Output { target: quote!(f[#jl]), value: eq.forces[j] }
+            Output { target: quote!(f[#jl]), value: value(eq.forces[j]) }
         })
         .collect();
-    let (force_body, ops) = straight_line(&eq.arena, &inputs, &force_outputs);
+    let (force_body, ops) = straight_line(arena, &inputs, &force_outputs);
     stats("forces", ops);
 
     let both: Vec<Output> = mass_outputs
@@ -84,11 +88,11 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
         .chain(&force_outputs)
         .map(|o| Output { target: o.target.clone(), value: o.value })
         .collect();
-    let (dynamics_body, ops) = straight_line(&eq.arena, &inputs, &both);
+    let (dynamics_body, ops) = straight_line(arena, &inputs, &both);
     stats("dynamics", ops);
 
     let (energy_body, ops) =
-        straight_line(&eq.arena, &inputs, &[Output { target: quote!(e), value: eq.energy }]);
+        straight_line(arena, &inputs, &[Output { target: quote!(e), value: value(eq.energy) }]);
     stats("energy", ops);
 
     let clubhead = match &eq.clubhead {
@@ -105,9 +109,9 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
             ];
             for (field, v) in vectors {
                 let field = format_ident!("{}", field);
-                for (d, &value) in v.iter().enumerate() {
+                for (d, &value_id) in v.iter().enumerate() {
                     let d = idx(d);
-                    outputs.push(Output { target: quote!(out.#field[#d]), value });
+                    outputs.push(Output { target: quote!(out.#field[#d]), value: value(value_id) });
                 }
             }
             for r in 0..3 {
@@ -115,15 +119,15 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
                     let (rl, cl) = (idx(r), idx(col));
                     outputs.push(Output {
                         target: quote!(out.orientation[#rl][#cl]),
-                        value: c.orientation[r][col],
+                        value: value(c.orientation[r][col]),
                     });
                 }
             }
-            let (body, ops) = straight_line(&eq.arena, &inputs, &outputs);
+            let (body, ops) = straight_line(arena, &inputs, &outputs);
             stats("clubhead", ops);
-            let tip = eq.tip_deflection.expect("a club has a tip");
+            let tip = value(eq.tip_deflection.expect("a club has a tip"));
             let (tip_body, ops) =
-                straight_line(&eq.arena, &inputs, &[Output { target: quote!(d), value: tip }]);
+                straight_line(arena, &inputs, &[Output { target: quote!(d), value: tip }]);
             stats("tip_deflection", ops);
             quote! {
                 impl crate::Club<DOF> for Simulator {
@@ -200,6 +204,28 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
     };
     let file: syn::File = syn::parse2(tokens)?;
     Ok(EmittedModel { source: prettyplease::unparse(&file), functions })
+}
+
+/// A copy of the arena with every output's expression rebuilt by [`reduce`], and the map
+/// from each output's expression to its reduced one.
+fn reduced(eq: &Equations) -> (Arena, HashMap<Id, Id>) {
+    let mut roots: Vec<Id> = eq.mass_matrix.iter().flatten().chain(&eq.forces).copied().collect();
+    roots.push(eq.energy);
+    if let Some(c) = &eq.clubhead {
+        let vectors = [
+            c.com,
+            c.com_velocity,
+            c.angular_velocity,
+            c.face_centre,
+            c.face_centre_velocity,
+            c.face_normal,
+        ];
+        roots.extend(vectors.iter().flatten().chain(c.orientation.iter().flatten()));
+    }
+    roots.extend(eq.tip_deflection);
+    let mut arena = eq.arena.clone();
+    let reduced = reduce(&mut arena, &roots);
+    (arena, roots.into_iter().zip(reduced).collect())
 }
 
 /// The simulator type: a unit struct, or for a parametric model a struct carrying the shaft

@@ -54,7 +54,7 @@ pub enum Node {
 }
 
 /// The arena: every node ever built, deduplicated.
-#[derive(Debug, Default)]
+#[derive(Debug, Default, Clone)]
 pub struct Arena {
     nodes: Vec<Node>,
     index: HashMap<Node, Id>,
@@ -100,6 +100,12 @@ impl Arena {
         self.nodes.push(node.clone());
         self.index.insert(node, id);
         id
+    }
+
+    /// Inserts a node as it is, without simplification (for rewrites that deliberately leave
+    /// the canonical form, such as [`crate::emit`]'s reduction); it is still deduplicated.
+    pub(crate) fn raw(&mut self, node: Node) -> Id {
+        self.insert(node)
     }
 
     /// Declares a new symbol and returns it as an expression.
