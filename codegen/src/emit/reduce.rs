@@ -28,8 +28,12 @@ use std::collections::{BTreeMap, BTreeSet, BinaryHeap, HashMap};
 /// with the same value up to rounding.
 pub fn reduce(arena: &mut Arena, roots: &[Id]) -> Vec<Id> {
     let mut program = Program::lift(arena, roots);
-    program.factor_sums();
-    program.group_coefficients();
+    // Each round can expose more to the next (grouping makes new scaled sums); two suffice.
+    for _ in 0..2 {
+        program.factor_sums();
+        program.group_coefficients();
+        program.splice();
+    }
     program.extract_pairs();
     program.lower(arena)
 }
@@ -273,6 +277,57 @@ impl Program {
             }
             if changed {
                 self.defs[s] = self.nary(Op::Sum, f64::from_bits(constant), kept);
+            }
+        }
+        self.rebuild_index();
+    }
+
+    /// Merges into each sum (product) the sums (products) that only it uses, which the first
+    /// two rewrites leave behind (`0.2·(2·(a − b)) → 0.4·(a − b)`); before pair extraction,
+    /// which nests them on purpose.
+    fn splice(&mut self) {
+        let mut uses = self.uses();
+        for d in 0..self.defs.len() {
+            if uses[d] == 0 {
+                continue;
+            }
+            let Def::Nary { op, constant, operands } = self.defs[d].clone() else { continue };
+            let mut constant = f64::from_bits(constant);
+            let mut merged = Vec::with_capacity(operands.len());
+            let mut pending = operands;
+            let mut changed = false;
+            while let Some(o) = pending.pop() {
+                match &self.defs[o] {
+                    // A neutral node of one operand is that operand.
+                    Def::Nary { op: inner, constant: c, operands: inner_operands }
+                        if inner_operands.len() == 1 && f64::from_bits(*c) == inner.neutral() =>
+                    {
+                        // The use moves from the alias to its operand.
+                        if uses[o] == 1 {
+                            uses[o] = 0;
+                        } else {
+                            uses[o] -= 1;
+                            uses[inner_operands[0]] += 1;
+                        }
+                        pending.push(inner_operands[0]);
+                        changed = true;
+                    }
+                    Def::Nary { op: inner, constant: c, operands: inner_operands }
+                        if *inner == op && uses[o] == 1 =>
+                    {
+                        constant = match op {
+                            Op::Sum => constant + f64::from_bits(*c),
+                            Op::Product => constant * f64::from_bits(*c),
+                        };
+                        pending.extend_from_slice(inner_operands);
+                        uses[o] = 0;
+                        changed = true;
+                    }
+                    _ => merged.push(o),
+                }
+            }
+            if changed {
+                self.defs[d] = self.nary(op, constant, merged);
             }
         }
         self.rebuild_index();

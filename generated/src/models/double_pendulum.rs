@@ -4,8 +4,8 @@
 
  Emitted operations:
  - `mass_matrix`: 5 ops (2 add, 2 mul, 0 div, 0 powi, 1 trig, 0 sqrt), 4 statements
- - `forces`: 30 ops (10 add, 17 mul, 0 div, 1 powi, 2 trig, 0 sqrt), 6 statements
- - `dynamics`: 34 ops (12 add, 19 mul, 0 div, 1 powi, 2 trig, 0 sqrt), 9 statements
+ - `forces`: 29 ops (10 add, 16 mul, 0 div, 1 powi, 2 trig, 0 sqrt), 6 statements
+ - `dynamics`: 33 ops (12 add, 18 mul, 0 div, 1 powi, 2 trig, 0 sqrt), 9 statements
  - `energy`: 30 ops (9 add, 18 mul, 0 div, 1 powi, 2 trig, 0 sqrt), 5 statements
 */
 #![allow(clippy::all, unused_variables)]
@@ -40,12 +40,11 @@ impl crate::Multibody<DOF> for Simulator {
         let x43 = -9.81 * (s0 * c1) + s1 * x26;
         f[0] = tau[0]
             - (4.463550000000001 * s0 - 0.2 * x43
-                - 0.7
-                    * (0.8
-                        * (c1 * x43
-                            - s1
-                                * (c1 * x26 - 0.25 * (u[0] + u[1]).powi(2)
-                                    + 9.81 * (s0 * s1)))));
+                - 0.5599999999999999
+                    * (c1 * x43
+                        - s1
+                            * (c1 * x26 - 0.25 * (u[0] + u[1]).powi(2)
+                                + 9.81 * (s0 * s1))));
         f[1] = tau[1] + 0.2 * x43;
     }
     fn dynamics(
@@ -65,12 +64,11 @@ impl crate::Multibody<DOF> for Simulator {
         m[1][1] = 0.06666666666666667;
         f[0] = tau[0]
             - (4.463550000000001 * s0 - 0.2 * x43
-                - 0.7
-                    * (0.8
-                        * (c1 * x43
-                            - s1
-                                * (c1 * x26 - 0.25 * (u[0] + u[1]).powi(2)
-                                    + 9.81 * (s0 * s1)))));
+                - 0.5599999999999999
+                    * (c1 * x43
+                        - s1
+                            * (c1 * x26 - 0.25 * (u[0] + u[1]).powi(2)
+                                + 9.81 * (s0 * s1))));
         f[1] = tau[1] + 0.2 * x43;
         m[0][1] = m[1][0];
     }
