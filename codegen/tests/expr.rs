@@ -137,3 +137,29 @@ fn emission_shares_sin_cos_and_counts_operations() {
     assert_eq!(ops.trig, 2, "sin(xy) and cos(x) are different arguments: {text}");
     assert!(ops.total() > 5 && ops.total() < 30, "{ops}");
 }
+
+#[test]
+fn inline_products_fuse_with_their_sum() {
+    let mut a = Arena::new();
+    let (_, x) = a.symbol("x");
+    let (_, y) = a.symbol("y");
+    let (_, z) = a.symbol("z");
+    let (_, w) = a.symbol("w");
+    // 2.5·x·y − z·w + x: two fused multiply-adds (one with a negated factor) on top of x,
+    // and the one multiplication by 2.5.
+    let k = a.constant(2.5);
+    let p = a.mul(&[k, x, y]);
+    let zw = a.mul(&[z, w]);
+    let q = a.neg(zw);
+    let f = a.add(&[p, q, x]);
+    let names = ["x", "y", "z", "w"];
+    let inputs = |s: codegen::expr::Symbol| {
+        let n = proc_macro2::Ident::new(names[s.0 as usize], proc_macro2::Span::call_site());
+        quote!(#n)
+    };
+    let (body, ops) = straight_line(&a, &inputs, &[Output { target: quote!(out), value: f }]);
+    let text = body.to_string().replace(' ', "");
+    assert_eq!((ops.add, ops.mul, ops.fma), (0, 1, 2), "{text}");
+    assert!(text.contains("fma_sum!("), "{text}");
+    assert!(text.contains("-z") || text.contains("-w"), "{text}");
+}

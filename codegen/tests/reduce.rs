@@ -14,6 +14,11 @@ fn ops(arena: &Arena, roots: &[Id]) -> OpCount {
     straight_line(arena, &|_| quote!(x), &outputs).1
 }
 
+/// Multiplications and additions performed, fused into one instruction or not.
+fn mul_add(ops: OpCount) -> (usize, usize) {
+    (ops.mul + ops.fma, ops.add + ops.fma)
+}
+
 fn relative_difference(a: f64, b: f64) -> f64 {
     (a - b).abs() / a.abs().max(b.abs()).max(1e-300)
 }
@@ -31,8 +36,8 @@ fn equal_coefficients_are_multiplied_once() {
     let before = ops(&a, &[sum]);
     let reduced = reduce(&mut a, &[sum]);
     let after = ops(&a, &reduced);
-    assert_eq!((before.mul, after.mul), (3, 1));
-    assert_eq!(before.add, after.add);
+    assert_eq!((mul_add(before).0, mul_add(after).0), (3, 1));
+    assert_eq!(mul_add(before).1, mul_add(after).1);
     let ev = Evaluator::new(&a, &[1.5, -0.25, 4.0, 7.0]);
     assert_eq!(ev.value(sum), 2.5 * (1.5 - 0.25 - 4.0) + 7.0);
     assert!(relative_difference(ev.value(sum), ev.value(reduced[0])) < 1e-15);
@@ -60,10 +65,10 @@ fn shared_operand_pairs_are_computed_once() {
     let products: Vec<Id> = (2..4).map(|k| a.mul(&[s[0], s[1], s[k]])).collect();
     let roots: Vec<Id> = sums.iter().chain(&products).copied().collect();
     let before = ops(&a, &roots);
-    assert_eq!((before.add, before.mul), (6, 4));
+    assert_eq!(mul_add(before), (4, 6));
     let reduced = reduce(&mut a, &roots);
     let after = ops(&a, &reduced);
-    assert_eq!((after.add, after.mul), (4, 3));
+    assert_eq!(mul_add(after), (3, 4));
     let values = [0.3, -1.7, 2.9, 0.011, 5.0];
     let ev = Evaluator::new(&a, &values);
     for (&r, &n) in roots.iter().zip(&reduced) {

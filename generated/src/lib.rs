@@ -7,6 +7,29 @@
 
 #![warn(missing_docs)]
 
+/// `fma_sum!(acc; a₁, b₁; a₂, b₂; …)` is acc + a₁b₁ + a₂b₂ + … in that order, for the emitted
+/// code: one fused multiply-add (and one rounding) per product where the target has FMA, a
+/// multiplication and an addition otherwise, since the software `mul_add` that would stand in
+/// for the instruction is far slower than both. A macro, so that the thousands of sums stay
+/// plain arithmetic for the compiler.
+#[cfg(target_feature = "fma")]
+macro_rules! fma_sum {
+    ($acc:expr; $($a:expr, $b:expr);+) => {{
+        let sum = $acc;
+        $(let sum = f64::mul_add($a, $b, sum);)+
+        sum
+    }};
+}
+
+#[cfg(not(target_feature = "fma"))]
+macro_rules! fma_sum {
+    ($acc:expr; $($a:expr, $b:expr);+) => {{
+        let sum = $acc;
+        $(let sum = $a * $b + sum;)+
+        sum
+    }};
+}
+
 pub mod models;
 
 /// Equations of motion M(q) q̈ = f(q, q̇, τ) of a model with `N` generalized coordinates.

@@ -9,7 +9,12 @@
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::time::Instant;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+use codegen::emit::EmittedModel;
+use targets::Target;
 
 mod targets;
 
@@ -69,10 +74,9 @@ fn run(root: &Path, args: &[String]) -> Result<ExitCode, String> {
 fn generate(root: &Path, check: bool) -> Result<Vec<String>, String> {
     let started = Instant::now();
     let mut files = Vec::new();
-    for target in targets::all() {
-        let t0 = Instant::now();
-        let emitted = targets::emit(root, &target).map_err(|e| e.to_string())?;
-        let elapsed = t0.elapsed();
+    let all = targets::all();
+    for (target, result) in all.iter().zip(emit_all(root, &all)) {
+        let (emitted, elapsed) = result?;
         println!(
             "{} ({}): derived and emitted in {:.3} s",
             target.module,
@@ -107,6 +111,44 @@ fn generate(root: &Path, check: bool) -> Result<Vec<String>, String> {
     }
     println!("total {:.3} s", started.elapsed().as_secs_f64());
     Ok(stale)
+}
+
+/// One target's emitted module and how long its derivation and emission took, or why it
+/// failed.
+type Emission = Result<(EmittedModel, Duration), String>;
+
+/// Emits every target, the derivations spread over the machine's cores (each thread with
+/// room for the symbolic work's deep recursion); the results come back in target order, so
+/// the output does not depend on the thread count.
+fn emit_all(root: &Path, all: &[Target]) -> Vec<Emission> {
+    let next = AtomicUsize::new(0);
+    let slots: Vec<Mutex<Option<Emission>>> = all.iter().map(|_| Mutex::new(None)).collect();
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(all.len());
+    std::thread::scope(|scope| {
+        for _ in 0..threads {
+            std::thread::Builder::new()
+                .stack_size(1 << 30)
+                .spawn_scoped(scope, || {
+                    loop {
+                        let i = next.fetch_add(1, Ordering::Relaxed);
+                        let Some(target) = all.get(i) else { break };
+                        let t0 = Instant::now();
+                        let result = targets::emit(root, target).map_err(|e| e.to_string());
+                        *slots[i].lock().expect("no generator thread panics holding a slot") =
+                            Some(result.map(|e| (e, t0.elapsed())));
+                    }
+                })
+                .expect("spawn a generator thread");
+        }
+    });
+    slots
+        .into_iter()
+        .map(|slot| {
+            slot.into_inner()
+                .expect("no generator thread panics holding a slot")
+                .expect("every target was emitted")
+        })
+        .collect()
 }
 
 fn check_file(path: &Path) -> Result<ExitCode, String> {

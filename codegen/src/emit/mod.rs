@@ -151,30 +151,37 @@ fn render(arena: &Arena, node: &Node, r: &HashMap<Id, Rendered>, ops: &mut OpCou
     match node {
         Node::Const(_) | Node::Sym(_) => unreachable!("leaves are rendered by the caller"),
         Node::Add(terms) => {
-            ops.add += terms.len() - 1;
-            let mut tokens = TokenStream::new();
-            for (i, &t) in terms.iter().enumerate() {
-                match negated_term(arena, t, r) {
-                    Some(positive) if i > 0 => {
-                        let p = positive.at(Prec::Product);
-                        tokens.extend(quote!(- #p));
-                    }
-                    _ => {
-                        let p = if i == 0 { r[&t].at(Prec::Sum) } else { r[&t].at(Prec::Product) };
-                        if i > 0 {
-                            tokens.extend(quote!(+));
-                        }
-                        tokens.extend(p);
-                    }
-                }
+            // Inline products fuse with the running sum: rest + a·b + c·d → fma_sum(rest,
+            // [(a, b), (c, d)]), one fused multiply-add per product, in order.
+            let (fused, plain): (Vec<Id>, Vec<Id>) =
+                terms.iter().partition(|&&t| fusable(arena, t, r));
+            let (first, fused) = match plain.is_empty() {
+                true => (vec![fused[0]], &fused[1..]),
+                false => (plain, &fused[..]),
+            };
+            let sum = plain_sum(arena, &first, r, ops);
+            let pairs: Vec<TokenStream> = fused
+                .iter()
+                .map(|&t| {
+                    let Node::Mul(factors) = arena.node(t) else {
+                        unreachable!("fusable is a product")
+                    };
+                    // The product's multiplications were counted when it was rendered; the
+                    // fused one replaces its last multiplication and the addition.
+                    ops.mul -= 1;
+                    ops.fma += 1;
+                    let (a, b) = fma_operands(arena, factors, r);
+                    quote!(#a, #b)
+                })
+                .collect();
+            let acc = sum.tokens.clone();
+            match pairs.as_slice() {
+                [] => sum,
+                _ => Rendered::atom(quote!(fma_sum!(#acc; #(#pairs);*))),
             }
-            Rendered { tokens, prec: Prec::Sum }
         }
         Node::Mul(factors) => {
-            let (coefficient, rest) = match arena.as_const(factors[0]) {
-                Some(c) => (c, &factors[1..]),
-                None => (1.0, &factors[..]),
-            };
+            let (coefficient, rest) = coefficient_and_factors(arena, factors);
             let product = product(arena, rest, r, ops);
             if coefficient == 1.0 {
                 product
@@ -205,6 +212,83 @@ fn render(arena: &Arena, node: &Node, r: &HashMap<Id, Rendered>, ops: &mut OpCou
             Rendered::atom(quote!(#a.sqrt()))
         }
     }
+}
+
+/// A product's numeric coefficient (1 if none) and its other factors.
+fn coefficient_and_factors<'a>(arena: &Arena, factors: &'a [Id]) -> (f64, &'a [Id]) {
+    match arena.as_const(factors[0]) {
+        Some(c) => (c, &factors[1..]),
+        None => (1.0, factors),
+    }
+}
+
+/// A sum rendered with `+` and `−`.
+fn plain_sum(
+    arena: &Arena,
+    terms: &[Id],
+    r: &HashMap<Id, Rendered>,
+    ops: &mut OpCount,
+) -> Rendered {
+    if terms.len() == 1 {
+        return r[&terms[0]].clone();
+    }
+    ops.add += terms.len() - 1;
+    let mut tokens = TokenStream::new();
+    for (i, &t) in terms.iter().enumerate() {
+        match negated_term(arena, t, r) {
+            Some(positive) if i > 0 => {
+                let p = positive.at(Prec::Product);
+                tokens.extend(quote!(- #p));
+            }
+            _ => {
+                let p = if i == 0 { r[&t].at(Prec::Sum) } else { r[&t].at(Prec::Product) };
+                if i > 0 {
+                    tokens.extend(quote!(+));
+                }
+                tokens.extend(p);
+            }
+        }
+    }
+    Rendered { tokens, prec: Prec::Sum }
+}
+
+/// Whether a term of a sum is an inline product with at least one multiplication and no
+/// division: one that [`fma_operands`] can split.
+fn fusable(arena: &Arena, t: Id, r: &HashMap<Id, Rendered>) -> bool {
+    if r[&t].prec == Prec::Atom {
+        return false;
+    }
+    let Node::Mul(factors) = arena.node(t) else { return false };
+    let (coefficient, rest) = coefficient_and_factors(arena, factors);
+    let divides = rest.iter().any(|f| matches!(arena.node(*f), Node::Pow(_, k) if *k < 0));
+    !divides && (rest.len() >= 2 || (rest.len() == 1 && coefficient.abs() != 1.0))
+}
+
+/// A product c·f₁⋯fₖ as the two operands (c·f₁⋯fₖ₋₁, fₖ) of a fused multiply-add.
+fn fma_operands(
+    arena: &Arena,
+    factors: &[Id],
+    r: &HashMap<Id, Rendered>,
+) -> (TokenStream, TokenStream) {
+    let (coefficient, rest) = coefficient_and_factors(arena, factors);
+    let (last, head) = rest.split_last().expect("a fusable product has a factor");
+    let b = r[last].at(Prec::Sum);
+    let a = if head.is_empty() {
+        literal(coefficient)
+    } else {
+        let p = product(arena, head, r, &mut OpCount::default());
+        if coefficient == 1.0 {
+            p
+        } else if coefficient == -1.0 {
+            let p = p.at(Prec::Unary);
+            Rendered { tokens: quote!(-#p), prec: Prec::Unary }
+        } else {
+            let c = literal(coefficient).tokens;
+            let p = p.at(Prec::Unary);
+            Rendered { tokens: quote!(#c * #p), prec: Prec::Product }
+        }
+    };
+    (a.at(Prec::Sum), b)
 }
 
 /// For a term `−c·rest` (c > 0), the rendering of `c·rest`.

@@ -8,6 +8,8 @@ pub struct OpCount {
     pub add: usize,
     /// Multiplications.
     pub mul: usize,
+    /// Fused multiply-adds (`crate::fma_sum`: one instruction each where the target has FMA).
+    pub fma: usize,
     /// Divisions.
     pub div: usize,
     /// `powi` calls.
@@ -23,7 +25,7 @@ pub struct OpCount {
 impl OpCount {
     /// All arithmetic operations.
     pub fn total(&self) -> usize {
-        self.add + self.mul + self.div + self.powi + self.trig + self.sqrt
+        self.add + self.mul + self.fma + self.div + self.powi + self.trig + self.sqrt
     }
 }
 
@@ -31,6 +33,7 @@ impl AddAssign for OpCount {
     fn add_assign(&mut self, o: Self) {
         self.add += o.add;
         self.mul += o.mul;
+        self.fma += o.fma;
         self.div += o.div;
         self.powi += o.powi;
         self.trig += o.trig;
@@ -43,10 +46,11 @@ impl fmt::Display for OpCount {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "{} ops ({} add, {} mul, {} div, {} powi, {} trig, {} sqrt), {} statements",
+            "{} ops ({} add, {} mul, {} fma, {} div, {} powi, {} trig, {} sqrt), {} statements",
             self.total(),
             self.add,
             self.mul,
+            self.fma,
             self.div,
             self.powi,
             self.trig,

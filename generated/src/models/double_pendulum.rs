@@ -3,10 +3,10 @@
  Planar compound double pendulum (closed-form reference): 2 degrees of freedom.
 
  Emitted operations:
- - `mass_matrix`: 5 ops (2 add, 2 mul, 0 div, 0 powi, 1 trig, 0 sqrt), 4 statements
- - `forces`: 29 ops (10 add, 16 mul, 0 div, 1 powi, 2 trig, 0 sqrt), 6 statements
- - `dynamics`: 33 ops (12 add, 18 mul, 0 div, 1 powi, 2 trig, 0 sqrt), 9 statements
- - `energy`: 30 ops (9 add, 18 mul, 0 div, 1 powi, 2 trig, 0 sqrt), 5 statements
+ - `mass_matrix`: 3 ops (0 add, 0 mul, 2 fma, 0 div, 0 powi, 1 trig, 0 sqrt), 4 statements
+ - `forces`: 21 ops (2 add, 8 mul, 8 fma, 0 div, 1 powi, 2 trig, 0 sqrt), 6 statements
+ - `dynamics`: 23 ops (2 add, 8 mul, 10 fma, 0 div, 1 powi, 2 trig, 0 sqrt), 9 statements
+ - `energy`: 22 ops (1 add, 11 mul, 8 fma, 0 div, 0 powi, 2 trig, 0 sqrt), 5 statements
 */
 #![allow(clippy::all, unused_variables)]
 /// Number of generalized coordinates.
@@ -22,8 +22,8 @@ impl crate::Multibody<DOF> for Simulator {
     }
     fn mass_matrix(&self, q: &[f64; DOF], m: &mut [[f64; DOF]; DOF]) {
         let x17 = q[1].cos();
-        m[0][0] = 0.6709999999999999 + 0.27999999999999997 * x17;
-        m[1][0] = 0.06666666666666667 + 0.13999999999999999 * x17;
+        m[0][0] = fma_sum!(0.6709999999999999; 0.27999999999999997, x17);
+        m[1][0] = fma_sum!(0.06666666666666667; 0.13999999999999999, x17);
         m[1][1] = 0.06666666666666667;
         m[0][1] = m[1][0];
     }
@@ -36,16 +36,15 @@ impl crate::Multibody<DOF> for Simulator {
     ) {
         let (s0, c0) = q[0].sin_cos();
         let (s1, c1) = q[1].sin_cos();
-        let x26 = -9.81 * c0 - 0.7 * (u[0] * u[0]);
-        let x43 = -9.81 * (s0 * c1) + s1 * x26;
+        let x26 = fma_sum!(- 9.81 * c0; - 0.7, u[0] * u[0]);
+        let x43 = fma_sum!(- 9.81 * (s0 * c1); s1, x26);
         f[0] = tau[0]
-            - (4.463550000000001 * s0 - 0.2 * x43
-                - 0.5599999999999999
-                    * (c1 * x43
-                        - s1
-                            * (c1 * x26 - 0.25 * (u[0] + u[1]).powi(2)
-                                + 9.81 * (s0 * s1))));
-        f[1] = tau[1] + 0.2 * x43;
+            - fma_sum!(
+                4.463550000000001 * s0; - 0.2, x43; - 0.5599999999999999, fma_sum!(- (s1
+                * fma_sum!(c1 * x26; - 0.25, (u[0] + u[1]).powi(2); 9.81, s0 * s1)); c1,
+                x43)
+            );
+        f[1] = fma_sum!(tau[1]; 0.2, x43);
     }
     fn dynamics(
         &self,
@@ -57,19 +56,18 @@ impl crate::Multibody<DOF> for Simulator {
     ) {
         let (s0, c0) = q[0].sin_cos();
         let (s1, c1) = q[1].sin_cos();
-        let x26 = -9.81 * c0 - 0.7 * (u[0] * u[0]);
-        let x43 = -9.81 * (s0 * c1) + s1 * x26;
-        m[0][0] = 0.6709999999999999 + 0.27999999999999997 * c1;
-        m[1][0] = 0.06666666666666667 + 0.13999999999999999 * c1;
+        let x26 = fma_sum!(- 9.81 * c0; - 0.7, u[0] * u[0]);
+        let x43 = fma_sum!(- 9.81 * (s0 * c1); s1, x26);
+        m[0][0] = fma_sum!(0.6709999999999999; 0.27999999999999997, c1);
+        m[1][0] = fma_sum!(0.06666666666666667; 0.13999999999999999, c1);
         m[1][1] = 0.06666666666666667;
         f[0] = tau[0]
-            - (4.463550000000001 * s0 - 0.2 * x43
-                - 0.5599999999999999
-                    * (c1 * x43
-                        - s1
-                            * (c1 * x26 - 0.25 * (u[0] + u[1]).powi(2)
-                                + 9.81 * (s0 * s1))));
-        f[1] = tau[1] + 0.2 * x43;
+            - fma_sum!(
+                4.463550000000001 * s0; - 0.2, x43; - 0.5599999999999999, fma_sum!(- (s1
+                * fma_sum!(c1 * x26; - 0.25, (u[0] + u[1]).powi(2); 9.81, s0 * s1)); c1,
+                x43)
+            );
+        f[1] = fma_sum!(tau[1]; 0.2, x43);
         m[0][1] = m[1][0];
     }
     fn energy(&self, q: &[f64; DOF], u: &[f64; DOF]) -> f64 {
@@ -78,13 +76,13 @@ impl crate::Multibody<DOF> for Simulator {
         let (s1, c1) = q[1].sin_cos();
         let x24 = u[0] * u[0];
         let x27 = u[0] + u[1];
-        e = 0.10616666666666665 * x24 - 4.463550000000001 * c0
-            + 0.5
-                * (0.8
-                    * ((-0.7 * (u[0] * c1) - 0.25 * x27).powi(2)
-                        + 0.48999999999999994 * (x24 * (s1 * s1)))
-                    + 0.016666666666666666 * (x27 * x27))
-            + 7.848000000000001 * (-0.7 * c0 + 0.25 * (s0 * s1 - c0 * c1));
+        e = fma_sum!(
+            0.10616666666666665 * x24; - 4.463550000000001, c0; 0.5, fma_sum!(0.8 *
+            fma_sum!(fma_sum!(- 0.7 * (u[0] * c1); - 0.25, x27) * fma_sum!(- 0.7 * (u[0]
+            * c1); - 0.25, x27); 0.48999999999999994 * x24, s1 * s1);
+            0.016666666666666666, x27 * x27); 7.848000000000001, fma_sum!(- 0.7 * c0;
+            0.25, fma_sum!(s0 * s1; - c0, c1))
+        );
         e
     }
 }
