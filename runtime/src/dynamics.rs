@@ -2,9 +2,8 @@
 //! factored numerically by Cholesky at every evaluation (never inverted symbolically).
 
 use generated::Multibody;
-use nalgebra::{SMatrix, SVector};
 
-use crate::integrate::{Linearization, Lu};
+use crate::integrate::{Cholesky, Linearization, Lu};
 
 /// Why accelerations could not be computed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -67,7 +66,7 @@ impl<S> StateSpace<S> {
         let mut m = [[0.0; N]; N];
         let mut f = [0.0; N];
         self.model.dynamics(q, u, tau, &mut m, &mut f);
-        if !(m.iter().flatten().chain(&f).all(|x| x.is_finite())) {
+        if !(all_finite(&m) && all_finite(std::slice::from_ref(&f))) {
             return Err(DynamicsError::NotFinite { q: q.to_vec(), u: u.to_vec() });
         }
         for &(d, a) in driven {
@@ -81,12 +80,10 @@ impl<S> StateSpace<S> {
             m[d][d] = 1.0;
             f[d] = a;
         }
-        let m = SMatrix::<f64, N, N>::from_fn(|r, c| m[r][c]);
-        let chol = m
-            .cholesky()
-            .ok_or_else(|| DynamicsError::MassMatrixNotPositiveDefinite { q: q.to_vec() })?;
-        let qdd = chol.solve(&SVector::<f64, N>::from_column_slice(&f));
-        Ok(std::array::from_fn(|i| qdd[i]))
+        Cholesky::new(m)
+            .ok_or_else(|| DynamicsError::MassMatrixNotPositiveDefinite { q: q.to_vec() })?
+            .solve(&mut f);
+        Ok(f)
     }
 
     /// ẏ for the state y = (q, q̇) split in its two halves.
@@ -182,7 +179,7 @@ impl<S: Multibody<N>, const N: usize, const M: usize> Linearization<M>
     fn update(&mut self, _t: f64, y: &[f64; M]) -> Result<(), DynamicsError> {
         let q: [f64; N] = std::array::from_fn(|i| y[i]);
         self.model.mass_matrix(&q, &mut self.mass);
-        if self.mass.iter().flatten().all(|x| x.is_finite()) {
+        if all_finite(&self.mass) {
             Ok(())
         } else {
             Err(DynamicsError::NotFinite { q: q.to_vec(), u: y[N..].to_vec() })
@@ -212,4 +209,17 @@ impl<S: Multibody<N>, const N: usize, const M: usize> Linearization<M>
         }
         x[N..].copy_from_slice(&v);
     }
+}
+
+/// Whether no entry is NaN or infinite. x · 0 is NaN exactly for those, so summing it down each
+/// column decides with N independent, branch-free chains, several times cheaper on the hot path
+/// than testing the entries one by one.
+fn all_finite<const N: usize>(rows: &[[f64; N]]) -> bool {
+    let mut sums = [0.0; N];
+    for row in rows {
+        for (sum, x) in sums.iter_mut().zip(row) {
+            *sum += x * 0.0;
+        }
+    }
+    !sums.iter().any(|s| s.is_nan())
 }

@@ -28,6 +28,7 @@
 //! leave the right-hand side's domain); if that does not help before the step size underflows,
 //! the error names the point where the values went non-finite.
 
+mod cholesky;
 mod control;
 mod dense;
 mod dopri5;
@@ -41,6 +42,7 @@ use std::ops::ControlFlow;
 
 use thiserror::Error;
 
+pub use cholesky::Cholesky;
 use control::{Position, Tolerances};
 use dense::Dense;
 use dopri5::Dopri5;
