@@ -155,10 +155,9 @@ fn render(arena: &Arena, node: &Node, r: &HashMap<Id, Rendered>, ops: &mut OpCou
             // [(a, b), (c, d)]), one fused multiply-add per product, in order.
             let (fused, plain): (Vec<Id>, Vec<Id>) =
                 terms.iter().partition(|&&t| fusable(arena, t, r));
-            let (first, fused) = match plain.is_empty() {
-                true => (vec![fused[0]], &fused[1..]),
-                false => (plain, &fused[..]),
-            };
+            // With no plain term, the first product starts the sum unfused.
+            let (first, fused) =
+                if plain.is_empty() { (vec![fused[0]], &fused[1..]) } else { (plain, &fused[..]) };
             let sum = plain_sum(arena, &first, r, ops);
             let pairs: Vec<TokenStream> = fused
                 .iter()

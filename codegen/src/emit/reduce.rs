@@ -58,7 +58,7 @@ impl Op {
 /// One expression of the program; operands index [`Program::defs`].
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
 enum Def {
-    /// A constant or symbol, or a unary node with its operand already lifted: kept as is.
+    /// A constant or a symbol: kept as it is.
     Leaf(Id),
     /// sin, cos, √ or an integer power of another definition.
     Unary(Unary, usize),
