@@ -11,14 +11,17 @@
 //!    factor first and recursively (a multivariate Horner scheme);
 //! 2. **coefficient grouping**: in a sum, the terms with the same coefficient magnitude that
 //!    nothing else uses are added first and multiplied once (`k·x − k·y → k·(x − y)`);
+//!    after both, the single-use sums and products they leave inside others are spliced
+//!    back into them (`0.2·(2·(a − b)) → 0.4·(a − b)`);
 //! 3. **pair extraction**: the pair of operands that most sums (or most products, constants
 //!    aside) have in common becomes a node of its own, again and again while some pair is
 //!    shared by at least two. Each extraction of a pair shared by n nodes saves n − 1
 //!    operations; the greedy order breaks ties by the pair itself, so the result is
 //!    deterministic.
 //!
-//! All three only reassociate and distribute, so the values change by rounding only. The rebuilt nodes are appended to the arena as they are (no
-//! re-simplification, which would flatten them back), children before parents.
+//! All three only reassociate and distribute, so the values change by rounding only. The
+//! rebuilt nodes are appended to the arena as they are (no re-simplification, which would
+//! flatten them back), children before parents.
 
 use crate::expr::{Arena, Id, Node};
 use std::cmp::Reverse;
