@@ -50,10 +50,10 @@ fn a_coefficient_shared_elsewhere_is_left_in_place() {
     let (_, y) = a.symbol("y");
     let (kx, ky) = (a.scale(2.5, x), a.scale(2.5, y));
     let sum = a.add(&[kx, ky]);
-    // 2.5x is an output of its own too: grouping would not save its multiplication.
-    let before = ops(&a, &[sum, kx]);
+    // 2.5x is an output of its own too: grouping would not save its multiplication, so
+    // both expressions come back as they were.
     let reduced = reduce(&mut a, &[sum, kx]);
-    assert!(ops(&a, &reduced).total() <= before.total());
+    assert_eq!(reduced, vec![sum, kx]);
 }
 
 #[test]

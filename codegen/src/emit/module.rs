@@ -2,7 +2,8 @@
 
 use super::{OpCount, Output, reduce::reduce, straight_line};
 use crate::expr::{Arena, Id, Symbol};
-use crate::mechanics::Equations;
+use crate::mechanics::vector::V3;
+use crate::mechanics::{ClubheadExprs, Equations};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 use std::collections::HashMap;
@@ -99,15 +100,7 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
         None => TokenStream::new(),
         Some(c) => {
             let mut outputs = Vec::new();
-            let vectors = [
-                ("com", c.com),
-                ("com_velocity", c.com_velocity),
-                ("angular_velocity", c.angular_velocity),
-                ("face_centre", c.face_centre),
-                ("face_centre_velocity", c.face_centre_velocity),
-                ("face_normal", c.face_normal),
-            ];
-            for (field, v) in vectors {
+            for (field, v) in clubhead_vectors(c) {
                 let field = format_ident!("{}", field);
                 for (d, &value_id) in v.iter().enumerate() {
                     let d = idx(d);
@@ -206,21 +199,26 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
     Ok(EmittedModel { source: prettyplease::unparse(&file), functions })
 }
 
+/// The clubhead's vector outputs, by their `ClubheadState` field names.
+fn clubhead_vectors(c: &ClubheadExprs) -> [(&'static str, V3); 6] {
+    [
+        ("com", c.com),
+        ("com_velocity", c.com_velocity),
+        ("angular_velocity", c.angular_velocity),
+        ("face_centre", c.face_centre),
+        ("face_centre_velocity", c.face_centre_velocity),
+        ("face_normal", c.face_normal),
+    ]
+}
+
 /// A copy of the arena with every output's expression rebuilt by [`reduce`], and the map
 /// from each output's expression to its reduced one.
 fn reduced(eq: &Equations) -> (Arena, HashMap<Id, Id>) {
     let mut roots: Vec<Id> = eq.mass_matrix.iter().flatten().chain(&eq.forces).copied().collect();
     roots.push(eq.energy);
     if let Some(c) = &eq.clubhead {
-        let vectors = [
-            c.com,
-            c.com_velocity,
-            c.angular_velocity,
-            c.face_centre,
-            c.face_centre_velocity,
-            c.face_normal,
-        ];
-        roots.extend(vectors.iter().flatten().chain(c.orientation.iter().flatten()));
+        roots.extend(clubhead_vectors(c).iter().flat_map(|(_, v)| v));
+        roots.extend(c.orientation.iter().flatten());
     }
     roots.extend(eq.tip_deflection);
     let mut arena = eq.arena.clone();
