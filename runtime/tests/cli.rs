@@ -365,3 +365,106 @@ fn design_name_of_the_report() {
     let dir = Scratch::new("design_name_of_the_report");
     fails(&dir, &["design", "--name", "design"], 2, &["--name", "design.json"]);
 }
+
+#[test]
+fn search_settings_out_of_range() {
+    let dir = Scratch::new("search_settings_out_of_range");
+    for (flag, value) in [("--tol-x-s", "0"), ("--tol-fun", "-1e-4"), ("--tol-fun", "inf")] {
+        let args = ["optimize", "--shaft", "rigid", flag, value];
+        fails(&dir, &args, 2, &[flag, "positive and finite"]);
+    }
+    fails(
+        &dir,
+        &["optimize", "--shaft", "rigid", "--restarts", "two"],
+        2,
+        &["'two'", "--restarts"],
+    );
+    let out = dir.0.join("out");
+    fails(
+        &dir,
+        &["compare", "--shaft", "rigid", "--tol-x-s", "nan", "--out", arg(&out)],
+        2,
+        &["--tol-x-s"],
+    );
+    assert!(!out.exists(), "the output directory was created for a command that was refused");
+}
+
+#[test]
+fn search_settings_reach_the_optimiser() {
+    // The rigid club's optimisation from the default start, as the library runs it with the
+    // same settings: the command reports the library's best timings, value and counts.
+    use runtime::optimize::NelderMeadOptions;
+    use runtime::study::{DEFAULT_START, Job, Shaft, run_shaft};
+    let dir = Scratch::new("search_settings_reach_the_optimiser");
+    let options =
+        NelderMeadOptions { tol_x: 1e-3, tol_fun: 1e-3, max_restarts: 1, ..Default::default() };
+    let model = {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models/golfer.json");
+        model_spec::load_model(&path).expect("the golfer model loads")
+    };
+    let goal = runtime::objective::Goal::Clubhead;
+    let job = Job::Optimise { start: DEFAULT_START.to_vec(), options, goal };
+    let want = run_shaft(Shaft::Rigid, &model, &job, None, &mut |_| {}).expect("optimises");
+    let summary = want.optimisation.expect("an optimisation");
+
+    let args = ["--restarts", "1", "--tol-x-s", "1e-3", "--tol-fun", "1e-3"];
+    let output = Command::new(env!("CARGO_BIN_EXE_swingsim"))
+        .args(["optimize", "--shaft", "rigid", "--json"])
+        .args(args)
+        .current_dir(&dir.0)
+        .output()
+        .expect("run swingsim");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let got: Value = serde_json::from_slice(&output.stdout).expect("one JSON object");
+    assert_eq!(got["objective_evaluations"], summary.evaluations);
+    assert_eq!(got["restarts"], summary.restarts);
+    assert_eq!(got["objective"], want.objective.value);
+    let timings: Vec<f64> = serde_json::from_value(got["timings"].clone()).expect("timings");
+    assert_eq!(timings, want.timings);
+
+    // Looser than the defaults, and at most one restart: fewer swings than the default search.
+    let default =
+        Job::Optimise { start: DEFAULT_START.to_vec(), options: Default::default(), goal };
+    let full = run_shaft(Shaft::Rigid, &model, &default, None, &mut |_| {}).expect("optimises");
+    let full = full.optimisation.expect("an optimisation");
+    assert!(summary.restarts <= 1 && full.restarts > 1, "{summary:?} vs {full:?}");
+    assert!(summary.evaluations < full.evaluations, "{summary:?} vs {full:?}");
+}
+
+#[test]
+fn saved_timings_fly_the_same_swing_to_the_bit() {
+    // JSON numbers are printed shortest-exact and parsed correctly rounded (serde_json's
+    // `float_roundtrip`; its default parser can be a unit in the last place off, which
+    // `search_settings_reach_the_optimiser` caught), so the optimised timings survive the file:
+    // `simulate` flies exactly the timings `optimize` found. They are compared as printed, so
+    // that the check does not depend on how this test parses numbers.
+    let dir = Scratch::new("saved_timings_fly_the_same_swing_to_the_bit");
+    let saved = dir.0.join("best.json");
+    let swingsim = |args: &[&str]| -> (String, Value) {
+        let output = Command::new(env!("CARGO_BIN_EXE_swingsim"))
+            .args(args)
+            .current_dir(&dir.0)
+            .output()
+            .expect("run swingsim");
+        assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+        let text = String::from_utf8(output.stdout).expect("UTF-8");
+        let value = serde_json::from_str(&text).expect("one JSON object");
+        (text, value)
+    };
+    let printed_timings = |text: &str| -> String {
+        let start = text.find("\"timings\":[").expect("timings are printed");
+        let end = start + text[start..].find(']').expect("the array ends");
+        text[start..end].to_owned()
+    };
+    let search = ["--restarts", "1", "--tol-x-s", "1e-3", "--tol-fun", "1e-3"];
+    let (optimised_text, optimised) = swingsim(
+        &[&["optimize", "--shaft", "rigid", "--json", "--save", arg(&saved)][..], &search].concat(),
+    );
+    let (flown_text, flown) =
+        swingsim(&["simulate", "--shaft", "rigid", "--json", "--timings", arg(&saved)]);
+    assert_eq!(printed_timings(&flown_text), printed_timings(&optimised_text));
+    for field in ["objective", "clubhead_speed_mps", "impact_time_s", "carry_m"] {
+        let (a, b) = (flown[field].as_f64(), optimised[field].as_f64());
+        assert!(a.is_some() && a.map(f64::to_bits) == b.map(f64::to_bits), "{field}: {a:?} {b:?}");
+    }
+}

@@ -116,6 +116,8 @@ enum Command {
         #[command(flatten)]
         goal: GoalArgs,
         #[command(flatten)]
+        search: SearchArgs,
+        #[command(flatten)]
         common: Common,
     },
     /// Optimise the shafts (in parallel), print a results table like the paper's and write
@@ -144,6 +146,8 @@ enum Command {
         /// Name of the designed shaft (and of its file).
         #[arg(long, default_value = "designed")]
         name: String,
+        #[command(flatten)]
+        search: SearchArgs,
         /// Model file.
         #[arg(long)]
         model: Option<PathBuf>,
@@ -191,6 +195,8 @@ struct StudyArgs {
     json: bool,
     #[command(flatten)]
     goal: GoalArgs,
+    #[command(flatten)]
+    search: SearchArgs,
 }
 
 /// What the optimisation maximises.
@@ -220,6 +226,39 @@ impl GoalArgs {
         Ok(match self.objective {
             GoalName::Clubhead => Goal::Clubhead,
             GoalName::Carry => Goal::Carry { lateral_weight: self.lateral_weight },
+        })
+    }
+}
+
+/// How hard each Nelder–Mead search works: fminsearch's stopping tests and the restarts.
+#[derive(clap::Args)]
+struct SearchArgs {
+    /// Nelder–Mead restarts from the best point after the first run, each made only while the
+    /// previous one improved the best value by more than `--tol-fun`; 0 is plain fminsearch.
+    /// Fewer are faster and may stop at a lower optimum.
+    #[arg(long, default_value_t = NelderMeadOptions::default().max_restarts)]
+    restarts: usize,
+    /// fminsearch's TolX: a run stops once every vertex is within this of the best one, in
+    /// every timing (s), and the values are within `--tol-fun`.
+    #[arg(long, default_value_t = NelderMeadOptions::default().tol_x, allow_hyphen_values = true)]
+    tol_x_s: f64,
+    /// fminsearch's TolFun, in the objective's unit (m/s for `clubhead`, m for `carry`).
+    #[arg(long, default_value_t = NelderMeadOptions::default().tol_fun, allow_hyphen_values = true)]
+    tol_fun: f64,
+}
+
+impl SearchArgs {
+    fn options(&self) -> Result<NelderMeadOptions, Failure> {
+        for (name, value) in [("tol-x-s", self.tol_x_s), ("tol-fun", self.tol_fun)] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(Failure::Input(format!("--{name} must be positive and finite")));
+            }
+        }
+        Ok(NelderMeadOptions {
+            tol_x: self.tol_x_s,
+            tol_fun: self.tol_fun,
+            max_restarts: self.restarts,
+            ..NelderMeadOptions::default()
         })
     }
 }
@@ -394,15 +433,14 @@ fn run(command: Command) -> Result<(), Failure> {
             let [run] = execute(&[shaft], &model, Job::Simulate(timings), common.json)?;
             print_swing(&run, common.json);
         }
-        Command::Optimize { start, save, goal, common } => {
+        Command::Optimize { start, save, goal, search, common } => {
             let shaft = parse_shaft(&common.shaft)?;
             let model = load_model(common.model.as_deref())?;
             let start = match start {
                 Some(path) => read_timings(&path, &model)?,
                 None => DEFAULT_START.to_vec(),
             };
-            let job =
-                Job::Optimise { start, options: NelderMeadOptions::default(), goal: goal.goal()? };
+            let job = Job::Optimise { start, options: search.options()?, goal: goal.goal()? };
             let [run] = execute(&[shaft], &model, job, common.json)?;
             if let Some(path) = save {
                 let text = json!({ "timings": run.report.get("timings") }).to_string() + "\n";
@@ -410,8 +448,9 @@ fn run(command: Command) -> Result<(), Failure> {
             }
             print_swing(&run, common.json);
         }
-        Command::Design { strength, timings, lateral_weight, name, model, out, json } => {
+        Command::Design { strength, timings, lateral_weight, name, search, model, out, json } => {
             let goal = GoalArgs { objective: GoalName::Carry, lateral_weight }.goal()?;
+            let options = search.options()?;
             if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
                 return Err(Failure::Input(format!(
                     "--name `{name}` must be letters, digits and underscores"
@@ -431,23 +470,23 @@ fn run(command: Command) -> Result<(), Failure> {
                 None => None,
             };
             create_output_dir(&out)?;
-            design_shaft(&golfer, timings, goal, &name, &out, json)?;
+            design_shaft(&golfer, timings, goal, &options, &name, &out, json)?;
         }
-        Command::Fit { strength, study: StudyArgs { shaft, model, out, json, goal } } => {
+        Command::Fit { strength, study: StudyArgs { shaft, model, out, json, goal, search } } => {
             let shafts = parse_shafts(&shaft)?;
             let model = load_model(model.as_deref())?;
-            fit(&strength, &shafts, &model, goal.goal()?, &out, json)?;
+            fit(&strength, &shafts, &model, goal.goal()?, search.options()?, &out, json)?;
         }
-        Command::Compare { study: StudyArgs { shaft, model, out, json, goal } } => {
+        Command::Compare { study: StudyArgs { shaft, model, out, json, goal, search } } => {
             let shafts = parse_shafts(&shaft)?;
             let model = load_model(model.as_deref())?;
-            create_output_dir(&out)?;
-            let clock = Instant::now();
             let job = Job::Optimise {
                 start: DEFAULT_START.to_vec(),
-                options: Default::default(),
+                options: search.options()?,
                 goal: goal.goal()?,
             };
+            create_output_dir(&out)?;
+            let clock = Instant::now();
             let runs = execute_all(&shafts, &model, job, json)?;
             let wall = clock.elapsed();
             let results: Vec<Value> = runs.iter().map(|r| r.report.to_json()).collect();
@@ -794,6 +833,7 @@ fn design_shaft(
     golfer: &model_spec::Model,
     timings: Option<Vec<f64>>,
     goal: Goal,
+    options: &NelderMeadOptions,
     name: &str,
     out: &Path,
     json: bool,
@@ -816,19 +856,15 @@ fn design_shaft(
             };
             bar.set_message("optimising the timings on the base shaft");
             let optimised = study
-                .optimise_with_progress(
-                    &DEFAULT_START,
-                    &NelderMeadOptions::default(),
-                    None,
-                    &mut |p| bar.set_position(p.evaluations as u64),
-                )
+                .optimise_with_progress(&DEFAULT_START, options, None, &mut |p| {
+                    bar.set_position(p.evaluations as u64)
+                })
                 .map_err(study_failure)?;
             bar.finish_and_clear();
             optimised.minimum.x
         }
     };
-    let d = design(golfer, &timings, goal, &NelderMeadOptions::default(), name)
-        .map_err(design_failure)?;
+    let d = design(golfer, &timings, goal, options, name).map_err(design_failure)?;
     let shaft_text = serde_json::to_string_pretty(&d.file).expect("a shaft file serialises") + "\n";
     write_atomically(&out.join(format!("{name}.json")), &shaft_text)?;
     let row = |label: &str, e: &runtime::study::Evaluation<10>, changes: [f64; 3]| {
@@ -918,6 +954,7 @@ fn fit(
     shafts: &[Shaft],
     model: &model_spec::Model,
     goal: Goal,
+    options: NelderMeadOptions,
     out: &Path,
     json: bool,
 ) -> Result<(), Failure> {
@@ -926,7 +963,7 @@ fn fit(
         .map(|&s| runtime::fit::with_strength(model, s).map_err(|e| Failure::Input(e.to_string())))
         .collect::<Result<Vec<_>, _>>()?;
     create_output_dir(out)?;
-    let job = Job::Optimise { start: DEFAULT_START.to_vec(), options: Default::default(), goal };
+    let job = Job::Optimise { start: DEFAULT_START.to_vec(), options, goal };
     let mut results = Vec::new();
     for (golfer, &strength) in golfers.iter().zip(strengths) {
         let runs = execute_all(shafts, golfer, job.clone(), json).map_err(|f| match f {
