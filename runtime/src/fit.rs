@@ -10,17 +10,25 @@ use thiserror::Error;
 
 use crate::study::{Outcome, Shaft};
 
+/// The largest strength factor: three times the model's golfer (Tm of the paper's Table 2,
+/// which swings at 46 m/s). Measured with the rigid club: at twice the strength the optimised
+/// swing reaches 56 m/s, long-drive speeds; at five times its ball leaves the range of the
+/// USGA regression (it floats past 30 s), and at a million times one optimisation runs for
+/// minutes as the steps shrink. A factor above three describes no golfer the model is for.
+pub const MAX_STRENGTH: f64 = 3.0;
+
 /// Why a golfer could not be built.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum FitError {
-    /// A strength factor that is not positive and finite.
-    #[error("strength {0} must be positive and finite")]
+    /// A strength factor that is not in (0, [`MAX_STRENGTH`]].
+    #[error("strength {0} must be positive and at most {MAX_STRENGTH} (times the model's golfer)")]
     InvalidStrength(f64),
 }
 
 /// The golfer of `model` with every Tm multiplied by `strength` (1 is the model's golfer).
 pub fn with_strength(model: &Model, strength: f64) -> Result<Model, FitError> {
-    if !(strength.is_finite() && strength > 0.0) {
+    // Written so that NaN fails.
+    if !(strength > 0.0 && strength <= MAX_STRENGTH) {
         return Err(FitError::InvalidStrength(strength));
     }
     let mut golfer = model.clone();

@@ -341,6 +341,13 @@ fn negative_strength() {
 }
 
 #[test]
+fn strength_beyond_any_golfer() {
+    let dir = Scratch::new("strength_beyond_any_golfer");
+    fails(&dir, &["fit", "--shaft", "rigid", "--strength", "1e6"], 2, &["1000000", "at most 3"]);
+    fails(&dir, &["design", "--strength", "3.5"], 2, &["3.5", "at most 3"]);
+}
+
+#[test]
 fn non_numeric_strength() {
     let dir = Scratch::new("non_numeric_strength");
     fails(&dir, &["fit", "--shaft", "rigid", "--strength", "strong"], 2, &["strong", "--strength"]);

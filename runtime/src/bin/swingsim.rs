@@ -133,7 +133,7 @@ enum Command {
     /// (accepted by `cargo xtask check` and, named in a model, by `cargo xtask gen`),
     /// `design.json` and `design.{png,svg}` into the output directory.
     Design {
-        /// Strength factor on every Tm (1 is the model's golfer).
+        /// Strength factor on every Tm (1 is the model's golfer; at most 3).
         #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
         strength: f64,
         /// Timings to design for (same format as `simulate --timings`); default: optimised
@@ -162,7 +162,8 @@ enum Command {
     /// every shaft for every golfer, print each golfer's results and best shaft, and write
     /// `fit.json` and `fit.{png,svg}` into the output directory.
     Fit {
-        /// Strength factors on every Tm (1 is the model's golfer), separated by commas.
+        /// Strength factors on every Tm (1 is the model's golfer; at most 3), separated by
+        /// commas.
         #[arg(
             long,
             value_delimiter = ',',
