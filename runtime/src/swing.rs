@@ -387,12 +387,10 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
             head.face_centre[0] - plane_x
         };
 
-        let grid: Vec<f64> = match sample_interval {
-            // Index-based so the grid does not accumulate rounding, and identical run to run.
-            Some(dt) => (0..).map(|i| i as f64 * dt).take_while(|&t| t <= self.max_time).collect(),
-            None => Vec::new(),
+        let mut recorder = match sample_interval {
+            Some(dt) => Recorder::<M>::every(dt),
+            None => Recorder::at_times(&[]),
         };
-        let mut recorder = Recorder::<M>::at_times(&grid);
         let recording = sample_interval.is_some();
         let mut max_tip_deflection = 0.0_f64;
         let TypicalMagnitudes { joint_angle, joint_rate, shaft_coordinate, shaft_rate } =

@@ -348,6 +348,18 @@ fn strength_beyond_any_golfer() {
 }
 
 #[test]
+fn a_diverging_swing_says_when_and_why() {
+    // A torso five million times too strong tears the blue shaft apart within 2 ms: the message
+    // gives the time and the cause, not only that the integration failed.
+    let dir = Scratch::new("a_diverging_swing_says_when_and_why");
+    let model =
+        dir.model("model.json", |m| m["torque_generators"][0]["max_torque_nm"] = Value::from(1e9));
+    let timings = dir.file("timings.json", GOOD_TIMINGS);
+    let args = ["simulate", "--shaft", "blue", "--model", arg(&model), "--timings", arg(&timings)];
+    fails(&dir, &args, 1, &["blue", "failed at t = 0.00", "mass matrix is not positive definite"]);
+}
+
+#[test]
 fn non_numeric_strength() {
     let dir = Scratch::new("non_numeric_strength");
     fails(&dir, &["fit", "--shaft", "rigid", "--strength", "strong"], 2, &["strong", "--strength"]);

@@ -186,6 +186,26 @@ fn recorder_samples_at_requested_times() {
 }
 
 #[test]
+fn recorder_samples_every_interval_as_far_as_the_solve_goes() {
+    // The same samples as the explicit grid i · 0.5 s, i ≤ 20; the interval's grid has no end
+    // of its own, so a solve that stops early costs only the samples it reaches.
+    let grid: Vec<f64> = (0..=20).map(|i| i as f64 * 0.5).collect();
+    let mut every = Recorder::every(0.5);
+    let mut listed = Recorder::at_times(&grid);
+    Solver::new(tight())
+        .observer(|step| {
+            every.record(step);
+            listed.record(step);
+            ControlFlow::Continue(())
+        })
+        .solve(oscillator, 0.0, [1.0, 0.0], 10.0)
+        .unwrap();
+    assert_eq!(every.times(), &grid[..]);
+    assert_eq!(every.times(), listed.times());
+    assert_eq!(every.states(), listed.states());
+}
+
+#[test]
 fn recorder_keeps_every_step() {
     let mut recorder = Recorder::every_step();
     let solution = Solver::new(Options::default())

@@ -199,6 +199,34 @@ fn a_fixed_swing_reaches_impact_located_on_the_plane() {
 }
 
 #[test]
+fn a_generous_time_limit_changes_nothing_and_costs_nothing() {
+    // The recorded trajectory is sampled as far as the swing goes, not up to the time limit:
+    // with a limit of 1e9 s (a grid of 1e12 samples, were it made up front) the swing is the
+    // same, sample for sample.
+    let swing = study().swing().clone();
+    let generous = swing.clone().with_max_time(1e9).expect("a valid limit");
+    let (a, b) = (simulate(&swing, &DEFAULT_START), simulate(&generous, &DEFAULT_START));
+    assert_eq!(a, b);
+    assert_eq!(b.trajectory.expect("recorded").times.len(), (a.impact_time / 1e-3) as usize + 2);
+}
+
+#[test]
+fn a_switch_within_rounding_of_the_start_is_a_switch_at_the_start() {
+    // A subnormal onset (an optimiser can creep towards zero) is a breakpoint no step could
+    // reach: it is dropped, and the swing is the one that switches on at t = 0, bit for bit.
+    let swing = study().swing().clone();
+    let mut at_zero = DEFAULT_START;
+    at_zero[0] = 0.0;
+    let mut subnormal = DEFAULT_START;
+    subnormal[0] = 1e-320;
+    let (a, b) = (swing.simulate(&subnormal).unwrap(), swing.simulate(&at_zero).unwrap());
+    assert_eq!(
+        (a.impact_time, a.q, a.u, a.clubhead, a.stats),
+        (b.impact_time, b.q, b.u, b.clubhead, b.stats)
+    );
+}
+
+#[test]
 fn swings_are_bit_identical_run_to_run() {
     let study = study();
     let a = simulate(study.swing(), &DEFAULT_START);

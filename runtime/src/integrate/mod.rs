@@ -176,7 +176,7 @@ pub struct Solution<const N: usize> {
 #[derive(Debug, Error)]
 pub enum IntegrateError<E> {
     /// The right-hand side returned an error at this stage point.
-    #[error("right-hand side failed at t = {t}")]
+    #[error("right-hand side failed at t = {t}: {source}")]
     Rhs {
         /// Stage time.
         t: f64,
@@ -196,7 +196,7 @@ pub enum IntegrateError<E> {
     },
     /// The step size needed for the tolerance fell to rounding level in t: the solution is
     /// probably singular here.
-    #[error("step size underflow at t = {t} (h = {h})")]
+    #[error("step size underflow at t = {t} (h = {h:e})")]
     StepSizeUnderflow {
         /// Time reached.
         t: f64,
@@ -332,7 +332,9 @@ impl<'a, const N: usize> Solver<'a, N> {
 
     /// Adds times at which a step must end and the controller restart: kinks of the right-hand
     /// side, such as the torque generators' switch times. Times outside the open interval
-    /// (t0, t_end), and NaNs, are ignored.
+    /// (t0, t_end), and NaNs, are ignored, and so is a time within rounding of t0, t_end or
+    /// the breakpoint before it (16 ulps of the interval's larger end): no step could be that
+    /// short, and the kink is where the step ends anyway.
     ///
     /// Both steps next to a breakpoint evaluate the right-hand side at the breakpoint itself, so
     /// it must be continuous there; a jump in the right-hand side would need one-sided
@@ -416,7 +418,15 @@ impl<'a, const N: usize> Solver<'a, N> {
         let mut breakpoints: Vec<f64> =
             self.breakpoints.iter().copied().filter(|&b| b > t0 && b < t_end).collect();
         breakpoints.sort_by(f64::total_cmp);
-        breakpoints.dedup();
+        let rounding = 16.0 * f64::EPSILON * t0.abs().max(t_end.abs());
+        let mut previous = t0;
+        breakpoints.retain(|&b| {
+            let kept = b - previous > rounding && t_end - b > rounding;
+            if kept {
+                previous = b;
+            }
+            kept
+        });
 
         let mut event_evaluations = 0;
         let mut g_prev = Vec::with_capacity(self.events.len());

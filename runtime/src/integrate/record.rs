@@ -2,18 +2,32 @@
 
 use super::Step;
 
-/// Collects (t, y) pairs, either at the end of every accepted step or at requested times
-/// (interpolated on the dense output, so the record does not depend on where the steps fell).
+/// Collects (t, y) pairs: at the end of every accepted step, at requested times, or every
+/// interval from t = 0 (both interpolated on the dense output, so the record does not depend on
+/// where the steps fell).
 ///
 /// Feed it from an observer: `solver.observer(|step| { recorder.record(step); ControlFlow::Continue(()) })`.
 #[derive(Debug, Clone, Default)]
 pub struct Recorder<const N: usize> {
-    /// Requested output times, ascending; `None` records every step.
-    requested: Option<Vec<f64>>,
+    when: When,
     /// Index of the first requested time not yet passed.
     next: usize,
     times: Vec<f64>,
     states: Vec<[f64; N]>,
+}
+
+/// Which times a [`Recorder`] keeps.
+#[derive(Debug, Clone, Default)]
+enum When {
+    /// The end of every accepted step.
+    #[default]
+    EveryStep,
+    /// These times, ascending.
+    Times(Vec<f64>),
+    /// i · interval for i = 0, 1, …: generated as the integration reaches them, so that a
+    /// generous time limit costs nothing, and from the index, so that rounding does not
+    /// accumulate.
+    Every(f64),
 }
 
 impl<const N: usize> Recorder<N> {
@@ -27,28 +41,36 @@ impl<const N: usize> Recorder<N> {
     pub fn at_times(times: &[f64]) -> Self {
         let mut requested = times.to_vec();
         requested.sort_by(f64::total_cmp);
-        Self { requested: Some(requested), ..Self::default() }
+        Self { when: When::Times(requested), ..Self::default() }
+    }
+
+    /// Records the state at 0, `interval`, 2·`interval`, … as far as the integration reaches
+    /// (times before the start are skipped). `interval` must be positive and finite.
+    pub fn every(interval: f64) -> Self {
+        Self { when: When::Every(interval), ..Self::default() }
     }
 
     /// Takes what it needs from one step.
     pub fn record(&mut self, step: &Step<'_, N>) {
-        match &self.requested {
-            None => {
-                self.times.push(step.t_end());
-                self.states.push(*step.y_end());
+        let requested = |when: &When, i: usize| match when {
+            When::EveryStep => None,
+            When::Times(times) => times.get(i).copied(),
+            When::Every(interval) => Some(i as f64 * interval),
+        };
+        if let When::EveryStep = self.when {
+            self.times.push(step.t_end());
+            self.states.push(*step.y_end());
+            return;
+        }
+        while let Some(t) = requested(&self.when, self.next) {
+            if t > step.t_end() {
+                break;
             }
-            Some(requested) => {
-                while let Some(&t) = requested.get(self.next) {
-                    if t > step.t_end() {
-                        break;
-                    }
-                    if t >= step.t_start() {
-                        self.times.push(t);
-                        self.states.push(step.interpolate(t));
-                    }
-                    self.next += 1;
-                }
+            if t >= step.t_start() {
+                self.times.push(t);
+                self.states.push(step.interpolate(t));
             }
+            self.next += 1;
         }
     }
 
