@@ -631,8 +631,18 @@ impl Validator<'_> {
         let h = &c.clubhead;
         positive(f, "$.club.clubhead.mass_kg", h.mass_kg, "mass")?;
         finite(f, "$.club.clubhead.com_m", &h.com_m)?;
-        principal_inertia(f, "$.club.clubhead.principal_inertia_kgm2", h.principal_inertia_kgm2)?;
-        finite(f, "$.club.clubhead.face_centre_depth_m", &[h.face_centre_depth_m])?;
+        let inertia_path = "$.club.clubhead.principal_inertia_kgm2";
+        principal_inertia(f, inertia_path, h.principal_inertia_kgm2)?;
+        // A clubhead is a solid: the ball's impact turns it about every axis.
+        for (k, &moment) in h.principal_inertia_kgm2.iter().enumerate() {
+            positive(f, &format!("{inertia_path}[{k}]"), moment, "clubhead principal inertia")?;
+        }
+        // The CG sits behind the face (or on it, for a test body whose face is not used).
+        let depth_path = "$.club.clubhead.face_centre_depth_m";
+        finite(f, depth_path, &[h.face_centre_depth_m])?;
+        if h.face_centre_depth_m < 0.0 {
+            return Err(err(f, depth_path, "the CG cannot lie in front of the face"));
+        }
         finite(f, "$.club.clubhead.static_loft_deg", &[h.static_loft_deg])?;
         if !(0.0..90.0).contains(&h.static_loft_deg) {
             return Err(err(

@@ -118,6 +118,10 @@ fn non_positive_mass() {
     assert_names(&e, "$.bodies[1].mass_kg", "must be positive");
     let e = reject(|v| v["club"]["clubhead"]["mass_kg"] = json!(-0.2));
     assert_names(&e, "$.club.clubhead.mass_kg", "must be positive");
+    let e = reject(|v| v["club"]["clubhead"]["principal_inertia_kgm2"] = json!([0.0, 0.0, 0.0]));
+    assert_names(&e, "$.club.clubhead.principal_inertia_kgm2[0]", "must be positive");
+    let e = reject(|v| v["club"]["clubhead"]["face_centre_depth_m"] = json!(-0.01));
+    assert_names(&e, "$.club.clubhead.face_centre_depth_m", "in front of the face");
 }
 
 #[test]

@@ -21,7 +21,9 @@ pub const MAX_STRENGTH: f64 = 3.0;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum FitError {
     /// A strength factor that is not in (0, [`MAX_STRENGTH`]].
-    #[error("strength {0} must be positive and at most {MAX_STRENGTH} (times the model's golfer)")]
+    #[error(
+        "strength {0:?} must be positive and at most {MAX_STRENGTH} (times the model's golfer)"
+    )]
     InvalidStrength(f64),
 }
 

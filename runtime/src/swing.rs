@@ -54,7 +54,7 @@ pub enum SwingError {
     Timing(#[from] MuscleError),
     /// The face centre did not reach the ball's plane (moving toward the target) before the
     /// time limit.
-    #[error("no impact before {max_time_s} s")]
+    #[error("no impact before {max_time_s:?} s")]
     NoImpact {
         /// The time limit (s).
         max_time_s: f64,
@@ -85,7 +85,7 @@ pub enum SwingError {
     #[error("initial shaft equilibrium: {0}")]
     Equilibrium(#[from] EquilibriumError),
     /// A time limit or sample interval is not positive and finite.
-    #[error("{name} = {value} must be positive and finite")]
+    #[error("{name} = {value:?} must be positive and finite")]
     InvalidSetting {
         /// Which setting.
         name: &'static str,

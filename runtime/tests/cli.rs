@@ -266,13 +266,47 @@ fn unwritable_results_file() {
     assert_eq!(csv, "earlier\n");
 }
 
+/// A plot that cannot be written, the last file of a comparison: none of the others is left
+/// behind either.
+#[test]
+fn a_directory_in_the_way_of_a_plot() {
+    let dir = Scratch::new("a_directory_in_the_way_of_a_plot");
+    let out = dir.0.join("out");
+    std::fs::create_dir_all(out.join("torques.svg")).expect("a directory in the plot's place");
+    let blocked = out.join("torques.svg");
+    let args = ["compare", "--shaft", "rigid", "--restarts", "0", "--out", arg(&out)];
+    fails(&dir, &args, 1, &[arg(&blocked), "a directory is in the way"]);
+    assert_eq!(entries(&out), ["torques.svg"]);
+    let args =
+        ["fit", "--shaft", "rigid", "--strength", "1", "--restarts", "0", "--out", arg(&out)];
+    std::fs::create_dir(out.join("fit.svg")).expect("a directory in the plot's place");
+    fails(&dir, &args, 1, &[arg(&out.join("fit.svg")), "a directory is in the way"]);
+    assert_eq!(entries(&out), ["fit.svg", "torques.svg"]);
+}
+
+/// A run that fails removes the output directory it created, with the parents it created.
+#[test]
+fn a_failed_run_leaves_no_output_directory() {
+    let dir = Scratch::new("a_failed_run_leaves_no_output_directory");
+    let model = dir.model("model.json", |m| m["objective"]["max_time_s"] = Value::from(0.01));
+    let out = dir.0.join("new").join("out");
+    let args = ["compare", "--shaft", "rigid", "--model", arg(&model), "--out", arg(&out)];
+    fails(&dir, &args, 1, &["rigid", "no feasible swing"]);
+    assert_eq!(entries(&dir.0), ["model.json"]);
+}
+
 #[test]
 fn save_file_under_a_file() {
     let dir = Scratch::new("save_file_under_a_file");
     let file = dir.file("file.txt", "not a directory\n");
     let save = file.join("timings.json");
-    fails(&dir, &["optimize", "--shaft", "rigid", "--save", arg(&save)], 1, &[arg(&save)]);
-    assert_eq!(entries(&dir.0), ["file.txt"]);
+    // Refused as bad input before the optimisation runs.
+    fails(&dir, &["optimize", "--shaft", "rigid", "--save", arg(&save)], 2, &[arg(&save)]);
+    let folder = dir.0.join("folder");
+    std::fs::create_dir(&folder).expect("a directory in the file's place");
+    let args = ["optimize", "--shaft", "blue", "--save", arg(&folder)];
+    fails(&dir, &args, 2, &[arg(&folder), "is a directory"]);
+    assert_eq!(entries(&dir.0), ["file.txt", "folder"]);
 }
 
 /// A comparison whose optimisation fails writes nothing: the earlier results stay.
@@ -370,6 +404,10 @@ fn design_name_with_a_path() {
     let dir = Scratch::new("design_name_with_a_path");
     let out = dir.0.join("out");
     fails(&dir, &["design", "--name", "../x", "--out", arg(&out)], 2, &["--name", "../x"]);
+    // Echoed escaped, so the message stays on one line; and short enough for a file name.
+    fails(&dir, &["design", "--name", "a\nb", "--out", arg(&out)], 2, &["--name", "a\\nb"]);
+    let long = "x".repeat(101);
+    fails(&dir, &["design", "--name", &long, "--out", arg(&out)], 2, &["--name", "1 to 100"]);
     assert!(!out.exists(), "the output directory was created for a command that was refused");
 }
 

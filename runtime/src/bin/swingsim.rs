@@ -21,6 +21,10 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
+#[path = "swingsim/output.rs"]
+mod output;
+use output::Output;
+
 /// Predictive golf-swing simulation with flexible shafts.
 #[derive(Parser)]
 #[command(name = "swingsim", version, about)]
@@ -435,6 +439,9 @@ fn run(command: Command) -> Result<(), Failure> {
             print_swing(&run, common.json);
         }
         Command::Optimize { start, save, goal, search, common } => {
+            if let Some(path) = &save {
+                writable_file(path)?;
+            }
             let shaft = parse_shaft(&common.shaft)?;
             let model = load_model(common.model.as_deref())?;
             let start = match start {
@@ -452,9 +459,11 @@ fn run(command: Command) -> Result<(), Failure> {
         Command::Design { strength, timings, lateral_weight, name, search, model, out, json } => {
             let goal = GoalArgs { objective: GoalName::Carry, lateral_weight }.goal()?;
             let options = search.options()?;
-            if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
+            // A file name on every system, and echoed on one line.
+            let well_formed = name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+            if name.is_empty() || name.len() > 100 || !well_formed {
                 return Err(Failure::Input(format!(
-                    "--name `{name}` must be letters, digits and underscores"
+                    "--name {name:?} must be 1 to 100 letters, digits and underscores"
                 )));
             }
             // The report is design.json next to the shaft file.
@@ -470,8 +479,8 @@ fn run(command: Command) -> Result<(), Failure> {
                 Some(path) => Some(read_timings(&path, &model)?),
                 None => None,
             };
-            create_output_dir(&out)?;
-            design_shaft(&golfer, timings, goal, &options, &name, &out, json)?;
+            let output = Output::prepare(&out)?;
+            design_shaft(&golfer, timings, goal, &options, &name, output, json)?;
         }
         Command::Fit { strength, study: StudyArgs { shaft, model, out, json, goal, search } } => {
             let shafts = parse_shafts(&shaft)?;
@@ -486,22 +495,25 @@ fn run(command: Command) -> Result<(), Failure> {
                 options: search.options()?,
                 goal: goal.goal()?,
             };
-            create_output_dir(&out)?;
+            let output = Output::prepare(&out)?;
             let clock = Instant::now();
             let runs = execute_all(&shafts, &model, job, json)?;
             let wall = clock.elapsed();
             let results: Vec<Value> = runs.iter().map(|r| r.report.to_json()).collect();
+            let staging = output.staging();
             write_atomically(
-                &out.join("results.json"),
+                &staging.join("results.json"),
                 &(serde_json::to_string_pretty(&results).expect("JSON values serialise") + "\n"),
             )?;
             for run in &runs {
                 let name = run.outcome.shaft.name();
-                write_atomically(&out.join(format!("{name}_timeseries.csv")), &run.report.csv)?;
+                let csv = staging.join(format!("{name}_timeseries.csv"));
+                write_atomically(&csv, &run.report.csv)?;
             }
             let outcomes: Vec<&Outcome> = runs.iter().map(|r| &r.outcome).collect();
-            runtime::plot::write_plots(&outcomes, &out)
+            runtime::plot::write_plots(&outcomes, staging)
                 .map_err(|e| Failure::Run(format!("plots: {e}")))?;
+            output.commit()?;
             if json {
                 for r in &results {
                     println!("{r}");
@@ -822,12 +834,6 @@ fn parse_shafts(names: &[String]) -> Result<Vec<Shaft>, Failure> {
 
 /// Creates the output directory before the optimisations, which can take minutes: an
 /// unusable directory is bad input, not a result lost at the end.
-fn create_output_dir(out: &Path) -> Result<(), Failure> {
-    std::fs::create_dir_all(out).map_err(|e| {
-        Failure::Input(format!("cannot create output directory {}: {e}", out.display()))
-    })
-}
-
 /// `swingsim design`: the timings (given, or optimised for `goal` on the model's shaft), then
 /// the shaft's profile for them.
 fn design_shaft(
@@ -836,7 +842,7 @@ fn design_shaft(
     goal: Goal,
     options: &NelderMeadOptions,
     name: &str,
-    out: &Path,
+    output: Output,
     json: bool,
 ) -> Result<(), Failure> {
     use runtime::design::{DesignError, design, parametric_study};
@@ -867,7 +873,8 @@ fn design_shaft(
     };
     let d = design(golfer, &timings, goal, options, name).map_err(design_failure)?;
     let shaft_text = serde_json::to_string_pretty(&d.file).expect("a shaft file serialises") + "\n";
-    write_atomically(&out.join(format!("{name}.json")), &shaft_text)?;
+    let staging = output.staging();
+    write_atomically(&staging.join(format!("{name}.json")), &shaft_text)?;
     let row = |label: &str, e: &runtime::study::Evaluation<10>, changes: [f64; 3]| {
         let ball = e.ball.as_ref();
         json!({
@@ -891,7 +898,7 @@ fn design_shaft(
         "designed": row(name, &d.designed, [p.butt, p.mid, p.tip]),
     });
     write_atomically(
-        &out.join("design.json"),
+        &staging.join("design.json"),
         &(serde_json::to_string_pretty(&report).expect("JSON values serialise") + "\n"),
     )?;
     let designed = runtime::design::validated(&d.file).map_err(|e| Failure::Run(e.to_string()))?;
@@ -905,7 +912,7 @@ fn design_shaft(
     };
     let (before, after) = (ei(base), ei(&designed));
     runtime::plot::write_curves(
-        out,
+        staging,
         "design",
         "Bending stiffness along the shaft",
         "xi = x/L from the hands",
@@ -913,6 +920,8 @@ fn design_shaft(
         &[(base.name.as_str(), &before), (name, &after)],
     )
     .map_err(|e| Failure::Run(format!("plots: {e}")))?;
+    let shaft_file = output.target(&format!("{name}.json"));
+    output.commit()?;
     if json {
         println!("{report}");
         return Ok(());
@@ -945,7 +954,7 @@ fn design_shaft(
             f("max_tip_deflection_m"),
         );
     }
-    println!("shaft file: {}", out.join(format!("{name}.json")).display());
+    println!("shaft file: {}", shaft_file.display());
     Ok(())
 }
 
@@ -963,7 +972,7 @@ fn fit(
         .iter()
         .map(|&s| runtime::fit::with_strength(model, s).map_err(|e| Failure::Input(e.to_string())))
         .collect::<Result<Vec<_>, _>>()?;
-    create_output_dir(out)?;
+    let output = Output::prepare(out)?;
     let job = Job::Optimise { start: DEFAULT_START.to_vec(), options, goal };
     let mut results = Vec::new();
     for (golfer, &strength) in golfers.iter().zip(strengths) {
@@ -985,7 +994,7 @@ fn fit(
         })
         .collect();
     write_atomically(
-        &out.join("fit.json"),
+        &output.staging().join("fit.json"),
         &(serde_json::to_string_pretty(&report).expect("JSON values serialise")
             + "
 "),
@@ -996,8 +1005,9 @@ fn fit(
         Goal::Clubhead => "M (m/s)",
         Goal::Carry { .. } => "carry score (m)",
     };
-    runtime::plot::write_fit_plot(&golfers, score_label, out)
+    runtime::plot::write_fit_plot(&golfers, score_label, output.staging())
         .map_err(|e| Failure::Run(format!("plots: {e}")))?;
+    output.commit()?;
     if json {
         for r in &report {
             println!("{r}");
@@ -1126,6 +1136,23 @@ fn print_timings(runs: &[Run], wall: Duration) {
 /// Writes `text` to a temporary file next to `path` and renames it into place, so a reader
 /// never sees a half-written file; the temporary file is removed if either step fails (a write
 /// can fail midway, on a full disk).
+/// Refuses, before any work, a file path that cannot be written: its directory is missing or
+/// not a directory, or a directory stands in the file's place.
+fn writable_file(path: &Path) -> Result<(), Failure> {
+    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    if !dir.is_dir() {
+        return Err(Failure::Input(format!(
+            "cannot write {}: {} is not a directory",
+            path.display(),
+            dir.display()
+        )));
+    }
+    if path.is_dir() {
+        return Err(Failure::Input(format!("cannot write {}: it is a directory", path.display())));
+    }
+    Ok(())
+}
+
 fn write_atomically(path: &Path, text: &str) -> Result<(), Failure> {
     let mut tmp = path.as_os_str().to_owned();
     tmp.push(format!(".tmp{}", std::process::id()));

@@ -176,7 +176,7 @@ pub struct Solution<const N: usize> {
 #[derive(Debug, Error)]
 pub enum IntegrateError<E> {
     /// The right-hand side returned an error at this stage point.
-    #[error("right-hand side failed at t = {t}: {source}")]
+    #[error("right-hand side failed at t = {t:?} s: {source}")]
     Rhs {
         /// Stage time.
         t: f64,
@@ -187,7 +187,7 @@ pub enum IntegrateError<E> {
         source: E,
     },
     /// The derivative (or the state) is NaN or infinite, and shortening the step did not help.
-    #[error("state or derivative not finite at t = {t}")]
+    #[error("state or derivative not finite at t = {t:?} s")]
     NonFinite {
         /// Where the non-finite values appeared.
         t: f64,
@@ -196,7 +196,7 @@ pub enum IntegrateError<E> {
     },
     /// The step size needed for the tolerance fell to rounding level in t: the solution is
     /// probably singular here.
-    #[error("step size underflow at t = {t} (h = {h:e})")]
+    #[error("step size underflow at t = {t:?} s (h = {h:e} s)")]
     StepSizeUnderflow {
         /// Time reached.
         t: f64,
@@ -206,7 +206,7 @@ pub enum IntegrateError<E> {
         y: Vec<f64>,
     },
     /// [`Options::max_steps`] step attempts did not reach the end.
-    #[error("more than {max_steps} steps, stopped at t = {t}")]
+    #[error("more than {max_steps} steps, stopped at t = {t:?} s")]
     TooManySteps {
         /// Time reached.
         t: f64,
@@ -216,7 +216,7 @@ pub enum IntegrateError<E> {
         y: Vec<f64>,
     },
     /// An event function returned NaN or an infinity.
-    #[error("event function {event} not finite at t = {t}")]
+    #[error("event function {event} not finite at t = {t:?} s")]
     NonFiniteEvent {
         /// Which event (order of addition).
         event: usize,

@@ -1,0 +1,89 @@
+//! The output directory of `compare`, `fit` and `design`. A run writes every file into a
+//! staging directory inside it and moves them into place only once all are written, so a run
+//! that fails, in its computation or in a write, leaves the directory as it was, and removes
+//! it (with any parents it made) when the run created it.
+
+use std::path::{Path, PathBuf};
+
+use super::Failure;
+
+/// An output directory being written.
+pub struct Output {
+    dir: PathBuf,
+    staging: PathBuf,
+    /// The directories this run created, innermost first.
+    created: Vec<PathBuf>,
+    committed: bool,
+}
+
+impl Output {
+    /// Creates `dir` if needed and an empty staging directory in it: fails at once, as bad
+    /// input, when either cannot be made.
+    pub fn prepare(dir: &Path) -> Result<Self, Failure> {
+        let created: Vec<PathBuf> = dir
+            .ancestors()
+            .take_while(|d| !d.as_os_str().is_empty() && !d.exists())
+            .map(Path::to_owned)
+            .collect();
+        let cannot = |e: std::io::Error| {
+            Failure::Input(format!("cannot create output directory {}: {e}", dir.display()))
+        };
+        std::fs::create_dir_all(dir).map_err(cannot)?;
+        let staging = dir.join(format!(".swingsim-staging-{}", std::process::id()));
+        let output = Self { dir: dir.to_owned(), staging, created, committed: false };
+        // A leftover of an earlier process with the same id is this name's, not the user's.
+        let _ = std::fs::remove_dir_all(&output.staging);
+        std::fs::create_dir(&output.staging).map_err(cannot)?;
+        Ok(output)
+    }
+
+    /// Where the run writes its files.
+    pub fn staging(&self) -> &Path {
+        &self.staging
+    }
+
+    /// Where a file named `name` ends up.
+    pub fn target(&self, name: &str) -> PathBuf {
+        self.dir.join(name)
+    }
+
+    /// Moves every staged file into the directory, after checking that no directory stands
+    /// where one of them goes (the one failure that could otherwise stop the moves half-way).
+    pub fn commit(mut self) -> Result<(), Failure> {
+        let listing = std::fs::read_dir(&self.staging).and_then(|entries| {
+            entries.map(|e| e.map(|e| e.file_name())).collect::<Result<Vec<_>, _>>()
+        });
+        let mut names = listing
+            .map_err(|e| Failure::Run(format!("cannot list {}: {e}", self.staging.display())))?;
+        names.sort();
+        for name in &names {
+            let target = self.dir.join(name);
+            if target.is_dir() {
+                return Err(Failure::Run(format!(
+                    "cannot write {}: a directory is in the way",
+                    target.display()
+                )));
+            }
+        }
+        for name in &names {
+            let target = self.dir.join(name);
+            std::fs::rename(self.staging.join(name), &target)
+                .map_err(|e| Failure::Run(format!("cannot write {}: {e}", target.display())))?;
+        }
+        self.committed = true;
+        let _ = std::fs::remove_dir(&self.staging);
+        Ok(())
+    }
+}
+
+impl Drop for Output {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.staging);
+        if !self.committed {
+            for dir in &self.created {
+                // Only empty directories go; a file someone else put there stays.
+                let _ = std::fs::remove_dir(dir);
+            }
+        }
+    }
+}
