@@ -34,6 +34,10 @@ pub mod models;
 
 /// Equations of motion M(q) q̈ = f(q, q̇, τ) of a model with `N` generalized coordinates.
 pub trait Multibody<const N: usize> {
+    /// `model_spec::Model::mechanics_fingerprint` of the model the equations were derived
+    /// from, so that a run can refuse a model edited since; `None` for equations written by
+    /// hand.
+    const MECHANICS_FINGERPRINT: Option<u64> = None;
     /// Names of the generalized coordinates, in state order.
     fn coordinates(&self) -> [&'static str; N];
     /// The symmetric positive-definite mass matrix M(q).

@@ -268,3 +268,36 @@ fn the_ball_section_is_optional_field_by_field_and_checked() {
     let e = reject(|v| v["ball"]["aerodynamics"] = json!("magic"));
     assert_names(&e, "$.ball.aerodynamics", "unknown variant");
 }
+
+#[test]
+fn the_mechanics_fingerprint_follows_what_a_simulator_compiles_in() {
+    let fingerprint = |edit: fn(&mut Value)| {
+        let mut v = golfer();
+        edit(&mut v);
+        parse_model(&v.to_string(), &golfer_path()).expect("a valid model").mechanics_fingerprint()
+    };
+    let shipped = fingerprint(|_| {});
+    assert_eq!(fingerprint(|_| {}), shipped, "deterministic");
+    // Read at run time, or chosen by each simulator: no change.
+    let same: [fn(&mut Value); 5] = [
+        |v| v["objective"]["max_time_s"] = json!(0.4),
+        |v| v["torque_generators"][0]["max_torque_nm"] = json!(250.0),
+        |v| v["ball"] = json!({ "restitution": 0.7 }),
+        |v| v["description"] = json!("another text"),
+        |v| v["club"]["shaft"]["basis"]["bend_face"] = json!([2, 3, 4]),
+    ];
+    for edit in same {
+        assert_eq!(fingerprint(edit), shipped);
+    }
+    // Compiled in: each changes it.
+    let other: [fn(&mut Value); 5] = [
+        |v| v["bodies"][0]["mass_kg"] = json!(30.0),
+        |v| v["gravity_mps2"] = json!([0.0, 0.0, -9.7]),
+        |v| v["club"]["grip_m"][0] = json!(0.01),
+        |v| v["club"]["clubhead"]["mass_kg"] = json!(0.21),
+        |v| v["joints"][0]["origin_m"][2] = json!(1.0),
+    ];
+    for edit in other {
+        assert_ne!(fingerprint(edit), shipped);
+    }
+}

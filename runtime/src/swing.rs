@@ -62,6 +62,18 @@ pub enum SwingError {
     /// The integration failed (singular mass matrix, diverging state, step-size underflow…).
     #[error("integration failed: {0}")]
     Integration(#[from] IntegrateError<DynamicsError>),
+    /// The model's mechanics (bodies, joints, gravity, club geometry) are not those the
+    /// simulator was generated from: flying it would silently use the old equations.
+    #[error(
+        "model `{model}` ({file}) has other bodies, joints, gravity or club geometry than the \
+         simulators were generated from: run `cargo xtask gen` to fly it"
+    )]
+    StaleSimulator {
+        /// The model's name.
+        model: String,
+        /// Its file.
+        file: String,
+    },
     /// The model has no objective section, which holds the swing's time limit.
     #[error("model `{model}` has no objective (needed for the swing's time limit)")]
     MissingObjective {
@@ -203,6 +215,12 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
     /// zero.
     pub fn new(simulator: S, model: &Model) -> Result<Self, SwingError> {
         const { assert!(M == 2 * N, "the swing's state holds q and q̇: M must be 2N") };
+        if S::MECHANICS_FINGERPRINT.is_some_and(|f| f != model.mechanics_fingerprint()) {
+            return Err(SwingError::StaleSimulator {
+                model: model.name.clone(),
+                file: model.file.display().to_string(),
+            });
+        }
         let joints = model.joint_dof();
         let generators = model.torque_generators.len();
         let fits = joints <= N

@@ -394,6 +394,21 @@ fn a_diverging_swing_says_when_and_why() {
 }
 
 #[test]
+fn a_model_edited_since_generation_is_refused() {
+    // The simulators compile in the bodies, joints, gravity and club geometry: a model that
+    // changes them would be flown with the old equations, so it is refused, for the rigid club
+    // and a flexible shaft alike, before anything is flown.
+    let dir = Scratch::new("a_model_edited_since_generation_is_refused");
+    let model = dir.model("model.json", |m| m["bodies"][0]["mass_kg"] = Value::from(30.0));
+    let timings = dir.file("timings.json", GOOD_TIMINGS);
+    for shaft in ["rigid", "blue"] {
+        let args =
+            ["simulate", "--shaft", shaft, "--model", arg(&model), "--timings", arg(&timings)];
+        fails(&dir, &args, 2, &[arg(&model), "cargo xtask gen"]);
+    }
+}
+
+#[test]
 fn non_numeric_strength() {
     let dir = Scratch::new("non_numeric_strength");
     fails(&dir, &["fit", "--shaft", "rigid", "--strength", "strong"], 2, &["strong", "--strength"]);

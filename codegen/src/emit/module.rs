@@ -147,6 +147,7 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
     let simulator = simulator_type(eq);
     let dof = idx(n);
     let coordinates = eq.coordinates.iter().map(|c| Literal::string(c));
+    let fingerprint = Literal::u64_suffixed(eq.mechanics_fingerprint);
     let allowed: TokenStream = ALLOWED_LINTS.parse().expect("lint list parses");
     let tokens = quote! {
         #![doc = #header]
@@ -158,9 +159,14 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
         /// Names of the generalized coordinates, in state order.
         pub const COORDINATES: [&str; DOF] = [#(#coordinates),*];
 
+        /// `Model::mechanics_fingerprint` of the model these equations were derived from.
+        pub const MECHANICS_FINGERPRINT: u64 = #fingerprint;
+
         #simulator
 
         impl crate::Multibody<DOF> for Simulator {
+            const MECHANICS_FINGERPRINT: Option<u64> = Some(MECHANICS_FINGERPRINT);
+
             fn coordinates(&self) -> [&'static str; DOF] {
                 COORDINATES
             }

@@ -67,6 +67,8 @@ pub struct Equations {
     pub invariants: Vec<beam::Invariant>,
     /// The shaft length, if the model has a club.
     pub shaft_length: Option<f64>,
+    /// [`Model::mechanics_fingerprint`] of the model derived.
+    pub mechanics_fingerprint: u64,
 }
 
 /// A constant orthonormal basis (columns x, y, z) whose z is the unit `axis`.
@@ -500,6 +502,7 @@ pub fn derive(model: &Model, options: BeamOptions) -> Equations {
         clubhead,
         tip_deflection,
         shaft_length: model.club.as_ref().map(|c| c.shaft.length),
+        mechanics_fingerprint: model.mechanics_fingerprint(),
         invariants: match data {
             beam::ShaftData::Folded(_) => Vec::new(),
             beam::ShaftData::Parametric(list) => list,

@@ -26,6 +26,8 @@ pub const COORDINATES: [&str; DOF] = [
     "shaft_bend_face_2",
     "shaft_bend_face_3",
 ];
+/// `Model::mechanics_fingerprint` of the model these equations were derived from.
+pub const MECHANICS_FINGERPRINT: u64 = 16121271188133295997u64;
 /// The run-time inputs, in order.
 pub const INVARIANTS: [crate::Invariant; 26] = [
     crate::Invariant::Moment(crate::ShaftWeight::MassPerLength, 0),
@@ -76,6 +78,7 @@ impl Simulator {
     }
 }
 impl crate::Multibody<DOF> for Simulator {
+    const MECHANICS_FINGERPRINT: Option<u64> = Some(MECHANICS_FINGERPRINT);
     fn coordinates(&self) -> [&'static str; DOF] {
         COORDINATES
     }

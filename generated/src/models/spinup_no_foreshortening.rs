@@ -22,10 +22,13 @@ pub const COORDINATES: [&str; DOF] = [
     "shaft_bend_toe_3",
     "shaft_bend_toe_4",
 ];
+/// `Model::mechanics_fingerprint` of the model these equations were derived from.
+pub const MECHANICS_FINGERPRINT: u64 = 10657436025648102903u64;
 /// The simulator: equations of motion M(q) q̈ = f(q, q̇, τ).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Simulator;
 impl crate::Multibody<DOF> for Simulator {
+    const MECHANICS_FINGERPRINT: Option<u64> = Some(MECHANICS_FINGERPRINT);
     fn coordinates(&self) -> [&'static str; DOF] {
         COORDINATES
     }

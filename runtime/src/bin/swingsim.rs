@@ -807,9 +807,9 @@ fn timeseries_csv(o: &Outcome) -> String {
 fn swing_failure(e: SwingError) -> Failure {
     match e {
         SwingError::Timing(_) | SwingError::InvalidSetting { .. } => Failure::Input(e.to_string()),
-        SwingError::MissingObjective { .. } | SwingError::DimensionMismatch { .. } => {
-            Failure::Input(e.to_string())
-        }
+        SwingError::MissingObjective { .. }
+        | SwingError::DimensionMismatch { .. }
+        | SwingError::StaleSimulator { .. } => Failure::Input(e.to_string()),
         SwingError::NoImpact { .. } | SwingError::Integration(_) | SwingError::Equilibrium(_) => {
             Failure::Run(format!("swing: {e}"))
         }
