@@ -491,6 +491,14 @@ fn invalid_or_impossible_inputs_give_typed_errors() {
         simulate_flight(&Vector3::new(50.0, 0.0, 20.0), &spin, &ball, &short),
         Err(FlightError::NoLanding { max_time_s, .. }) if max_time_s == 1.0
     ));
+    // Without gravity pulling down the ball would never come back to its start height.
+    for gravity in [Vector3::zeros(), Vector3::new(0.0, 0.0, 9.81), Vector3::new(9.81, 0.0, 0.0)] {
+        let params = FlightParameters { gravity_m_s2: gravity, ..flight_params };
+        assert!(matches!(
+            simulate_flight(&Vector3::new(50.0, 0.0, 20.0), &spin, &ball, &params),
+            Err(FlightError::InvalidParameter { name: "gravity's vertical component", .. })
+        ));
+    }
     // A ball launched downward lands at once, without error.
     let topped =
         simulate_flight(&Vector3::new(30.0, 0.0, -3.0), &spin, &ball, &flight_params).unwrap();

@@ -302,6 +302,13 @@ fn validate(
         ("spin decay", params.spin_decay, non_negative, params.spin_decay >= 0.0),
         ("time step", params.time_step_s, positive, params.time_step_s > 0.0),
         ("maximum flight time", params.max_time_s, positive, params.max_time_s > 0.0),
+        // The flight ends when the ball falls back to its start height.
+        (
+            "gravity's vertical component",
+            params.gravity_m_s2.z,
+            "a negative value (gravity pulls down, along −Z)",
+            params.gravity_m_s2.z < 0.0,
+        ),
     ] {
         if !(ok && value.is_finite()) {
             return Err(FlightError::InvalidParameter { name, value, expected });

@@ -832,8 +832,6 @@ fn parse_shafts(names: &[String]) -> Result<Vec<Shaft>, Failure> {
     Ok(list)
 }
 
-/// Creates the output directory before the optimisations, which can take minutes: an
-/// unusable directory is bad input, not a result lost at the end.
 /// `swingsim design`: the timings (given, or optimised for `goal` on the model's shaft), then
 /// the shaft's profile for them.
 fn design_shaft(

@@ -17,8 +17,9 @@ pub struct Output {
 }
 
 impl Output {
-    /// Creates `dir` if needed and an empty staging directory in it: fails at once, as bad
-    /// input, when either cannot be made.
+    /// Creates `dir` if needed and an empty staging directory in it, before the optimisations,
+    /// which can take minutes: a directory that cannot be made is bad input, reported at once,
+    /// not a result lost at the end.
     pub fn prepare(dir: &Path) -> Result<Self, Failure> {
         let created: Vec<PathBuf> = dir
             .ancestors()
