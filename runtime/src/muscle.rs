@@ -36,14 +36,20 @@ pub const ECCENTRIC_CAP: f64 = 1.5;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum MuscleError {
     /// The times violate `0 ≤ t_on ≤ t_off` or are not finite.
-    #[error(
-        "torque generator timing must satisfy 0 ≤ t_on ≤ t_off, got t_on = {on} s, t_off = {off} s"
-    )]
+    #[error("timing must satisfy 0 ≤ t_on ≤ t_off, got t_on = {on:?} s, t_off = {off:?} s")]
     InvalidTiming {
         /// Proposed switch-on time (s).
         on: f64,
         /// Proposed switch-off time (s).
         off: f64,
+    },
+    /// One generator's pair in a flat list of timings was refused.
+    #[error("the {generator} generator's {source}")]
+    Generator {
+        /// The generator's name in the model.
+        generator: String,
+        /// Why its pair was refused.
+        source: Box<MuscleError>,
     },
     /// A flat list of timings does not have two values per generator.
     #[error("expected {expected} timing values (t_on, t_off per generator), got {found}")]
@@ -89,6 +95,7 @@ impl Timing {
 /// One torque generator with the parameters of paper Table 2.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TorqueGenerator {
+    name: String,
     coordinate: usize,
     max_torque: f64,
     activation_time: f64,
@@ -101,6 +108,7 @@ impl From<&model_spec::TorqueGenerator> for TorqueGenerator {
     /// Takes the parameters as validated by `model-spec` (time constants, Γ and ωmax positive).
     fn from(spec: &model_spec::TorqueGenerator) -> Self {
         Self {
+            name: spec.name.clone(),
             coordinate: spec.coordinate,
             max_torque: spec.max_torque,
             activation_time: spec.activation_time,
@@ -203,7 +211,15 @@ impl MuscleSet {
         if values.len() != expected {
             return Err(MuscleError::TimingCount { expected, found: values.len() });
         }
-        values.chunks_exact(2).map(|pair| Timing::new(pair[0], pair[1])).collect()
+        let named = |generator: &TorqueGenerator, e| MuscleError::Generator {
+            generator: generator.name.clone(),
+            source: Box::new(e),
+        };
+        self.generators
+            .iter()
+            .zip(values.chunks_exact(2))
+            .map(|(g, pair)| Timing::new(pair[0], pair[1]).map_err(|e| named(g, e)))
+            .collect()
     }
 
     /// Writes the generalized torques at time `t` into `torques`: every entry is zeroed, then

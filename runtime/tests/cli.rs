@@ -113,7 +113,7 @@ fn negative_timing() {
     let dir = Scratch::new("negative_timing");
     let timings = dir.file("timings.json", "[-0.1, 0.30, 0.03, 0.30, 0.08, 0.30, 0.10, 0.30]");
     let args = ["simulate", "--shaft", "rigid", "--timings", arg(&timings)];
-    fails(&dir, &args, 2, &[arg(&timings), "t_on = -0.1 s"]);
+    fails(&dir, &args, 2, &[arg(&timings), "the torso generator's timing", "t_on = -0.1 s"]);
 }
 
 #[test]
@@ -121,7 +121,7 @@ fn reversed_timing() {
     let dir = Scratch::new("reversed_timing");
     let timings = dir.file("timings.json", "[0.001, 0.30, 0.03, 0.30, 0.08, 0.30, 0.30, 0.10]");
     let args = ["simulate", "--shaft", "rigid", "--timings", arg(&timings)];
-    fails(&dir, &args, 2, &[arg(&timings), "t_on = 0.3 s, t_off = 0.1 s"]);
+    fails(&dir, &args, 2, &[arg(&timings), "the wrist generator's", "t_on = 0.3 s, t_off = 0.1 s"]);
 }
 
 #[test]
@@ -137,7 +137,7 @@ fn non_numeric_timing() {
     let dir = Scratch::new("non_numeric_timing");
     let timings = dir.file("timings.json", r#"{"timings": [0.001, 0.30, "x", 0.30]}"#);
     let args = ["simulate", "--shaft", "rigid", "--timings", arg(&timings)];
-    fails(&dir, &args, 2, &[arg(&timings), "array of numbers"]);
+    fails(&dir, &args, 2, &[arg(&timings), "timing 2 is \"x\", not a number"]);
 }
 
 #[test]
@@ -506,10 +506,10 @@ fn search_settings_reach_the_optimiser() {
 #[test]
 fn saved_timings_fly_the_same_swing_to_the_bit() {
     // JSON numbers are printed shortest-exact and parsed correctly rounded (serde_json's
-    // `float_roundtrip`; its default parser can be a unit in the last place off, which
-    // `search_settings_reach_the_optimiser` caught), so the optimised timings survive the file:
-    // `simulate` flies exactly the timings `optimize` found. They are compared as printed, so
-    // that the check does not depend on how this test parses numbers.
+    // `float_roundtrip`: its default parser reads this swing's 0.10724872338129507 one unit in
+    // the last place high), so the optimised timings survive the file: `simulate` flies exactly
+    // the timings `optimize` found. They are compared as printed, so that the check does not
+    // depend on how this test parses numbers.
     let dir = Scratch::new("saved_timings_fly_the_same_swing_to_the_bit");
     let saved = dir.0.join("best.json");
     let swingsim = |args: &[&str]| -> (String, Value) {

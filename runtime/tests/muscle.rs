@@ -154,7 +154,10 @@ fn flat_timings_need_two_valid_values_per_generator() {
     );
     assert_eq!(
         set.timings(&[0.1, 0.2, 0.3, 0.25]).unwrap_err(),
-        MuscleError::InvalidTiming { on: 0.3, off: 0.25 }
+        MuscleError::Generator {
+            generator: "torso".into(),
+            source: Box::new(MuscleError::InvalidTiming { on: 0.3, off: 0.25 })
+        }
     );
 }
 

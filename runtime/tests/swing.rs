@@ -255,7 +255,8 @@ fn infeasible_timings_are_typed_errors_and_cost_infinity() {
     reversed.swap(2, 3); // shoulder on after off
     assert!(matches!(
         swing.simulate(&reversed),
-        Err(SwingError::Timing(MuscleError::InvalidTiming { .. }))
+        Err(SwingError::Timing(MuscleError::Generator { generator, source }))
+            if generator == "shoulder" && matches!(*source, MuscleError::InvalidTiming { .. })
     ));
     let mut negative = DEFAULT_START;
     negative[0] = -0.01;

@@ -591,40 +591,16 @@ fn read_timings(path: &Path, model: &model_spec::Model) -> Result<Vec<f64>, Fail
         Value::Object(map) => map.get("timings").unwrap_or(&Value::Null),
         other => other,
     };
-    let numbers = list
+    let array = list
         .as_array()
-        .and_then(|a| a.iter().map(Value::as_f64).collect::<Option<Vec<f64>>>())
         .ok_or_else(|| bad("expected an array of numbers or an object with `timings`".into()))?;
-    let numbers = exact_numbers(&text, &numbers);
+    let numbers = array
+        .iter()
+        .enumerate()
+        .map(|(i, v)| v.as_f64().ok_or_else(|| bad(format!("timing {i} is {v}, not a number"))))
+        .collect::<Result<Vec<f64>, _>>()?;
     MuscleSet::new(&model.torque_generators).timings(&numbers).map_err(|e| bad(e.to_string()))?;
     Ok(numbers)
-}
-
-/// The timings re-read with the standard library's correctly rounded parser. serde_json without
-/// its `float_roundtrip` feature (not enabled: it would change model parsing workspace-wide) may
-/// land one ulp off, and then a saved optimum would not replay bit for bit. The array's text is
-/// found again by a plain scan, and used only if it agrees with serde_json's numbers to a few
-/// ulps; anything unexpected falls back to those.
-fn exact_numbers(text: &str, parsed: &[f64]) -> Vec<f64> {
-    let open = match text.find("\"timings\"") {
-        Some(key) => text[key..].find('[').map(|i| key + i),
-        None => text.find('['),
-    };
-    let exact: Option<Vec<f64>> = open.and_then(|open| {
-        let close = open + text[open..].find(']')?;
-        text[open + 1..close].split(',').map(|t| t.trim().parse::<f64>().ok()).collect()
-    });
-    match exact {
-        Some(v)
-            if v.len() == parsed.len()
-                && v.iter()
-                    .zip(parsed)
-                    .all(|(a, b)| (a - b).abs() <= 4.0 * f64::EPSILON * b.abs()) =>
-        {
-            v
-        }
-        _ => parsed.to_vec(),
-    }
 }
 
 /// A swing reported: named fields in reporting order (JSON objects sort them by name) and the
