@@ -173,6 +173,10 @@ fn negative_speed() {
 fn loft_beyond_vertical() {
     let dir = Scratch::new("loft_beyond_vertical");
     fails(&dir, &["ball", "--speed-mps", "40", "--loft-deg", "-100"], 2, &["--loft-deg", "90"]);
+    for flag in ["--attack-deg", "--face-deg", "--path-deg"] {
+        let args = ["ball", "--speed-mps", "40", "--loft-deg", "12", flag, "180"];
+        fails(&dir, &args, 2, &[flag, "between -90 and 90"]);
+    }
 }
 
 #[test]

@@ -357,18 +357,22 @@ fn run(command: Command) -> Result<(), Failure> {
             if finite("speed-mps", speed_mps)? <= 0.0 {
                 return Err(Failure::Input("--speed-mps must be positive".into()));
             }
-            // Checked here too so that the message names the flag and its unit (degrees).
-            if finite("loft-deg", loft_deg)?.abs() >= 90.0 {
-                return Err(Failure::Input(
-                    "--loft-deg must be strictly between -90 and 90".into(),
-                ));
-            }
+            // Within a quarter turn of the target line, the face looks forward and the clubhead
+            // moves forward: beyond it there is no strike. Checked here so that the message
+            // names the flag and its unit (degrees).
+            let angle = |name: &str, value: f64| {
+                if finite(name, value)?.abs() < 90.0 {
+                    Ok(value.to_radians())
+                } else {
+                    Err(Failure::Input(format!("--{name} must be strictly between -90 and 90")))
+                }
+            };
             let conditions = ClubheadConditions {
                 speed_m_s: speed_mps,
-                dynamic_loft_rad: loft_deg.to_radians(),
-                attack_angle_rad: finite("attack-deg", attack_deg)?.to_radians(),
-                face_angle_rad: finite("face-deg", face_deg)?.to_radians(),
-                path_angle_rad: finite("path-deg", path_deg)?.to_radians(),
+                dynamic_loft_rad: angle("loft-deg", loft_deg)?,
+                attack_angle_rad: angle("attack-deg", attack_deg)?,
+                face_angle_rad: angle("face-deg", face_deg)?,
+                path_angle_rad: angle("path-deg", path_deg)?,
                 contact_toe_m: finite("contact-toe-m", contact_toe_m)?,
                 contact_up_m: finite("contact-up-m", contact_up_m)?,
             };
