@@ -45,8 +45,14 @@ impl<const N: usize> Recorder<N> {
     }
 
     /// Records the state at 0, `interval`, 2·`interval`, … as far as the integration reaches
-    /// (times before the start are skipped). `interval` must be positive and finite.
+    /// (times before the start are skipped).
+    ///
+    /// # Panics
+    /// If `interval` is not positive and finite (the grid would never pass a step's end): a
+    /// programming error, since callers validate what users give (see
+    /// [`crate::swing::Swing::simulate_recorded`]).
     pub fn every(interval: f64) -> Self {
+        assert!(interval > 0.0 && interval.is_finite(), "sample interval {interval:?}");
         Self { when: When::Every(interval), ..Self::default() }
     }
 
