@@ -405,11 +405,7 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
             head.face_centre[0] - plane_x
         };
 
-        let mut recorder = match sample_interval {
-            Some(dt) => Recorder::<M>::every(dt),
-            None => Recorder::at_times(&[]),
-        };
-        let recording = sample_interval.is_some();
+        let mut recorder = sample_interval.map(Recorder::<M>::every);
         let mut max_tip_deflection = 0.0_f64;
         let TypicalMagnitudes { joint_angle, joint_rate, shaft_coordinate, shaft_rate } =
             TYPICAL_MAGNITUDES;
@@ -431,7 +427,7 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
             .observer(|step| {
                 let (q, _) = split::<N, M>(step.y_end());
                 max_tip_deflection = max_tip_deflection.max(simulator.tip_deflection(&q));
-                if recording {
+                if let Some(recorder) = recorder.as_mut() {
                     recorder.record(step);
                 }
                 ControlFlow::Continue(())
@@ -450,7 +446,7 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
         let mut clubhead = ClubheadState::default();
         self.dynamics.model.clubhead(&q, &u, &mut clubhead);
 
-        let trajectory = sample_interval.map(|_| {
+        let trajectory = recorder.map(|recorder| {
             let mut times = recorder.times().to_vec();
             let mut states = recorder.states().to_vec();
             if times.last() != Some(&solution.t) {

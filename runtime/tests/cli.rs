@@ -82,6 +82,13 @@ fn fails(dir: &Scratch, args: &[&str], code: i32, names: &[&str]) {
     }
 }
 
+/// As [`fails`] with exit code 2 (bad input), and checks that the refused command did not
+/// create its output directory `out`.
+fn refused_before_output(dir: &Scratch, args: &[&str], names: &[&str], out: &Path) {
+    fails(dir, args, 2, names);
+    assert!(!out.exists(), "swingsim {args:?} created its output directory although refused");
+}
+
 /// The names of the entries of `dir`, sorted.
 fn entries(dir: &Path) -> Vec<String> {
     let mut names: Vec<String> = std::fs::read_dir(dir)
@@ -104,8 +111,7 @@ fn unknown_shaft_in_compare() {
     let dir = Scratch::new("unknown_shaft_in_compare");
     let out = dir.0.join("out");
     let args = ["compare", "--shaft", "green,purple", "--out", arg(&out)];
-    fails(&dir, &args, 2, &["`purple`"]);
-    assert!(!out.exists(), "the output directory was created for a command that was refused");
+    refused_before_output(&dir, &args, &["`purple`"], &out);
 }
 
 #[test]
@@ -369,13 +375,8 @@ fn unknown_objective() {
 fn negative_strength() {
     let dir = Scratch::new("negative_strength");
     let out = dir.0.join("out");
-    fails(
-        &dir,
-        &["fit", "--shaft", "rigid", "--strength", "0.8,-1", "--out", arg(&out)],
-        2,
-        &["-1"],
-    );
-    assert!(!out.exists(), "the output directory was created for a command that was refused");
+    let args = ["fit", "--shaft", "rigid", "--strength", "0.8,-1", "--out", arg(&out)];
+    refused_before_output(&dir, &args, &["-1"], &out);
 }
 
 #[test]
@@ -422,12 +423,12 @@ fn non_numeric_strength() {
 fn design_name_with_a_path() {
     let dir = Scratch::new("design_name_with_a_path");
     let out = dir.0.join("out");
-    fails(&dir, &["design", "--name", "../x", "--out", arg(&out)], 2, &["--name", "../x"]);
-    // Echoed escaped, so the message stays on one line; and short enough for a file name.
-    fails(&dir, &["design", "--name", "a\nb", "--out", arg(&out)], 2, &["--name", "a\\nb"]);
     let long = "x".repeat(101);
-    fails(&dir, &["design", "--name", &long, "--out", arg(&out)], 2, &["--name", "1 to 100"]);
-    assert!(!out.exists(), "the output directory was created for a command that was refused");
+    // Echoed escaped, so the message stays on one line; and short enough for a file name.
+    for (name, says) in [("../x", "../x"), ("a\nb", "a\\nb"), (long.as_str(), "1 to 100")] {
+        let args = ["design", "--name", name, "--out", arg(&out)];
+        refused_before_output(&dir, &args, &["--name", says], &out);
+    }
 }
 
 #[test]
@@ -456,13 +457,8 @@ fn search_settings_out_of_range() {
         &["'two'", "--restarts"],
     );
     let out = dir.0.join("out");
-    fails(
-        &dir,
-        &["compare", "--shaft", "rigid", "--tol-x-s", "nan", "--out", arg(&out)],
-        2,
-        &["--tol-x-s"],
-    );
-    assert!(!out.exists(), "the output directory was created for a command that was refused");
+    let args = ["compare", "--shaft", "rigid", "--tol-x-s", "nan", "--out", arg(&out)];
+    refused_before_output(&dir, &args, &["--tol-x-s"], &out);
 }
 
 #[test]

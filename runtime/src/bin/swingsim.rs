@@ -504,18 +504,16 @@ fn run(command: Command) -> Result<(), Failure> {
             let runs = execute_all(&shafts, &model, job, json)?;
             let wall = clock.elapsed();
             let results: Vec<Value> = runs.iter().map(|r| r.report.to_json()).collect();
-            let staging = output.staging();
-            write_atomically(
-                &staging.join("results.json"),
+            output.write(
+                "results.json",
                 &(serde_json::to_string_pretty(&results).expect("JSON values serialise") + "\n"),
             )?;
             for run in &runs {
                 let name = run.outcome.shaft.name();
-                let csv = staging.join(format!("{name}_timeseries.csv"));
-                write_atomically(&csv, &run.report.csv)?;
+                output.write(&format!("{name}_timeseries.csv"), &run.report.csv)?;
             }
             let outcomes: Vec<&Outcome> = runs.iter().map(|r| &r.outcome).collect();
-            runtime::plot::write_plots(&outcomes, staging)
+            runtime::plot::write_plots(&outcomes, output.staging())
                 .map_err(|e| Failure::Run(format!("plots: {e}")))?;
             output.commit()?;
             if json {
@@ -851,8 +849,7 @@ fn design_shaft(
     };
     let d = design(golfer, &timings, goal, options, name).map_err(design_failure)?;
     let shaft_text = serde_json::to_string_pretty(&d.file).expect("a shaft file serialises") + "\n";
-    let staging = output.staging();
-    write_atomically(&staging.join(format!("{name}.json")), &shaft_text)?;
+    output.write(&format!("{name}.json"), &shaft_text)?;
     let row = |label: &str, e: &runtime::study::Evaluation<10>, changes: [f64; 3]| {
         let ball = e.ball.as_ref();
         json!({
@@ -875,8 +872,8 @@ fn design_shaft(
         "base": row(&base.name, &d.base, [0.0; 3]),
         "designed": row(name, &d.designed, [p.butt, p.mid, p.tip]),
     });
-    write_atomically(
-        &staging.join("design.json"),
+    output.write(
+        "design.json",
         &(serde_json::to_string_pretty(&report).expect("JSON values serialise") + "\n"),
     )?;
     let designed = runtime::design::validated(&d.file).map_err(|e| Failure::Run(e.to_string()))?;
@@ -890,7 +887,7 @@ fn design_shaft(
     };
     let (before, after) = (ei(base), ei(&designed));
     runtime::plot::write_curves(
-        staging,
+        output.staging(),
         "design",
         "Bending stiffness along the shaft",
         "xi = x/L from the hands",
@@ -971,8 +968,8 @@ fn fit(
             })
         })
         .collect();
-    write_atomically(
-        &output.staging().join("fit.json"),
+    output.write(
+        "fit.json",
         &(serde_json::to_string_pretty(&report).expect("JSON values serialise")
             + "
 "),

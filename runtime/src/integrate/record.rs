@@ -58,19 +58,21 @@ impl<const N: usize> Recorder<N> {
 
     /// Takes what it needs from one step.
     pub fn record(&mut self, step: &Step<'_, N>) {
-        let requested = |when: &When, i: usize| match when {
-            When::EveryStep => None,
-            When::Times(times) => times.get(i).copied(),
-            When::Every(interval) => Some(i as f64 * interval),
-        };
-        if let When::EveryStep = self.when {
-            self.times.push(step.t_end());
-            self.states.push(*step.y_end());
-            return;
-        }
-        while let Some(t) = requested(&self.when, self.next) {
+        loop {
+            let t = match &self.when {
+                When::EveryStep => {
+                    self.times.push(step.t_end());
+                    self.states.push(*step.y_end());
+                    return;
+                }
+                When::Times(times) => match times.get(self.next) {
+                    Some(&t) => t,
+                    None => return,
+                },
+                When::Every(interval) => self.next as f64 * interval,
+            };
             if t > step.t_end() {
-                break;
+                return;
             }
             if t >= step.t_start() {
                 self.times.push(t);

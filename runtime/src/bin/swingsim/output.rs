@@ -38,9 +38,15 @@ impl Output {
         Ok(output)
     }
 
-    /// Where the run writes its files.
+    /// Where the run writes its files (the plots are drawn there).
     pub fn staging(&self) -> &Path {
         &self.staging
+    }
+
+    /// Stages a text file named `name`: it lands with the others at [`commit`](Self::commit).
+    pub fn write(&self, name: &str, text: &str) -> Result<(), Failure> {
+        std::fs::write(self.staging.join(name), text)
+            .map_err(|e| Failure::Run(format!("cannot write {}: {e}", self.target(name).display())))
     }
 
     /// Where a file named `name` ends up.
