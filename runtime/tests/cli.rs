@@ -147,6 +147,16 @@ fn non_numeric_timing() {
     fails(&dir, &args, 2, &[arg(&timings), "timing 2 is \"x\", not a number"]);
 }
 
+/// Two `timings` in one file: which one was meant is unknowable, so neither is taken.
+#[test]
+fn duplicate_timings_key() {
+    let dir = Scratch::new("duplicate_timings_key");
+    let text = format!(r#"{{"timings": {GOOD_TIMINGS}, "shaft": "rigid", "timings": [0.1]}}"#);
+    let timings = dir.file("timings.json", &text);
+    let args = ["simulate", "--shaft", "rigid", "--timings", arg(&timings)];
+    fails(&dir, &args, 2, &[arg(&timings), "duplicate field `timings`"]);
+}
+
 #[test]
 fn timings_file_not_json() {
     let dir = Scratch::new("timings_file_not_json");

@@ -763,14 +763,24 @@ fn one_line(message: &str) -> String {
     message.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
+/// An object holding timings among other fields, as `optimize --save` and `--json` write them.
+#[derive(serde::Deserialize)]
+struct TimingsRecord {
+    timings: Option<Value>,
+}
+
 /// Timings from a JSON file: `[…8 numbers…]` or `{"timings": […]}`, checked against the model's
 /// generators (two per generator, `0 ≤ t_on ≤ t_off`) here so that the error names the file.
 fn read_timings(path: &Path, model: &model_spec::Model) -> Result<Vec<f64>, Failure> {
     let bad = |m: String| Failure::Input(format!("{}: {m}", path.display()));
     let text = std::fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
     let value: Value = serde_json::from_str(&text).map_err(|e| bad(e.to_string()))?;
-    let list = match &value {
-        Value::Object(map) => map.get("timings").unwrap_or(&Value::Null),
+    let list = match value {
+        // Read again as a record so that a second `timings` is refused, not silently taken.
+        Value::Object(_) => serde_json::from_str::<TimingsRecord>(&text)
+            .map_err(|e| bad(e.to_string()))?
+            .timings
+            .unwrap_or(Value::Null),
         other => other,
     };
     let array = list
