@@ -711,8 +711,9 @@ fn striking_head(model: &model_spec::Model, file: &Path) -> Result<ClubheadGeome
 }
 
 /// A model to swing: gravity for the ball's flight, a club, an objective (the time limit and
-/// the impact's bands) and torque generators to drive it, and no prescribed motions (a passive model is valid for `ball` and
-/// `flight`, a driven one for the spin-up benchmark, but neither has a swing to time).
+/// the impact's bands) and torque generators to drive it, and no prescribed motions (a
+/// passive model is valid for `ball` and `flight`, a driven one for the spin-up benchmark,
+/// but neither has a swing to time).
 fn swing_model(path: Option<&Path>) -> Result<model_spec::Model, Failure> {
     // Every swing ends in a ball's flight.
     let model = flight_model(path)?;
