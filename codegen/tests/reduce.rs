@@ -93,9 +93,10 @@ fn random_dag(a: &mut Arena, rng: &mut StdRng, symbols: usize, nodes: usize) -> 
     pool[pool.len() - 10..].to_vec()
 }
 
-/// Every node of `roots` evaluated with the absolute values of constants and symbols: it
-/// bounds the sum of the magnitudes that any association of the same sums and products
-/// adds up, so rounding differences are within a few ulps of it.
+/// Every node of `roots` evaluated with the absolute values of constants and symbols (and
+/// sines and cosines bounded by the larger of 1 and their argument's bound): it bounds the sum
+/// of the magnitudes that any association of the same sums and products adds up, so rounding
+/// differences are within a few ulps of it.
 fn magnitudes(a: &Arena, roots: &[Id], values: &[f64]) -> HashMap<Id, f64> {
     let mut m: HashMap<Id, f64> = HashMap::new();
     for id in a.reachable(roots) {
@@ -106,7 +107,9 @@ fn magnitudes(a: &Arena, roots: &[Id], values: &[f64]) -> HashMap<Id, f64> {
             Node::Add(ops) => ops.iter().map(operand).sum(),
             Node::Mul(ops) => ops.iter().map(operand).product(),
             Node::Pow(b, k) => m[b].powi(*k),
-            other => unreachable!("not built here: {other:?}"),
+            // |sin x| ≤ 1, and an error δ in x is one of about δ in sin x.
+            Node::Sin(x) | Node::Cos(x) => m[x].max(1.0),
+            Node::Sqrt(x) => m[x].sqrt(),
         };
         m.insert(id, v);
     }
@@ -161,9 +164,12 @@ fn the_flexible_golfer_keeps_its_equations_with_fewer_operations() {
             values[s.0 as usize] = rng.random_range(-20.0..20.0);
         }
         let ev = Evaluator::new(&eq.arena, &values);
-        let size = roots.iter().map(|&r| ev.value(r).abs()).fold(0.0, f64::max);
+        // Each entry against its own rounding scale: one scale for all would be the axial
+        // stiffness's force, against which the twist's entries could be wrong in the fifth digit.
+        let size = magnitudes(&eq.arena, &roots, &values);
         for (&r, &n) in roots.iter().zip(&reduced) {
-            assert!((ev.value(r) - ev.value(n)).abs() <= 1e-12 * size);
+            let (x, y) = (ev.value(r), ev.value(n));
+            assert!((x - y).abs() <= 1e-13 * size[&r], "{x} vs {y} (scale {})", size[&r]);
         }
     }
 }

@@ -37,13 +37,35 @@ pub fn golfer_model() -> model_spec::Model {
     model_spec::load_model(&path).expect("the shipped golfer model is valid")
 }
 
-/// Largest difference between `a` and the reference `b`, relative to the reference's largest
-/// magnitude (entries near zero would make an entrywise relative error meaningless).
-pub fn relative_difference(a: impl Iterator<Item = f64>, b: impl Iterator<Item = f64>) -> f64 {
-    let (mut diff, mut scale) = (0.0f64, 0.0f64);
-    for (x, y) in a.zip(b) {
-        diff = diff.max((x - y).abs());
-        scale = scale.max(y.abs());
+/// The worst difference between computed values and a reference over many samples, each
+/// entry judged against the largest magnitude its row of the reference reached in any sample.
+/// One scale for every entry would hide errors in rows whose physics is small (the shaft's
+/// twist beside its axial stiffness), and an entrywise relative error means nothing where an
+/// entry passes through zero.
+#[derive(Debug, Clone)]
+pub struct RowDiscrepancy {
+    diff: Vec<f64>,
+    scale: Vec<f64>,
+}
+
+impl RowDiscrepancy {
+    /// No samples yet, for `rows` rows.
+    pub fn new(rows: usize) -> Self {
+        Self { diff: vec![0.0; rows], scale: vec![0.0; rows] }
     }
-    diff / scale
+
+    /// One entry of row `row`: `value` against `reference`.
+    pub fn record(&mut self, row: usize, value: f64, reference: f64) {
+        self.diff[row] = self.diff[row].max((value - reference).abs());
+        self.scale[row] = self.scale[row].max(reference.abs());
+    }
+
+    /// Largest difference relative to its row's scale (infinite for a row whose reference was
+    /// always zero but whose values were not; NaN anywhere is reported as NaN).
+    pub fn worst(&self) -> f64 {
+        self.diff.iter().zip(&self.scale).fold(0.0, |worst: f64, (&d, &s)| {
+            let r = if d == 0.0 { 0.0 } else { d / s };
+            if r.is_nan() || worst.is_nan() { f64::NAN } else { worst.max(r) }
+        })
+    }
 }

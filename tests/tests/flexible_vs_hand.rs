@@ -5,13 +5,16 @@ use generated::models::golfer_blue::{DOF, Simulator};
 use generated::{Club, ClubheadState, Multibody};
 use nalgebra::{DMatrix, DVector};
 use rand::{Rng, SeedableRng, rngs::StdRng};
+use swing_tests::RowDiscrepancy;
 use swing_tests::hand::{HandModel, HandOptions};
 
-/// Worst relative differences (M, f, clubhead) over `states` random states.
+/// Worst relative differences (M, f, clubhead) over `states` random states, row by row
+/// ([`RowDiscrepancy`]: M's and f's rows, the clubhead's vectors).
 fn compare(hand: &mut HandModel, states: usize) -> (f64, f64, f64) {
     assert_eq!(hand.dof(), DOF);
     let mut rng = StdRng::seed_from_u64(2027);
-    let (mut wm, mut wf, mut wc) = (0.0f64, 0.0f64, 0.0f64);
+    let (mut wm, mut wf, mut wc) =
+        (RowDiscrepancy::new(DOF), RowDiscrepancy::new(DOF), RowDiscrepancy::new(5));
     let mut mh = DMatrix::zeros(DOF, DOF);
     let mut fh = DVector::zeros(DOF);
     for _ in 0..states {
@@ -28,26 +31,27 @@ fn compare(hand: &mut HandModel, states: usize) -> (f64, f64, f64) {
         Simulator.dynamics(&q, &u, &tau, &mut m, &mut f);
         hand.mass_matrix(&q, &mut mh);
         hand.forces(&q, &u, &tau, &mut fh);
-        wm = wm.max(swing_tests::relative_difference(
-            m.iter().flatten().copied(),
-            (0..DOF * DOF).map(|i| mh[(i / DOF, i % DOF)]),
-        ));
-        wf = wf.max(swing_tests::relative_difference(f.iter().copied(), fh.iter().copied()));
+        for r in 0..DOF {
+            wf.record(r, f[r], fh[r]);
+            for c in 0..DOF {
+                wm.record(r, m[r][c], mh[(r, c)]);
+            }
+        }
         let mut c = ClubheadState::default();
         Simulator.clubhead(&q, &u, &mut c);
         let ch = hand.clubhead(&q, &u).unwrap();
-        let ours = [c.com, c.com_velocity, c.angular_velocity, c.face_centre, c.face_normal]
-            .into_iter()
-            .flatten();
+        let ours = [c.com, c.com_velocity, c.angular_velocity, c.face_centre, c.face_normal];
         let theirs =
-            [ch.position, ch.velocity, ch.angular_velocity, ch.face_centre, ch.face_normal]
-                .into_iter()
-                .flat_map(|v| [v.x, v.y, v.z]);
-        wc = wc.max(swing_tests::relative_difference(ours, theirs));
+            [ch.position, ch.velocity, ch.angular_velocity, ch.face_centre, ch.face_normal];
+        for (row, (a, b)) in ours.iter().zip(&theirs).enumerate() {
+            for k in 0..3 {
+                wc.record(row, a[k], b[k]);
+            }
+        }
         let tip = Simulator.tip_deflection(&q);
         assert!((tip - hand.tip_deflection(&q)).abs() <= 1e-12 * tip.max(1e-3));
     }
-    (wm, wf, wc)
+    (wm.worst(), wf.worst(), wc.worst())
 }
 
 #[test]
@@ -56,9 +60,9 @@ fn emitted_and_hand_flexible_golfers_agree() {
     let mut hand = HandModel::with_options(&swing_tests::golfer_model(), options);
     let (m, f, c) = compare(&mut hand, 1000);
     eprintln!("same model: M {m:e}, f {f:e}, clubhead {c:e}");
-    // Exact integration against exact quadrature, two formulations: rounding only, and
-    // 1e-9 is the agreement the design asks for.
-    assert!(m < 1e-9 && f < 1e-9 && c < 1e-9, "M {m:e}, f {f:e}, clubhead {c:e}");
+    // Exact integration against exact quadrature, two formulations: rounding only (measured
+    // 3e-15, 1.2e-14 and 9e-16 of each row's largest entry), far inside the design's 1e-9.
+    assert!(m < 1e-12 && f < 1e-12 && c < 1e-12, "M {m:e}, f {f:e}, clubhead {c:e}");
 }
 
 #[test]
@@ -67,7 +71,10 @@ fn section_inertia_along_the_grip_axes_is_a_negligible_simplification() {
     let (m, f, c) = compare(&mut hand, 200);
     eprintln!("sections' J rotated with the section (reference) vs grip axes: M {m:e}, f {f:e}");
     // The sections' rotary inertia is ~1e-6 of the club's about the grip and the rotation
-    // changes it at first order in slopes of ~0.1: differences of order 1e-7.
-    assert!(m < 1e-6 && f < 1e-6, "M {m:e}, f {f:e}");
+    // changes it at first order in slopes of ~0.1: differences of order 1e-7 in the joints'
+    // rows. Measured row by row, the twist row of M (whose inertia, mostly the clubhead's
+    // about the shaft axis, is the smallest, so the sections' share is the largest) differs
+    // by 2e-6 and the bending rows of f by 1.7e-6: at most 1e-5 of what any row carries.
+    assert!(m < 1e-5 && f < 1e-5, "M {m:e}, f {f:e}");
     assert!(c < 1e-12, "clubhead kinematics do not depend on it: {c:e}");
 }

@@ -363,9 +363,15 @@ fn clamped_frequencies_match_closed_forms() {
     let (mu, j) = (tip_mass / (rho_a * l), tip_rotary / (rho_a * l.powi(3)));
     let beta = first_bending_root(mu, j);
     let exact = beta * beta * (e * i / (rho_a * l.powi(4))).sqrt();
-    let err_bending = (omega - exact).abs() / exact;
+    let err_bending = (omega - exact) / exact;
     // The closed form is for an Euler–Bernoulli beam; the Rayleigh beam's section rotary
-    // inertia lowers the frequency by about (r_g/L)² ~ 2e-5 relative, far inside 0.5 %.
+    // inertia ρI adds ½∫ρI v̇′² dx to the kinetic energy and lowers ω by half its ratio to the
+    // rest, to first order. With the static shape v = v_L (3ξ² − ξ³)/2 (∫v′² dx = 6/5 v_L²/L,
+    // ∫v² dx = 33/140 L v_L², tip slope 3/2 v_L/L) and the tip body carrying most of the
+    // kinetic energy, that estimate is good to a few per cent of itself.
+    let rayleigh_tip = -0.5 * rho * i * 1.2
+        / l
+        / (rho_a * l * 33.0 / 140.0 + tip_mass + tip_rotary * 2.25 / (l * l));
     // Without tip load: β = 1.8751 (checks the root finder on the textbook value).
     let beta0 = first_bending_root(0.0, 0.0);
     let bare = clamped_model(
@@ -375,7 +381,31 @@ fn clamped_frequencies_match_closed_forms() {
     );
     let omega0 = clamped_frequencies(&bare)[0];
     let exact0 = beta0 * beta0 * (e * i / (rho_a * l.powi(4))).sqrt();
-    let err_bare = (omega0 - exact0).abs() / exact0;
+    let err_bare = (omega0 - exact0) / exact0;
+    // Without a tip body the static shape is a poor mode shape; the exact one,
+    // φ = cosh βξ − cos βξ − σ(sinh βξ − sin βξ) with σ = (cosh β + cos β)/(sinh β + sin β),
+    // gives the first-order shift −½ (I/A L²) ∫φ′² dξ / ∫φ² dξ (Simpson's rule, 2,000 panels).
+    let sigma = (beta0.cosh() + beta0.cos()) / (beta0.sinh() + beta0.sin());
+    let shape = |x: f64| {
+        let b = beta0 * x;
+        let phi = b.cosh() - b.cos() - sigma * (b.sinh() - b.sin());
+        let slope = beta0 * (b.sinh() + b.sin() - sigma * (b.cosh() - b.cos()));
+        (phi * phi, slope * slope)
+    };
+    let panels = 2000;
+    let (mut phi2, mut slope2) = (0.0, 0.0);
+    for k in 0..=panels {
+        let weight = match k {
+            0 => 1.0,
+            k if k == panels => 1.0,
+            k if k % 2 == 1 => 4.0,
+            _ => 2.0,
+        };
+        let (p, s) = shape(k as f64 / panels as f64);
+        phi2 += weight * p;
+        slope2 += weight * s;
+    }
+    let rayleigh_bare = -0.5 * i / (area * l * l) * slope2 / phi2;
 
     // Torsion, tip inertia J_t about the axis: β tan β = ρ J_p L / J_t, ω = (β/L)√(G/ρ).
     let j_axial = 1.0e-5;
@@ -407,13 +437,24 @@ fn clamped_frequencies_match_closed_forms() {
          (rel err {err_torsion:.2e}); free end: ω = {omega_f:.4} vs {exact_f:.4} (rel err \
          {err_free:.2e})"
     );
-    assert!((beta0 - 1.8751).abs() < 1e-4, "{beta0}");
-    // Ritz with seven monomials converges the first mode to ~1e-8; 0.5 % is the brief's
-    // bound and would catch any wrong mass or stiffness term (they shift ω by O(1) %).
-    for (what, err) in
-        [("bending", err_bending), ("bare", err_bare), ("torsion", err_torsion), ("free", err_free)]
-    {
-        assert!(err < 5e-3, "{what}: {err:e}");
+    assert!((beta0 - 1.875_104_068_711_961).abs() < 1e-12, "{beta0}");
+    // What is left of the bending errors is the rotary inertia, as estimated: a Rayleigh term
+    // missing (error 0) or counted twice (twice the shift) fails. The bare beam's estimate uses
+    // the exact mode shape, so the residue is the Ritz error of seven monomials and the
+    // estimate's second order, both below 1e-7.
+    eprintln!("Rayleigh shifts: tip body {rayleigh_tip:.3e}, bare {rayleigh_bare:.3e}");
+    assert!(
+        (err_bending - rayleigh_tip).abs() < 0.1 * rayleigh_tip.abs(),
+        "tip body: {err_bending:e} is not the rotary-inertia shift {rayleigh_tip:e}"
+    );
+    assert!(
+        (err_bare - rayleigh_bare).abs() < 1e-7,
+        "bare: {err_bare:e} is not the rotary-inertia shift {rayleigh_bare:e}"
+    );
+    // Torsion has no such term, and linear-through-octic twist shapes contain the exact
+    // free-end mode's content to rounding: both frequencies to 1e-9.
+    for (what, err) in [("torsion", err_torsion), ("free", err_free)] {
+        assert!(err.abs() < 1e-9, "{what}: {err:e}");
     }
 }
 

@@ -6,6 +6,7 @@ use generated::{Club, ClubheadState, Multibody};
 use rand::{Rng, SeedableRng, rngs::StdRng};
 use runtime::design::shaft_properties;
 use std::path::Path;
+use swing_tests::RowDiscrepancy;
 
 const DOF: usize = golfer_blue::DOF;
 
@@ -19,7 +20,9 @@ fn run_time_shaft_data_reproduce_the_folded_simulator() {
     let shaft = blue();
     let sim = golfer_parametric::Simulator::new(&shaft_properties(&shaft)).unwrap();
     let mut rng = StdRng::seed_from_u64(17);
-    let mut worst = 0.0f64;
+    // Row by row: M's rows, f's and the face normal.
+    let (mut wm, mut wf, mut wn) =
+        (RowDiscrepancy::new(DOF), RowDiscrepancy::new(DOF), RowDiscrepancy::new(1));
     for _ in 0..200 {
         let mut q = [0.0; DOF];
         let mut u = [0.0; DOF];
@@ -33,21 +36,26 @@ fn run_time_shaft_data_reproduce_the_folded_simulator() {
         let (mut mb, mut fb) = ([[0.0; DOF]; DOF], [0.0; DOF]);
         sim.dynamics(&q, &u, &tau, &mut m, &mut f);
         golfer_blue::Simulator.dynamics(&q, &u, &tau, &mut mb, &mut fb);
-        let scale_m = mb.iter().flatten().fold(0.0f64, |s, x| s.max(x.abs()));
-        let scale_f = fb.iter().fold(0.0f64, |s, x| s.max(x.abs()));
         for r in 0..DOF {
-            worst = worst.max((f[r] - fb[r]).abs() / scale_f);
+            wf.record(r, f[r], fb[r]);
             for c in 0..DOF {
-                worst = worst.max((m[r][c] - mb[r][c]).abs() / scale_m);
+                wm.record(r, m[r][c], mb[r][c]);
             }
         }
         let (mut c, mut cb) = (ClubheadState::default(), ClubheadState::default());
         sim.clubhead(&q, &u, &mut c);
         golfer_blue::Simulator.clubhead(&q, &u, &mut cb);
-        let normal =
-            swing_tests::relative_difference(c.face_normal.into_iter(), cb.face_normal.into_iter());
-        worst = worst.max(normal);
+        for k in 0..3 {
+            wn.record(0, c.face_normal[k], cb.face_normal[k]);
+        }
     }
+    let worst = wm.worst().max(wf.worst()).max(wn.worst());
+    eprintln!(
+        "parametric against folded: M {:e}, f {:e}, face normal {:e}",
+        wm.worst(),
+        wf.worst(),
+        wn.worst()
+    );
     // Same physics, invariants computed in another order: rounding only.
     assert!(worst < 1e-12, "parametric and folded differ by {worst:e}");
 }
