@@ -115,7 +115,7 @@ fn foreshortening_keeps_the_spin_up_bounded_and_its_absence_diverges() {
     // The beam lags the hub (v < 0 for a positive spin) by what its stiffness, stiffened by
     // the spin, allows against the hub's angular acceleration: the spin-up is slow against
     // the 1.7 s period, so the quasi-static lag holds to a few per cent (Kane et al. report a
-    // lag of about half a metre).
+    // lag of a few tenths of a metre).
     assert_eq!(peak, -lowest, "the largest deflection is a lag");
     assert!(
         (lowest - lag_estimate).abs() < 0.05 * lag_estimate.abs(),
