@@ -32,7 +32,7 @@ fn strength_scales_every_maximum_torque_and_nothing_else() {
 }
 
 #[test]
-fn a_stronger_golfer_swings_faster_and_the_best_shaft_is_a_feasible_one() {
+fn a_stronger_golfer_swings_faster_and_the_best_shaft_is_the_best_feasible_one() {
     let model = model();
     let job = Job::Optimise {
         start: DEFAULT_START.to_vec(),
@@ -58,7 +58,22 @@ fn a_stronger_golfer_swings_faster_and_the_best_shaft_is_a_feasible_one() {
         run_shaft(Shaft::Green, &model, &Job::Simulate(DEFAULT_START.to_vec()), None, &mut |_| {})
             .unwrap();
     assert!(!whipped.objective.feasible);
-    assert_eq!(best_shaft([&whipped, &weak]), Some(Shaft::Rigid));
     assert_eq!(best_shaft([&whipped]), None);
-    assert_eq!(best_shaft([&weak, &strong]), Some(Shaft::Rigid));
+    // Relabelled copies of real outcomes, so that each shaft's score is known: the highest
+    // feasible score wins wherever it stands, an infeasible one loses even when it is higher,
+    // and of equal scores the first.
+    let as_shaft = |o: &runtime::study::Outcome, shaft: Shaft, score: f64| {
+        let mut o = o.clone();
+        (o.shaft, o.score) = (shaft, score);
+        o
+    };
+    let (low, high) = (as_shaft(&weak, Shaft::Blue, 40.0), as_shaft(&strong, Shaft::Red, 45.0));
+    let infeasible_high = as_shaft(&whipped, Shaft::Green, 50.0);
+    assert_eq!(best_shaft([&low, &high]), Some(Shaft::Red));
+    assert_eq!(best_shaft([&high, &low]), Some(Shaft::Red));
+    assert_eq!(best_shaft([&infeasible_high, &low]), Some(Shaft::Blue));
+    assert_eq!(best_shaft([&low, &infeasible_high, &high]), Some(Shaft::Red));
+    let tie = as_shaft(&strong, Shaft::Orange, 45.0);
+    assert_eq!(best_shaft([&tie, &high]), Some(Shaft::Orange));
+    assert_eq!(best_shaft([&high, &tie]), Some(Shaft::Red));
 }
