@@ -56,8 +56,10 @@ fn energy_is_conserved_without_torques_or_damping() {
         "energy drift {relative:e} of {peak_kinetic:.2} J, peak tip deflection {peak_tip:.4} m"
     );
     assert!(peak_tip > 1e-3, "the shaft bends ({peak_tip} m)");
-    // The bound; an inconsistency between M and f shows at order one.
-    assert!(relative < 1e-6, "energy drift {relative:e}");
+    // RK4's truncation at this step: measured 1.6e-10, far inside the 1e-6. Errors
+    // in the small section rotary-inertia terms drift only 6e-6 to 1e-5 (measured on the hand
+    // model), so 1e-8 is a bound that tells them apart, with a 60× margin over RK4.
+    assert!(relative < 1e-8, "energy drift {relative:e}");
 }
 
 #[test]
@@ -79,13 +81,31 @@ fn undeformed_shaft_moves_like_the_rigid_club() {
         let mut mr = [[0.0; 4]; 4];
         Simulator.mass_matrix(&qf, &mut m);
         Rigid.mass_matrix(&qr, &mut mr);
+        // Joint torques only: the shaft's generalized forces are its own.
+        let tau: [f64; 4] = std::array::from_fn(|_| rng.random_range(-200.0..200.0));
+        let mut tau_f = [0.0; DOF];
+        tau_f[..4].copy_from_slice(&tau);
+        let (mut f, mut fr) = ([0.0; DOF], [0.0; 4]);
+        Simulator.forces(&qf, &uf, &tau_f, &mut f);
+        Rigid.forces(&qr, &ur, &tau, &mut fr);
         // Rounding only: the same physics reached through different expression trees.
         for r in 0..4 {
             for k in 0..4 {
                 assert!((m[r][k] - mr[r][k]).abs() < 1e-12 * mr[0][0], "M[{r}][{k}]");
             }
         }
-        for (a, b) in c.com.iter().zip(&cr.com).chain(c.com_velocity.iter().zip(&cr.com_velocity)) {
+        let f_scale = fr.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+        for r in 0..4 {
+            assert!((f[r] - fr[r]).abs() < 1e-12 * f_scale, "f[{r}]: {} vs {}", f[r], fr[r]);
+        }
+        let vectors = |c: &ClubheadState| {
+            [c.com, c.com_velocity, c.angular_velocity, c.face_centre, c.face_centre_velocity]
+                .into_iter()
+                .chain([c.face_normal])
+                .chain(c.orientation)
+                .collect::<Vec<_>>()
+        };
+        for (a, b) in vectors(&c).iter().flatten().zip(vectors(&cr).iter().flatten()) {
             assert!((a - b).abs() < 1e-12 * (1.0 + b.abs()), "{a} vs {b}");
         }
         assert_eq!(Simulator.tip_deflection(&qf), 0.0);
