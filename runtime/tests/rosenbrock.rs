@@ -150,15 +150,19 @@ fn beam_stiffness_is_the_closed_form_and_the_mechanical_solve_inverts_i_minus_ga
     let beam = Cantilever;
     let stiffness = Stiffness::at(&beam, &[0.0; N], &[0.0; N]);
     // v = Σ ηᵢ ξⁱ gives v″ = Σ ηᵢ i(i−1) ξⁱ⁻²/L², so a uniform beam's stiffness is
-    // EI/L³ · i(i−1) j(j−1)/(i + j − 3).
-    let ei_over_l3 = stiffness.k[2][2] / 4.0;
-    assert!(ei_over_l3 > 0.0);
+    // EI/L³ · i(i−1) j(j−1)/(i + j − 3), with E, I and L from the shaft file. The central
+    // differences of `Stiffness::at` are good to about 1e-9 relative.
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../model-spec/models/shafts/uniform.json");
+    let shaft = model_spec::load_shaft(&path).expect("the uniform shaft loads");
+    let ei_over_l3 = shaft.youngs_modulus.coefficients[0] * shaft.second_moment.coefficients[0]
+        / shaft.length.powi(3);
     for i in 2..=8 {
         for j in 2..=8 {
             let expected = (i * (i - 1) * j * (j - 1)) as f64 / (i + j - 3) as f64;
             let k = stiffness.k[i][j] / ei_over_l3;
             assert!(
-                (k / expected - 1.0).abs() < 1e-6,
+                (k / expected - 1.0).abs() < 1e-8,
                 "K[{i}][{j}]/(EI/L³) = {k}, expected {expected}"
             );
         }
