@@ -37,40 +37,81 @@ fn check<S: Club<10> + Copy>(simulator: S, shaft: &str) -> f64 {
     assert!(e.iterations <= 5, "{} iterations", e.iterations);
     let sag = swing.initial_tip_deflection();
     assert_eq!(sag, simulator.tip_deflection(&q0));
-    // Against the closed form for a clamped beam under a tip load P = m_head g across it,
-    // δ = P ∫ (L − x)² / EI dx (model reference section 4): at the top of the backswing the
-    // shaft is nearly horizontal, and the head's CM sits 3.75 cm beyond the tip, the shaft's
-    // own 52 g add to the load, so the sag is somewhat more than the point-load value
-    // (measured: 1.12–1.14 times, 8.0–10.0 mm; the model reference's "a few millimetres").
-    let reference = point_load_sag(shaft);
-    let ratio = sag / reference;
-    assert!((1.0..=1.3).contains(&ratio), "{shaft}: sag {sag} m, point-load {reference} m");
+    // Against linear statics of the clamped shaft under its own weight and the head's
+    // ([`linear_sag`]): the two-term Ritz basis and the geometric nonlinearity (micro-strains)
+    // are all that differ.
+    let (estimate, point_load) = linear_sag(shaft, &model, &q0);
+    let ratio = sag / estimate;
+    eprintln!(
+        "{shaft}: sag {:.3} mm, linear statics {:.3} mm (ratio {ratio:.4}), tip point load \
+         alone {:.3} mm",
+        sag * 1e3,
+        estimate * 1e3,
+        point_load * 1e3
+    );
+    // The two cubic shapes per plane make the shaft a little stiffer than the tapered beam
+    // (measured: 0.975–0.992 of the linear sag), never more compliant. Leaving out the
+    // shaft's own weight (12 % of the sag) or the head's offset from the tip fails.
+    assert!(
+        (0.96..=1.0 + 1e-6).contains(&ratio),
+        "{shaft}: sag {sag} m, linear statics {estimate} m"
+    );
     sag
 }
 
-/// δ = P ∫₀ᴸ (L − x)² / (E I)(x) dx with P the 200 g head's weight, E and I the shaft file's
-/// polynomials, by the midpoint rule on 4000 intervals (smooth integrand: error ~1e-7 relative).
-fn point_load_sag(shaft: &str) -> f64 {
+/// The tip deflection of the clamped shaft by linear statics (unit-load method), and the part
+/// of a point load m g⊥ at the tip for comparison (m). In the grip's axes e1 (along the shaft),
+/// e2 (toe), e3 (behind the face) at the top of the backswing, gravity g has components gᵢ;
+/// the head's weight m g acts at its CM, (L + a) e1 + b e2 + c e3, and the shaft's weight
+/// ρA(x) g at each section. The bending moments at x of the loads beyond it give
+/// v″ = [Σ (xₚ − x) F₂ − b F₁] / EI and w″ = [Σ (xₚ − x) F₃ − c F₁] / EI, and the tip moves
+/// v(L) = ∫ v″ (L − x) dx across the shaft (likewise w); the sag is |(v, w)|. Midpoint rule on
+/// 4000 intervals (smooth integrands: error ~1e-7 relative).
+fn linear_sag(shaft: &str, model: &model_spec::Model, q0: &[f64; 10]) -> (f64, f64) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join(format!("../model-spec/models/shafts/{shaft}.json"));
-    let file: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
-    let coefficients = |name: &str| -> Vec<f64> {
-        let list = &file["properties"][name]["coefficients_xi_ascending"];
-        list.as_array().unwrap().iter().map(|c| c.as_f64().unwrap()).collect()
-    };
-    let (e, i) = (coefficients("youngs_modulus_pa"), coefficients("second_moment_m4"));
-    let poly = |c: &[f64], xi: f64| c.iter().rev().fold(0.0, |acc, a| acc * xi + a);
-    let length = file["length_m"].as_f64().unwrap();
+    let shaft = model_spec::load_shaft(&path).expect("the shaft loads");
+    let head = &model.club.as_ref().expect("the golfer has a club").clubhead;
+    let mut grip = generated::ClubheadState::default();
+    let joints: [f64; 4] = std::array::from_fn(|i| q0[i]);
+    golfer_rigid::Simulator.clubhead(&joints, &[0.0; 4], &mut grip);
+    let axis = |k: usize| [grip.orientation[0][k], grip.orientation[1][k], grip.orientation[2][k]];
+    let gravity = model.gravity;
+    let g: [f64; 3] = std::array::from_fn(|k| (0..3).map(|r| axis(k)[r] * gravity[r]).sum());
+    let (m, [a, b, c]) = (head.mass, head.com);
+    let l = shaft.length;
     let n = 4000;
-    let integral: f64 = (0..n)
+    let dx = l / n as f64;
+    let at = |x: f64| x / l;
+    let weight = |x: f64| shaft.density * shaft.area.eval(at(x));
+    // The shaft's weight beyond x and its moment arm sum about x, ∫ₓᴸ (s − x) ρA(s) ds,
+    // carried from the tip inward: first the half interval at the tip.
+    let mut beyond = weight(l - dx / 4.0) * dx / 2.0;
+    let mut first_moment = beyond * dx / 4.0;
+    let (mut v, mut w) = (0.0, 0.0);
+    for k in (0..n).rev() {
+        let x = (k as f64 + 0.5) * dx;
+        if k + 1 < n {
+            let piece = weight(x + dx / 2.0) * dx;
+            first_moment += beyond * dx + piece * dx / 2.0;
+            beyond += piece;
+        }
+        let ei = shaft.youngs_modulus.eval(at(x)) * shaft.second_moment.eval(at(x));
+        let arm = l + a - x;
+        let curvature_v = (arm * m * g[1] + first_moment * g[1] - b * m * g[0]) / ei;
+        let curvature_w = (arm * m * g[2] + first_moment * g[2] - c * m * g[0]) / ei;
+        v += curvature_v * (l - x) * dx;
+        w += curvature_w * (l - x) * dx;
+    }
+    let g_across = g[1].hypot(g[2]);
+    let point: f64 = (0..n)
         .map(|k| {
-            let xi = (k as f64 + 0.5) / n as f64;
-            let x = xi * length;
-            (length - x).powi(2) / (poly(&e, xi) * poly(&i, xi)) * length / n as f64
+            let x = (k as f64 + 0.5) * dx;
+            let ei = shaft.youngs_modulus.eval(at(x)) * shaft.second_moment.eval(at(x));
+            (l - x).powi(2) / ei * dx
         })
         .sum();
-    0.200 * 9.81 * integral
+    (v.hypot(w), m * g_across * point)
 }
 
 #[test]
