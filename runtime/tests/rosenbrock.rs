@@ -100,7 +100,7 @@ fn very_stiff_problem_takes_accuracy_bound_steps() {
 #[test]
 fn events_on_a_quadratic_solution_are_exact() {
     // A projectile's height is quadratic in t: the third-order steps and the cubic Hermite
-    // dense output are exact, so the landing time is located to the event tolerance.
+    // dense output are exact, so the landing time is located to the event tolerance (1e-12 s).
     let g = 9.81;
     let rhs = move |_t: f64, y: &[f64; 2], dy: &mut [f64; 2]| -> Result<(), Infallible> {
         *dy = [y[1], -g];
@@ -115,7 +115,7 @@ fn events_on_a_quadratic_solution_are_exact() {
         .solve_stiff(rhs, w, 0.0, [0.0, 10.0], 10.0)
         .unwrap();
     assert_eq!(solution.stop, Stop::Event { index: 0 });
-    assert!((solution.t - 20.0 / g).abs() < 1e-9, "{}", solution.t - 20.0 / g);
+    assert!((solution.t - 20.0 / g).abs() < 1e-11, "{}", solution.t - 20.0 / g);
 }
 
 #[test]
