@@ -368,9 +368,9 @@ fn released_cantilever_conserves_energy_and_swings_at_the_first_frequency() {
     // `energy`) shows at order one within a period.
     assert!(drift < 1e-9, "energy drift {drift:e}");
     // Higher modes excited by the release shift the crossings by ~1e-5 of the period
-    // (measured 1.6e-5); the 1 % leaves room for that and the 2.5 mm amplitude's
-    // nonlinearity, (δ/L)² ~ 1e-5.
-    assert!(err.abs() < 0.01, "period error {err:e}");
+    // (measured 1.6e-5), and the 2.5 mm amplitude's nonlinearity is (δ/L)² ~ 1e-5: 1e-4 is
+    // far inside the 1 % and still fails a mass or stiffness off by 0.05 %.
+    assert!(err.abs() < 1e-4, "period error {err:e}");
     // The clamp is never loaded: by the mirror symmetry about the XY plane, motion in that
     // plane does not drive the lock. Rounding-level, against the grip moment P L ≈ 0.9 N·m.
     assert!(clamp < 1e-12 && lock < 1e-12, "clamp torque {clamp:e}, lock {lock:e}");
