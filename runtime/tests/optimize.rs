@@ -186,11 +186,18 @@ struct Eager {
     hits: usize,
     /// Sizes of the batches asked for.
     batches: Vec<usize>,
+    /// Every point evaluated, in order.
+    seen: Vec<Vec<f64>>,
+    /// Lookaheads offered that are the inside contraction towards an evaluated point.
+    inside_contractions: usize,
+    /// Lookaheads offered.
+    offered: usize,
 }
 
 impl CostFunction for &mut Eager {
     fn cost(&mut self, x: &[f64]) -> f64 {
         self.asked += 1;
+        self.seen.push(x.to_vec());
         match self.kept.take() {
             Some((point, value)) if point == x => {
                 self.hits += 1;
@@ -204,10 +211,21 @@ impl CostFunction for &mut Eager {
         self.batches.push(points.len());
         self.kept = None;
         self.asked += points.len();
+        self.seen.extend(points.iter().cloned());
         points.iter().map(|x| rosenbrock(x)).collect()
     }
 
     fn cost_with_lookahead(&mut self, x: &[f64], lookahead: &[f64]) -> f64 {
+        // With the reflection x = 2c − w and the inside contraction ½(c + w) of the worst
+        // vertex w about the centroid c, w = (4·lookahead − x)/3: a point evaluated before.
+        self.offered += 1;
+        let worst: Vec<f64> = x.iter().zip(lookahead).map(|(r, t)| (4.0 * t - r) / 3.0).collect();
+        let near = |p: &Vec<f64>| {
+            p.iter().zip(&worst).all(|(a, b)| (a - b).abs() <= 1e-12 * (1.0 + b.abs()))
+        };
+        if self.seen.iter().any(near) {
+            self.inside_contractions += 1;
+        }
         let value = self.cost(x);
         self.kept = Some((lookahead.to_vec(), rosenbrock(lookahead)));
         value
@@ -226,7 +244,12 @@ fn points_offered_ahead_change_nothing_and_are_the_inside_contractions() {
     // vertex's value is known); shrinks are batches of n.
     assert_eq!(eager.batches[0], 3);
     assert!(eager.batches[1..].iter().all(|&b| b == 2), "{:?}", eager.batches);
+    // One lookahead per iteration after each run's initial simplex (which fminsearch counts
+    // as an iteration), and every one is the inside contraction of its iteration.
+    assert_eq!(eager.offered, eager_run.iterations - (1 + eager_run.restarts));
+    assert_eq!(eager.inside_contractions, eager.offered);
     // About two iterations in five contract inside on Rosenbrock; each of those is a hit.
+    eprintln!("{} hits in {} iterations", eager.hits, eager_run.iterations);
     assert!(
         eager.hits * 5 > eager_run.iterations,
         "{} hits in {}",

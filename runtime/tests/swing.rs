@@ -171,8 +171,6 @@ fn a_fixed_swing_reaches_impact_located_on_the_plane() {
     assert!(miss.abs() < 1e-9, "face centre {miss:e} m off the plane");
     let vx = head.face_centre_velocity[0];
     assert!(vx > 10.0, "face centre must move toward the target, v_x = {vx}");
-    // The time error implied by the miss distance: |g| / ġ.
-    assert!(miss.abs() / vx < 1e-9, "impact time uncertain by {:e} s", miss.abs() / vx);
 
     // The impact is the *rising* crossing: the face centre starts down-range of the plane at
     // the top of the backswing and passes it toward −X first; that crossing was ignored.
@@ -183,7 +181,9 @@ fn a_fixed_swing_reaches_impact_located_on_the_plane() {
         h.face_centre[0] - plane_x
     };
     assert!(face_x(0) > 0.0, "top of backswing down-range of the ball's plane");
-    let behind = (0..trajectory.times.len()).find(|&i| face_x(i) < 0.0);
+    // Clearly behind (a millimetre), and before the last sample, which is the impact itself.
+    let before_impact = trajectory.times.len() - 1;
+    let behind = (0..before_impact).find(|&i| face_x(i) < -1e-3);
     assert!(behind.is_some(), "the face centre passed behind the plane before impact");
     assert_eq!(*trajectory.times.last().unwrap(), result.impact_time);
     assert!(trajectory.times.windows(2).all(|w| w[0] < w[1]));
