@@ -645,12 +645,10 @@ fn generators_never_on() {
     fails(&dir, &args, 1, &["rigid", "no impact before 0.5 s"]);
 }
 
-/// Generators a million times too strong whip the joints so fast that the integration fails
-/// long before impact; the line says where it stopped.
+/// The strongest, fastest golfer the model file allows launches the ball at about 590 m/s:
+/// the swing is flown, and the run fails (exit 1) at the flight, saying why.
 #[test]
 fn a_swing_beyond_the_flight_models_fails_the_run() {
-    // The strongest, fastest golfer the model file allows launches the ball at about 590 m/s:
-    // the swing is flown, and the run fails (exit 1) at the flight, saying why.
     let dir = Scratch::new("a_swing_beyond_the_flight_models_fails_the_run");
     let model = dir.model("model.json", |m| {
         for generator in m["torque_generators"].as_array_mut().expect("an array of generators") {

@@ -44,19 +44,23 @@ fn spline_interpolates_samples_and_converges_on_a_smooth_motion() {
         assert!((s.at(*t).angle - v).abs() < 1e-14);
     }
     assert!(s.at(0.0).acceleration.abs() < 1e-12 && s.at(0.5).acceleration.abs() < 1e-12);
+    // Within a segment the spline is a cubic: central differences with h = 1e-5 are exact
+    // to h²/6 times its third derivative (≲ 1e3 here), about 1e-8.
     for t in [0.05, 0.2, 0.28, 0.45] {
-        assert_consistent(&|t| s.at(t), t, 1e-4);
+        assert_consistent(&|t| s.at(t), t, 1e-7);
     }
     // Linear data stay linear, and beyond the samples the end rate continues.
     let line = Spline::new(&[0.0, 1.0, 3.0], &[1.0, 3.0, 7.0]);
     assert!((line.at(2.0).angle - 5.0).abs() < 1e-14 && (line.at(2.0).rate - 2.0).abs() < 1e-14);
     assert!((line.at(4.0).angle - 9.0).abs() < 1e-13);
-    // sin t sampled every 0.05 s: the rate is within 1e-4 away from the ends (O(h³)).
+    // sin t sampled every 0.05 s: away from the ends the rate is within h³/24 · max|sin⁗|
+    // ≈ 5e-6 of cos t (O(h³); measured at most 4.9e-7).
     let ts: Vec<f64> = (0..=40).map(|i| i as f64 * 0.05).collect();
     let ys: Vec<f64> = ts.iter().map(|t| t.sin()).collect();
     let sine = Spline::new(&ts, &ys);
     for t in [0.52, 1.0, 1.37] {
-        assert!((sine.at(t).rate - f64::cos(t)).abs() < 1e-4, "t = {t}");
+        let err = (sine.at(t).rate - f64::cos(t)).abs();
+        assert!(err < 5e-6, "t = {t}: rate off by {err:e}");
     }
 }
 

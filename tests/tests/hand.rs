@@ -273,9 +273,9 @@ fn golfer_mass_matrix_matches_kinetic_energy_from_poses() {
         assert!(((crba - from_energy) / crba).abs() < 1e-12, "{crba} vs {from_energy}");
     }
     eprintln!("golfer: ½q̇ᵀMq̇ vs finite-difference kinetic energy, max rel {worst:.2e}");
-    // Central differences with h = 1e-5: truncation ~h²|q̇|²/6 ≈ 4e-9 relative for
-    // |q̇| ≈ 5 rad/s, rounding ~ε/h ≈ 1e-11.
-    assert!(worst < 1e-7, "{worst:e}");
+    // Central differences with h = 1e-5: truncation ~h²|q̇|²/6 relative, a few 1e-9 for the
+    // sampled rates (measured 3.8e-9), rounding ~ε/h ≈ 1e-11.
+    assert!(worst < 1e-8, "{worst:e}");
 }
 
 #[test]

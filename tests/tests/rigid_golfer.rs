@@ -1,4 +1,4 @@
-//! The emitted rigid-club golfer: mass matrix, energy conservation, rigid-club mass.
+//! The emitted rigid-club golfer: mass matrix and energy conservation.
 
 use generated::Multibody;
 use generated::models::golfer_rigid::{DOF, Simulator};
@@ -45,9 +45,10 @@ fn energy_is_conserved_without_torques() {
         worst = worst.max((e - e0).abs());
     }
     // Relative to the kinetic energy the swing reaches: the potential's zero is arbitrary.
-    // RK4 at h = 1e-4 s drifts ~1e-12 here; 1e-8 is the bound and fails for any
-    // inconsistency between M and f, which shows at order one.
+    // RK4 at h = 1e-4 s drifts 1.4e-14 here: 1e-11 is far inside the 1e-8 and fails
+    // for any inconsistency between M and f, which shows at order one.
     let relative = worst / peak_kinetic;
     assert!(peak_kinetic > 1.0, "the swing moves ({peak_kinetic} J)");
-    assert!(relative < 1e-8, "energy drift {relative:e} of {peak_kinetic} J");
+    eprintln!("energy drift {relative:e} of {peak_kinetic:.2} J");
+    assert!(relative < 1e-11, "energy drift {relative:e} of {peak_kinetic} J");
 }
