@@ -190,14 +190,45 @@ fn number(x: f64) -> String {
     if x == 0.0 || (1e-3..1e5).contains(&x.abs()) { format!("{x}") } else { format!("{x:e}") }
 }
 
+/// A direction, normalised. One whose squared length overflows (components of 1e155 and
+/// more) is scaled by its largest component first instead of turning into a zero vector;
+/// others are divided by their length directly, which keeps the shipped models' axes, and
+/// the emitted code, bit for bit.
 fn unit(file: &Path, path: &str, v: [f64; 3]) -> Result<[f64; 3], SpecError> {
     finite(file, path, &v)?;
     let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    if n < 1e-9 {
-        return Err(err(file, path, "axis has zero length: give a nonzero direction"));
+    if n.is_finite() {
+        if n < 1e-9 {
+            return Err(err(file, path, "axis has zero length: give a nonzero direction"));
+        }
+        return Ok(v.map(|x| x / n));
     }
-    Ok([v[0] / n, v[1] / n, v[2] / n])
+    let largest = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let s = v.map(|x| x / largest);
+    let n = (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt();
+    Ok(s.map(|x| x / n))
 }
+
+/// Positions (m) lie within this distance of the origin on every axis: a golfer spans two
+/// metres and the largest test mechanism a ten-metre beam. Far larger coordinates only lose
+/// the digits of the small ones, and at 1e200 the equations overflow.
+const MAX_POSITION_M: f64 = 100.0;
+
+/// A point or offset (m) with every component within ±[`MAX_POSITION_M`].
+fn position(file: &Path, path: &str, v: [f64; 3]) -> Result<(), SpecError> {
+    let range = (-MAX_POSITION_M, MAX_POSITION_M);
+    for (k, &x) in v.iter().enumerate() {
+        within(file, &format!("{path}[{k}]"), x, range, "m", "a position in a mechanism")?;
+    }
+    Ok(())
+}
+
+/// A rigid body's mass (kg): from the spin-up benchmark's 1 mg stand-in for a tip body to
+/// ten tonnes.
+const BODY_MASS_KG: (f64, f64) = (1e-6, 1e4);
+
+/// A principal moment of inertia (kg·m²), at most that of ten tonnes at a metre.
+const MAX_PRINCIPAL_INERTIA_KGM2: f64 = 1e4;
 
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
@@ -225,6 +256,10 @@ fn principal_inertia(file: &Path, path: &str, i: [f64; 3]) -> Result<(), SpecErr
     finite(file, path, &i)?;
     if let Some(k) = i.iter().position(|&v| v < 0.0) {
         return Err(err(file, format!("{path}[{k}]"), "principal inertia must not be negative"));
+    }
+    for (k, &moment) in i.iter().enumerate() {
+        let range = (0.0, MAX_PRINCIPAL_INERTIA_KGM2);
+        within(file, &format!("{path}[{k}]"), moment, range, "kg·m²", "a body's moment")?;
     }
     for k in 0..3 {
         let (a, b) = (i[(k + 1) % 3], i[(k + 2) % 3]);
@@ -497,13 +532,13 @@ impl Validator<'_> {
 
     fn body(&self, b: &BodySpec, p: &str) -> Result<Body, SpecError> {
         let f = self.file;
-        positive(f, &format!("{p}.mass_kg"), b.mass_kg, "mass")?;
-        finite(f, &format!("{p}.frame.origin_m"), &b.frame.origin_m)?;
+        within(f, &format!("{p}.mass_kg"), b.mass_kg, BODY_MASS_KG, "kg", "a body's mass")?;
+        position(f, &format!("{p}.frame.origin_m"), b.frame.origin_m)?;
         let z = unit(f, &format!("{p}.frame.z_axis"), b.frame.z_axis)?;
         let x = unit(f, &format!("{p}.frame.x_axis"), b.frame.x_axis)?;
         perpendicular(f, &format!("{p}.frame.x_axis"), x, z)?;
         let y = cross(z, x);
-        finite(f, &format!("{p}.com_m"), &b.com_m)?;
+        position(f, &format!("{p}.com_m"), b.com_m)?;
         principal_inertia(f, &format!("{p}.principal_inertia_kgm2"), b.principal_inertia_kgm2)?;
         let axes = [x, y, z];
         let mut com = b.frame.origin_m;
@@ -591,7 +626,7 @@ impl Validator<'_> {
                 ));
             }
             parent_joint[child] = Some(i);
-            finite(f, &format!("{p}.origin_m"), &j.origin_m)?;
+            position(f, &format!("{p}.origin_m"), j.origin_m)?;
             let axes = match j.kind {
                 JointKind::Revolute => {
                     if j.axes.is_some() {
@@ -702,13 +737,7 @@ impl Validator<'_> {
             let (parent, child, axes) = resolved[i].clone();
             let mut indices = Vec::new();
             for (c, name) in raw.joints[i].coordinates.iter().enumerate() {
-                if name.trim().is_empty() {
-                    return Err(err(
-                        f,
-                        format!("$.joints[{i}].coordinates[{c}]"),
-                        "coordinate name must not be empty",
-                    ));
-                }
+                self::name(f, &format!("$.joints[{i}].coordinates[{c}]"), name)?;
                 if coordinates.contains(name) {
                     return Err(err(
                         f,
@@ -739,7 +768,7 @@ impl Validator<'_> {
         let f = self.file;
         let held_by = body_index(&c.held_by)
             .ok_or_else(|| err(f, "$.club.held_by", format!("unknown body `{}`", c.held_by)))?;
-        finite(f, "$.club.grip_m", &c.grip_m)?;
+        position(f, "$.club.grip_m", c.grip_m)?;
         let shaft_axis = unit(f, "$.club.shaft_axis", c.shaft_axis)?;
         let toe_axis = unit(f, "$.club.toe_axis", c.toe_axis)?;
         perpendicular(f, "$.club.toe_axis", toe_axis, shaft_axis)?;
@@ -756,8 +785,8 @@ impl Validator<'_> {
             }
         };
         let h = &c.clubhead;
-        positive(f, "$.club.clubhead.mass_kg", h.mass_kg, "mass")?;
-        finite(f, "$.club.clubhead.com_m", &h.com_m)?;
+        within(f, "$.club.clubhead.mass_kg", h.mass_kg, BODY_MASS_KG, "kg", "a body's mass")?;
+        position(f, "$.club.clubhead.com_m", h.com_m)?;
         let inertia_path = "$.club.clubhead.principal_inertia_kgm2";
         principal_inertia(f, inertia_path, h.principal_inertia_kgm2)?;
         // A clubhead is a solid: the ball's impact turns it about every axis.
@@ -770,6 +799,7 @@ impl Validator<'_> {
         if h.face_centre_depth_m < 0.0 {
             return Err(err(f, depth_path, "the CG cannot lie in front of the face"));
         }
+        within(f, depth_path, h.face_centre_depth_m, (0.0, MAX_POSITION_M), "m", "an offset")?;
         finite(f, "$.club.clubhead.static_loft_deg", &[h.static_loft_deg])?;
         if !(0.0..90.0).contains(&h.static_loft_deg) {
             return Err(err(

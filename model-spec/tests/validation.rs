@@ -115,9 +115,9 @@ fn duplicate_names() {
 #[test]
 fn non_positive_mass() {
     let e = reject(|v| v["bodies"][1]["mass_kg"] = json!(0.0));
-    assert_names(&e, "$.bodies[1].mass_kg", "must be positive");
+    assert_names(&e, "$.bodies[1].mass_kg", "0 kg is outside [1e-6, 10000] kg, a body's mass");
     let e = reject(|v| v["club"]["clubhead"]["mass_kg"] = json!(-0.2));
-    assert_names(&e, "$.club.clubhead.mass_kg", "must be positive");
+    assert_names(&e, "$.club.clubhead.mass_kg", "outside [1e-6, 10000] kg");
     let e = reject(|v| v["club"]["clubhead"]["principal_inertia_kgm2"] = json!([0.0, 0.0, 0.0]));
     assert_names(&e, "$.club.clubhead.principal_inertia_kgm2[0]", "must be positive");
     let e = reject(|v| v["club"]["clubhead"]["face_centre_depth_m"] = json!(-0.01));
@@ -454,4 +454,73 @@ fn the_mechanics_fingerprint_follows_what_a_simulator_compiles_in() {
     for edit in other {
         assert_ne!(fingerprint(edit), shipped);
     }
+}
+
+/// Sizes beyond any mechanism: at 1e200 m the emitted equations overflow (and the code
+/// generator ran out of memory on them), at 5e-324 kg a body has no mass to speak of.
+#[test]
+fn sizes_beyond_any_mechanism() {
+    let e = reject(|v| v["club"]["grip_m"] = json!([1e200, 0.0, 0.0]));
+    assert_names(&e, "$.club.grip_m[0]", "1e200 m is outside [-100, 100] m, a position");
+    let e = reject(|v| v["club"]["clubhead"]["com_m"] = json!([0.0, -101.0, 0.0]));
+    assert_names(&e, "$.club.clubhead.com_m[1]", "outside [-100, 100] m");
+    let e = reject(|v| v["bodies"][0]["com_m"][2] = json!(1e200));
+    assert_names(&e, "$.bodies[0].com_m[2]", "outside [-100, 100] m");
+    let e = reject(|v| v["bodies"][1]["frame"]["origin_m"][0] = json!(-1e3));
+    assert_names(&e, "$.bodies[1].frame.origin_m[0]", "outside [-100, 100] m");
+    let e = reject(|v| v["joints"][0]["origin_m"] = json!([1e200, 0.0, 0.0]));
+    assert_names(&e, "$.joints[0].origin_m[0]", "outside [-100, 100] m");
+    let e = reject(|v| v["club"]["clubhead"]["face_centre_depth_m"] = json!(1e6));
+    assert_names(&e, "$.club.clubhead.face_centre_depth_m", "outside [0, 100] m");
+    let e = reject(|v| v["bodies"][2]["mass_kg"] = json!(5e-324));
+    assert_names(&e, "$.bodies[2].mass_kg", "outside [1e-6, 10000] kg");
+    let e = reject(|v| v["bodies"][2]["mass_kg"] = json!(1e300));
+    assert_names(&e, "$.bodies[2].mass_kg", "outside [1e-6, 10000] kg");
+    let e = reject(|v| v["bodies"][1]["principal_inertia_kgm2"] = json!([1e300, 1e300, 1e300]));
+    assert_names(&e, "$.bodies[1].principal_inertia_kgm2[0]", "outside [0, 10000] kg·m²");
+}
+
+/// A direction written with huge components is still a direction: it is normalised without
+/// overflowing (it became the zero vector, and a singular mass matrix, before).
+#[test]
+fn huge_axis_components_give_the_same_direction() {
+    let reference = parse_model(&golfer().to_string(), &golfer_path()).unwrap();
+    let mut v = golfer();
+    let axis: Vec<f64> = v["club"]["shaft_axis"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap() * 1e300)
+        .collect();
+    v["club"]["shaft_axis"] = json!(axis);
+    let axis: Vec<f64> = v["joints"][0]["axis"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap() * 1e300)
+        .collect();
+    v["joints"][0]["axis"] = json!(axis);
+    let scaled = parse_model(&v.to_string(), &golfer_path()).unwrap();
+    let (a, b) = (reference.club.unwrap().shaft_axis, scaled.club.unwrap().shaft_axis);
+    for k in 0..3 {
+        assert!((a[k] - b[k]).abs() < 1e-15, "{a:?} vs {b:?}");
+    }
+    assert_eq!(reference.joints[0].axes.len(), scaled.joints[0].axes.len());
+    for (a, b) in reference.joints[0].axes.iter().zip(&scaled.joints[0].axes) {
+        for k in 0..3 {
+            assert!((a[k] - b[k]).abs() < 1e-15, "{a:?} vs {b:?}");
+        }
+    }
+}
+
+/// Coordinate names follow the rules of every other name: they appear in messages, tables
+/// and the emitted code's coordinate list.
+#[test]
+fn coordinate_names_are_names() {
+    let e = reject(|v| v["joints"][0]["coordinates"][0] = json!("q\"1\n"));
+    assert_names(&e, "$.joints[0].coordinates[0]", "control character");
+    let e = reject(|v| v["joints"][0]["coordinates"][0] = json!("x".repeat(101)));
+    assert_names(&e, "$.joints[0].coordinates[0]", "at most 100 characters");
+    let e = reject(|v| v["joints"][0]["coordinates"][0] = json!(" "));
+    assert_names(&e, "$.joints[0].coordinates[0]", "must not be empty");
 }
