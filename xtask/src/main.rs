@@ -46,10 +46,12 @@ fn workspace_root() -> PathBuf {
 fn run(root: &Path, args: &[String]) -> Result<ExitCode, String> {
     match args.first().map(String::as_str) {
         Some("gen") => {
-            let check = match args.get(1).map(String::as_str) {
-                None => false,
-                Some("--check") => true,
-                Some(other) => {
+            let check = match &args[1..] {
+                [] => false,
+                [flag] if flag == "--check" => true,
+                options => {
+                    // The first that is not `--check`, or a repeated `--check`.
+                    let other = options.iter().find(|a| *a != "--check").unwrap_or(&options[1]);
                     return Err(format!(
                         "unknown option `{other}` (usage: cargo xtask gen [--check])"
                     ));
@@ -94,23 +96,53 @@ fn generate(root: &Path, check: bool) -> Result<Vec<String>, String> {
     files.push((root.join("generated/src/models/mod.rs"), targets::module_list()));
     files.extend(targets::schemas(root));
 
-    let mut stale = Vec::new();
-    for (path, content) in &files {
-        let current = std::fs::read_to_string(path).ok();
-        if current.as_deref() == Some(content.as_str()) {
-            continue;
-        }
-        if check {
-            stale.push(path.strip_prefix(root).unwrap_or(path).display().to_string());
-        } else {
-            std::fs::create_dir_all(path.parent().expect("files live in folders"))
-                .map_err(|e| format!("{}: {e}", path.display()))?;
-            std::fs::write(path, content).map_err(|e| format!("{}: {e}", path.display()))?;
-            println!("wrote {}", path.strip_prefix(root).unwrap_or(path).display());
-        }
+    let relative = |path: &Path| path.strip_prefix(root).unwrap_or(path).display().to_string();
+    let changed: Vec<&(PathBuf, String)> = files
+        .iter()
+        .filter(|(path, content)| {
+            std::fs::read_to_string(path).ok().as_deref() != Some(content.as_str())
+        })
+        .collect();
+    if check {
+        println!("total {:.3} s", started.elapsed().as_secs_f64());
+        return Ok(changed.iter().map(|(path, _)| relative(path)).collect());
+    }
+    write_together(&changed)?;
+    for (path, _) in &changed {
+        println!("wrote {}", relative(path));
     }
     println!("total {:.3} s", started.elapsed().as_secs_f64());
-    Ok(stale)
+    Ok(Vec::new())
+}
+
+/// Writes every file beside its target first and then moves them all into place, so that a
+/// failure (a full disk, a directory in the way) leaves the tree as it was instead of half
+/// regenerated.
+fn write_together(files: &[&(PathBuf, String)]) -> Result<(), String> {
+    let failed = |path: &Path, e: std::io::Error| format!("{}: {e}", path.display());
+    if let Some((path, _)) = files.iter().find(|(path, _)| path.is_dir()) {
+        return Err(format!("{}: a directory is in the way", path.display()));
+    }
+    let mut staged: Vec<PathBuf> = Vec::with_capacity(files.len());
+    let written = files.iter().try_for_each(|(path, content)| {
+        std::fs::create_dir_all(path.parent().expect("files live in folders"))
+            .map_err(|e| failed(path, e))?;
+        let mut name = path.file_name().expect("files have names").to_owned();
+        name.push(".xtask-new");
+        let temporary = path.with_file_name(name);
+        staged.push(temporary.clone());
+        std::fs::write(&temporary, content).map_err(|e| failed(path, e))
+    });
+    if let Err(e) = written {
+        for temporary in &staged {
+            let _ = std::fs::remove_file(temporary);
+        }
+        return Err(e);
+    }
+    for (temporary, (path, _)) in staged.iter().zip(files) {
+        std::fs::rename(temporary, path).map_err(|e| failed(path, e))?;
+    }
+    Ok(())
 }
 
 /// One target's emitted module and how long its derivation and emission took, or why it
@@ -244,6 +276,49 @@ mod tests {
             .map(|s| format!("generated/src/models/golfer_{s}.rs"))
             .collect();
         assert_eq!(stale, golfers);
+        std::fs::remove_dir_all(&scratch).unwrap();
+    }
+
+    /// A golfer model whose club has no shape functions has no shaft data for the parametric
+    /// simulator: an error naming the basis, not a panic.
+    #[test]
+    fn a_rigid_basis_is_refused_for_the_parametric_simulator() {
+        let scratch = scratch_root("rigid-basis");
+        let model = scratch.join("model-spec/models/golfer.json");
+        let mut v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&model).unwrap()).unwrap();
+        v["club"]["shaft"]["basis"] = serde_json::to_value(model_spec::BasisSpec::rigid()).unwrap();
+        std::fs::write(&model, v.to_string()).unwrap();
+        let s = scratch.clone();
+        let error = big_stack(move || generate(&s, true)).unwrap_err();
+        assert!(error.contains("golfer.json: $.club.shaft.basis"), "{error}");
+        assert!(error.contains("`golfer_parametric` needs at least one shape function"), "{error}");
+        std::fs::remove_dir_all(&scratch).unwrap();
+    }
+
+    /// A file that cannot be written stops the generation before any file has changed.
+    #[test]
+    fn a_failed_write_changes_no_file() {
+        let scratch = scratch_root("blocked");
+        let model = scratch.join("model-spec/models/golfer.json");
+        let text = std::fs::read_to_string(&model).unwrap().replace("3.431", "3.5");
+        std::fs::write(&model, text).unwrap();
+        let models = scratch.join("generated/src/models");
+        let before = std::fs::read_to_string(models.join("golfer_rigid.rs")).unwrap();
+        // The last golfer's module is a directory: nothing may be written before it is found.
+        let blocked = models.join("golfer_parametric.rs");
+        std::fs::remove_file(&blocked).unwrap();
+        std::fs::create_dir(&blocked).unwrap();
+        let s = scratch.clone();
+        let error = big_stack(move || generate(&s, false)).unwrap_err();
+        assert!(error.contains("golfer_parametric.rs") && error.contains("in the way"), "{error}");
+        assert_eq!(std::fs::read_to_string(models.join("golfer_rigid.rs")).unwrap(), before);
+        let leftovers: Vec<_> = std::fs::read_dir(&models)
+            .unwrap()
+            .filter_map(|e| e.ok())
+            .filter(|e| e.file_name().to_string_lossy().ends_with(".xtask-new"))
+            .collect();
+        assert!(leftovers.is_empty(), "{leftovers:?}");
         std::fs::remove_dir_all(&scratch).unwrap();
     }
 }

@@ -192,6 +192,18 @@ pub fn emit(root: &Path, target: &Target) -> Result<EmittedModel, Box<dyn std::e
             club.shaft = model_spec::load_shaft(&root.join(shaft))?;
         }
     }
+    // The parametric simulator's unknowns are the shaft's data, which a club without shape
+    // functions (rigid) does not have: golfer_rigid is that club.
+    let rigid = model.club.as_ref().is_some_and(|c| c.basis == model_spec::BasisSpec::rigid());
+    if target.parametric && rigid {
+        return Err(format!(
+            "{}: $.club.shaft.basis: the parametric simulator `{}` needs at least one shape \
+             function (an empty basis makes the club rigid)",
+            root.join(target.model).display(),
+            target.module
+        )
+        .into());
+    }
     let options = codegen::mechanics::BeamOptions { parametric: target.parametric };
     let equations = codegen::mechanics::derive(&model, options);
     Ok(codegen::emit::module(&equations, target.model, target.title)?)

@@ -295,6 +295,8 @@ pub struct FlexibleClub {
 #[derive(Debug, Clone, Copy, Default)]
 pub struct BeamOptions {
     /// Leave the shaft invariants as run-time inputs instead of folding one shaft's data in.
+    /// The club needs at least one shape function then: a rigid club's inertia must be
+    /// known when the equations are derived.
     pub parametric: bool,
 }
 
