@@ -11,6 +11,11 @@ use std::path::Path;
 /// useless (its Gram matrix is hopelessly ill-conditioned in double precision).
 const MAX_EXPONENT: u32 = 12;
 
+/// Shape functions of a shaft in all fields together. The symbolic derivation grows steeply
+/// with them: measured for the golfer (with its other targets), 6 take 2 s, 18 take 18 s and
+/// 0.33 GB, 24 take 53 s and 0.72 GB, and 46 exhausted 8 GB.
+const MAX_SHAPE_FUNCTIONS: usize = 24;
+
 /// Reads, parses and validates a model file (and the shaft file it names).
 pub fn load_model(path: &Path) -> Result<Model, SpecError> {
     let text = read(path)?;
@@ -859,6 +864,17 @@ impl Validator<'_> {
                     return Err(err(self.file, p, format!("exponent {k} is repeated")));
                 }
             }
+        }
+        let count: usize = fields.iter().map(|(_, exps, _)| exps.len()).sum();
+        if count > MAX_SHAPE_FUNCTIONS {
+            return Err(err(
+                self.file,
+                "$.club.shaft.basis",
+                format!(
+                    "{count} shape functions are more than the {MAX_SHAPE_FUNCTIONS} the \
+                     equations can be derived for in reasonable time and memory"
+                ),
+            ));
         }
         Ok(())
     }

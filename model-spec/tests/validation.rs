@@ -524,3 +524,16 @@ fn coordinate_names_are_names() {
     let e = reject(|v| v["joints"][0]["coordinates"][0] = json!(" "));
     assert_names(&e, "$.joints[0].coordinates[0]", "must not be empty");
 }
+
+#[test]
+fn too_many_shape_functions() {
+    let e = reject(|v| {
+        v["club"]["shaft"]["basis"] = json!({
+            "stretch": (1..=12).collect::<Vec<u32>>(),
+            "twist": (1..=12).collect::<Vec<u32>>(),
+            "bend_toe": [2, 3],
+            "bend_face": [2],
+        })
+    });
+    assert_names(&e, "$.club.shaft.basis", "27 shape functions are more than the 24");
+}
