@@ -303,6 +303,26 @@ impl BasisSpec {
     pub fn rigid() -> Self {
         BasisSpec { stretch: vec![], twist: vec![], bend_toe: vec![], bend_face: vec![] }
     }
+
+    /// The fields with their exponents, in coordinate order: stretch, twist, bending toward
+    /// the toe, bending toward the face.
+    pub fn fields(&self) -> [(&'static str, &[u32]); 4] {
+        [
+            ("stretch", &self.stretch),
+            ("twist", &self.twist),
+            ("bend_toe", &self.bend_toe),
+            ("bend_face", &self.bend_face),
+        ]
+    }
+
+    /// The generalized coordinates these shape functions give, `shaft_{field}_{k}` in
+    /// coordinate order: the names a simulator generated with this basis reports.
+    pub fn coordinate_names(&self) -> Vec<String> {
+        self.fields()
+            .iter()
+            .flat_map(|(field, exps)| exps.iter().map(move |k| format!("shaft_{field}_{k}")))
+            .collect()
+    }
 }
 
 /// The clubhead, fixed to the tip section frame (e1 along the shaft, e2 toward the toe,

@@ -62,11 +62,12 @@ pub enum SwingError {
     /// The integration failed (singular mass matrix, diverging state, step-size underflow…).
     #[error("integration failed: {0}")]
     Integration(#[from] IntegrateError<DynamicsError>),
-    /// The model's mechanics (bodies, joints, gravity, club geometry) are not those the
-    /// simulator was generated from: flying it would silently use the old equations.
+    /// The model's mechanics (bodies, joints, gravity, club geometry, and a flexible
+    /// simulator's shaft basis) are not those the simulator was generated from: flying it
+    /// would silently use the old equations.
     #[error(
-        "model `{model}` ({file}) has other bodies, joints, gravity or club geometry than the \
-         simulators were generated from: run `cargo xtask gen` to fly it"
+        "model `{model}` ({file}) has other bodies, joints, gravity, club geometry or shaft \
+         basis than the simulators were generated from: run `cargo xtask gen` to fly it"
     )]
     StaleSimulator {
         /// The model's name.
@@ -232,6 +233,15 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
                 model_coordinates: joints,
                 generators,
                 simulator_coordinates: N,
+            });
+        }
+        // A flexible simulator compiles in the model's basis: its shaft coordinates name it.
+        let shaft_coordinates = &simulator.coordinates()[joints..];
+        let basis = model.club.as_ref().map(|c| c.basis.coordinate_names()).unwrap_or_default();
+        if !shaft_coordinates.is_empty() && shaft_coordinates != basis.as_slice() {
+            return Err(SwingError::StaleSimulator {
+                model: model.name.clone(),
+                file: model.file.display().to_string(),
             });
         }
         let objective = model

@@ -708,6 +708,19 @@ fn a_model_edited_since_generation_is_refused() {
             ["simulate", "--shaft", shaft, "--model", arg(&model), "--timings", arg(&timings)];
         fails(&dir, &args, 2, &[arg(&model), "cargo xtask gen"]);
     }
+    // The flexible simulators also compile in the model's shaft basis; the rigid club has
+    // none, so it still flies.
+    let model =
+        dir.model("basis.json", |m| m["club"]["shaft"]["basis"]["bend_toe"] = Value::from(vec![2]));
+    let args = ["simulate", "--shaft", "blue", "--model", arg(&model), "--timings", arg(&timings)];
+    fails(&dir, &args, 2, &[arg(&model), "shaft basis", "cargo xtask gen"]);
+    let args = ["simulate", "--shaft", "rigid", "--model", arg(&model), "--timings", arg(&timings)];
+    let out = Command::new(env!("CARGO_BIN_EXE_swingsim"))
+        .args(args)
+        .current_dir(&dir.0)
+        .output()
+        .expect("run swingsim");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
 }
 
 #[test]

@@ -337,22 +337,15 @@ pub fn flexible_club(
     let shaft = &club.shaft;
     let length = shaft.length;
     let basis = &club.basis;
-    let fields: [(&str, &Vec<u32>); 4] = [
-        ("stretch", &basis.stretch),
-        ("twist", &basis.twist),
-        ("bend_toe", &basis.bend_toe),
-        ("bend_face", &basis.bend_face),
-    ];
-    let mut names = Vec::new();
+    let names = basis.coordinate_names();
     let mut pairs = Vec::new();
     let mut polys: Vec<XiPoly> = Vec::new();
-    for (field, exps) in fields {
+    for (_, exps) in basis.fields() {
         let mut poly = XiPoly::zero(a);
         for &k in exps {
             let i = first_coordinate + pairs.len();
             let q = a.symbol(&format!("q{i}"));
             let u = a.symbol(&format!("u{i}"));
-            names.push(format!("shaft_{field}_{k}"));
             let mut mono = vec![a.zero(); k as usize + 1];
             mono[k as usize] = q.1;
             poly = poly.add(a, &XiPoly(mono));
