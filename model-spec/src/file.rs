@@ -409,10 +409,10 @@ pub struct ObjectiveSpec {
 #[serde(deny_unknown_fields)]
 pub struct InitialStateSpec {
     /// Angles (degrees).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "crate::unique::numbers_by_name")]
     pub angles_deg: BTreeMap<String, f64>,
     /// Rates (degrees per second).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "crate::unique::numbers_by_name")]
     pub rates_degps: BTreeMap<String, f64>,
     /// Why these values.
     #[serde(default, skip_serializing_if = "Option::is_none")]

@@ -16,6 +16,7 @@ mod file;
 mod model;
 mod polynomial;
 mod shaft;
+mod unique;
 mod validate;
 
 pub use error::SpecError;

@@ -27,7 +27,11 @@ pub struct ShaftFile {
     /// Section properties.
     pub properties: ShaftPropertySet,
     /// Figures derived from the polynomials, for the reader (not used).
-    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    #[serde(
+        default,
+        skip_serializing_if = "BTreeMap::is_empty",
+        deserialize_with = "crate::unique::numbers_by_name"
+    )]
     pub derived_from_polynomials: BTreeMap<String, f64>,
     /// Optional stiffness-proportional structural damping coefficient (s).
     #[serde(default)]

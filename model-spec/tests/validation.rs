@@ -537,3 +537,19 @@ fn too_many_shape_functions() {
     });
     assert_names(&e, "$.club.shaft.basis", "27 shape functions are more than the 24");
 }
+
+/// A key given twice in an object read by name: the first value would never be checked.
+#[test]
+fn duplicate_keys_in_named_values() {
+    let mut text = golfer().to_string();
+    let at = text.find("\"angles_deg\":{").expect("the golfer has initial angles") + 14;
+    text.insert_str(at, "\"torso\":999999,");
+    let e = parse_model(&text, &golfer_path()).expect_err("a duplicate key is refused");
+    assert_names(&e, "$.initial_state.angles_deg", "duplicate key `torso`");
+    let mut shaft = blue().to_string();
+    let at = shaft.find("\"derived_from_polynomials\":{").expect("blue has derived figures") + 28;
+    shaft.insert_str(at, "\"mass_kg\":999,");
+    let e = parse_shaft(&shaft, Path::new("blue.json")).expect_err("a duplicate key is refused");
+    assert!(e.to_string().contains("duplicate key `mass_kg`"), "{e}");
+    assert_eq!(e.path(), "$.derived_from_polynomials", "{e}");
+}
