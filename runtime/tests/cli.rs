@@ -60,14 +60,19 @@ fn arg(path: &Path) -> &str {
     path.to_str().expect("scratch paths are UTF-8")
 }
 
-/// Runs `swingsim args` in `dir` and checks that it failed with exit code `code`, printing
-/// nothing on stdout and one readable line on stderr that contains every one of `names`.
-fn fails(dir: &Scratch, args: &[&str], code: i32, names: &[&str]) {
-    let output = Command::new(env!("CARGO_BIN_EXE_swingsim"))
+/// Runs `swingsim args` in `dir`.
+fn swingsim(dir: &Scratch, args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_swingsim"))
         .args(args)
         .current_dir(&dir.0)
         .output()
-        .expect("run swingsim");
+        .expect("run swingsim")
+}
+
+/// Runs `swingsim args` in `dir` and checks that it failed with exit code `code`, printing
+/// nothing on stdout and one readable line on stderr that contains every one of `names`.
+fn fails(dir: &Scratch, args: &[&str], code: i32, names: &[&str]) {
+    let output = swingsim(dir, args);
     let stderr = String::from_utf8(output.stderr).expect("stderr is UTF-8");
     assert_eq!(output.status.code(), Some(code), "swingsim {args:?}: exit code; stderr: {stderr}");
     assert!(output.stdout.is_empty(), "swingsim {args:?} printed results although it failed");
@@ -144,7 +149,20 @@ fn non_numeric_timing() {
     let dir = Scratch::new("non_numeric_timing");
     let timings = dir.file("timings.json", r#"{"timings": [0.001, 0.30, "x", 0.30]}"#);
     let args = ["simulate", "--shaft", "rigid", "--timings", arg(&timings)];
-    fails(&dir, &args, 2, &[arg(&timings), "timing 2 is \"x\", not a number"]);
+    fails(&dir, &args, 2, &[arg(&timings), "$.timings[2]: \"x\" is not a number"]);
+    let timings = dir.file("bare.json", "[0.001, true]");
+    let args = ["simulate", "--shaft", "rigid", "--timings", arg(&timings)];
+    fails(&dir, &args, 2, &[arg(&timings), "$[1]: true is not a number"]);
+}
+
+/// A byte-order mark before the timings is accepted, as before a model.
+#[test]
+fn timings_after_a_byte_order_mark() {
+    let dir = Scratch::new("timings_after_a_byte_order_mark");
+    let timings = dir.file("timings.json", &format!("\u{feff}{GOOD_TIMINGS}"));
+    let args = ["simulate", "--shaft", "rigid", "--timings", arg(&timings)];
+    let out = swingsim(&dir, &args);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
 }
 
 /// Two `timings` in one file: which one was meant is unknowable, so neither is taken.
@@ -715,11 +733,7 @@ fn a_model_edited_since_generation_is_refused() {
     let args = ["simulate", "--shaft", "blue", "--model", arg(&model), "--timings", arg(&timings)];
     fails(&dir, &args, 2, &[arg(&model), "shaft basis", "cargo xtask gen"]);
     let args = ["simulate", "--shaft", "rigid", "--model", arg(&model), "--timings", arg(&timings)];
-    let out = Command::new(env!("CARGO_BIN_EXE_swingsim"))
-        .args(args)
-        .current_dir(&dir.0)
-        .output()
-        .expect("run swingsim");
+    let out = swingsim(&dir, &args);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
 }
 

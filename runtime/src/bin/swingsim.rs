@@ -775,22 +775,27 @@ struct TimingsRecord {
 fn read_timings(path: &Path, model: &model_spec::Model) -> Result<Vec<f64>, Failure> {
     let bad = |m: String| Failure::Input(format!("{}: {m}", path.display()));
     let text = std::fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
-    let value: Value = serde_json::from_str(&text).map_err(|e| bad(e.to_string()))?;
-    let list = match value {
+    // A byte-order mark is accepted, as in model files.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
+    let value: Value = serde_json::from_str(text).map_err(|e| bad(e.to_string()))?;
+    let (list, at) = match value {
         // Read again as a record so that a second `timings` is refused, not silently taken.
-        Value::Object(_) => serde_json::from_str::<TimingsRecord>(&text)
-            .map_err(|e| bad(e.to_string()))?
-            .timings
-            .unwrap_or(Value::Null),
-        other => other,
+        Value::Object(_) => (
+            serde_json::from_str::<TimingsRecord>(text)
+                .map_err(|e| bad(e.to_string()))?
+                .timings
+                .unwrap_or(Value::Null),
+            "$.timings",
+        ),
+        other => (other, "$"),
     };
-    let array = list
-        .as_array()
-        .ok_or_else(|| bad("expected an array of numbers or an object with `timings`".into()))?;
+    let array = list.as_array().ok_or_else(|| {
+        bad(format!("{at}: expected an array of numbers or an object with `timings`"))
+    })?;
     let numbers = array
         .iter()
         .enumerate()
-        .map(|(i, v)| v.as_f64().ok_or_else(|| bad(format!("timing {i} is {v}, not a number"))))
+        .map(|(i, v)| v.as_f64().ok_or_else(|| bad(format!("{at}[{i}]: {v} is not a number"))))
         .collect::<Result<Vec<f64>, _>>()?;
     MuscleSet::new(&model.torque_generators).timings(&numbers).map_err(|e| bad(e.to_string()))?;
     Ok(numbers)
