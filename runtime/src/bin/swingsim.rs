@@ -150,9 +150,11 @@ enum Command {
     },
     /// Design a shaft for one golfer's carry: optimise the timings on the model's shaft (or
     /// take them from a file), then the modulus changes at the butt, middle and tip (±50 % of
-    /// the mean, mass unchanged) with those timings. Writes the shaft file `<name>.json`
-    /// (accepted by `cargo xtask check` and, named in a model, by `cargo xtask gen`),
-    /// `design.json` and `design.{png,svg}` into the output directory.
+    /// the mean, mass unchanged) with those timings. Writes the shaft file `<name>.json` (a
+    /// valid shaft file: `cargo xtask check` reads it), `design.json` with both swings and
+    /// `design.{png,svg}` into the output directory. The compiled simulators fly only the
+    /// four shafts they were generated for: to fly the design by name, generate a simulator
+    /// for it.
     Design {
         /// Strength factor on every Tm (1 is the model's golfer; 0.25 to 3).
         #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
@@ -565,6 +567,22 @@ fn run(command: Command) -> Result<(), Failure> {
                 )));
             }
             let model = swing_model(model.as_deref())?;
+            let base = &model.club.as_ref().expect("a swing model has a club").shaft;
+            let length = generated::models::golfer_parametric::LENGTH;
+            if base.length != length {
+                return Err(Failure::Input(format!(
+                    "{}: $.club.shaft.file: shaft `{}` is {} m long; designs are flown by the \
+                     parametric simulator, which was generated for {length} m",
+                    model.file.display(),
+                    base.name,
+                    base.length
+                )));
+            }
+            if name == base.name {
+                return Err(Failure::Input(format!(
+                    "--name `{name}` is the model's shaft's: give the design a name of its own"
+                )));
+            }
             let golfer = runtime::fit::with_strength(&model, strength)
                 .map_err(|e| Failure::Input(e.to_string()))?;
             let timings = match timings {
