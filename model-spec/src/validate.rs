@@ -981,7 +981,7 @@ fn property(file: &Path, path: &str, p: &ShaftProperty) -> Result<Polynomial, Sp
         ));
     }
     finite(file, &format!("{path}.coefficients_xi_ascending"), c)?;
-    // The minimum search along the shaft is exact to 1/1000 of its length for degree ≤ 12.
+    // Beyond degree 12 a monomial fit along the shaft is numerically meaningless.
     if c.len() > MAX_COEFFICIENTS {
         return Err(err(
             file,

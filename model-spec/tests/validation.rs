@@ -553,3 +553,16 @@ fn duplicate_keys_in_named_values() {
     assert!(e.to_string().contains("duplicate key `mass_kg`"), "{e}");
     assert_eq!(e.path(), "$.derived_from_polynomials", "{e}");
 }
+
+/// A modulus negative over a fifth of a millimetre of the shaft, where sampling could not see
+/// it (the sections' product was lowest at the tip): refused at the dip.
+#[test]
+fn a_negative_modulus_in_a_narrow_band() {
+    let mut shaft = blue();
+    let dip = [4e12 * (0.50025f64.powi(2) - 1e-8), -8e12 * 0.50025, 4e12];
+    shaft["properties"]["youngs_modulus_pa"]["coefficients_xi_ascending"] = json!(dip);
+    let e = parse_shaft(&shaft.to_string(), Path::new("dip.json")).expect_err("refused");
+    assert_eq!(e.path(), "$.properties.youngs_modulus_pa", "{e}");
+    assert!(e.to_string().contains("must be positive over the whole length"), "{e}");
+    assert!(e.to_string().contains("ξ = 0.5002"), "{e}");
+}
