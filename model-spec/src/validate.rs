@@ -972,6 +972,16 @@ fn rotate_principal(axes: &[[f64; 3]; 3], principal: [f64; 3]) -> [[f64; 3]; 3] 
 }
 
 fn property(file: &Path, path: &str, p: &ShaftProperty) -> Result<Polynomial, SpecError> {
+    if let Some(fit) = p.max_rel_fit_error {
+        within(
+            file,
+            &format!("{path}.max_rel_fit_error"),
+            fit,
+            (0.0, 1.0),
+            "",
+            "a relative error",
+        )?;
+    }
     let c = &p.coefficients_xi_ascending;
     if c.is_empty() {
         return Err(err(
@@ -1080,6 +1090,7 @@ fn validate_shaft(raw: &ShaftFile, file: &Path) -> Result<Shaft, SpecError> {
             ));
         }
     }
+    derived_figures(raw, file, &area, &e, &g, &i)?;
     Ok(Shaft {
         name: raw.name.clone(),
         length: raw.length_m,
@@ -1090,4 +1101,48 @@ fn validate_shaft(raw: &ShaftFile, file: &Path) -> Result<Shaft, SpecError> {
         second_moment: i,
         damping: raw.damping_s,
     })
+}
+
+/// The figures of `derived_from_polynomials` that this crate knows how to derive (the mass,
+/// EI and GJ at the grip, the middle and the tip; a uniform shaft's EI and GJ) must be what
+/// the polynomials give: a figure left over from an earlier fit would mislead its reader.
+/// Other keys are notes for the reader and are not checked. To four digits, as a reader takes
+/// them: the shipped files' stiffnesses agree to rounding, their masses (integrated
+/// numerically) to 3.4e-6.
+fn derived_figures(
+    raw: &ShaftFile,
+    file: &Path,
+    area: &Polynomial,
+    e: &Polynomial,
+    g: &Polynomial,
+    i: &Polynomial,
+) -> Result<(), SpecError> {
+    let mean_area: f64 =
+        area.coefficients.iter().enumerate().map(|(k, c)| c / (k + 1) as f64).sum();
+    let ei = |xi: f64| e.eval(xi) * i.eval(xi);
+    let gj = |xi: f64| 2.0 * g.eval(xi) * i.eval(xi);
+    for (key, &stated) in &raw.derived_from_polynomials {
+        let (derived, unit) = match key.as_str() {
+            "mass_kg" => (raw.density_kg_m3 * raw.length_m * mean_area, "kg"),
+            "EI_grip_Nm2" | "EI_Nm2" => (ei(0.0), "N·m²"),
+            "EI_mid_Nm2" => (ei(0.5), "N·m²"),
+            "EI_tip_Nm2" => (ei(1.0), "N·m²"),
+            "GJ_grip_Nm2" | "GJ_Nm2" => (gj(0.0), "N·m²"),
+            "GJ_tip_Nm2" => (gj(1.0), "N·m²"),
+            _ => continue,
+        };
+        let path = format!("$.derived_from_polynomials.{key}");
+        finite(file, &path, &[stated])?;
+        if (stated - derived).abs() > 1e-4 * derived.abs() {
+            return Err(err(
+                file,
+                path,
+                format!(
+                    "says {stated} {unit}, but the polynomials give {derived} {unit}: update or \
+                     remove it"
+                ),
+            ));
+        }
+    }
+    Ok(())
 }

@@ -566,3 +566,34 @@ fn a_negative_modulus_in_a_narrow_band() {
     assert!(e.to_string().contains("must be positive over the whole length"), "{e}");
     assert!(e.to_string().contains("ξ = 0.5002"), "{e}");
 }
+
+/// Figures for the reader must be the polynomials' own, and a fit error a relative error.
+#[test]
+fn stale_derived_figures_and_fit_errors() {
+    let check = |edit: &dyn Fn(&mut Value), path: &str, words: &str| {
+        let mut shaft = blue();
+        edit(&mut shaft);
+        let e = parse_shaft(&shaft.to_string(), Path::new("blue.json")).expect_err("refused");
+        assert_eq!(e.path(), path, "{e}");
+        assert!(e.to_string().contains(words), "{e}");
+    };
+    check(
+        &|s| s["derived_from_polynomials"]["mass_kg"] = json!(999.0),
+        "$.derived_from_polynomials.mass_kg",
+        "says 999 kg, but the polynomials give 0.05159",
+    );
+    check(
+        &|s| s["derived_from_polynomials"]["EI_tip_Nm2"] = json!(15.0),
+        "$.derived_from_polynomials.EI_tip_Nm2",
+        "the polynomials give 14.53",
+    );
+    check(
+        &|s| s["properties"]["area_m2"]["max_rel_fit_error"] = json!(-5.0),
+        "$.properties.area_m2.max_rel_fit_error",
+        "outside [0, 1]",
+    );
+    // Notes of other kinds are the reader's.
+    let mut shaft = blue();
+    shaft["derived_from_polynomials"]["frequency_Hz"] = json!(5.0);
+    parse_shaft(&shaft.to_string(), Path::new("blue.json")).expect("a note is not checked");
+}
