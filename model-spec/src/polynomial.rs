@@ -50,7 +50,8 @@ impl Polynomial {
         best
     }
 
-    /// Where the polynomial changes sign (or is exactly zero) in `[a, b]`, ascending. Between
+    /// Where the polynomial changes sign in `[a, b]` (or is exactly zero at the end of a
+    /// monotone piece), ascending: enough for its extrema, which is what they are for. Between
     /// consecutive sign changes of the derivative it is monotone, so each such piece holds at
     /// most one, which bisection locates to rounding; the derivative's are found the same way,
     /// down to a linear polynomial.

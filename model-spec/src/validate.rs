@@ -834,13 +834,9 @@ impl Validator<'_> {
     /// Clamped at the grip: stretch and twist need ξ^k with k ≥ 1 (zero at x = 0), bending
     /// k ≥ 2 (zero deflection and zero slope at x = 0).
     fn basis(&self, b: &BasisSpec) -> Result<(), SpecError> {
-        let fields: [(&str, &Vec<u32>, u32); 4] = [
-            ("stretch", &b.stretch, 1),
-            ("twist", &b.twist, 1),
-            ("bend_toe", &b.bend_toe, 2),
-            ("bend_face", &b.bend_face, 2),
-        ];
-        for (name, exps, min) in fields {
+        // The smallest exponent of each field, in the order of `BasisSpec::fields`.
+        const MINIMUM: [u32; 4] = [1, 1, 2, 2];
+        for ((name, exps), min) in b.fields().into_iter().zip(MINIMUM) {
             let mut seen = HashSet::new();
             for (i, &k) in exps.iter().enumerate() {
                 let p = format!("$.club.shaft.basis.{name}[{i}]");
@@ -865,7 +861,7 @@ impl Validator<'_> {
                 }
             }
         }
-        let count: usize = fields.iter().map(|(_, exps, _)| exps.len()).sum();
+        let count = b.coordinate_names().len();
         if count > MAX_SHAPE_FUNCTIONS {
             return Err(err(
                 self.file,
@@ -1106,9 +1102,10 @@ fn validate_shaft(raw: &ShaftFile, file: &Path) -> Result<Shaft, SpecError> {
 /// The figures of `derived_from_polynomials` that this crate knows how to derive (the mass,
 /// EI and GJ at the grip, the middle and the tip; a uniform shaft's EI and GJ) must be what
 /// the polynomials give: a figure left over from an earlier fit would mislead its reader.
-/// Other keys are notes for the reader and are not checked. To four digits, as a reader takes
-/// them: the shipped files' stiffnesses agree to rounding, their masses (integrated
-/// numerically) to 3.4e-6.
+/// Other keys are notes for the reader and are not checked. To four significant digits, as a
+/// reader takes them (a figure rounded to four digits is within 5e-4 of the value): the
+/// shipped files' stiffnesses agree to rounding, their masses (integrated numerically) to
+/// 3.4e-6.
 fn derived_figures(
     raw: &ShaftFile,
     file: &Path,
@@ -1133,7 +1130,7 @@ fn derived_figures(
         };
         let path = format!("$.derived_from_polynomials.{key}");
         finite(file, &path, &[stated])?;
-        if (stated - derived).abs() > 1e-4 * derived.abs() {
+        if (stated - derived).abs() > 5e-4 * derived.abs() {
             return Err(err(
                 file,
                 path,

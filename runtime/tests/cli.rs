@@ -141,7 +141,7 @@ fn wrong_number_of_timings() {
     let dir = Scratch::new("wrong_number_of_timings");
     let timings = dir.file("timings.json", "[0.001, 0.30, 0.03, 0.30]");
     let args = ["simulate", "--shaft", "rigid", "--timings", arg(&timings)];
-    fails(&dir, &args, 2, &[arg(&timings), "expected 8", "got 4"]);
+    fails(&dir, &args, 2, &[arg(&timings), "$: expected 8", "got 4"]);
 }
 
 #[test]
@@ -778,6 +778,8 @@ fn design_from_a_shaft_of_another_length() {
     let blue = Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models/shafts/blue.json");
     let mut shaft: Value = serde_json::from_str(&std::fs::read_to_string(blue).unwrap()).unwrap();
     shaft["length_m"] = Value::from(1.0);
+    // Its mass changes with its length: the reader's figures would no longer hold.
+    shaft.as_object_mut().expect("a shaft file is an object").remove("derived_from_polynomials");
     let shaft = dir.file("long.json", &shaft.to_string());
     let model = dir.model("model.json", |m| m["club"]["shaft"]["file"] = Value::from(arg(&shaft)));
     let out = dir.0.join("out");

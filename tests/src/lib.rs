@@ -56,16 +56,39 @@ impl RowDiscrepancy {
 
     /// One entry of row `row`: `value` against `reference`.
     pub fn record(&mut self, row: usize, value: f64, reference: f64) {
-        self.diff[row] = self.diff[row].max((value - reference).abs());
+        // `f64::max` drops a NaN: a NaN difference is kept, so that it fails the comparison.
+        let diff = (value - reference).abs();
+        if diff.is_nan() || diff > self.diff[row] {
+            self.diff[row] = diff;
+        }
         self.scale[row] = self.scale[row].max(reference.abs());
     }
 
     /// Largest difference relative to its row's scale (infinite for a row whose reference was
-    /// always zero but whose values were not; NaN anywhere is reported as NaN).
+    /// always zero but whose values were not; NaN if a value or a reference ever was).
     pub fn worst(&self) -> f64 {
         self.diff.iter().zip(&self.scale).fold(0.0, |worst: f64, (&d, &s)| {
             let r = if d == 0.0 { 0.0 } else { d / s };
             if r.is_nan() || worst.is_nan() { f64::NAN } else { worst.max(r) }
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::RowDiscrepancy;
+
+    #[test]
+    fn rows_are_judged_by_their_own_scale_and_nan_is_kept() {
+        let mut d = RowDiscrepancy::new(2);
+        d.record(0, 1e5 + 1.0, 1e5);
+        d.record(1, 1.1, 1.0);
+        assert!((d.worst() - 0.1).abs() < 1e-12, "{}", d.worst());
+        d.record(1, f64::NAN, 1.0);
+        d.record(1, 1.0, 1.0);
+        assert!(d.worst().is_nan());
+        let mut zero = RowDiscrepancy::new(1);
+        zero.record(0, 1e-300, 0.0);
+        assert_eq!(zero.worst(), f64::INFINITY);
     }
 }

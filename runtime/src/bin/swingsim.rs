@@ -567,30 +567,13 @@ fn run(command: Command) -> Result<(), Failure> {
                 )));
             }
             let model = swing_model(model.as_deref())?;
-            let base = &model.club.as_ref().expect("a swing model has a club").shaft;
-            let length = generated::models::golfer_parametric::LENGTH;
-            if base.length != length {
-                return Err(Failure::Input(format!(
-                    "{}: $.club.shaft.file: shaft `{}` is {} m long; designs are flown by the \
-                     parametric simulator, which was generated for {length} m",
-                    model.file.display(),
-                    base.name,
-                    base.length
-                )));
-            }
-            if name == base.name {
-                return Err(Failure::Input(format!(
-                    "--name `{name}` is the model's shaft's: give the design a name of its own"
-                )));
-            }
             let golfer = runtime::fit::with_strength(&model, strength)
                 .map_err(|e| Failure::Input(e.to_string()))?;
             let timings = match timings {
                 Some(path) => Some(read_timings(&path, &model)?),
                 None => default_start(&model, "give `--timings FILE`").map(|_| None)?,
             };
-            let output = Output::prepare(&out)?;
-            design_shaft(&golfer, timings, goal, &options, &name, output, json)?;
+            design_shaft(&golfer, timings, goal, &options, &name, &out, json)?;
         }
         Command::Fit { strength, study: StudyArgs { shaft, model, out, json, goal, search } } => {
             let shafts = parse_shafts(&shaft)?;
@@ -815,7 +798,9 @@ fn read_timings(path: &Path, model: &model_spec::Model) -> Result<Vec<f64>, Fail
         .enumerate()
         .map(|(i, v)| v.as_f64().ok_or_else(|| bad(format!("{at}[{i}]: {v} is not a number"))))
         .collect::<Result<Vec<f64>, _>>()?;
-    MuscleSet::new(&model.torque_generators).timings(&numbers).map_err(|e| bad(e.to_string()))?;
+    MuscleSet::new(&model.torque_generators)
+        .timings(&numbers)
+        .map_err(|e| bad(format!("{at}: {e}")))?;
     Ok(numbers)
 }
 
@@ -1045,7 +1030,7 @@ fn design_shaft(
     goal: Goal,
     options: &NelderMeadOptions,
     name: &str,
-    output: Output,
+    out: &Path,
     json: bool,
 ) -> Result<(), Failure> {
     use runtime::design::{DesignError, design, parametric_study};
@@ -1055,6 +1040,23 @@ fn design_shaft(
     };
     let base =
         &golfer.club.as_ref().ok_or_else(|| Failure::Input("model has no club".into()))?.shaft;
+    let length = generated::models::golfer_parametric::LENGTH;
+    let properties = runtime::design::shaft_properties(base);
+    if generated::models::golfer_parametric::Simulator::new(&properties).is_none() {
+        return Err(Failure::Input(format!(
+            "{}: $.club.shaft.file: shaft `{}` is {} m long; designs are flown by the \
+             parametric simulator, which was generated for {length} m",
+            golfer.file.display(),
+            base.name,
+            base.length
+        )));
+    }
+    if name == base.name {
+        return Err(Failure::Input(format!(
+            "--name `{name}` is the model's shaft's: give the design a name of its own"
+        )));
+    }
+    let output = Output::prepare(out)?;
     let timings = match timings {
         Some(t) => t,
         None => {
