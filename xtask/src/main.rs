@@ -116,8 +116,9 @@ fn generate(root: &Path, check: bool) -> Result<Vec<String>, String> {
 }
 
 /// Writes every file beside its target first and then moves them all into place, so that a
-/// failure (a full disk, a directory in the way) leaves the tree as it was instead of half
-/// regenerated.
+/// failure while writing (a full disk, a directory in the way) leaves the tree as it was
+/// instead of half regenerated. A rename that fails after others succeeded (which needs the
+/// tree to change under the generator) is reported with the files already replaced.
 fn write_together(files: &[&(PathBuf, String)]) -> Result<(), String> {
     let failed = |path: &Path, e: std::io::Error| format!("{}: {e}", path.display());
     if let Some((path, _)) = files.iter().find(|(path, _)| path.is_dir()) {
@@ -139,8 +140,19 @@ fn write_together(files: &[&(PathBuf, String)]) -> Result<(), String> {
         }
         return Err(e);
     }
-    for (temporary, (path, _)) in staged.iter().zip(files) {
-        std::fs::rename(temporary, path).map_err(|e| failed(path, e))?;
+    for (k, (temporary, (path, _))) in staged.iter().zip(files).enumerate() {
+        if let Err(e) = std::fs::rename(temporary, path) {
+            for left in &staged[k..] {
+                let _ = std::fs::remove_file(left);
+            }
+            let replaced: Vec<String> =
+                files[..k].iter().map(|(p, _)| p.display().to_string()).collect();
+            return Err(format!(
+                "{} (already replaced: {}; run the generator again)",
+                failed(path, e),
+                if replaced.is_empty() { "none".to_owned() } else { replaced.join(", ") }
+            ));
+        }
     }
     Ok(())
 }
