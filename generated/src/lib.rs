@@ -38,6 +38,10 @@ pub trait Multibody<const N: usize> {
     /// from, so that a run can refuse a model edited since; `None` for equations written by
     /// hand.
     const MECHANICS_FINGERPRINT: Option<u64> = None;
+    /// For a flexible shaft, whether its equations keep the foreshortening term (the model's
+    /// switch, which they compile in); `None` without shape functions or for hand-written
+    /// equations.
+    const FORESHORTENING: Option<bool> = None;
     /// Names of the generalized coordinates, in state order.
     fn coordinates(&self) -> [&'static str; N];
     /// The symmetric positive-definite mass matrix M(q).

@@ -211,9 +211,10 @@ impl Model {
         self.coordinates.iter().position(|c| c == name)
     }
 
-    /// A fingerprint of what a generated simulator compiles in from this model: gravity,
+    /// A fingerprint of what every generated simulator compiles in from this model: gravity,
     /// bodies, joints, coordinates, and the club's holder, grip, axes and clubhead. Not the
-    /// shaft, its basis or the foreshortening switch, which each simulator chooses for itself,
+    /// shaft, which each simulator chooses for itself, nor its basis and foreshortening switch,
+    /// which only the flexible ones compile in (they report them and a swing checks them),
     /// nor what is read at run time (generators, objective, initial state, ball). A simulator
     /// carries the fingerprint of the model it was generated from, so that a model edited
     /// since is refused instead of flown with the old equations.

@@ -63,11 +63,12 @@ pub enum SwingError {
     #[error("integration failed: {0}")]
     Integration(#[from] IntegrateError<DynamicsError>),
     /// The model's mechanics (bodies, joints, gravity, club geometry, and a flexible
-    /// simulator's shaft basis) are not those the simulator was generated from: flying it
-    /// would silently use the old equations.
+    /// simulator's shaft basis and foreshortening switch) are not those the simulator was
+    /// generated from: flying it would silently use the old equations.
     #[error(
         "model `{model}` ({file}) has other bodies, joints, gravity, club geometry or shaft \
-         basis than the simulators were generated from: run `cargo xtask gen` to fly it"
+         basis (or foreshortening switch) than the simulators were generated from: run \
+         `cargo xtask gen` to fly it"
     )]
     StaleSimulator {
         /// The model's name.
@@ -235,10 +236,15 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
                 simulator_coordinates: N,
             });
         }
-        // A flexible simulator compiles in the model's basis: its shaft coordinates name it.
+        // A flexible simulator compiles in the model's basis (its shaft coordinates name it)
+        // and foreshortening switch.
         let shaft_coordinates = &simulator.coordinates()[joints..];
-        let basis = model.club.as_ref().map(|c| c.basis.coordinate_names()).unwrap_or_default();
-        if !shaft_coordinates.is_empty() && shaft_coordinates != basis.as_slice() {
+        let club = model.club.as_ref();
+        let basis = club.map(|c| c.basis.coordinate_names()).unwrap_or_default();
+        let switch = club.map(|c| c.foreshortening);
+        let stale_switch = S::FORESHORTENING.is_some_and(|keep| Some(keep) != switch);
+        if !shaft_coordinates.is_empty() && (shaft_coordinates != basis.as_slice() || stale_switch)
+        {
             return Err(SwingError::StaleSimulator {
                 model: model.name.clone(),
                 file: model.file.display().to_string(),

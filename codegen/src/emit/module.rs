@@ -148,6 +148,16 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
     let dof = idx(n);
     let coordinates = eq.coordinates.iter().map(|c| Literal::string(c));
     let fingerprint = Literal::u64_suffixed(eq.mechanics_fingerprint);
+    let (foreshortening_item, foreshortening_const) = match eq.foreshortening {
+        Some(keep) => (
+            quote! {
+                /// Whether the shaft keeps the foreshortening term (the model's switch).
+                pub const FORESHORTENING: bool = #keep;
+            },
+            quote! { const FORESHORTENING: Option<bool> = Some(FORESHORTENING); },
+        ),
+        None => (TokenStream::new(), TokenStream::new()),
+    };
     let allowed: TokenStream = ALLOWED_LINTS.parse().expect("lint list parses");
     let tokens = quote! {
         #![doc = #header]
@@ -162,10 +172,13 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
         /// `Model::mechanics_fingerprint` of the model these equations were derived from.
         pub const MECHANICS_FINGERPRINT: u64 = #fingerprint;
 
+        #foreshortening_item
+
         #simulator
 
         impl crate::Multibody<DOF> for Simulator {
             const MECHANICS_FINGERPRINT: Option<u64> = Some(MECHANICS_FINGERPRINT);
+            #foreshortening_const
 
             fn coordinates(&self) -> [&'static str; DOF] {
                 COORDINATES

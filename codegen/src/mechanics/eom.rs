@@ -69,6 +69,8 @@ pub struct Equations {
     pub shaft_length: Option<f64>,
     /// [`Model::mechanics_fingerprint`] of the model derived.
     pub mechanics_fingerprint: u64,
+    /// Whether the shaft keeps the foreshortening term, for a club with shape functions.
+    pub foreshortening: Option<bool>,
 }
 
 /// A constant orthonormal basis (columns x, y, z) whose z is the unit `axis`.
@@ -503,6 +505,11 @@ pub fn derive(model: &Model, options: BeamOptions) -> Equations {
         tip_deflection,
         shaft_length: model.club.as_ref().map(|c| c.shaft.length),
         mechanics_fingerprint: model.mechanics_fingerprint(),
+        foreshortening: model
+            .club
+            .as_ref()
+            .filter(|c| c.basis != model_spec::BasisSpec::rigid())
+            .map(|c| c.foreshortening),
         invariants: match data {
             beam::ShaftData::Folded(_) => Vec::new(),
             beam::ShaftData::Parametric(list) => list,

@@ -28,6 +28,8 @@ pub const COORDINATES: [&str; DOF] = [
 ];
 /// `Model::mechanics_fingerprint` of the model these equations were derived from.
 pub const MECHANICS_FINGERPRINT: u64 = 16121271188133295997u64;
+/// Whether the shaft keeps the foreshortening term (the model's switch).
+pub const FORESHORTENING: bool = true;
 /// The run-time inputs, in order.
 pub const INVARIANTS: [crate::Invariant; 26] = [
     crate::Invariant::Moment(crate::ShaftWeight::MassPerLength, 0),
@@ -79,6 +81,7 @@ impl Simulator {
 }
 impl crate::Multibody<DOF> for Simulator {
     const MECHANICS_FINGERPRINT: Option<u64> = Some(MECHANICS_FINGERPRINT);
+    const FORESHORTENING: Option<bool> = Some(FORESHORTENING);
     fn coordinates(&self) -> [&'static str; DOF] {
         COORDINATES
     }

@@ -24,11 +24,14 @@ pub const COORDINATES: [&str; DOF] = [
 ];
 /// `Model::mechanics_fingerprint` of the model these equations were derived from.
 pub const MECHANICS_FINGERPRINT: u64 = 10657436025648102903u64;
+/// Whether the shaft keeps the foreshortening term (the model's switch).
+pub const FORESHORTENING: bool = false;
 /// The simulator: equations of motion M(q) q̈ = f(q, q̇, τ).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Simulator;
 impl crate::Multibody<DOF> for Simulator {
     const MECHANICS_FINGERPRINT: Option<u64> = Some(MECHANICS_FINGERPRINT);
+    const FORESHORTENING: Option<bool> = Some(FORESHORTENING);
     fn coordinates(&self) -> [&'static str; DOF] {
         COORDINATES
     }
