@@ -37,81 +37,92 @@ fn check<S: Club<10> + Copy>(simulator: S, shaft: &str) -> f64 {
     assert!(e.iterations <= 5, "{} iterations", e.iterations);
     let sag = swing.initial_tip_deflection();
     assert_eq!(sag, simulator.tip_deflection(&q0));
-    // Against linear statics of the clamped shaft under its own weight and the head's
-    // ([`linear_sag`]): the two-term Ritz basis and the geometric nonlinearity (micro-strains)
-    // are all that differ.
-    let (estimate, point_load) = linear_sag(shaft, &model, &q0);
-    let ratio = sag / estimate;
-    eprintln!(
-        "{shaft}: sag {:.3} mm, linear statics {:.3} mm (ratio {ratio:.4}), tip point load \
-         alone {:.3} mm",
-        sag * 1e3,
-        estimate * 1e3,
-        point_load * 1e3
-    );
-    // The two cubic shapes per plane make the shaft a little stiffer than the tapered beam
-    // (measured: 0.975–0.992 of the linear sag), never more compliant. Leaving out the
-    // shaft's own weight (12 % of the sag) or the head's offset from the tip fails.
-    assert!(
-        (0.96..=1.0 + 1e-6).contains(&ratio),
-        "{shaft}: sag {sag} m, linear statics {estimate} m"
-    );
+    // Against the Ritz model's linear statics, derived here from the shaft file and the head
+    // ([`ritz_statics`]): the tip's deflections toward the toe and toward the face are the sums
+    // of the bending amplitudes (each shape ξᵏ is 1 at the tip).
+    let [toe, face] = ritz_statics(shaft, &model, &q0);
+    let deflections = [(q0[6] + q0[7], toe, "toe"), (q0[8] + q0[9], face, "face")];
+    for (emitted, statics, plane) in deflections {
+        let error = (emitted - statics) / statics;
+        eprintln!(
+            "{shaft}: sag {:.3} mm; toward the {plane} {:.4} mm, linear statics {:.4} mm \
+             ({error:.1e})",
+            sag * 1e3,
+            emitted * 1e3,
+            statics * 1e3
+        );
+        // What the statics leave out, the twist's coupling through the head's offsets and the
+        // geometric nonlinearity, is measured at 1.2e-4 to 3.7e-4. Every term they keep is
+        // larger than the bound: the shaft's weight is 12 % of the sag, the offsets' moments
+        // under the axial part of gravity 0.8 %, the offset head's turning 0.19 % toward the
+        // toe, the axial force's stiffness 0.07 %.
+        assert!(error.abs() < 5e-4, "{shaft}, toward the {plane}: {emitted} m against {statics} m");
+    }
     sag
 }
 
-/// The tip deflection of the clamped shaft by linear statics (unit-load method), and the part
-/// of a point load m g⊥ at the tip for comparison (m). In the grip's axes e1 (along the shaft),
-/// e2 (toe), e3 (behind the face) at the top of the backswing, gravity g has components gᵢ;
-/// the head's weight m g acts at its CM, (L + a) e1 + b e2 + c e3, and the shaft's weight
-/// ρA(x) g at each section. The bending moments at x of the loads beyond it give
-/// v″ = [Σ (xₚ − x) F₂ − b F₁] / EI and w″ = [Σ (xₚ − x) F₃ − c F₁] / EI, and the tip moves
-/// v(L) = ∫ v″ (L − x) dx across the shaft (likewise w); the sag is |(v, w)|. Midpoint rule on
-/// 4000 intervals (smooth integrands: error ~1e-7 relative).
-fn linear_sag(shaft: &str, model: &model_spec::Model, q0: &[f64; 10]) -> (f64, f64) {
+/// The tip's deflections toward the toe and toward the face (m) of the clamped shaft's Ritz
+/// model (the model's bending shapes φₖ = ξᵏ in each plane) under gravity, by linear statics
+/// derived independently of the emitted equations: K η = F per plane. In the grip's axes e1
+/// (along the shaft), e2 (toe), e3 (behind the face) at the top of the backswing gravity has
+/// components g₁, g₂, g₃; the head (mass m) has its CM at (L + a) e1 + b e2 + c e3. For the
+/// toe plane,
+/// - K_ij = ∫ EI φᵢ″ φⱼ″ dx + ∫ N φᵢ′ φⱼ′ dx + k_θ φᵢ′(L) φⱼ′(L): bending; the axial force
+///   N(x) = (m + the shaft's mass beyond x) g₁ through the foreshortening (a compression
+///   softens); and k_θ = m (a g₁ + b g₂), the second-order potential of the offset head
+///   turning with the tip's slope;
+/// - F_i = ∫ ρA g₂ φᵢ dx + m [g₂ (φᵢ(L) + a φᵢ′(L)) − g₁ b φᵢ′(L)]: the shaft's and the head's
+///   weight, the head's through its offsets;
+///
+/// and the same with g₃ and c for the face plane. Midpoint rule on 4000 intervals.
+fn ritz_statics(shaft: &str, model: &model_spec::Model, q0: &[f64; 10]) -> [f64; 2] {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join(format!("../model-spec/models/shafts/{shaft}.json"));
     let shaft = model_spec::load_shaft(&path).expect("the shaft loads");
-    let head = &model.club.as_ref().expect("the golfer has a club").clubhead;
+    let club = model.club.as_ref().expect("the golfer has a club");
     let mut grip = generated::ClubheadState::default();
     let joints: [f64; 4] = std::array::from_fn(|i| q0[i]);
     golfer_rigid::Simulator.clubhead(&joints, &[0.0; 4], &mut grip);
     let axis = |k: usize| [grip.orientation[0][k], grip.orientation[1][k], grip.orientation[2][k]];
-    let gravity = model.gravity;
-    let g: [f64; 3] = std::array::from_fn(|k| (0..3).map(|r| axis(k)[r] * gravity[r]).sum());
-    let (m, [a, b, c]) = (head.mass, head.com);
-    let l = shaft.length;
-    let n = 4000;
-    let dx = l / n as f64;
-    let at = |x: f64| x / l;
-    let weight = |x: f64| shaft.density * shaft.area.eval(at(x));
-    // The shaft's weight beyond x and its moment arm sum about x, ∫ₓᴸ (s − x) ρA(s) ds,
-    // carried from the tip inward: first the half interval at the tip.
-    let mut beyond = weight(l - dx / 4.0) * dx / 2.0;
-    let mut first_moment = beyond * dx / 4.0;
-    let (mut v, mut w) = (0.0, 0.0);
-    for k in (0..n).rev() {
-        let x = (k as f64 + 0.5) * dx;
-        if k + 1 < n {
-            let piece = weight(x + dx / 2.0) * dx;
-            first_moment += beyond * dx + piece * dx / 2.0;
-            beyond += piece;
+    let g: [f64; 3] = std::array::from_fn(|k| (0..3).map(|r| axis(k)[r] * model.gravity[r]).sum());
+    let (m, [a, b, c]) = (club.clubhead.mass, club.clubhead.com);
+    let (l, n) = (shaft.length, 4000);
+    let dxi = 1.0 / n as f64;
+    let planes = [(&club.basis.bend_toe, g[1], b), (&club.basis.bend_face, g[2], c)];
+    planes.map(|(exponents, g_across, offset)| {
+        let k: Vec<f64> = exponents.iter().map(|&k| f64::from(k)).collect();
+        let size = k.len();
+        let mut stiffness = nalgebra::DMatrix::<f64>::zeros(size, size);
+        let mut load = nalgebra::DVector::<f64>::zeros(size);
+        // The shaft's mass beyond the current section, carried from the tip inward.
+        let mut beyond = 0.0;
+        for s in (0..n).rev() {
+            let xi = (s as f64 + 0.5) * dxi;
+            let rho_a = shaft.density * shaft.area.eval(xi);
+            let ei = shaft.youngs_modulus.eval(xi) * shaft.second_moment.eval(xi);
+            let axial = (m + beyond + 0.5 * rho_a * l * dxi) * g[0];
+            beyond += rho_a * l * dxi;
+            for i in 0..size {
+                load[i] += rho_a * g_across * xi.powf(k[i]) * l * dxi;
+                for j in 0..size {
+                    let (ki, kj) = (k[i], k[j]);
+                    let bending = ki * (ki - 1.0) * kj * (kj - 1.0) * xi.powf(ki + kj - 4.0);
+                    stiffness[(i, j)] += ei * bending / l.powi(3) * dxi
+                        + axial * ki * kj * xi.powf(ki + kj - 2.0) / l * dxi;
+                }
+            }
         }
-        let ei = shaft.youngs_modulus.eval(at(x)) * shaft.second_moment.eval(at(x));
-        let arm = l + a - x;
-        let curvature_v = (arm * m * g[1] + first_moment * g[1] - b * m * g[0]) / ei;
-        let curvature_w = (arm * m * g[2] + first_moment * g[2] - c * m * g[0]) / ei;
-        v += curvature_v * (l - x) * dx;
-        w += curvature_w * (l - x) * dx;
-    }
-    let g_across = g[1].hypot(g[2]);
-    let point: f64 = (0..n)
-        .map(|k| {
-            let x = (k as f64 + 0.5) * dx;
-            let ei = shaft.youngs_modulus.eval(at(x)) * shaft.second_moment.eval(at(x));
-            (l - x).powi(2) / ei * dx
-        })
-        .sum();
-    (v.hypot(w), m * g_across * point)
+        // φₖ(L) = 1 and φₖ′(L) = k/L.
+        let k_theta = m * (a * g[0] + offset * g_across);
+        for i in 0..size {
+            load[i] += m * (g_across * (1.0 + a * k[i] / l) - g[0] * offset * k[i] / l);
+            for j in 0..size {
+                stiffness[(i, j)] += k_theta * k[i] * k[j] / (l * l);
+            }
+        }
+        let amplitudes = stiffness.lu().solve(&load).expect("the bending stiffness is regular");
+        amplitudes.sum()
+    })
 }
 
 #[test]
