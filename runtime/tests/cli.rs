@@ -69,6 +69,17 @@ fn swingsim(dir: &Scratch, args: &[&str]) -> std::process::Output {
         .expect("run swingsim")
 }
 
+/// Runs `swingsim args` in `dir` and checks that it succeeded; its output.
+fn succeeds(dir: &Scratch, args: &[&str]) -> std::process::Output {
+    let output = swingsim(dir, args);
+    assert!(
+        output.status.success(),
+        "swingsim {args:?}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    output
+}
+
 /// Runs `swingsim args` in `dir` and checks that it failed with exit code `code`, printing
 /// nothing on stdout and one readable line on stderr that contains every one of `names`.
 fn fails(dir: &Scratch, args: &[&str], code: i32, names: &[&str]) {
@@ -161,8 +172,7 @@ fn timings_after_a_byte_order_mark() {
     let dir = Scratch::new("timings_after_a_byte_order_mark");
     let timings = dir.file("timings.json", &format!("\u{feff}{GOOD_TIMINGS}"));
     let args = ["simulate", "--shaft", "rigid", "--timings", arg(&timings)];
-    let out = swingsim(&dir, &args);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    succeeds(&dir, &args);
 }
 
 /// Two `timings` in one file: which one was meant is unknowable, so neither is taken.
@@ -504,12 +514,7 @@ fn the_default_model_is_the_workspaces() {
     std::fs::create_dir_all(dir.0.join("model-spec/models")).expect("make the directories");
     dir.file("model-spec/models/golfer.json", "not a model");
     let args = ["flight", "--ball-speed-mps", "60", "--launch-deg", "12", "--backspin-rpm", "2500"];
-    let output = Command::new(env!("CARGO_BIN_EXE_swingsim"))
-        .args(args)
-        .current_dir(&dir.0)
-        .output()
-        .expect("run swingsim");
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    succeeds(&dir, &args);
 }
 
 #[test]
@@ -737,8 +742,7 @@ fn a_model_edited_since_generation_is_refused() {
     let args = ["simulate", "--shaft", "blue", "--model", arg(&model), "--timings", arg(&timings)];
     fails(&dir, &args, 2, &[arg(&model), "foreshortening", "cargo xtask gen"]);
     let args = ["simulate", "--shaft", "rigid", "--model", arg(&model), "--timings", arg(&timings)];
-    let out = swingsim(&dir, &args);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    succeeds(&dir, &args);
 }
 
 #[test]
@@ -861,12 +865,7 @@ fn saved_timings_fly_the_same_swing_to_the_bit() {
     let dir = Scratch::new("saved_timings_fly_the_same_swing_to_the_bit");
     let saved = dir.0.join("best.json");
     let swingsim = |args: &[&str]| -> (String, Value) {
-        let output = Command::new(env!("CARGO_BIN_EXE_swingsim"))
-            .args(args)
-            .current_dir(&dir.0)
-            .output()
-            .expect("run swingsim");
-        assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+        let output = succeeds(&dir, args);
         let text = String::from_utf8(output.stdout).expect("UTF-8");
         let value = serde_json::from_str(&text).expect("one JSON object");
         (text, value)

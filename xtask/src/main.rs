@@ -255,6 +255,14 @@ mod tests {
         scratch
     }
 
+    /// Changes a body's mass in the scratch golfer model (3.431 kg to 3.5), which every golfer
+    /// simulator compiles in.
+    fn change_a_golfer_body(scratch: &Path) {
+        let model = scratch.join("model-spec/models/golfer.json");
+        let text = std::fs::read_to_string(&model).unwrap().replace("3.431", "3.5");
+        std::fs::write(&model, text).unwrap();
+    }
+
     fn big_stack<T: Send + 'static>(f: impl FnOnce() -> T + Send + 'static) -> T {
         std::thread::Builder::new().stack_size(1 << 30).spawn(f).unwrap().join().unwrap()
     }
@@ -278,9 +286,7 @@ mod tests {
         let stale = big_stack(move || generate(&s, true).unwrap());
         assert!(stale.is_empty(), "checked-in output is stale: {stale:?}");
 
-        let model = scratch.join("model-spec/models/golfer.json");
-        let text = std::fs::read_to_string(&model).unwrap().replace("3.431", "3.5");
-        std::fs::write(&model, text).unwrap();
+        change_a_golfer_body(&scratch);
         let s = scratch.clone();
         let stale = big_stack(move || generate(&s, true).unwrap());
         let golfers: Vec<String> = ["rigid", "green", "orange", "red", "blue", "parametric"]
@@ -312,9 +318,7 @@ mod tests {
     #[test]
     fn a_failed_write_changes_no_file() {
         let scratch = scratch_root("blocked");
-        let model = scratch.join("model-spec/models/golfer.json");
-        let text = std::fs::read_to_string(&model).unwrap().replace("3.431", "3.5");
-        std::fs::write(&model, text).unwrap();
+        change_a_golfer_body(&scratch);
         let models = scratch.join("generated/src/models");
         let before = std::fs::read_to_string(models.join("golfer_rigid.rs")).unwrap();
         // The last golfer's module is a directory: nothing may be written before it is found.
