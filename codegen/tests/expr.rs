@@ -121,6 +121,35 @@ fn derivative_of_an_independent_expression_is_zero_node() {
     assert!(matches!(a.node(d), Node::Cos(arg) if *arg == x));
 }
 
+/// Differentiation and substitution walk the arena with a heap stack: an expression nested
+/// 100,000 deep fits the test thread's default stack.
+#[test]
+fn deep_expressions_need_no_deep_stack() {
+    let mut a = Arena::new();
+    let (sx, x) = a.symbol("x");
+    let (_, y) = a.symbol("y");
+    // e₀ = x, eₖ₊₁ = sin eₖ + x, so e′ₖ₊₁ = cos eₖ · e′ₖ + 1: every level one sum deeper.
+    let mut e = x;
+    for _ in 0..100_000 {
+        let s = a.sin(e);
+        e = a.add(&[s, x]);
+    }
+    let de = a.diff(e, sx, &mut HashMap::new());
+    let map = HashMap::from([(sx, y)]);
+    let swapped = a.substitute(e, &map, &mut HashMap::new());
+    assert_eq!(a.diff(swapped, sx, &mut HashMap::new()), a.zero());
+    let (x0, y0) = (0.7, -0.4);
+    let ev = Evaluator::new(&a, &[x0, y0]);
+    let (mut v, mut d, mut w) = (x0, 1.0, y0);
+    for _ in 0..100_000 {
+        (v, d, w) = (v.sin() + x0, v.cos() * d + 1.0, w.sin() + y0);
+    }
+    // The same operations in the same order as the recurrence: equal to the last bit.
+    assert_eq!(ev.value(e), v);
+    assert_eq!(ev.value(de), d);
+    assert_eq!(ev.value(swapped), w);
+}
+
 #[test]
 fn emission_shares_sin_cos_and_counts_operations() {
     let mut a = Arena::new();

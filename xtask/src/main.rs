@@ -20,13 +20,7 @@ mod targets;
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let root = workspace_root();
-    // Symbolic work recurses over deep expression DAGs: give it room.
-    let worker = std::thread::Builder::new()
-        .stack_size(1 << 30)
-        .spawn(move || run(&root, &args))
-        .expect("spawn the generator thread");
-    match worker.join() {
+    match std::panic::catch_unwind(|| run(&workspace_root(), &args)) {
         Ok(Ok(code)) => code,
         Ok(Err(message)) => {
             eprintln!("error: {message}");
@@ -161,28 +155,24 @@ fn write_together(files: &[&(PathBuf, String)]) -> Result<(), String> {
 /// failed.
 type Emission = Result<(EmittedModel, Duration), String>;
 
-/// Emits every target, the derivations spread over the machine's cores (each thread with
-/// room for the symbolic work's deep recursion); the results come back in target order, so
-/// the output does not depend on the thread count.
+/// Emits every target, the derivations spread over the machine's cores; the results come
+/// back in target order, so the output does not depend on the thread count.
 fn emit_all(root: &Path, all: &[Target]) -> Vec<Emission> {
     let next = AtomicUsize::new(0);
     let slots: Vec<Mutex<Option<Emission>>> = all.iter().map(|_| Mutex::new(None)).collect();
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(all.len());
     std::thread::scope(|scope| {
         for _ in 0..threads {
-            std::thread::Builder::new()
-                .stack_size(1 << 30)
-                .spawn_scoped(scope, || {
-                    loop {
-                        let i = next.fetch_add(1, Ordering::Relaxed);
-                        let Some(target) = all.get(i) else { break };
-                        let t0 = Instant::now();
-                        let result = targets::emit(root, target).map_err(|e| e.to_string());
-                        *slots[i].lock().expect("no generator thread panics holding a slot") =
-                            Some(result.map(|e| (e, t0.elapsed())));
-                    }
-                })
-                .expect("spawn a generator thread");
+            scope.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    let Some(target) = all.get(i) else { break };
+                    let t0 = Instant::now();
+                    let result = targets::emit(root, target).map_err(|e| e.to_string());
+                    *slots[i].lock().expect("no generator thread panics holding a slot") =
+                        Some(result.map(|e| (e, t0.elapsed())));
+                }
+            });
         }
     });
     slots
@@ -263,32 +253,24 @@ mod tests {
         std::fs::write(&model, text).unwrap();
     }
 
-    fn big_stack<T: Send + 'static>(f: impl FnOnce() -> T + Send + 'static) -> T {
-        std::thread::Builder::new().stack_size(1 << 30).spawn(f).unwrap().join().unwrap()
-    }
-
     #[test]
     fn generation_is_deterministic() {
         let root = workspace_root();
-        big_stack(move || {
-            for target in targets::all() {
-                let a = targets::emit(&root, &target).unwrap().source;
-                let b = targets::emit(&root, &target).unwrap().source;
-                assert!(a == b, "{} differs between two runs", target.module);
-            }
-        });
+        for target in targets::all() {
+            let a = targets::emit(&root, &target).unwrap().source;
+            let b = targets::emit(&root, &target).unwrap().source;
+            assert!(a == b, "{} differs between two runs", target.module);
+        }
     }
 
     #[test]
     fn check_passes_on_the_checked_in_files_and_fails_after_a_model_change() {
         let scratch = scratch_root("check");
-        let s = scratch.clone();
-        let stale = big_stack(move || generate(&s, true).unwrap());
+        let stale = generate(&scratch, true).unwrap();
         assert!(stale.is_empty(), "checked-in output is stale: {stale:?}");
 
         change_a_golfer_body(&scratch);
-        let s = scratch.clone();
-        let stale = big_stack(move || generate(&s, true).unwrap());
+        let stale = generate(&scratch, true).unwrap();
         let golfers: Vec<String> = ["rigid", "green", "orange", "red", "blue", "parametric"]
             .iter()
             .map(|s| format!("generated/src/models/golfer_{s}.rs"))
@@ -307,8 +289,7 @@ mod tests {
             serde_json::from_str(&std::fs::read_to_string(&model).unwrap()).unwrap();
         v["club"]["shaft"]["basis"] = serde_json::to_value(model_spec::BasisSpec::rigid()).unwrap();
         std::fs::write(&model, v.to_string()).unwrap();
-        let s = scratch.clone();
-        let error = big_stack(move || generate(&s, true)).unwrap_err();
+        let error = generate(&scratch, true).unwrap_err();
         assert!(error.contains("golfer.json: $.club.shaft.basis"), "{error}");
         assert!(error.contains("`golfer_parametric` needs at least one shape function"), "{error}");
         std::fs::remove_dir_all(&scratch).unwrap();
@@ -325,8 +306,7 @@ mod tests {
         let blocked = models.join("golfer_parametric.rs");
         std::fs::remove_file(&blocked).unwrap();
         std::fs::create_dir(&blocked).unwrap();
-        let s = scratch.clone();
-        let error = big_stack(move || generate(&s, false)).unwrap_err();
+        let error = generate(&scratch, false).unwrap_err();
         assert!(error.contains("golfer_parametric.rs") && error.contains("in the way"), "{error}");
         assert_eq!(std::fs::read_to_string(models.join("golfer_rigid.rs")).unwrap(), before);
         let leftovers: Vec<_> = std::fs::read_dir(&models)

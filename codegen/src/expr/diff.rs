@@ -1,3 +1,4 @@
+use super::walk::Rewrite;
 use super::{Arena, Id, Node, Symbol};
 use std::collections::HashMap;
 
@@ -5,66 +6,62 @@ impl Arena {
     /// ∂e/∂s. `cache` memoises derivatives with respect to `s` and must only ever be used
     /// with the same symbol; reuse it across calls to share work.
     pub fn diff(&mut self, e: Id, s: Symbol, cache: &mut HashMap<Id, Id>) -> Id {
-        if let Some(&d) = cache.get(&e) {
-            return d;
+        self.rewrite(e, cache, &mut Derivative(s))
+    }
+}
+
+/// Differentiation by one symbol: the sum, product and chain rules.
+struct Derivative(Symbol);
+
+impl Rewrite for Derivative {
+    fn leaf(&mut self, a: &mut Arena, leaf: Id) -> Id {
+        match a.node(leaf) {
+            Node::Sym(t) if *t == self.0 => a.one(),
+            _ => a.zero(),
         }
-        let d = match self.node(e).clone() {
-            Node::Const(_) => self.zero(),
-            Node::Sym(t) => {
-                if t == s {
-                    self.one()
-                } else {
-                    self.zero()
-                }
-            }
-            Node::Add(ops) => {
-                let terms: Vec<Id> = ops.iter().map(|&o| self.diff(o, s, cache)).collect();
-                self.add(&terms)
-            }
-            Node::Mul(ops) => {
-                let zero = self.zero();
-                let mut terms = Vec::new();
-                for i in 0..ops.len() {
-                    let di = self.diff(ops[i], s, cache);
-                    if di == zero {
-                        continue;
-                    }
-                    let mut factors: Vec<Id> = ops.to_vec();
-                    factors[i] = di;
-                    terms.push(self.mul(&factors));
-                }
-                self.add(&terms)
-            }
+    }
+
+    /// A product's terms are built as each factor's derivative is known: the term with
+    /// factor i differentiated, unless that derivative is zero.
+    fn operand(&mut self, a: &mut Arena, parent: Id, i: usize, d: Id, kept: &mut Vec<Id>) {
+        if !matches!(a.node(parent), Node::Mul(_)) {
+            kept.push(d);
+        } else if a.as_const(d) != Some(0.0) {
+            let mut factors = a.children(parent).to_vec();
+            factors[i] = d;
+            kept.push(a.mul(&factors));
+        }
+    }
+
+    fn node(&mut self, a: &mut Arena, node: Id, kept: Vec<Id>) -> Id {
+        match *a.node(node) {
+            Node::Const(_) | Node::Sym(_) => unreachable!("leaves have no operands"),
+            Node::Add(_) | Node::Mul(_) => a.add(&kept),
             Node::Pow(b, k) => {
-                let db = self.diff(b, s, cache);
-                if db == self.zero() {
+                let db = kept[0];
+                if a.as_const(db) == Some(0.0) {
                     db
                 } else {
-                    let p = self.pow(b, k - 1);
-                    let k = self.constant(k as f64);
-                    self.mul(&[k, p, db])
+                    let p = a.pow(b, k - 1);
+                    let k = a.constant(k as f64);
+                    a.mul(&[k, p, db])
                 }
             }
-            Node::Sin(a) => {
-                let da = self.diff(a, s, cache);
-                let c = self.cos(a);
-                self.mul(&[c, da])
+            Node::Sin(x) => {
+                let c = a.cos(x);
+                a.mul(&[c, kept[0]])
             }
-            Node::Cos(a) => {
-                let da = self.diff(a, s, cache);
-                let sn = self.sin(a);
-                let m = self.constant(-1.0);
-                self.mul(&[m, sn, da])
+            Node::Cos(x) => {
+                let sn = a.sin(x);
+                let m = a.constant(-1.0);
+                a.mul(&[m, sn, kept[0]])
             }
-            Node::Sqrt(a) => {
-                let da = self.diff(a, s, cache);
-                let r = self.sqrt(a);
-                let h = self.constant(0.5);
-                let inv = self.pow(r, -1);
-                self.mul(&[h, da, inv])
+            Node::Sqrt(x) => {
+                let r = a.sqrt(x);
+                let h = a.constant(0.5);
+                let inv = a.pow(r, -1);
+                a.mul(&[h, kept[0], inv])
             }
-        };
-        cache.insert(e, d);
-        d
+        }
     }
 }

@@ -12,6 +12,7 @@
 mod diff;
 mod eval;
 mod subst;
+mod walk;
 
 pub use eval::Evaluator;
 

@@ -1,3 +1,4 @@
+use super::walk::Rewrite;
 use super::{Arena, Id, Node, Symbol};
 use std::collections::HashMap;
 
@@ -10,38 +11,30 @@ impl Arena {
         map: &HashMap<Symbol, Id>,
         cache: &mut HashMap<Id, Id>,
     ) -> Id {
-        if let Some(&r) = cache.get(&e) {
-            return r;
+        self.rewrite(e, cache, &mut Substitution(map))
+    }
+}
+
+/// Replacement of symbols, every node above them rebuilt.
+struct Substitution<'m>(&'m HashMap<Symbol, Id>);
+
+impl Rewrite for Substitution<'_> {
+    fn leaf(&mut self, a: &mut Arena, leaf: Id) -> Id {
+        match a.node(leaf) {
+            Node::Sym(s) => self.0.get(s).copied().unwrap_or(leaf),
+            _ => leaf,
         }
-        let r = match self.node(e).clone() {
-            Node::Const(_) => e,
-            Node::Sym(s) => map.get(&s).copied().unwrap_or(e),
-            Node::Add(ops) => {
-                let t: Vec<Id> = ops.iter().map(|&o| self.substitute(o, map, cache)).collect();
-                self.add(&t)
-            }
-            Node::Mul(ops) => {
-                let t: Vec<Id> = ops.iter().map(|&o| self.substitute(o, map, cache)).collect();
-                self.mul(&t)
-            }
-            Node::Pow(b, k) => {
-                let b = self.substitute(b, map, cache);
-                self.pow(b, k)
-            }
-            Node::Sin(x) => {
-                let x = self.substitute(x, map, cache);
-                self.sin(x)
-            }
-            Node::Cos(x) => {
-                let x = self.substitute(x, map, cache);
-                self.cos(x)
-            }
-            Node::Sqrt(x) => {
-                let x = self.substitute(x, map, cache);
-                self.sqrt(x)
-            }
-        };
-        cache.insert(e, r);
-        r
+    }
+
+    fn node(&mut self, a: &mut Arena, node: Id, kept: Vec<Id>) -> Id {
+        match *a.node(node) {
+            Node::Const(_) | Node::Sym(_) => unreachable!("leaves have no operands"),
+            Node::Add(_) => a.add(&kept),
+            Node::Mul(_) => a.mul(&kept),
+            Node::Pow(_, k) => a.pow(kept[0], k),
+            Node::Sin(_) => a.sin(kept[0]),
+            Node::Cos(_) => a.cos(kept[0]),
+            Node::Sqrt(_) => a.sqrt(kept[0]),
+        }
     }
 }
