@@ -10,7 +10,8 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use runtime::objective::Goal;
 use runtime::optimize::NelderMeadOptions;
-use runtime::study::{DEFAULT_START, Job, Shaft, run_shaft};
+use runtime::simulator::{Job, Simulator, run_simulator};
+use runtime::study::DEFAULT_START;
 use std::path::Path;
 
 fn bench(c: &mut Criterion) {
@@ -18,18 +19,18 @@ fn bench(c: &mut Criterion) {
     let model = model_spec::load_model(&path).expect("the golfer model loads");
     let carry = Goal::Carry { lateral_weight: 1.0 };
     let cases = [
-        ("rigid clubhead", Shaft::Rigid, Goal::Clubhead, 5),
-        ("blue carry, no restarts", Shaft::Blue, carry, 0),
-        ("blue carry", Shaft::Blue, carry, 5),
-        ("blue clubhead, no restarts", Shaft::Blue, Goal::Clubhead, 0),
-        ("blue clubhead", Shaft::Blue, Goal::Clubhead, 5),
+        ("rigid clubhead", Simulator::Rigid, Goal::Clubhead, 5),
+        ("blue carry, no restarts", Simulator::Blue, carry, 0),
+        ("blue carry", Simulator::Blue, carry, 5),
+        ("blue clubhead, no restarts", Simulator::Blue, Goal::Clubhead, 0),
+        ("blue clubhead", Simulator::Blue, Goal::Clubhead, 5),
     ];
     let mut group = c.benchmark_group("optimise");
     group.sample_size(10);
     for (name, shaft, goal, restarts) in cases {
         let options = NelderMeadOptions { max_restarts: restarts, ..Default::default() };
         let job = Job::Optimise { start: DEFAULT_START.to_vec(), options, goal };
-        let run = || run_shaft(shaft, &model, &job, None, &mut |_| {}).expect("it optimises");
+        let run = || run_simulator(shaft, &model, &job, None, &mut |_| {}).expect("it optimises");
         let outcome = run();
         let summary = outcome.optimisation.expect("an optimisation");
         println!(

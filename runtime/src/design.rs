@@ -28,6 +28,13 @@ use crate::objective::Goal;
 use crate::optimize::{Minimum, NelderMeadOptions, Parallel, minimize};
 use crate::study::{Evaluation, Study, StudyError};
 
+/// The study every candidate shaft is flown in: the golfer with the parametric simulator.
+pub type ParametricStudy =
+    Study<golfer_parametric::Simulator, { golfer_parametric::DOF }, { 2 * golfer_parametric::DOF }>;
+
+/// One swing on a candidate shaft.
+pub type ParametricEvaluation = Evaluation<{ golfer_parametric::DOF }>;
+
 /// The largest change of the modulus at each control point, as a fraction of the mean.
 pub const MAX_CHANGE: f64 = 0.5;
 
@@ -146,10 +153,7 @@ pub fn shaft_properties(shaft: &Shaft) -> ShaftProperties<'_> {
 }
 
 /// The study of `model`'s golfer swinging `shaft` through the parametric simulator.
-pub fn parametric_study(
-    model: &Model,
-    shaft: &Shaft,
-) -> Result<Study<golfer_parametric::Simulator, 10, 20>, DesignError> {
+pub fn parametric_study(model: &Model, shaft: &Shaft) -> Result<ParametricStudy, DesignError> {
     let simulator = golfer_parametric::Simulator::new(&shaft_properties(shaft))
         .ok_or(DesignError::UnsupportedShaft { length: shaft.length })?;
     Ok(Study::new(simulator, model)?)
@@ -163,9 +167,9 @@ pub struct Design {
     /// The designed shaft, as a file.
     pub file: ShaftFile,
     /// The base shaft's swing with the given timings.
-    pub base: Evaluation<10>,
+    pub base: ParametricEvaluation,
     /// The designed shaft's swing with the same timings.
-    pub designed: Evaluation<10>,
+    pub designed: ParametricEvaluation,
     /// The optimiser's report (in the scaled variables, see [`design`]).
     pub minimum: Minimum,
 }
@@ -183,7 +187,7 @@ pub fn design(
 ) -> Result<Design, DesignError> {
     let shaft =
         &model.club.as_ref().ok_or(DesignError::UnsupportedShaft { length: f64::NAN })?.shaft;
-    let evaluate = |profile: &StiffnessProfile| -> Result<Evaluation<10>, DesignError> {
+    let evaluate = |profile: &StiffnessProfile| -> Result<ParametricEvaluation, DesignError> {
         let s = validated(&redesigned_file(shaft, profile, name))?;
         let study = parametric_study(model, &s)?.with_goal(goal);
         Ok(study.evaluate(timings).map_err(StudyError::from)?)

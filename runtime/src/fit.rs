@@ -8,7 +8,7 @@
 use model_spec::Model;
 use thiserror::Error;
 
-use crate::study::{Outcome, Shaft};
+use crate::simulator::{Outcome, Simulator};
 
 /// The largest strength factor: three times the model's golfer (Tm of the paper's Table 2,
 /// which swings at 46 m/s). Measured with the rigid club: at twice the strength the optimised
@@ -47,11 +47,11 @@ pub fn with_strength(model: &Model, strength: f64) -> Result<Model, FitError> {
 
 /// The shaft whose feasible outcome scores highest (the optimisation's goal), the first of
 /// equals in the given order; `None` when no outcome is feasible.
-pub fn best_shaft<'a>(outcomes: impl IntoIterator<Item = &'a Outcome>) -> Option<Shaft> {
-    let mut best: Option<(f64, Shaft)> = None;
+pub fn best_shaft<'a>(outcomes: impl IntoIterator<Item = &'a Outcome>) -> Option<Simulator> {
+    let mut best: Option<(f64, Simulator)> = None;
     for o in outcomes {
         if o.objective.feasible && o.score.is_finite() && best.is_none_or(|(b, _)| o.score > b) {
-            best = Some((o.score, o.shaft));
+            best = Some((o.score, o.simulator));
         }
     }
     best.map(|(_, shaft)| shaft)

@@ -15,5 +15,6 @@ pub mod muscle;
 pub mod objective;
 pub mod optimize;
 pub mod plot;
+pub mod simulator;
 pub mod study;
 pub mod swing;

@@ -24,7 +24,7 @@ use plotters::prelude::*;
 use plotters::style::register_font;
 use thiserror::Error;
 
-use crate::study::{Outcome, Shaft};
+use crate::simulator::{Outcome, Simulator};
 
 /// Why a plot could not be written.
 #[derive(Debug, Error)]
@@ -78,13 +78,13 @@ struct Panel {
 const TIME: &str = "time (s)";
 
 /// The colour a shaft is drawn in: its name's, black for the rigid club.
-fn shaft_colour(shaft: Shaft) -> RGBColor {
+fn shaft_colour(shaft: Simulator) -> RGBColor {
     match shaft {
-        Shaft::Green => RGBColor(0, 150, 0),
-        Shaft::Orange => RGBColor(240, 140, 0),
-        Shaft::Red => RGBColor(210, 0, 0),
-        Shaft::Blue => RGBColor(0, 70, 220),
-        Shaft::Rigid => BLACK,
+        Simulator::Green => RGBColor(0, 150, 0),
+        Simulator::Orange => RGBColor(240, 140, 0),
+        Simulator::Red => RGBColor(210, 0, 0),
+        Simulator::Blue => RGBColor(0, 70, 220),
+        Simulator::Rigid => BLACK,
     }
 }
 
@@ -100,10 +100,10 @@ pub fn write_plots(outcomes: &[&Outcome], dir: &Path) -> Result<Vec<PathBuf>, Pl
     for outcome in outcomes {
         let panels = swing_panels(outcome)?;
         let swing = if outcome.optimisation.is_some() { "optimised swing" } else { "swing" };
-        let title = format!("{} shaft: {swing}", outcome.shaft.name());
+        let title = format!("{} shaft: {swing}", outcome.simulator.name());
         written.extend(write_figure(
             dir,
-            &format!("{}_swing", outcome.shaft.name()),
+            &format!("{}_swing", outcome.simulator.name()),
             &title,
             &panels,
         )?);
@@ -127,8 +127,8 @@ fn trajectory_panels(outcomes: &[&Outcome]) -> Vec<Panel> {
         lines: outcomes
             .iter()
             .map(|o| Line {
-                label: o.shaft.name().to_owned(),
-                colour: shaft_colour(o.shaft),
+                label: o.simulator.name().to_owned(),
+                colour: shaft_colour(o.simulator),
                 points: o.ball.flight.trajectory.iter().map(|(_, p)| (p[0], p[k])).collect(),
             })
             .collect(),
@@ -181,8 +181,8 @@ pub fn write_fit_plot(
     dir: &Path,
 ) -> Result<[PathBuf; 2], PlotError> {
     register_embedded_font()?;
-    let shafts: Vec<Shaft> =
-        golfers.first().map(|(_, o)| o.iter().map(|o| o.shaft).collect()).unwrap_or_default();
+    let shafts: Vec<Simulator> =
+        golfers.first().map(|(_, o)| o.iter().map(|o| o.simulator).collect()).unwrap_or_default();
     let panel = |caption: &str, y_label: &'static str, value: &dyn Fn(&Outcome) -> f64| Panel {
         caption: caption.to_owned(),
         x_label: "strength (factor on every Tm)",
@@ -196,7 +196,7 @@ pub fn write_fit_plot(
                     let mut points: Vec<(f64, f64)> = golfers
                         .iter()
                         .filter_map(|(strength, outcomes)| {
-                            let o = outcomes.iter().find(|o| o.shaft == shaft)?;
+                            let o = outcomes.iter().find(|o| o.simulator == shaft)?;
                             Some((*strength, value(o)))
                         })
                         .collect();
@@ -227,8 +227,10 @@ fn register_embedded_font() -> Result<(), PlotError> {
 /// Fig. 3 for one shaft: joint angles (deg), clubhead CM velocity components (m/s) and the
 /// generator torques (N·m) against time.
 fn swing_panels(outcome: &Outcome) -> Result<Vec<Panel>, PlotError> {
-    let series =
-        outcome.series.as_ref().ok_or(PlotError::NoTrajectory { shaft: outcome.shaft.name() })?;
+    let series = outcome
+        .series
+        .as_ref()
+        .ok_or(PlotError::NoTrajectory { shaft: outcome.simulator.name() })?;
     let joints = outcome.timings.len() / 2;
     let column = |rows: &[Vec<f64>], i: usize, scale: f64| -> Vec<(f64, f64)> {
         series.times.iter().zip(rows).map(|(&t, row)| (t, scale * row[i])).collect()
@@ -287,11 +289,11 @@ fn overlay_panels(outcomes: &[&Outcome]) -> Result<Vec<Panel>, PlotError> {
             let series = outcome
                 .series
                 .as_ref()
-                .ok_or(PlotError::NoTrajectory { shaft: outcome.shaft.name() })?;
+                .ok_or(PlotError::NoTrajectory { shaft: outcome.simulator.name() })?;
             let Some(i) = outcome.coordinates.iter().position(|c| *c == name) else { continue };
             lines.push(Line {
-                label: outcome.shaft.name().to_owned(),
-                colour: shaft_colour(outcome.shaft),
+                label: outcome.simulator.name().to_owned(),
+                colour: shaft_colour(outcome.simulator),
                 points: series.times.iter().zip(&series.torques).map(|(&t, r)| (t, r[i])).collect(),
             });
         }

@@ -10,31 +10,21 @@
 //! it is still flown to impact and assessed, so that [`Study::evaluate`] can report it.
 //!
 //! Everything here is deterministic: the same model, start and options give bit-identical
-//! timings and results. [`run_shafts`] optimises several shafts in parallel (rayon); each
-//! shaft's optimisation is sequential and the results are collected in the order asked, so
-//! they do not depend on the number of threads either.
-//!
-//! The simulators are told apart at run time by [`Shaft`]: [`run_shaft`] dispatches to the
-//! monomorphised [`Study`] of each and returns a type-erased [`Outcome`] (vectors instead of
-//! `[f64; N]`), which the CLI and [`crate::plot`] format.
-
-use std::time::{Duration, Instant};
+//! timings and results. The simulators are run by name through [`crate::simulator`].
 
 use generated::{Club, ClubheadState};
 use model_spec::{Clubhead, Model};
 use nalgebra::{Matrix3, Vector3};
-use rayon::prelude::*;
 use thiserror::Error;
 
 use crate::ball::{
     BallSetup, ClubheadAtImpact, Flight, FlightError, FlightParameters, ImpactError, Launch,
     simulate_flight, solve_impact,
 };
-use crate::integrate::Stats;
 use crate::metrics::ImpactMetrics;
 use crate::objective::{Goal, Objective, ObjectiveTerms};
 use crate::optimize::{CostFunction, Minimum, NelderMeadOptions, Parallel, minimize};
-use crate::swing::{Swing, SwingError, SwingResult, Trajectory};
+use crate::swing::{Swing, SwingError, SwingResult};
 
 /// The default starting timings `[t_on, t_off]` per generator (torso, shoulder, arm, wrist), in
 /// seconds: a proximal-to-distal sequence, as in measured swings and MacKenzie's (2009)
@@ -166,6 +156,7 @@ pub struct Study<S, const N: usize, const M: usize> {
     clubhead: Clubhead,
     ball: BallSetup,
     goal: Goal,
+    distal: Option<Distal>,
 }
 
 impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
@@ -185,6 +176,7 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
             clubhead: club.clubhead.clone(),
             ball: BallSetup::of(model),
             goal: Goal::default(),
+            distal: Distal::of(model),
         })
     }
 
@@ -300,7 +292,9 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
         self.optimise_for(self.goal, start, options, sample_interval, progress)
     }
 
-    fn optimise_for(
+    /// As [`optimise_with_progress`](Self::optimise_with_progress), for `goal` instead of
+    /// the study's.
+    pub(crate) fn optimise_for(
         &self,
         goal: Goal,
         start: &[f64],
@@ -319,7 +313,9 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
         };
         let fly = |x: &[f64]| self.swing.simulate(x).map(|swing| self.assess_for(goal, swing));
         let start_cost = Parallel::new(&fly, |f| books.book(f, Rank::Cost)).cost(start);
-        let scanned = distal_scan(start, Parallel::new(&fly, |f| books.book(f, Rank::Cost)));
+        let scanned = self.distal.and_then(|distal| {
+            distal.scan(start, Parallel::new(&fly, |f| books.book(f, Rank::Cost)))
+        });
         let feasible_start = match scanned {
             Some((value, x)) if value < start_cost => Some(x),
             _ => start_cost.is_finite().then(|| start.to_vec()),
@@ -370,7 +366,11 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
     }
 
     /// As [`ball`](Self::ball), keeping the flight's trajectory if `record`.
-    fn fly(&self, state: &ClubheadState, record: bool) -> Result<BallOutcome, StudyError> {
+    pub(crate) fn fly(
+        &self,
+        state: &ClubheadState,
+        record: bool,
+    ) -> Result<BallOutcome, StudyError> {
         let BallSetup { properties, impact, flight } = &self.ball;
         let launch = solve_impact(&self.clubhead_at_impact(state), properties, impact)?;
         let air = FlightParameters { record_trajectory: record, ..*flight };
@@ -380,41 +380,64 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
     }
 }
 
-/// The distal scan: the start with the last two generators' timings (arm and wrist: the
-/// distal ones, which whip the shaft) replaced by each pair of [`SCAN_ARM`] and [`SCAN_WRIST`]
-/// onsets and durations, 240 swings in a fixed order (flown in parallel). Returns the lowest
-/// feasible cost and its timings, the first of equals (deterministic), or `None` when none is
-/// feasible or the model has fewer than two generators.
-fn distal_scan(start: &[f64], mut cost: impl CostFunction) -> Option<(f64, Vec<f64>)> {
-    let n = start.len();
-    if n < 4 {
-        return None;
+/// The generators the distal scan retimes: those driving the two joint coordinates nearest
+/// the club along its chain to the ground (the arm's pronation and the wrist's uncocking for
+/// the paper's golfer), which whip the shaft. Indices into the model's generators.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Distal {
+    arm: usize,
+    wrist: usize,
+}
+
+impl Distal {
+    /// The distal generators of `model`, or `None` when it has no club or a generator is
+    /// missing on one of those two coordinates.
+    fn of(model: &Model) -> Option<Self> {
+        let mut body = model.club.as_ref()?.held_by;
+        let mut nearest = Vec::new();
+        loop {
+            let joint = model.joints.iter().find(|j| j.child == body)?;
+            nearest.extend(joint.coordinates.iter().rev());
+            if nearest.len() >= 2 {
+                break;
+            }
+            body = joint.parent?;
+        }
+        let driving = |coordinate: usize| {
+            model.torque_generators.iter().position(|g| g.coordinate == coordinate)
+        };
+        Some(Self { arm: driving(nearest[1])?, wrist: driving(nearest[0])? })
     }
-    let mut points = Vec::new();
-    for &arm_on in &SCAN_ARM.0 {
-        for &arm_for in &SCAN_ARM.1 {
-            for &wrist_on in &SCAN_WRIST.0 {
-                for &wrist_for in &SCAN_WRIST.1 {
-                    let mut x = start.to_vec();
-                    x[n - 4..].copy_from_slice(&[
-                        arm_on,
-                        arm_on + arm_for,
-                        wrist_on,
-                        wrist_on + wrist_for,
-                    ]);
-                    points.push(x);
+
+    /// The scan: the start with the arm's and the wrist's timings replaced by each pair of
+    /// [`SCAN_ARM`] and [`SCAN_WRIST`] onsets and durations, 240 swings in a fixed order (flown
+    /// in parallel). Returns the lowest feasible cost and its timings, the first of equals
+    /// (deterministic), or `None` when none is feasible.
+    fn scan(self, start: &[f64], mut cost: impl CostFunction) -> Option<(f64, Vec<f64>)> {
+        let mut points = Vec::new();
+        for &arm_on in &SCAN_ARM.0 {
+            for &arm_for in &SCAN_ARM.1 {
+                for &wrist_on in &SCAN_WRIST.0 {
+                    for &wrist_for in &SCAN_WRIST.1 {
+                        let mut x = start.to_vec();
+                        x[2 * self.arm..2 * self.arm + 2]
+                            .copy_from_slice(&[arm_on, arm_on + arm_for]);
+                        x[2 * self.wrist..2 * self.wrist + 2]
+                            .copy_from_slice(&[wrist_on, wrist_on + wrist_for]);
+                        points.push(x);
+                    }
                 }
             }
         }
-    }
-    let costs = cost.costs(&points);
-    let mut best: Option<(f64, Vec<f64>)> = None;
-    for (x, value) in points.into_iter().zip(costs) {
-        if value.is_finite() && best.as_ref().is_none_or(|(b, _)| value < *b) {
-            best = Some((value, x));
+        let costs = cost.costs(&points);
+        let mut best: Option<(f64, Vec<f64>)> = None;
+        for (x, value) in points.into_iter().zip(costs) {
+            if value.is_finite() && best.as_ref().is_none_or(|(b, _)| value < *b) {
+                best = Some((value, x));
+            }
         }
+        best
     }
-    best
 }
 
 /// How the optimisation ranks an evaluated swing (lower is better).
@@ -496,287 +519,4 @@ fn nearest_rotation(m: &Matrix3<f64>) -> Matrix3<f64> {
         (Some(u), Some(v_t)) => u * v_t,
         _ => *m,
     }
-}
-
-/// The simulators that can be run by name: the four flexible shafts of the paper and the rigid
-/// club (the blue shaft's mass distribution, rigid).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Shaft {
-    /// `generated::models::golfer_green`: smooth, untuned.
-    Green,
-    /// `generated::models::golfer_orange`: smooth, untuned.
-    Orange,
-    /// `generated::models::golfer_red`: tuned.
-    Red,
-    /// `generated::models::golfer_blue`: heavily tuned.
-    Blue,
-    /// `generated::models::golfer_rigid`: rigid club.
-    Rigid,
-}
-
-/// A shaft name that is not one of [`Shaft::ALL`].
-#[derive(Debug, Clone, PartialEq, Eq, Error)]
-#[error("unknown shaft `{name}`: available: green, orange, red, blue, rigid")]
-pub struct UnknownShaft {
-    /// The name given.
-    pub name: String,
-}
-
-impl Shaft {
-    /// Every simulator, in reporting order.
-    pub const ALL: [Shaft; 5] =
-        [Shaft::Green, Shaft::Orange, Shaft::Red, Shaft::Blue, Shaft::Rigid];
-    /// The flexible shafts, the default set of a comparison.
-    pub const FLEXIBLE: [Shaft; 4] = [Shaft::Green, Shaft::Orange, Shaft::Red, Shaft::Blue];
-
-    /// The name used on the command line and in output files.
-    pub fn name(self) -> &'static str {
-        match self {
-            Shaft::Green => "green",
-            Shaft::Orange => "orange",
-            Shaft::Red => "red",
-            Shaft::Blue => "blue",
-            Shaft::Rigid => "rigid",
-        }
-    }
-
-    /// The shaft called `name`.
-    pub fn from_name(name: &str) -> Result<Self, UnknownShaft> {
-        Self::ALL
-            .into_iter()
-            .find(|s| s.name() == name)
-            .ok_or_else(|| UnknownShaft { name: name.to_owned() })
-    }
-}
-
-/// What to do with a shaft.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Job {
-    /// Fly these timings (`[t_on, t_off]` per generator, s).
-    Simulate(Vec<f64>),
-    /// Optimise the timings from `start`.
-    Optimise {
-        /// Starting timings.
-        start: Vec<f64>,
-        /// Optimiser settings.
-        options: NelderMeadOptions,
-        /// What to maximise.
-        goal: Goal,
-    },
-}
-
-/// Optimisation work behind an [`Outcome`].
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct OptimisationSummary {
-    /// Objective evaluations (swings flown) over all runs, the feasibility phase's included.
-    pub evaluations: usize,
-    /// Of those, the ones before the optimisation proper: the start's check, the distal scan
-    /// and the feasibility phase ([`Study::optimise`]).
-    pub feasibility_evaluations: usize,
-    /// Nelder–Mead restarts.
-    pub restarts: usize,
-    /// Right-hand-side evaluations over the whole optimisation.
-    pub rhs_evaluations: usize,
-}
-
-/// A recorded trajectory with the clubhead evaluated at each sample, for any number of
-/// coordinates. Rows are samples; each inner vector is in coordinate order.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct Series {
-    /// Sample times (s), the impact instant last.
-    pub times: Vec<f64>,
-    /// Coordinates (rad, m).
-    pub q: Vec<Vec<f64>>,
-    /// Rates (rad/s, m/s).
-    pub u: Vec<Vec<f64>>,
-    /// Generator torques along each coordinate (N·m).
-    pub torques: Vec<Vec<f64>>,
-    /// The clubhead's state.
-    pub clubhead: Vec<ClubheadState>,
-    /// Shaft tip deflection from the undeformed line (m).
-    pub tip_deflection: Vec<f64>,
-}
-
-/// One shaft's swing, flown or optimised, with its ball: everything the CLI reports, without
-/// the simulator's type.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Outcome {
-    /// Which simulator.
-    pub shaft: Shaft,
-    /// Names of its generalized coordinates.
-    pub coordinates: Vec<&'static str>,
-    /// The timings flown (s).
-    pub timings: Vec<f64>,
-    /// Impact time (s).
-    pub impact_time: f64,
-    /// Clubhead metrics at impact.
-    pub metrics: ImpactMetrics,
-    /// Objective terms, M and feasibility (the tip deflection limit).
-    pub objective: ObjectiveTerms,
-    /// What the optimisation maximised ([`Goal::Clubhead`] for a simulated swing).
-    pub goal: Goal,
-    /// The goal's value: M (m/s) or the drive's score (m).
-    pub score: f64,
-    /// Integration work of this swing.
-    pub stats: Stats,
-    /// The shaft tip's static sag at the top of the backswing (m; 0 for the rigid club).
-    pub initial_tip_deflection_m: f64,
-    /// Optimisation work, for an optimised swing.
-    pub optimisation: Option<OptimisationSummary>,
-    /// The recorded trajectory, if a sample interval was given.
-    pub series: Option<Series>,
-    /// Ball launch and flight from the impact.
-    pub ball: BallOutcome,
-}
-
-impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
-    /// Runs `job`, recording the swing every `sample_interval` seconds if given, and flies the
-    /// ball from its impact. `progress` is called after every evaluation of an optimisation.
-    pub fn outcome(
-        &self,
-        shaft: Shaft,
-        job: &Job,
-        sample_interval: Option<f64>,
-        progress: &mut dyn FnMut(&Progress),
-    ) -> Result<Outcome, StudyError> {
-        let (evaluation, optimisation) = match job {
-            Job::Simulate(timings) => {
-                let swing = match sample_interval {
-                    Some(dt) => self.swing.simulate_recorded(timings, dt)?,
-                    None => self.swing.simulate(timings)?,
-                };
-                (self.assess(swing), None)
-            }
-            Job::Optimise { start, options, goal } => {
-                let o = self.optimise_for(*goal, start, options, sample_interval, progress)?;
-                let summary = OptimisationSummary {
-                    evaluations: o.evaluations,
-                    feasibility_evaluations: o.evaluations - o.minimum.evaluations,
-                    restarts: o.minimum.restarts,
-                    rhs_evaluations: o.rhs_evaluations,
-                };
-                (o.best, Some(summary))
-            }
-        };
-        // Flown again with its trajectory for the plots (tens of microseconds).
-        let ball = self.fly(&evaluation.swing.clubhead, true)?;
-        let goal = match job {
-            Job::Simulate(_) => Goal::Clubhead,
-            Job::Optimise { goal, .. } => *goal,
-        };
-        let series = evaluation.swing.trajectory.as_ref().map(|t| self.series(t));
-        let swing = evaluation.swing;
-        Ok(Outcome {
-            shaft,
-            coordinates: self.swing.simulator().coordinates().to_vec(),
-            timings: swing.timings,
-            impact_time: swing.impact_time,
-            metrics: evaluation.metrics,
-            objective: evaluation.objective,
-            goal,
-            score: evaluation.score,
-            stats: swing.stats,
-            initial_tip_deflection_m: self.swing.initial_tip_deflection(),
-            optimisation,
-            series,
-            ball,
-        })
-    }
-
-    fn series(&self, t: &Trajectory<N>) -> Series {
-        let simulator = self.swing.simulator();
-        let clubhead =
-            t.q.iter()
-                .zip(&t.u)
-                .map(|(q, u)| {
-                    let mut head = ClubheadState::default();
-                    simulator.clubhead(q, u, &mut head);
-                    head
-                })
-                .collect();
-        Series {
-            times: t.times.clone(),
-            q: t.q.iter().map(|x| x.to_vec()).collect(),
-            u: t.u.iter().map(|x| x.to_vec()).collect(),
-            torques: t.torques.iter().map(|x| x.to_vec()).collect(),
-            clubhead,
-            tip_deflection: t.q.iter().map(|q| simulator.tip_deflection(q)).collect(),
-        }
-    }
-}
-
-/// Runs `job` on the simulator of `shaft` with `model` (see [`Study::outcome`]).
-pub fn run_shaft(
-    shaft: Shaft,
-    model: &Model,
-    job: &Job,
-    sample_interval: Option<f64>,
-    progress: &mut dyn FnMut(&Progress),
-) -> Result<Outcome, StudyError> {
-    use generated::models::{golfer_blue, golfer_green, golfer_orange, golfer_red, golfer_rigid};
-    match shaft {
-        Shaft::Green => Study::<_, 10, 20>::new(golfer_green::Simulator, model)?.outcome(
-            shaft,
-            job,
-            sample_interval,
-            progress,
-        ),
-        Shaft::Orange => Study::<_, 10, 20>::new(golfer_orange::Simulator, model)?.outcome(
-            shaft,
-            job,
-            sample_interval,
-            progress,
-        ),
-        Shaft::Red => Study::<_, 10, 20>::new(golfer_red::Simulator, model)?.outcome(
-            shaft,
-            job,
-            sample_interval,
-            progress,
-        ),
-        Shaft::Blue => Study::<_, 10, 20>::new(golfer_blue::Simulator, model)?.outcome(
-            shaft,
-            job,
-            sample_interval,
-            progress,
-        ),
-        Shaft::Rigid => Study::<_, 4, 8>::new(golfer_rigid::Simulator, model)?.outcome(
-            shaft,
-            job,
-            sample_interval,
-            progress,
-        ),
-    }
-}
-
-/// One shaft's result from [`run_shafts`], with the wall time it took (not deterministic,
-/// unlike the result).
-#[derive(Debug)]
-pub struct ShaftRun {
-    /// Which shaft.
-    pub shaft: Shaft,
-    /// Its outcome.
-    pub result: Result<Outcome, StudyError>,
-    /// Wall time of the run.
-    pub wall_time: Duration,
-}
-
-/// Runs `job` on every shaft in `shafts`, in parallel on rayon's current thread pool, and
-/// returns the results in the order of `shafts`. Each shaft's run is sequential, so the
-/// results are bit-identical whatever the number of threads. `progress` is called from the
-/// worker threads with the shaft it is about.
-pub fn run_shafts(
-    shafts: &[Shaft],
-    model: &Model,
-    job: &Job,
-    sample_interval: Option<f64>,
-    progress: &(dyn Fn(Shaft, &Progress) + Sync),
-) -> Vec<ShaftRun> {
-    shafts
-        .par_iter()
-        .map(|&shaft| {
-            let clock = Instant::now();
-            let result = run_shaft(shaft, model, job, sample_interval, &mut |p| progress(shaft, p));
-            ShaftRun { shaft, result, wall_time: clock.elapsed() }
-        })
-        .collect()
 }

@@ -34,6 +34,7 @@
 
 use std::ops::ControlFlow;
 
+use generated::models::golfer_rigid;
 use generated::{Club, ClubheadState};
 use model_spec::Model;
 use thiserror::Error;
@@ -44,7 +45,8 @@ use crate::integrate::{Direction, IntegrateError, Options, Recorder, Solver, Sta
 use crate::muscle::{MuscleError, MuscleSet, Timing, switch_times};
 
 /// The golfer with the rigid club: 4 coordinates, state of 8.
-pub type RigidSwing = Swing<generated::models::golfer_rigid::Simulator, 4, 8>;
+pub type RigidSwing =
+    Swing<golfer_rigid::Simulator, { golfer_rigid::DOF }, { 2 * golfer_rigid::DOF }>;
 
 /// Why a swing could not be set up or is infeasible.
 #[derive(Debug, Error)]

@@ -818,7 +818,8 @@ fn search_settings_reach_the_optimiser() {
     // The rigid club's optimisation from the default start, as the library runs it with the
     // same settings: the command reports the library's best timings, value and counts.
     use runtime::optimize::NelderMeadOptions;
-    use runtime::study::{DEFAULT_START, Job, Shaft, run_shaft};
+    use runtime::simulator::{Job, Simulator, run_simulator};
+    use runtime::study::DEFAULT_START;
     let dir = Scratch::new("search_settings_reach_the_optimiser");
     let options =
         NelderMeadOptions { tol_x: 1e-3, tol_fun: 1e-3, max_restarts: 1, ..Default::default() };
@@ -828,7 +829,7 @@ fn search_settings_reach_the_optimiser() {
     };
     let goal = runtime::objective::Goal::Clubhead;
     let job = Job::Optimise { start: DEFAULT_START.to_vec(), options, goal };
-    let want = run_shaft(Shaft::Rigid, &model, &job, None, &mut |_| {}).expect("optimises");
+    let want = run_simulator(Simulator::Rigid, &model, &job, None, &mut |_| {}).expect("optimises");
     let summary = want.optimisation.expect("an optimisation");
 
     let args = ["--restarts", "1", "--tol-x-s", "1e-3", "--tol-fun", "1e-3"];
@@ -849,7 +850,8 @@ fn search_settings_reach_the_optimiser() {
     // Looser than the defaults, and at most one restart: fewer swings than the default search.
     let default =
         Job::Optimise { start: DEFAULT_START.to_vec(), options: Default::default(), goal };
-    let full = run_shaft(Shaft::Rigid, &model, &default, None, &mut |_| {}).expect("optimises");
+    let full =
+        run_simulator(Simulator::Rigid, &model, &default, None, &mut |_| {}).expect("optimises");
     let full = full.optimisation.expect("an optimisation");
     assert!(summary.restarts <= 1 && full.restarts > 1, "{summary:?} vs {full:?}");
     assert!(summary.evaluations < full.evaluations, "{summary:?} vs {full:?}");

@@ -4,7 +4,8 @@
 use std::path::Path;
 
 use runtime::fit::{FitError, best_shaft, with_strength};
-use runtime::study::{DEFAULT_START, Job, Shaft, run_shaft};
+use runtime::simulator::{Job, Simulator, run_simulator};
+use runtime::study::DEFAULT_START;
 
 fn model() -> model_spec::Model {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models/golfer.json");
@@ -41,7 +42,7 @@ fn a_stronger_golfer_swings_faster_and_the_best_shaft_is_the_best_feasible_one()
     };
     let optimised = |strength: f64| {
         let golfer = with_strength(&model, strength).unwrap();
-        run_shaft(Shaft::Rigid, &golfer, &job, None, &mut |_| {}).unwrap()
+        run_simulator(Simulator::Rigid, &golfer, &job, None, &mut |_| {}).unwrap()
     };
     let (weak, strong) = (optimised(0.8), optimised(1.2));
     // Measured 41.9 and 49.3 m/s: more torque, more speed.
@@ -54,26 +55,32 @@ fn a_stronger_golfer_swings_faster_and_the_best_shaft_is_the_best_feasible_one()
 
     // The rigid club's start whips the green shaft past the deflection limit: infeasible, so
     // never the best, whatever its score.
-    let whipped =
-        run_shaft(Shaft::Green, &model, &Job::Simulate(DEFAULT_START.to_vec()), None, &mut |_| {})
-            .unwrap();
+    let whipped = run_simulator(
+        Simulator::Green,
+        &model,
+        &Job::Simulate(DEFAULT_START.to_vec()),
+        None,
+        &mut |_| {},
+    )
+    .unwrap();
     assert!(!whipped.objective.feasible);
     assert_eq!(best_shaft([&whipped]), None);
     // Relabelled copies of real outcomes, so that each shaft's score is known: the highest
     // feasible score wins wherever it stands, an infeasible one loses even when it is higher,
     // and of equal scores the first.
-    let as_shaft = |o: &runtime::study::Outcome, shaft: Shaft, score: f64| {
+    let as_shaft = |o: &runtime::simulator::Outcome, shaft: Simulator, score: f64| {
         let mut o = o.clone();
-        (o.shaft, o.score) = (shaft, score);
+        (o.simulator, o.score) = (shaft, score);
         o
     };
-    let (low, high) = (as_shaft(&weak, Shaft::Blue, 40.0), as_shaft(&strong, Shaft::Red, 45.0));
-    let infeasible_high = as_shaft(&whipped, Shaft::Green, 50.0);
-    assert_eq!(best_shaft([&low, &high]), Some(Shaft::Red));
-    assert_eq!(best_shaft([&high, &low]), Some(Shaft::Red));
-    assert_eq!(best_shaft([&infeasible_high, &low]), Some(Shaft::Blue));
-    assert_eq!(best_shaft([&low, &infeasible_high, &high]), Some(Shaft::Red));
-    let tie = as_shaft(&strong, Shaft::Orange, 45.0);
-    assert_eq!(best_shaft([&tie, &high]), Some(Shaft::Orange));
-    assert_eq!(best_shaft([&high, &tie]), Some(Shaft::Red));
+    let (low, high) =
+        (as_shaft(&weak, Simulator::Blue, 40.0), as_shaft(&strong, Simulator::Red, 45.0));
+    let infeasible_high = as_shaft(&whipped, Simulator::Green, 50.0);
+    assert_eq!(best_shaft([&low, &high]), Some(Simulator::Red));
+    assert_eq!(best_shaft([&high, &low]), Some(Simulator::Red));
+    assert_eq!(best_shaft([&infeasible_high, &low]), Some(Simulator::Blue));
+    assert_eq!(best_shaft([&low, &infeasible_high, &high]), Some(Simulator::Red));
+    let tie = as_shaft(&strong, Simulator::Orange, 45.0);
+    assert_eq!(best_shaft([&tie, &high]), Some(Simulator::Orange));
+    assert_eq!(best_shaft([&high, &tie]), Some(Simulator::Red));
 }

@@ -4,25 +4,34 @@
 use std::path::{Path, PathBuf};
 
 use runtime::optimize::NelderMeadOptions;
-use runtime::study::{DEFAULT_START, Job, Outcome, Shaft, UnknownShaft, run_shaft, run_shafts};
+use runtime::simulator::{
+    Job, Outcome, Simulator, UnknownSimulator, run_simulator, run_simulators,
+};
+use runtime::study::DEFAULT_START;
 
 fn model() -> model_spec::Model {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models/golfer.json");
     model_spec::load_model(&path).expect("the golfer model loads")
 }
 
-fn simulate(shaft: Shaft, sample_interval: Option<f64>) -> Outcome {
-    run_shaft(shaft, &model(), &Job::Simulate(DEFAULT_START.to_vec()), sample_interval, &mut |_| {})
-        .expect("the start timings reach the ball")
+fn simulate(shaft: Simulator, sample_interval: Option<f64>) -> Outcome {
+    run_simulator(
+        shaft,
+        &model(),
+        &Job::Simulate(DEFAULT_START.to_vec()),
+        sample_interval,
+        &mut |_| {},
+    )
+    .expect("the start timings reach the ball")
 }
 
 #[test]
 fn shaft_names_round_trip_and_unknown_names_list_the_available_ones() {
-    for shaft in Shaft::ALL {
-        assert_eq!(Shaft::from_name(shaft.name()), Ok(shaft));
+    for shaft in Simulator::ALL {
+        assert_eq!(Simulator::from_name(shaft.name()), Ok(shaft));
     }
-    let e = Shaft::from_name("x").unwrap_err();
-    assert_eq!(e, UnknownShaft { name: "x".into() });
+    let e = Simulator::from_name("x").unwrap_err();
+    assert_eq!(e, UnknownSimulator { name: "x".into() });
     assert_eq!(e.to_string(), "unknown shaft `x`: available: green, orange, red, blue, rigid");
 }
 
@@ -30,7 +39,7 @@ fn shaft_names_round_trip_and_unknown_names_list_the_available_ones() {
 fn a_whipped_shaft_is_reported_but_infeasible() {
     // The rigid club's start timings whip the blue shaft's tip far past the 0.15 m limit
     // (measured 0.345 m): the swing still reaches the ball and is reported, with cost +∞.
-    let blue = simulate(Shaft::Blue, Some(1e-3));
+    let blue = simulate(Simulator::Blue, Some(1e-3));
     let terms = &blue.objective;
     assert!(terms.max_tip_deflection > 0.15, "{terms:?}");
     assert!(!terms.feasible && terms.cost() == f64::INFINITY);
@@ -46,7 +55,7 @@ fn a_whipped_shaft_is_reported_but_infeasible() {
     assert!(blue.initial_tip_deflection_m > 1e-3);
 
     // The rigid club cannot deflect.
-    let rigid = simulate(Shaft::Rigid, None);
+    let rigid = simulate(Simulator::Rigid, None);
     assert_eq!(rigid.objective.max_tip_deflection, 0.0);
     assert!(rigid.objective.feasible);
 }
@@ -59,11 +68,11 @@ fn parallel_comparison_is_bit_identical_with_one_and_two_threads() {
     let options =
         NelderMeadOptions { max_evaluations: Some(10), max_restarts: 0, ..Default::default() };
     let job = Job::Optimise { start: DEFAULT_START.to_vec(), options, goal: Default::default() };
-    let shafts = [Shaft::Green, Shaft::Rigid];
+    let shafts = [Simulator::Green, Simulator::Rigid];
     let run = |threads: usize| -> String {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-        let runs = pool.install(|| run_shafts(&shafts, &model, &job, Some(2e-3), &|_, _| {}));
-        assert_eq!(runs.iter().map(|r| r.shaft).collect::<Vec<_>>(), shafts);
+        let runs = pool.install(|| run_simulators(&shafts, &model, &job, Some(2e-3), &|_, _| {}));
+        assert_eq!(runs.iter().map(|r| r.simulator).collect::<Vec<_>>(), shafts);
         // Debug prints every f64 in its shortest round-trip form: equal strings are equal bits.
         let results: Vec<_> = runs.into_iter().map(|r| r.result).collect();
         format!("{results:?}")
@@ -85,7 +94,7 @@ fn scratch_dir(name: &str) -> PathBuf {
 
 #[test]
 fn plots_are_written_as_png_and_svg() {
-    let rigid = simulate(Shaft::Rigid, Some(1e-3));
+    let rigid = simulate(Simulator::Rigid, Some(1e-3));
     let dir = scratch_dir("plots");
     let written = runtime::plot::write_plots(&[&rigid], &dir).expect("plots are written");
     let names: Vec<String> =
@@ -133,7 +142,7 @@ fn optimised_blue_swing_is_square_in_time_and_proximal_to_distal() {
         options: Default::default(),
         goal: Default::default(),
     };
-    let blue = run_shaft(Shaft::Blue, &model, &job, Some(1e-4), &mut |_| {}).unwrap();
+    let blue = run_simulator(Simulator::Blue, &model, &job, Some(1e-4), &mut |_| {}).unwrap();
     assert!(blue.objective.feasible, "{:?}", blue.objective);
     assert!((0.20..=0.30).contains(&blue.impact_time), "impact at {} s", blue.impact_time);
     let face = blue.metrics.face_angle.to_degrees();

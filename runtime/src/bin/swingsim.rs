@@ -13,7 +13,8 @@ use runtime::ball::{
 use runtime::muscle::MuscleSet;
 use runtime::objective::{Goal, MAX_LATERAL_WEIGHT};
 use runtime::optimize::NelderMeadOptions;
-use runtime::study::{DEFAULT_START, Job, Outcome, Progress, Shaft, StudyError, run_shafts};
+use runtime::simulator::{Job, Outcome, Simulator, run_simulators};
+use runtime::study::{DEFAULT_START, Progress, StudyError};
 use runtime::swing::SwingError;
 use serde_json::{Value, json};
 use std::fmt::Write as _;
@@ -644,8 +645,8 @@ fn report(mut fields: Vec<(&'static str, f64)>, f: &Flight, json: bool) {
     }
 }
 
-fn parse_shaft(name: &str) -> Result<Shaft, Failure> {
-    Shaft::from_name(name).map_err(|e| Failure::Input(e.to_string()))
+fn parse_shaft(name: &str) -> Result<Simulator, Failure> {
+    Simulator::from_name(name).map_err(|e| Failure::Input(e.to_string()))
 }
 
 /// The model file: the one given, else the workspace's golfer (named relative to the current
@@ -836,7 +837,7 @@ const SAMPLE_INTERVAL: f64 = 1e-3;
 /// stderr is not a terminal or the output is JSON). The first failure, in the order of
 /// `shafts`, is the error; the others' results are dropped with it.
 fn execute<const K: usize>(
-    shafts: &[Shaft; K],
+    shafts: &[Simulator; K],
     model: &model_spec::Model,
     job: Job,
     json: bool,
@@ -846,7 +847,7 @@ fn execute<const K: usize>(
 }
 
 fn execute_all(
-    shafts: &[Shaft],
+    shafts: &[Simulator],
     model: &model_spec::Model,
     job: Job,
     json: bool,
@@ -882,7 +883,7 @@ fn execute_all(
             bar
         })
         .collect();
-    let progress = |shaft: Shaft, p: &Progress| {
+    let progress = |shaft: Simulator, p: &Progress| {
         if let Some(i) = shafts.iter().position(|s| *s == shaft) {
             let bar = &shaft_bars[i];
             bar.set_position(p.evaluations as u64);
@@ -893,7 +894,7 @@ fn execute_all(
             }
         }
     };
-    let runs = run_shafts(shafts, model, &job, Some(SAMPLE_INTERVAL), &progress);
+    let runs = run_simulators(shafts, model, &job, Some(SAMPLE_INTERVAL), &progress);
     for bar in &shaft_bars {
         bar.finish_and_clear();
     }
@@ -902,8 +903,8 @@ fn execute_all(
             let outcome = run.result.map_err(|e| {
                 let failure = study_failure(e);
                 match failure {
-                    Failure::Input(m) => Failure::Input(format!("{}: {m}", run.shaft.name())),
-                    Failure::Run(m) => Failure::Run(format!("{}: {m}", run.shaft.name())),
+                    Failure::Input(m) => Failure::Input(format!("{}: {m}", run.simulator.name())),
+                    Failure::Run(m) => Failure::Run(format!("{}: {m}", run.simulator.name())),
                 }
             })?;
             let report = report_of(&outcome);
@@ -916,7 +917,7 @@ fn report_of(o: &Outcome) -> SwingReport {
     let m = &o.metrics;
     let mut fields = Vec::new();
     let mut put = |k: &'static str, v: Value| fields.push((k, v));
-    put("shaft", json!(o.shaft.name()));
+    put("shaft", json!(o.simulator.name()));
     put("impact_time_s", json!(o.impact_time));
     put("clubhead_speed_mps", json!(m.speed));
     put("attack_angle_deg", json!(m.attack_angle.to_degrees()));
@@ -1008,9 +1009,9 @@ fn swing_failure(e: SwingError) -> Failure {
 
 /// The shafts named on the command line, in order and without repeats; the four flexible
 /// shafts when none is named.
-fn parse_shafts(names: &[String]) -> Result<Vec<Shaft>, Failure> {
+fn parse_shafts(names: &[String]) -> Result<Vec<Simulator>, Failure> {
     if names.is_empty() {
-        return Ok(Shaft::FLEXIBLE.to_vec());
+        return Ok(Simulator::FLEXIBLE.to_vec());
     }
     let mut list = Vec::new();
     for name in names {
@@ -1079,7 +1080,7 @@ fn design_shaft(
     let d = design(golfer, &timings, goal, options, name).map_err(design_failure)?;
     let shaft_text = serde_json::to_string_pretty(&d.file).expect("a shaft file serialises") + "\n";
     output.write(&format!("{name}.json"), &shaft_text)?;
-    let row = |label: &str, e: &runtime::study::Evaluation<10>, changes: [f64; 3]| {
+    let row = |label: &str, e: &runtime::design::ParametricEvaluation, changes: [f64; 3]| {
         let ball = e.ball.as_ref();
         json!({
             "shaft": label,
@@ -1165,7 +1166,7 @@ fn design_shaft(
 /// `swingsim fit`: every shaft optimised for every golfer strength, in the order given.
 fn fit(
     strengths: &[f64],
-    shafts: &[Shaft],
+    shafts: &[Simulator],
     model: &model_spec::Model,
     goal: Goal,
     options: NelderMeadOptions,
@@ -1192,7 +1193,7 @@ fn fit(
             let best = runtime::fit::best_shaft(runs.iter().map(|r| &r.outcome));
             json!({
                 "strength": strength,
-                "best_shaft": best.map(Shaft::name),
+                "best_shaft": best.map(Simulator::name),
                 "shafts": runs.iter().map(|r| r.report.to_json()).collect::<Vec<_>>(),
             })
         })
@@ -1231,11 +1232,11 @@ fn fit(
     for ((strength, runs), r) in results.iter().zip(&report) {
         for run in runs {
             let o = &run.outcome;
-            let best = r["best_shaft"].as_str() == Some(o.shaft.name());
+            let best = r["best_shaft"].as_str() == Some(o.simulator.name());
             say!(
                 "{:<9} {:<8} {:>10.2} {:>10.2} {:>10.1} {:>10.2} {:>9}{}",
                 strength,
-                o.shaft.name(),
+                o.simulator.name(),
                 o.metrics.speed,
                 o.score,
                 o.ball.flight.carry_m,
@@ -1269,7 +1270,7 @@ fn write_results(output: Output, runs: &[Run]) -> Result<Vec<Value>, Failure> {
         &(serde_json::to_string_pretty(&results).expect("JSON values serialise") + "\n"),
     )?;
     for run in runs {
-        let name = run.outcome.shaft.name();
+        let name = run.outcome.simulator.name();
         output.write(&format!("{name}_timeseries.csv"), &run.report.csv)?;
     }
     let outcomes: Vec<&Outcome> = runs.iter().map(|r| &r.outcome).collect();
@@ -1318,7 +1319,7 @@ fn print_table(runs: &[Run]) {
     }
     say!("{header}");
     for run in runs {
-        let mut line = format!("{:<8}", run.outcome.shaft.name());
+        let mut line = format!("{:<8}", run.outcome.simulator.name());
         for (key, _, digits) in columns {
             let mut v = run.report.get(key).and_then(Value::as_f64).unwrap_or(f64::NAN);
             if key == "initial_tip_deflection_m" {
@@ -1352,7 +1353,7 @@ fn print_timings(runs: &[Run], wall: Duration) {
         let wall = run.wall_time.as_secs_f64();
         say!(
             "{:<8} {:>10.1} {:>8} {:>12} {:>12.0} {:>11.2}",
-            run.outcome.shaft.name(),
+            run.outcome.simulator.name(),
             wall,
             swings,
             rhs,
