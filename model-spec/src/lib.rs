@@ -13,6 +13,7 @@
 
 mod error;
 mod file;
+mod fingerprint;
 mod model;
 mod polynomial;
 mod shaft;

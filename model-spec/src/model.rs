@@ -210,24 +210,4 @@ impl Model {
     pub fn coordinate(&self, name: &str) -> Option<usize> {
         self.coordinates.iter().position(|c| c == name)
     }
-
-    /// A fingerprint of what every generated simulator compiles in from this model: gravity,
-    /// bodies, joints, coordinates, and the club's holder, grip, axes and clubhead. Not the
-    /// shaft, which each simulator chooses for itself, nor its basis and foreshortening switch,
-    /// which only the flexible ones compile in (they report them and a swing checks them),
-    /// nor what is read at run time (generators, objective, initial state, ball). A simulator
-    /// carries the fingerprint of the model it was generated from, so that a model edited
-    /// since is refused instead of flown with the old equations.
-    ///
-    /// FNV-1a (64 bit) of the data's `Debug` text, in which every float prints exactly (the
-    /// shortest text that reads back to it).
-    pub fn mechanics_fingerprint(&self) -> u64 {
-        let club =
-            self.club.as_ref().map(|c| (c.held_by, c.grip, c.shaft_axis, c.toe_axis, &c.clubhead));
-        let text =
-            format!("{:?}", (self.gravity, &self.bodies, &self.joints, &self.coordinates, club));
-        text.bytes().fold(0xcbf2_9ce4_8422_2325, |hash: u64, byte| {
-            (hash ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3)
-        })
-    }
 }

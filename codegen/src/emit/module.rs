@@ -6,6 +6,7 @@ use crate::mechanics::vector::V3;
 use crate::mechanics::{ClubheadExprs, Equations};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
+use shaft_invariants::Invariant;
 use std::collections::HashMap;
 
 /// Operation count of one emitted function.
@@ -256,10 +257,10 @@ fn simulator_type(eq: &Equations) -> TokenStream {
         };
     }
     let count = Literal::usize_unsuffixed(eq.invariants.len());
-    let list = eq.invariants.iter().map(|inv| match inv.moment {
-        None => quote!(crate::Invariant::Damping),
-        Some((w, k)) => {
-            let w = format_ident!("{}", format!("{w:?}"));
+    let list = eq.invariants.iter().map(|input| match input.invariant {
+        Invariant::Damping => quote!(crate::Invariant::Damping),
+        Invariant::Moment(w, k) => {
+            let w = format_ident!("{}", w.name());
             let k = Literal::usize_unsuffixed(k);
             quote!(crate::Invariant::Moment(crate::ShaftWeight::#w, #k))
         }

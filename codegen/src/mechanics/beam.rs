@@ -13,8 +13,22 @@
 
 use super::vector::{self, M3, V3};
 use crate::expr::{Arena, Id, Symbol};
-use model_spec::{Club, Polynomial, Shaft};
+use model_spec::{Club, Shaft};
+use shaft_invariants::{Invariant, ShaftProperties, ShaftWeight};
 use std::collections::HashMap;
+
+/// A validated shaft's data as the invariants take them.
+fn properties(shaft: &Shaft) -> ShaftProperties<'_> {
+    ShaftProperties {
+        length: shaft.length,
+        density: shaft.density,
+        area: &shaft.area.coefficients,
+        youngs_modulus: &shaft.youngs_modulus.coefficients,
+        shear_modulus: &shaft.shear_modulus.coefficients,
+        second_moment: &shaft.second_moment.coefficients,
+        damping: shaft.damping,
+    }
+}
 
 /// A polynomial in ξ with symbolic coefficients, ascending powers.
 #[derive(Clone, Debug)]
@@ -134,51 +148,12 @@ fn pmat_mul(a: &mut Arena, m: &[[XiPoly; 3]; 3], n: &[[XiPoly; 3]; 3]) -> [[XiPo
     })
 }
 
-/// A section property that weights an integral along the shaft.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum ShaftWeight {
-    /// ρA (kg/m).
-    MassPerLength,
-    /// ρI (kg·m): the sections' rotary inertia per length about a transverse axis.
-    RotaryInertiaPerLength,
-    /// EA (N).
-    AxialStiffness,
-    /// EI (N·m²).
-    BendingStiffness,
-    /// GJ = 2GI (N·m²).
-    TorsionalStiffness,
-}
-
-impl ShaftWeight {
-    /// The property as a polynomial in ξ.
-    pub fn polynomial(self, shaft: &Shaft) -> Polynomial {
-        let scaled = |p: &Polynomial, k: f64| {
-            Polynomial::new(p.coefficients.iter().map(|c| c * k).collect())
-        };
-        match self {
-            ShaftWeight::MassPerLength => scaled(&shaft.area, shaft.density),
-            ShaftWeight::RotaryInertiaPerLength => scaled(&shaft.second_moment, shaft.density),
-            ShaftWeight::AxialStiffness => shaft.youngs_modulus.mul(&shaft.area),
-            ShaftWeight::BendingStiffness => shaft.youngs_modulus.mul(&shaft.second_moment),
-            ShaftWeight::TorsionalStiffness => {
-                scaled(&shaft.shear_modulus.mul(&shaft.second_moment), 2.0)
-            }
-        }
-    }
-
-    /// The shaft invariant ∫₀ᴸ w(x/L) (x/L)ᵏ dx = L Σᵢ wᵢ/(i + k + 1).
-    pub fn moment(self, shaft: &Shaft, k: usize) -> f64 {
-        let w = self.polynomial(shaft);
-        shaft.length
-            * w.coefficients.iter().enumerate().map(|(i, c)| c / (i + k + 1) as f64).sum::<f64>()
-    }
-}
-
-/// One input of a parametric simulator: a shaft invariant, or the damping coefficient.
+/// One input of a parametric simulator: a shaft invariant (or the damping coefficient) and
+/// the symbol that stands for it.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Invariant {
-    /// `Some((weight, k))` for ∫ w ξᵏ dx, `None` for the damping coefficient.
-    pub moment: Option<(ShaftWeight, usize)>,
+pub struct ParametricInput {
+    /// The invariant.
+    pub invariant: Invariant,
     /// Its symbol.
     pub symbol: Symbol,
 }
@@ -189,30 +164,23 @@ pub enum ShaftData<'s> {
     /// Constants of this shaft.
     Folded(&'s Shaft),
     /// Symbols, registered as they are first needed.
-    Parametric(Vec<Invariant>),
+    Parametric(Vec<ParametricInput>),
 }
 
 impl ShaftData<'_> {
-    fn moment(&mut self, a: &mut Arena, w: ShaftWeight, k: usize) -> Id {
+    fn invariant(&mut self, a: &mut Arena, invariant: Invariant) -> Id {
         match self {
-            ShaftData::Folded(shaft) => a.constant(w.moment(shaft, k)),
+            ShaftData::Folded(shaft) => a.constant(properties(shaft).invariant(invariant)),
             ShaftData::Parametric(list) => {
-                if let Some(i) = list.iter().find(|i| i.moment == Some((w, k))) {
-                    return a.node_of_symbol(i.symbol);
+                if let Some(input) = list.iter().find(|i| i.invariant == invariant) {
+                    return a.node_of_symbol(input.symbol);
                 }
-                let (symbol, id) = a.symbol(&format!("{w:?}_{k}"));
-                list.push(Invariant { moment: Some((w, k)), symbol });
-                id
-            }
-        }
-    }
-
-    fn damping(&mut self, a: &mut Arena, shaft: &Shaft) -> Id {
-        match self {
-            ShaftData::Folded(_) => a.constant(shaft.damping),
-            ShaftData::Parametric(list) => {
-                let (symbol, id) = a.symbol("damping");
-                list.push(Invariant { moment: None, symbol });
+                let name = match invariant {
+                    Invariant::Moment(w, k) => format!("{}_{k}", w.name()),
+                    Invariant::Damping => "damping".to_owned(),
+                };
+                let (symbol, id) = a.symbol(&name);
+                list.push(ParametricInput { invariant, symbol });
                 id
             }
         }
@@ -223,7 +191,7 @@ impl ShaftData<'_> {
         let mut terms = Vec::with_capacity(p.0.len());
         for (k, &c) in p.0.iter().enumerate() {
             if a.as_const(c) != Some(0.0) {
-                let m = self.moment(a, w, k);
+                let m = self.invariant(a, Invariant::Moment(w, k));
                 terms.push(a.mul(&[m, c]));
             }
         }
@@ -542,7 +510,7 @@ pub fn flexible_club(
             stiffness[i][j] = a.scale(0.5, dij);
         }
     }
-    let damping = data.damping(a, shaft);
+    let damping = data.invariant(a, Invariant::Damping);
 
     let section_axes = super::club::section_frame(club);
     let to_section = |n: [f64; 3]| section_axes.map(|e| e[0] * n[0] + e[1] * n[1] + e[2] * n[2]);

@@ -64,7 +64,7 @@ pub struct Equations {
     /// Distance of the shaft tip from the undeformed shaft line, if the model has a club.
     pub tip_deflection: Option<Id>,
     /// Inputs of a parametric simulator (empty when the shaft's data are folded in).
-    pub invariants: Vec<beam::Invariant>,
+    pub invariants: Vec<beam::ParametricInput>,
     /// The shaft length, if the model has a club.
     pub shaft_length: Option<f64>,
     /// [`Model::mechanics_fingerprint`] of the model derived.

@@ -26,7 +26,7 @@ pub const COORDINATES: [&str; DOF] = [
     "shaft_bend_toe_8",
 ];
 /// `Model::mechanics_fingerprint` of the model these equations were derived from.
-pub const MECHANICS_FINGERPRINT: u64 = 15778324742097164109u64;
+pub const MECHANICS_FINGERPRINT: u64 = 12519443218574733984u64;
 /// Whether the shaft keeps the foreshortening term (the model's switch).
 pub const FORESHORTENING: bool = true;
 /// The simulator: equations of motion M(q) q̈ = f(q, q̇, τ).

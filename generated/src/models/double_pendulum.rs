@@ -14,7 +14,7 @@ pub const DOF: usize = 2;
 /// Names of the generalized coordinates, in state order.
 pub const COORDINATES: [&str; DOF] = ["q1", "q2"];
 /// `Model::mechanics_fingerprint` of the model these equations were derived from.
-pub const MECHANICS_FINGERPRINT: u64 = 8693635447379185950u64;
+pub const MECHANICS_FINGERPRINT: u64 = 9407127826218110802u64;
 /// The simulator: equations of motion M(q) q̈ = f(q, q̇, τ).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Simulator;

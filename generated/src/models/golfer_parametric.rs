@@ -27,7 +27,7 @@ pub const COORDINATES: [&str; DOF] = [
     "shaft_bend_face_3",
 ];
 /// `Model::mechanics_fingerprint` of the model these equations were derived from.
-pub const MECHANICS_FINGERPRINT: u64 = 16121271188133295997u64;
+pub const MECHANICS_FINGERPRINT: u64 = 14165043990680642558u64;
 /// Whether the shaft keeps the foreshortening term (the model's switch).
 pub const FORESHORTENING: bool = true;
 /// The run-time inputs, in order.

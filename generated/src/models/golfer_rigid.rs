@@ -16,7 +16,7 @@ pub const DOF: usize = 4;
 /// Names of the generalized coordinates, in state order.
 pub const COORDINATES: [&str; DOF] = ["torso", "shoulder", "arm", "wrist"];
 /// `Model::mechanics_fingerprint` of the model these equations were derived from.
-pub const MECHANICS_FINGERPRINT: u64 = 16121271188133295997u64;
+pub const MECHANICS_FINGERPRINT: u64 = 14165043990680642558u64;
 /// The simulator: equations of motion M(q) q̈ = f(q, q̇, τ).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Simulator;

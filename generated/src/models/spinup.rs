@@ -23,7 +23,7 @@ pub const COORDINATES: [&str; DOF] = [
     "shaft_bend_toe_4",
 ];
 /// `Model::mechanics_fingerprint` of the model these equations were derived from.
-pub const MECHANICS_FINGERPRINT: u64 = 10657436025648102903u64;
+pub const MECHANICS_FINGERPRINT: u64 = 14069376004715645312u64;
 /// Whether the shaft keeps the foreshortening term (the model's switch).
 pub const FORESHORTENING: bool = true;
 /// The simulator: equations of motion M(q) q̈ = f(q, q̇, τ).
