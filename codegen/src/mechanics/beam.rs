@@ -259,6 +259,17 @@ pub struct FlexibleClub {
     pub tip_deflection: Id,
 }
 
+impl FlexibleClub {
+    /// The club's mass, first moment h and inertia about H's origin, read off 𝕄: its
+    /// translational block is m 1, its coupling of v and ω is −[h]× (T holds v·(ω × h)), and
+    /// its rotational block is the inertia.
+    pub fn composite(&self) -> (Id, V3, M3) {
+        let mm = &self.inertia;
+        let first = [mm[1][5], mm[2][3], mm[0][4]];
+        (mm[0][0], first, [0, 1, 2].map(|r| [0, 1, 2].map(|c| mm[3 + r][3 + c])))
+    }
+}
+
 /// Options of the derivation.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct BeamOptions {

@@ -34,15 +34,25 @@ impl RigidBody {
         }
         let mut inertia = [[0.0; 3]; 3];
         for b in parts {
-            let r = [b.com[0] - com[0], b.com[1] - com[1], b.com[2] - com[2]];
-            let rr = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+            let shift = parallel_axis([b.com[0] - com[0], b.com[1] - com[1], b.com[2] - com[2]]);
             for i in 0..3 {
                 for j in 0..3 {
-                    let delta = if i == j { 1.0 } else { 0.0 };
-                    inertia[i][j] += b.inertia[i][j] + b.mass * (rr * delta - r[i] * r[j]);
+                    inertia[i][j] += b.inertia[i][j] + b.mass * shift[i][j];
                 }
             }
         }
         RigidBody { mass, com, inertia }
     }
+}
+
+/// r·r 1 − r rᵀ: the inertia of a unit mass at r about the origin, which the parallel-axis
+/// theorem adds, times the mass, to the inertia about the centre of mass.
+pub(crate) fn parallel_axis(r: [f64; 3]) -> [[f64; 3]; 3] {
+    let rr = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+    [0, 1, 2].map(|i| {
+        [0, 1, 2].map(|j| {
+            let delta = if i == j { 1.0 } else { 0.0 };
+            rr * delta - r[i] * r[j]
+        })
+    })
 }
