@@ -1,0 +1,194 @@
+//! The command line: the commands, the flag groups they share, and the checks on single
+//! flags that name the flag in their message.
+
+use clap::{Parser, Subcommand};
+use runtime::objective::{Goal, MAX_LATERAL_WEIGHT};
+use runtime::optimize::NelderMeadOptions;
+use std::path::PathBuf;
+
+use crate::failure::Failure;
+use crate::{ball, compare, design, fit, flight, optimize, simulate};
+
+/// Predictive golf-swing simulation with flexible shafts.
+#[derive(Parser)]
+#[command(name = "swingsim", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand)]
+pub enum Command {
+    /// Impact and flight from clubhead conditions at impact (angles in degrees).
+    Ball(ball::BallArgs),
+    /// Flight alone from launch conditions, as a launch monitor reports them.
+    Flight(flight::FlightArgs),
+    /// One swing with given torque-generator timings: impact metrics, objective and ball.
+    Simulate(simulate::SimulateArgs),
+    /// Optimise the timings for the paper's objective (eq. 3) or the carry, and report the
+    /// best swing. `rhs_evaluations` then counts the whole optimisation.
+    Optimize(optimize::OptimizeArgs),
+    /// Optimise the shafts (in parallel), print a results table like the paper's and write
+    /// `results.json`, `<shaft>_timeseries.csv` and the plots (`<shaft>_swing`, `torques`,
+    /// `trajectory`, each PNG and SVG) into the output directory.
+    Compare(compare::CompareArgs),
+    /// Design a shaft for one golfer's carry: optimise the timings on the model's shaft (or
+    /// take them from a file), then the modulus changes at the butt, middle and tip (±50 % of
+    /// the mean, mass unchanged) with those timings. Writes the shaft file `<name>.json` (a
+    /// valid shaft file: `cargo xtask check` reads it), `design.json` with both swings and
+    /// `design.{png,svg}` into the output directory. The compiled simulators fly only the
+    /// four shafts they were generated for: to fly the design by name, generate a simulator
+    /// for it.
+    Design(design::DesignArgs),
+    /// Golfers of other strengths: scale every torque generator's Tm by each factor, optimise
+    /// every shaft for every golfer, print each golfer's results and best shaft, and write
+    /// `fit.json` and `fit.{png,svg}` into the output directory.
+    Fit(fit::FitArgs),
+}
+
+/// What `compare` and `fit` study: the shafts, the model, where results go, and the goal.
+#[derive(clap::Args)]
+pub struct StudyArgs {
+    /// Shafts: green, orange, red, blue, rigid (repeat the flag or separate by commas).
+    /// Default: the four flexible shafts, as in the paper (each optimisation flies three to
+    /// five thousand swings of about 5 ms).
+    #[arg(long, value_delimiter = ',')]
+    pub shaft: Vec<String>,
+    /// Model file.
+    #[arg(long)]
+    pub model: Option<PathBuf>,
+    /// Output directory (created if missing).
+    #[arg(long, default_value = "out")]
+    pub out: PathBuf,
+    /// Print JSON on stdout instead of the table: one object per shaft (`compare`) or per
+    /// golfer (`fit`).
+    #[arg(long)]
+    pub json: bool,
+    #[command(flatten)]
+    pub goal: GoalArgs,
+    #[command(flatten)]
+    pub search: SearchArgs,
+}
+
+/// What the optimisation maximises.
+#[derive(clap::Args)]
+pub struct GoalArgs {
+    /// `clubhead`: the paper's M of eq. 3 (m/s); `carry`: the drive's carry minus
+    /// `--lateral-weight` times its lateral deviation (m), with impact and flight inside the
+    /// optimisation.
+    #[arg(long, value_enum, default_value_t = GoalName::Clubhead)]
+    pub objective: GoalName,
+    /// Metres of carry one metre off line is worth, for `--objective carry` (0 to 20: above,
+    /// a miss-hit that leaves the ball near the tee scores better than drives off line).
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    pub lateral_weight: f64,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum GoalName {
+    Clubhead,
+    Carry,
+}
+
+impl GoalArgs {
+    pub fn goal(&self) -> Result<Goal, Failure> {
+        if !(0.0..=MAX_LATERAL_WEIGHT).contains(&self.lateral_weight) {
+            return Err(Failure::Input(format!(
+                "--lateral-weight must lie within [0, {MAX_LATERAL_WEIGHT}] (above, a miss-hit \
+                 that leaves the ball near the tee beats every drive off line), got {:?}",
+                self.lateral_weight
+            )));
+        }
+        Ok(match self.objective {
+            GoalName::Clubhead => Goal::Clubhead,
+            GoalName::Carry => Goal::Carry { lateral_weight: self.lateral_weight },
+        })
+    }
+}
+
+/// How hard each Nelder–Mead search works: fminsearch's stopping tests and the restarts.
+#[derive(clap::Args)]
+pub struct SearchArgs {
+    /// Nelder–Mead restarts from the best point after the first run: the first always, each
+    /// further one only while the previous restart improved the best value by more than
+    /// `--tol-fun`; 0 is plain fminsearch. Fewer are faster and may stop at a lower optimum.
+    #[arg(long, default_value_t = NelderMeadOptions::default().max_restarts, allow_hyphen_values = true)]
+    pub restarts: usize,
+    /// fminsearch's TolX: a run stops once every vertex is within this of the best one, in
+    /// every timing (s), and the values are within `--tol-fun`.
+    #[arg(long, default_value_t = NelderMeadOptions::default().tol_x, allow_hyphen_values = true)]
+    pub tol_x_s: f64,
+    /// fminsearch's TolFun, in the objective's unit (m/s for `clubhead`, m for `carry`, which
+    /// `design` always optimises).
+    #[arg(long, default_value_t = NelderMeadOptions::default().tol_fun, allow_hyphen_values = true)]
+    pub tol_fun: f64,
+}
+
+impl SearchArgs {
+    pub fn options(&self) -> Result<NelderMeadOptions, Failure> {
+        for (name, value) in [("tol-x-s", self.tol_x_s), ("tol-fun", self.tol_fun)] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(Failure::Input(format!("--{name} must be positive and finite")));
+            }
+        }
+        Ok(NelderMeadOptions {
+            tol_x: self.tol_x_s,
+            tol_fun: self.tol_fun,
+            max_restarts: self.restarts,
+            ..NelderMeadOptions::default()
+        })
+    }
+}
+
+/// Options shared by `simulate` and `optimize`.
+#[derive(clap::Args)]
+pub struct Common {
+    /// Which simulator: green, orange, red, blue (flexible shafts) or rigid.
+    #[arg(long, default_value = "blue")]
+    pub shaft: String,
+    /// Model file (default: the workspace's model-spec/models/golfer.json).
+    #[arg(long)]
+    pub model: Option<PathBuf>,
+    /// Print the result as JSON on stdout.
+    #[arg(long)]
+    pub json: bool,
+    /// Also write `results.json`, `<shaft>_timeseries.csv` and the plots (`<shaft>_swing`,
+    /// `torques`, `trajectory`, each PNG and SVG) into this directory, as `compare` does.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// A flag that must be a finite number.
+pub fn finite(name: &str, v: f64) -> Result<f64, Failure> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(Failure::Input(format!("--{name} must be a finite number")))
+    }
+}
+
+/// Slowest speed for `ball` and `flight` (m/s): below, a ball hardly leaves the face (a long
+/// putt starts at about 2 m/s) and its spin ratio has no meaning.
+const MIN_SPEED_M_S: f64 = 0.1;
+
+/// A speed flag within [`MIN_SPEED_M_S`, `max`]; `why` says why not faster.
+pub fn speed_within(name: &str, value: f64, max: f64, why: &str) -> Result<f64, Failure> {
+    if (MIN_SPEED_M_S..=max).contains(&finite(name, value)?) {
+        Ok(value)
+    } else {
+        Err(Failure::Input(format!(
+            "--{name} must lie within [{MIN_SPEED_M_S}, {max}] m/s (above: {why}), got {value:?}"
+        )))
+    }
+}
+
+/// An angle flag (degrees) within a quarter turn of the target line, in radians: beyond it
+/// the face or the ball looks backwards. Checked here so that the message names the flag and
+/// its unit.
+pub fn angle(name: &str, value: f64) -> Result<f64, Failure> {
+    if finite(name, value)?.abs() < 90.0 {
+        Ok(value.to_radians())
+    } else {
+        Err(Failure::Input(format!("--{name} must be strictly between -90 and 90 (degrees)")))
+    }
+}
