@@ -32,4 +32,6 @@ pub use model::{
 };
 pub use polynomial::Polynomial;
 pub use shaft::{Shaft, ShaftFile, ShaftProperty, ShaftPropertySet};
-pub use validate::{load_model, load_shaft, parse_model, parse_shaft, within};
+pub use validate::{
+    load_model, load_shaft, parse_model, parse_shaft, within, without_byte_order_mark,
+};

@@ -32,9 +32,14 @@ fn read(path: &Path) -> Result<String, SpecError> {
     std::fs::read_to_string(path).map_err(|source| SpecError::Io { file: path.to_owned(), source })
 }
 
+/// `text` without the byte-order mark an editor may save before it: JSON has no use for it.
+/// Public so that every JSON file a user writes (timings too) is read alike.
+pub fn without_byte_order_mark(text: &str) -> &str {
+    text.strip_prefix('\u{feff}').unwrap_or(text)
+}
+
 fn deserialize<T: serde::de::DeserializeOwned>(text: &str, file: &Path) -> Result<T, SpecError> {
-    // Editors may save a byte-order mark; JSON has no use for it.
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let text = without_byte_order_mark(text);
     // serde would read a struct from an array, field by field, and blame the first element.
     let start = text.len() - text.trim_start().len();
     if let Some(first) = text[start..].chars().next().filter(|&c| c != '{') {

@@ -27,6 +27,7 @@ use thiserror::Error;
 use crate::objective::Goal;
 use crate::optimize::{Minimum, NelderMeadOptions, Parallel, minimize};
 use crate::study::{Evaluation, Study, StudyError};
+use crate::swing::{SwingError, swing_sections};
 
 /// The study every candidate shaft is flown in: the golfer with the parametric simulator.
 pub type ParametricStudy =
@@ -41,10 +42,19 @@ pub const MAX_CHANGE: f64 = 0.5;
 /// Why a design could not be made.
 #[derive(Debug, Error)]
 pub enum DesignError {
-    /// The model has no club, or its shaft does not fit the parametric simulator (another
-    /// length or basis than the one generated).
-    #[error("the model's shaft does not fit the parametric simulator (length {length} m)")]
+    /// The shaft does not fit the parametric simulator (another length or basis than the one
+    /// generated).
+    #[error(
+        "{}: $.club.shaft.file: shaft `{shaft}` is {length} m long; designs are flown by the \
+         parametric simulator, which was generated for {} m",
+        file.display(),
+        golfer_parametric::LENGTH
+    )]
     UnsupportedShaft {
+        /// The model file.
+        file: std::path::PathBuf,
+        /// The shaft's name.
+        shaft: String,
         /// The shaft's length (m).
         length: f64,
     },
@@ -152,11 +162,30 @@ pub fn shaft_properties(shaft: &Shaft) -> ShaftProperties<'_> {
     }
 }
 
+/// The model's shaft, the base of a design: one the parametric simulator flies.
+pub fn base_shaft(model: &Model) -> Result<&Shaft, DesignError> {
+    let (club, _) = swing_sections(model).map_err(|e| StudyError::from(SwingError::from(e)))?;
+    parametric_simulator(model, &club.shaft)?;
+    Ok(&club.shaft)
+}
+
 /// The study of `model`'s golfer swinging `shaft` through the parametric simulator.
 pub fn parametric_study(model: &Model, shaft: &Shaft) -> Result<ParametricStudy, DesignError> {
-    let simulator = golfer_parametric::Simulator::new(&shaft_properties(shaft))
-        .ok_or(DesignError::UnsupportedShaft { length: shaft.length })?;
-    Ok(Study::new(simulator, model)?)
+    Ok(Study::new(parametric_simulator(model, shaft)?, model)?)
+}
+
+/// The parametric simulator with `shaft`, which must have the length it was generated for.
+fn parametric_simulator(
+    model: &Model,
+    shaft: &Shaft,
+) -> Result<golfer_parametric::Simulator, DesignError> {
+    golfer_parametric::Simulator::new(&shaft_properties(shaft)).ok_or_else(|| {
+        DesignError::UnsupportedShaft {
+            file: model.file.clone(),
+            shaft: shaft.name.clone(),
+            length: shaft.length,
+        }
+    })
 }
 
 /// A finished design.
@@ -185,8 +214,7 @@ pub fn design(
     options: &NelderMeadOptions,
     name: &str,
 ) -> Result<Design, DesignError> {
-    let shaft =
-        &model.club.as_ref().ok_or(DesignError::UnsupportedShaft { length: f64::NAN })?.shaft;
+    let shaft = base_shaft(model)?;
     let evaluate = |profile: &StiffnessProfile| -> Result<ParametricEvaluation, DesignError> {
         let s = validated(&redesigned_file(shaft, profile, name))?;
         let study = parametric_study(model, &s)?.with_goal(goal);

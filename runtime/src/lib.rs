@@ -4,6 +4,7 @@
 #![warn(missing_docs)]
 
 pub mod ball;
+pub mod clubhead;
 pub mod design;
 pub mod drive;
 pub mod dynamics;
@@ -18,3 +19,4 @@ pub mod plot;
 pub mod simulator;
 pub mod study;
 pub mod swing;
+pub mod timings;

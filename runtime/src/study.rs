@@ -14,17 +14,17 @@
 
 use generated::{Club, ClubheadState};
 use model_spec::{Clubhead, Model};
-use nalgebra::{Matrix3, Vector3};
 use thiserror::Error;
 
 use crate::ball::{
     BallSetup, ClubheadAtImpact, Flight, FlightError, FlightParameters, ImpactError, Launch,
     simulate_flight, solve_impact,
 };
+use crate::clubhead::clubhead_at_impact;
 use crate::metrics::ImpactMetrics;
 use crate::objective::{Goal, Objective, ObjectiveTerms};
 use crate::optimize::{CostFunction, Minimum, NelderMeadOptions, Parallel, minimize};
-use crate::swing::{Swing, SwingError, SwingResult};
+use crate::swing::{Swing, SwingError, SwingResult, swing_sections};
 
 /// The default starting timings `[t_on, t_off]` per generator (torso, shoulder, arm, wrist), in
 /// seconds: a proximal-to-distal sequence, as in measured swings and MacKenzie's (2009)
@@ -36,6 +36,26 @@ use crate::swing::{Swing, SwingError, SwingResult};
 ///
 /// From the calibrated top-of-backswing posture this start reaches the ball (see the tests).
 pub const DEFAULT_START: [f64; 8] = [0.001, 0.30, 0.03, 0.30, 0.08, 0.30, 0.10, 0.30];
+
+/// [`DEFAULT_START`] for `model`, whose generators must be the reference golfer's four.
+pub fn default_start(model: &Model) -> Result<Vec<f64>, StudyError> {
+    let generators = model.torque_generators.len();
+    if 2 * generators == DEFAULT_START.len() {
+        Ok(DEFAULT_START.to_vec())
+    } else {
+        Err(StudyError::NoDefaultStart { generators })
+    }
+}
+
+/// Whether `start` holds two timings for each of `generators`.
+pub fn check_start(generators: usize, start: &[f64]) -> Result<(), StudyError> {
+    let expected = 2 * generators;
+    if start.len() == expected {
+        Ok(())
+    } else {
+        Err(StudyError::InvalidStart { expected, found: start.len() })
+    }
+}
 
 /// The feasibility phase's cost of an infeasible swing, above any −M (M is a speed in m/s).
 const INFEASIBLE_RANK: f64 = 1e6;
@@ -59,17 +79,16 @@ pub enum StudyError {
     /// Setting up or flying the swing failed.
     #[error(transparent)]
     Swing(#[from] SwingError),
-    /// The model has no club (the ball needs the clubhead's mass and inertia).
-    #[error("model `{model}` has no club")]
-    MissingClub {
-        /// The model's name.
-        model: String,
-    },
-    /// The model has no objective section.
-    #[error("model `{model}` has no objective")]
-    MissingObjective {
-        /// The model's name.
-        model: String,
+    /// The model's generators are not the reference golfer's four, which [`DEFAULT_START`]
+    /// times.
+    #[error(
+        "the default start times the reference golfer's {} torque generators and the model has \
+         {generators}",
+        DEFAULT_START.len() / 2
+    )]
+    NoDefaultStart {
+        /// The model's torque generators.
+        generators: usize,
     },
     /// The starting timings are not two per generator.
     #[error("expected {expected} starting timings, got {found}")]
@@ -162,14 +181,7 @@ pub struct Study<S, const N: usize, const M: usize> {
 impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
     /// The study of `model` flown with `simulator`.
     pub fn new(simulator: S, model: &Model) -> Result<Self, StudyError> {
-        let objective = model
-            .objective
-            .as_ref()
-            .ok_or_else(|| StudyError::MissingObjective { model: model.name.clone() })?;
-        let club = model
-            .club
-            .as_ref()
-            .ok_or_else(|| StudyError::MissingClub { model: model.name.clone() })?;
+        let (club, objective) = swing_sections(model).map_err(SwingError::from)?;
         Ok(Self {
             swing: Swing::new(simulator, model)?,
             objective: Objective::from(objective),
@@ -302,10 +314,7 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
         sample_interval: Option<f64>,
         progress: &mut dyn FnMut(&Progress),
     ) -> Result<Optimised<N>, StudyError> {
-        let expected = 2 * self.swing.muscles().generators().len();
-        if start.len() != expected {
-            return Err(StudyError::InvalidStart { expected, found: start.len() });
-        }
+        check_start(self.swing.muscles().generators().len(), start)?;
         let mut books = Books {
             rhs_evaluations: 0,
             status: Progress { evaluations: 0, best_value: f64::NEG_INFINITY },
@@ -481,42 +490,5 @@ impl Books<'_> {
         self.status.evaluations += 1;
         (self.progress)(&self.status);
         value
-    }
-}
-
-/// The ball model's view of a simulated clubhead: position, velocity, angular velocity and
-/// orientation from the simulator, the clubhead's principal inertia along the tip section frame
-/// (e1, e2, e3) as in the model file, contact at the face centre F with the simulated face
-/// normal. The ball is taken to sit where F is at impact (the paper's assumption: the ball is
-/// placed at the sweet spot); the offset from F_address is reported by the metrics.
-///
-/// A flexible shaft's tip orientation is the second-order elastic rotation (model reference
-/// section 4), orthonormal only to second order: at impact its columns are off unit length by
-/// ~1e-5 (the cube of bending angles of a few hundredths of a radian). The ball model needs a
-/// proper rotation and a unit normal, so the orientation is replaced by the nearest rotation
-/// (polar decomposition, R = U Vᵀ from the SVD) and the normal is normalised: a change of
-/// ~1e-5 rad, a thousand times below the 0.01° to which face angles are reported. A rigid
-/// club's orientation is a rotation to rounding and passes through unchanged to ~1e-16.
-pub fn clubhead_at_impact(state: &ClubheadState, head: &Clubhead) -> ClubheadAtImpact {
-    let o = &state.orientation;
-    ClubheadAtImpact {
-        cm_position_m: Vector3::from(state.com),
-        cm_velocity_m_s: Vector3::from(state.com_velocity),
-        angular_velocity_rad_s: Vector3::from(state.angular_velocity),
-        orientation: nearest_rotation(&Matrix3::from_fn(|r, c| o[r][c])),
-        mass_kg: head.mass,
-        principal_inertia_kg_m2: Vector3::from(head.principal_inertia),
-        contact_point_m: Vector3::from(state.face_centre),
-        face_normal: Vector3::from(state.face_normal).normalize(),
-    }
-}
-
-/// The rotation nearest to `m` in the Frobenius norm, U Vᵀ from m's SVD (for m close to a
-/// rotation, as here, the determinant of U Vᵀ is +1).
-fn nearest_rotation(m: &Matrix3<f64>) -> Matrix3<f64> {
-    let svd = m.svd(true, true);
-    match (svd.u, svd.v_t) {
-        (Some(u), Some(v_t)) => u * v_t,
-        _ => *m,
     }
 }

@@ -36,7 +36,7 @@ use std::ops::ControlFlow;
 
 use generated::models::golfer_rigid;
 use generated::{Club, ClubheadState};
-use model_spec::Model;
+use model_spec::{Club as ClubSpec, Model, Objective, SpecError};
 use thiserror::Error;
 
 use crate::dynamics::{DynamicsError, MechanicalJacobian, StateSpace, Stiffness};
@@ -78,12 +78,9 @@ pub enum SwingError {
         /// Its file.
         file: String,
     },
-    /// The model has no objective section, which holds the swing's time limit.
-    #[error("model `{model}` has no objective (needed for the swing's time limit)")]
-    MissingObjective {
-        /// The model's name.
-        model: String,
-    },
+    /// The model has no swing to fly ([`swing_sections`]).
+    #[error(transparent)]
+    NotASwing(#[from] SpecError),
     /// The model's joint coordinates do not fit the simulator.
     #[error(
         "model has {model_coordinates} joint coordinates and {generators} torque generators, \
@@ -219,6 +216,7 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
     /// zero.
     pub fn new(simulator: S, model: &Model) -> Result<Self, SwingError> {
         const { assert!(M == 2 * N, "the swing's state holds q and q̇: M must be 2N") };
+        let (_, objective) = swing_sections(model)?;
         if S::MECHANICS_FINGERPRINT.is_some_and(|f| f != model.mechanics_fingerprint()) {
             return Err(SwingError::StaleSimulator {
                 model: model.name.clone(),
@@ -252,10 +250,6 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
                 file: model.file.display().to_string(),
             });
         }
-        let objective = model
-            .objective
-            .as_ref()
-            .ok_or_else(|| SwingError::MissingObjective { model: model.name.clone() })?;
         let mut q0 = [0.0; N];
         let mut u0 = [0.0; N];
         q0[..joints].copy_from_slice(&model.initial_state.angles);
@@ -493,6 +487,41 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
             trajectory,
         })
     }
+}
+
+/// The sections a model needs to be swung, or why it has no swing: a club, an objective (the
+/// time limit and the impact's bands) and torque generators to drive it, and no prescribed
+/// motions (a passive model is valid for a ball's flight, a driven one for the spin-up
+/// benchmark, but neither has a swing to time). One check for every caller, so that each
+/// refuses the same models with the same message.
+pub fn swing_sections(model: &Model) -> Result<(&ClubSpec, &Objective), SpecError> {
+    let refuse = |path: &str, message: &str| SpecError::Invalid {
+        file: model.file.clone(),
+        path: path.to_owned(),
+        message: message.to_owned(),
+    };
+    let club =
+        model.club.as_ref().ok_or_else(|| refuse("$.club", "the model has no club to swing"))?;
+    let objective = model.objective.as_ref().ok_or_else(|| {
+        refuse(
+            "$.objective",
+            "the model has no objective, which holds the swing's time limit and its bands",
+        )
+    })?;
+    if model.torque_generators.is_empty() {
+        return Err(refuse(
+            "$.torque_generators",
+            "the model has no torque generators, so there is no swing to time",
+        ));
+    }
+    if !model.drives.is_empty() {
+        return Err(refuse(
+            "$.drives",
+            "a swing moves its joints by torque generators only; prescribed motions are for the \
+             spin-up benchmark",
+        ));
+    }
+    Ok((club, objective))
 }
 
 /// The integrator settings of a swing with a flexible shaft: [`Method::RosenbrockW`] at a

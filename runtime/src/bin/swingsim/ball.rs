@@ -4,12 +4,13 @@ use runtime::ball::{
     BallSetup, ClubheadAtImpact, ClubheadConditions, ClubheadGeometry, MAX_CONTACT_TOE_M,
     MAX_CONTACT_UP_M, MIN_FACE_RADIUS_M, solve_impact,
 };
+use runtime::clubhead::striking_head;
 use std::path::PathBuf;
 
 use crate::args::{angle, finite, speed_within};
 use crate::failure::Failure;
 use crate::flight::{fly, launch_fields, print_flight};
-use crate::model::{flight_model, model_path, striking_head};
+use crate::model::flight_model;
 
 /// The flags of `swingsim ball`.
 #[derive(clap::Args)]
@@ -97,7 +98,7 @@ pub fn run(args: BallArgs) -> Result<(), Failure> {
         _ => Ok(value),
     };
     let model = flight_model(model_arg.as_deref())?;
-    let head = striking_head(&model, &model_path(model_arg.as_deref()))?;
+    let head = striking_head(&model).map_err(|e| Failure::Input(e.to_string()))?;
     let geometry = ClubheadGeometry {
         bulge_radius_m: radius("bulge-m", bulge_m)?,
         roll_radius_m: radius("roll-m", roll_m)?,

@@ -1,7 +1,7 @@
 //! `swingsim design`: a shaft's bend profile designed for one golfer's carry.
 
 use indicatif::ProgressBar;
-use runtime::design::{Design, ParametricEvaluation, design, parametric_study};
+use runtime::design::{Design, ParametricEvaluation, base_shaft, design, parametric_study};
 use runtime::objective::Goal;
 use runtime::optimize::NelderMeadOptions;
 use runtime::study::DEFAULT_START;
@@ -81,19 +81,7 @@ fn design_shaft(
     out: &Path,
     json: bool,
 ) -> Result<(), Failure> {
-    let base =
-        &golfer.club.as_ref().ok_or_else(|| Failure::Input("model has no club".into()))?.shaft;
-    let length = generated::models::golfer_parametric::LENGTH;
-    let properties = runtime::design::shaft_properties(base);
-    if generated::models::golfer_parametric::Simulator::new(&properties).is_none() {
-        return Err(Failure::Input(format!(
-            "{}: $.club.shaft.file: shaft `{}` is {} m long; designs are flown by the \
-             parametric simulator, which was generated for {length} m",
-            golfer.file.display(),
-            base.name,
-            base.length
-        )));
-    }
+    let base = base_shaft(golfer).map_err(design_failure)?;
     if name == base.name {
         return Err(Failure::Input(format!(
             "--name `{name}` is the model's shaft's: give the design a name of its own"

@@ -3,7 +3,7 @@
 use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use runtime::objective::Goal;
 use runtime::simulator::{Job, Outcome, Simulator, run_simulators};
-use runtime::study::Progress;
+use runtime::study::{Progress, check_start};
 use std::io::IsTerminal;
 use std::time::Duration;
 
@@ -41,13 +41,7 @@ pub fn execute_all(
     json: bool,
 ) -> Result<Vec<Run>, Failure> {
     if let Job::Optimise { start, .. } = &job {
-        let n = 2 * model.torque_generators.len();
-        if start.len() != n {
-            return Err(Failure::Input(format!(
-                "expected {n} starting timings, got {}",
-                start.len()
-            )));
-        }
+        check_start(model.torque_generators.len(), start).map_err(study_failure)?;
     }
     let bars = MultiProgress::with_draw_target(if json || !std::io::stderr().is_terminal() {
         ProgressDrawTarget::hidden()

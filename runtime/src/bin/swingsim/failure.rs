@@ -16,7 +16,7 @@ pub enum Failure {
 pub fn swing_failure(e: SwingError) -> Failure {
     match e {
         SwingError::Timing(_) | SwingError::InvalidSetting { .. } => Failure::Input(e.to_string()),
-        SwingError::MissingObjective { .. }
+        SwingError::NotASwing(_)
         | SwingError::DimensionMismatch { .. }
         | SwingError::StaleSimulator { .. } => Failure::Input(e.to_string()),
         SwingError::NoImpact { .. } | SwingError::Integration(_) | SwingError::Equilibrium(_) => {
@@ -28,9 +28,9 @@ pub fn swing_failure(e: SwingError) -> Failure {
 pub fn study_failure(e: StudyError) -> Failure {
     match e {
         StudyError::Swing(e) => swing_failure(e),
-        StudyError::MissingClub { .. }
-        | StudyError::MissingObjective { .. }
-        | StudyError::InvalidStart { .. } => Failure::Input(e.to_string()),
+        StudyError::NoDefaultStart { .. } | StudyError::InvalidStart { .. } => {
+            Failure::Input(e.to_string())
+        }
         StudyError::NoFeasibleSwing { .. } | StudyError::Impact(_) | StudyError::Flight(_) => {
             Failure::Run(e.to_string())
         }
@@ -40,6 +40,7 @@ pub fn study_failure(e: StudyError) -> Failure {
 pub fn design_failure(e: DesignError) -> Failure {
     match e {
         DesignError::Study(e) => study_failure(e),
+        DesignError::UnsupportedShaft { .. } => Failure::Input(e.to_string()),
         other => Failure::Run(other.to_string()),
     }
 }
