@@ -13,14 +13,41 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
+use clap::{Parser, Subcommand};
 use codegen::emit::EmittedModel;
 use targets::Target;
 
 mod targets;
 
+/// Project automation: generate the simulators, check a model file.
+#[derive(Parser)]
+#[command(name = "cargo xtask", bin_name = "cargo xtask")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Derive every model's equations and write the simulators into `generated/` and the
+    /// JSON Schemas into `model-spec/`.
+    Gen {
+        /// Write nothing; fail, naming each file, when the checked-in output differs from
+        /// what `gen` would write.
+        #[arg(long)]
+        check: bool,
+    },
+    /// Validate one model or shaft file.
+    Check {
+        /// The model or shaft file.
+        file: PathBuf,
+    },
+}
+
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    match std::panic::catch_unwind(|| run(&workspace_root(), &args)) {
+    // A usage error exits here, with clap's message and status 2.
+    let cli = Cli::parse();
+    match std::panic::catch_unwind(|| run(&workspace_root(), &cli.command)) {
         Ok(Ok(code)) => code,
         Ok(Err(message)) => {
             eprintln!("error: {message}");
@@ -37,31 +64,16 @@ fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the workspace").to_owned()
 }
 
-fn run(root: &Path, args: &[String]) -> Result<ExitCode, String> {
-    match args.first().map(String::as_str) {
-        Some("gen") => {
-            let check = match &args[1..] {
-                [] => false,
-                [flag] if flag == "--check" => true,
-                options => {
-                    // The first that is not `--check`, or a repeated `--check`.
-                    let other = options.iter().find(|a| *a != "--check").unwrap_or(&options[1]);
-                    return Err(format!(
-                        "unknown option `{other}` (usage: cargo xtask gen [--check])"
-                    ));
-                }
-            };
-            let stale = generate(root, check)?;
+fn run(root: &Path, command: &Command) -> Result<ExitCode, String> {
+    match command {
+        Command::Gen { check } => {
+            let stale = generate(root, *check)?;
             for s in &stale {
                 eprintln!("stale: {s} (run `cargo xtask gen`)");
             }
             Ok(if stale.is_empty() { ExitCode::SUCCESS } else { ExitCode::FAILURE })
         }
-        Some("check") => {
-            let file = args.get(1).ok_or("usage: cargo xtask check FILE")?;
-            check_file(Path::new(file))
-        }
-        _ => Err("usage: cargo xtask gen [--check] | cargo xtask check FILE".into()),
+        Command::Check { file } => check_file(file),
     }
 }
 
@@ -214,6 +226,31 @@ fn check_file(path: &Path) -> Result<ExitCode, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn the_command_line_takes_gen_with_check_and_check_with_one_file() {
+        Cli::command().debug_assert();
+        let parse = |args: &[&str]| Cli::try_parse_from(["cargo xtask"].iter().chain(args));
+        assert!(matches!(parse(&["gen"]).unwrap().command, Command::Gen { check: false }));
+        assert!(matches!(
+            parse(&["gen", "--check"]).unwrap().command,
+            Command::Gen { check: true }
+        ));
+        assert!(matches!(parse(&["check", "m.json"]).unwrap().command, Command::Check { .. }));
+        for refused in [
+            &[][..],
+            &["generate"],
+            &["gen", "--check", "--check"],
+            &["gen", "--write"],
+            &["gen", "extra"],
+            &["check"],
+            &["check", "a.json", "b.json"],
+        ] {
+            let error = parse(refused).err().unwrap_or_else(|| panic!("{refused:?} accepted"));
+            assert_eq!(error.exit_code(), 2, "{refused:?}: {error}");
+        }
+    }
 
     fn copy_tree(from: &Path, to: &Path) {
         std::fs::create_dir_all(to).unwrap();
