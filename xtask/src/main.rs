@@ -317,7 +317,7 @@ mod tests {
     }
 
     /// A golfer model whose club has no shape functions has no shaft data for the parametric
-    /// simulator: an error naming the basis, not a panic.
+    /// simulator: it is refused with an error naming the file and the basis.
     #[test]
     fn a_rigid_basis_is_refused_for_the_parametric_simulator() {
         let scratch = scratch_root("rigid-basis");

@@ -1,7 +1,7 @@
 use super::{Arena, Id, Node};
 
-/// Numeric evaluation of arena nodes for given symbol values: used by tests and by the
-/// generator's own sanity checks. Evaluates the whole arena prefix in index order.
+/// Numeric evaluation of arena nodes for given symbol values, for tests: evaluates every node
+/// in index order.
 pub struct Evaluator<'a> {
     arena: &'a Arena,
     values: Vec<f64>,

@@ -83,11 +83,6 @@ impl Arena {
         &self.nodes[id.index()]
     }
 
-    /// Name of a symbol.
-    pub fn symbol_name(&self, s: Symbol) -> &str {
-        &self.symbols[s.0 as usize]
-    }
-
     /// Number of symbols declared.
     pub fn symbol_count(&self) -> usize {
         self.symbols.len()

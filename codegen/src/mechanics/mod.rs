@@ -1,6 +1,7 @@
-//! Mechanics of the joint tree: kinematics by products of exponentials about the address
-//! pose, and the equations of motion by Kane's method (the projection of Newton–Euler onto
-//! the partial velocities). The result is M(q) and f(q, q̇, τ) with M q̈ = f; M is never
+//! Mechanics of the joint tree: kinematics in link frames carried outward from the address
+//! pose (one constant rotation and one rotation about the joint axis per coordinate), and the
+//! equations of motion by Kane's method (the projection of Newton–Euler onto the partial
+//! velocities). The result is M(q) and f(q, q̇, τ) with M q̈ = f; M is never
 //! inverted symbolically.
 
 pub mod beam;

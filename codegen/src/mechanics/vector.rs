@@ -68,24 +68,6 @@ pub fn mat_mul(a: &mut Arena, m: &M3, n: &M3) -> M3 {
     [0, 1, 2].map(|r| [0, 1, 2].map(|c| dot(a, m[r], [n[0][c], n[1][c], n[2][c]])))
 }
 
-/// Rotation by the symbolic angle θ about the numeric unit axis k (Rodrigues):
-/// R = k kᵀ + (1 − k kᵀ) cos θ + [k]× sin θ, linear in cos θ and sin θ.
-pub fn axis_rotation(a: &mut Arena, k: [f64; 3], theta: Id) -> M3 {
-    let c = a.cos(theta);
-    let s = a.sin(theta);
-    let skew = [[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]];
-    [0, 1, 2].map(|i| {
-        [0, 1, 2].map(|j| {
-            let delta = if i == j { 1.0 } else { 0.0 };
-            let kk = k[i] * k[j];
-            let fixed = a.constant(kk);
-            let tc = a.scale(delta - kk, c);
-            let ts = a.scale(skew[i][j], s);
-            a.add(&[fixed, tc, ts])
-        })
-    })
-}
-
 /// Rotation by θ about the local z axis.
 pub fn z_rotation(a: &mut Arena, theta: Id) -> M3 {
     let c = a.cos(theta);

@@ -129,7 +129,8 @@ fn axis_basis(axis: [f64; 3]) -> [[f64; 3]; 3] {
 
 /// Rounding noise of the constant frame algebra (1e-16-sized entries that are zero in exact
 /// arithmetic) would otherwise become operations in the emitted code. Entries below 1e-13 of
-/// the largest are dropped: that changes results by far less than the 1e-10 cross-check.
+/// the largest are dropped: a change of the geometry by 1e-13 relative at most, far below
+/// the precision of any model's data.
 pub(super) fn snap<const K: usize>(values: [f64; K]) -> [f64; K] {
     let scale = values.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     values.map(|x| if x.abs() < 1e-13 * scale { 0.0 } else { x })
