@@ -27,8 +27,8 @@ pub use file::{
     ShaftRef, TorqueGeneratorSpec,
 };
 pub use model::{
-    Aerodynamics, Ball, Basis, Body, Club, Clubhead, Drive, InitialState, Joint, Model, Motion,
-    Objective, TorqueGenerator,
+    Aerodynamics, Ball, Body, Club, Clubhead, Drive, InitialState, Joint, Model, Motion, Objective,
+    TorqueGenerator,
 };
 pub use polynomial::Polynomial;
 pub use shaft::{Shaft, ShaftFile, ShaftProperty, ShaftPropertySet};

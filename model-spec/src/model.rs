@@ -33,9 +33,6 @@ pub struct Joint {
     pub coordinates: Vec<usize>,
 }
 
-/// The shaft basis, resolved.
-pub type Basis = BasisSpec;
-
 /// The clubhead, in the tip section frame (e1, e2, e3).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Clubhead {
@@ -65,7 +62,7 @@ pub struct Club {
     /// The shaft's properties.
     pub shaft: Shaft,
     /// The shaft's deformation basis.
-    pub basis: Basis,
+    pub basis: BasisSpec,
     /// Whether the axial displacement keeps its foreshortening term.
     pub foreshortening: bool,
     /// The clubhead.

@@ -1,6 +1,7 @@
 //! What `cargo xtask gen` generates: one simulator module per target.
 
 use codegen::emit::EmittedModel;
+use model_spec::BasisSpec;
 use std::path::{Path, PathBuf};
 
 /// One generated simulator.
@@ -16,34 +17,11 @@ pub struct Target {
     /// Shaft file replacing the model's, relative to the workspace root.
     pub shaft: Option<&'static str>,
     /// Shape-function exponents replacing the model's (ignored with `rigid_club`).
-    pub basis: Option<Basis>,
+    pub basis: Option<BasisSpec>,
     /// Leave the shaft invariants as run-time inputs: one simulator for any shaft.
     pub parametric: bool,
     /// `false` switches the model's foreshortening term off (only to show what it does).
     pub foreshortening: bool,
-}
-
-/// Shape-function exponents of each deformation field, as in [`model_spec::BasisSpec`].
-pub struct Basis {
-    /// Axial stretch.
-    pub stretch: &'static [u32],
-    /// Twist.
-    pub twist: &'static [u32],
-    /// Bending toward the toe, e2.
-    pub bend_toe: &'static [u32],
-    /// Bending toward e3, behind the face.
-    pub bend_face: &'static [u32],
-}
-
-impl Basis {
-    fn spec(&self) -> model_spec::BasisSpec {
-        model_spec::BasisSpec {
-            stretch: self.stretch.to_vec(),
-            twist: self.twist.to_vec(),
-            bend_toe: self.bend_toe.to_vec(),
-            bend_face: self.bend_face.to_vec(),
-        }
-    }
 }
 
 /// Every target, in output order.
@@ -137,7 +115,12 @@ pub fn all() -> Vec<Target> {
             parametric: false,
             foreshortening: true,
             shaft: Some("model-spec/models/shafts/blue.json"),
-            basis: Some(Basis { stretch: &[], twist: &[1], bend_toe: &[2, 3], bend_face: &[] }),
+            basis: Some(BasisSpec {
+                stretch: vec![],
+                twist: vec![1],
+                bend_toe: vec![2, 3],
+                bend_face: vec![],
+            }),
         },
         Target {
             module: "cantilever_blue_fine",
@@ -147,11 +130,11 @@ pub fn all() -> Vec<Target> {
             parametric: false,
             foreshortening: true,
             shaft: Some("model-spec/models/shafts/blue.json"),
-            basis: Some(Basis {
-                stretch: &[],
-                twist: &[1],
-                bend_toe: &[2, 3, 4, 5, 6, 7, 8],
-                bend_face: &[],
+            basis: Some(BasisSpec {
+                stretch: vec![],
+                twist: vec![1],
+                bend_toe: vec![2, 3, 4, 5, 6, 7, 8],
+                bend_face: vec![],
             }),
         },
         Target {
@@ -182,10 +165,10 @@ pub fn emit(root: &Path, target: &Target) -> Result<EmittedModel, Box<dyn std::e
     let mut model = model_spec::load_model(&root.join(target.model))?;
     if let Some(club) = model.club.as_mut() {
         if let Some(basis) = &target.basis {
-            club.basis = basis.spec();
+            club.basis = basis.clone();
         }
         if target.rigid_club {
-            club.basis = model_spec::BasisSpec::rigid();
+            club.basis = BasisSpec::rigid();
         }
         club.foreshortening &= target.foreshortening;
         if let Some(shaft) = target.shaft {
@@ -194,7 +177,7 @@ pub fn emit(root: &Path, target: &Target) -> Result<EmittedModel, Box<dyn std::e
     }
     // The parametric simulator's unknowns are the shaft's data, which a club without shape
     // functions (rigid) does not have: golfer_rigid is that club.
-    let rigid = model.club.as_ref().is_some_and(|c| c.basis == model_spec::BasisSpec::rigid());
+    let rigid = model.club.as_ref().is_some_and(|c| c.basis == BasisSpec::rigid());
     if target.parametric && rigid {
         return Err(format!(
             "{}: $.club.shaft.basis: the parametric simulator `{}` needs at least one shape \
