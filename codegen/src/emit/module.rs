@@ -100,42 +100,8 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
     let clubhead = match &eq.clubhead {
         None => TokenStream::new(),
         Some(c) => {
-            let mut outputs = Vec::new();
-            for (field, v) in clubhead_vectors(c) {
-                let field = format_ident!("{}", field);
-                for (d, &value_id) in v.iter().enumerate() {
-                    let d = idx(d);
-                    outputs.push(Output { target: quote!(out.#field[#d]), value: value(value_id) });
-                }
-            }
-            for r in 0..3 {
-                for col in 0..3 {
-                    let (rl, cl) = (idx(r), idx(col));
-                    outputs.push(Output {
-                        target: quote!(out.orientation[#rl][#cl]),
-                        value: value(c.orientation[r][col]),
-                    });
-                }
-            }
-            let (body, ops) = straight_line(arena, &inputs, &outputs);
-            stats("clubhead", ops);
             let tip = value(eq.tip_deflection.expect("a club has a tip"));
-            let (tip_body, ops) =
-                straight_line(arena, &inputs, &[Output { target: quote!(d), value: tip }]);
-            stats("tip_deflection", ops);
-            quote! {
-                impl crate::Club<DOF> for Simulator {
-                    fn clubhead(&self, q: &[f64; DOF], u: &[f64; DOF], out: &mut crate::ClubheadState) {
-                        #body
-                    }
-
-                    fn tip_deflection(&self, q: &[f64; DOF]) -> f64 {
-                        let d;
-                        #tip_body
-                        d
-                    }
-                }
-            }
+            club_impl(arena, &inputs, c, &value, tip, &mut stats)
         }
     };
 
@@ -217,6 +183,53 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
     };
     let file: syn::File = syn::parse2(tokens)?;
     Ok(EmittedModel { source: prettyplease::unparse(&file), functions })
+}
+
+/// `impl Club for Simulator`: the clubhead's state and the tip deflection, whose expressions
+/// `value` gives in the reduced arena.
+fn club_impl(
+    arena: &Arena,
+    inputs: &dyn Fn(Symbol) -> TokenStream,
+    c: &ClubheadExprs,
+    value: &dyn Fn(Id) -> Id,
+    tip: Id,
+    stats: &mut dyn FnMut(&'static str, OpCount),
+) -> TokenStream {
+    let idx = Literal::usize_unsuffixed;
+    let mut outputs = Vec::new();
+    for (field, v) in clubhead_vectors(c) {
+        let field = format_ident!("{}", field);
+        for (d, &value_id) in v.iter().enumerate() {
+            let d = idx(d);
+            outputs.push(Output { target: quote!(out.#field[#d]), value: value(value_id) });
+        }
+    }
+    for r in 0..3 {
+        for col in 0..3 {
+            let (rl, cl) = (idx(r), idx(col));
+            outputs.push(Output {
+                target: quote!(out.orientation[#rl][#cl]),
+                value: value(c.orientation[r][col]),
+            });
+        }
+    }
+    let (body, ops) = straight_line(arena, inputs, &outputs);
+    stats("clubhead", ops);
+    let (tip_body, ops) = straight_line(arena, inputs, &[Output { target: quote!(d), value: tip }]);
+    stats("tip_deflection", ops);
+    quote! {
+        impl crate::Club<DOF> for Simulator {
+            fn clubhead(&self, q: &[f64; DOF], u: &[f64; DOF], out: &mut crate::ClubheadState) {
+                #body
+            }
+
+            fn tip_deflection(&self, q: &[f64; DOF]) -> f64 {
+                let d;
+                #tip_body
+                d
+            }
+        }
+    }
 }
 
 /// The clubhead's vector outputs, by their `ClubheadState` field names.
