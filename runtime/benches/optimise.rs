@@ -1,15 +1,15 @@
 //! Whole optimisations of one shaft from the default start, as `swingsim optimize` runs them
-//! (distal scan, Nelder–Mead with its restarts, the best swing flown again), on every core:
-//! the rigid club, and the blue shaft for the clubhead objective (eq. 3) and for carry, each
-//! with the default five restarts and as plain fminsearch (no restarts).
+//! (distal scan, the optimiser, the best swing flown again), on every core: the rigid club,
+//! and the blue shaft for the clubhead objective (eq. 3) and for carry, each with COBYLA (the
+//! default) beside Nelder–Mead with the default five restarts and as plain fminsearch.
 //!
-//! Ten samples each: the blue shaft's default clubhead optimisation takes 15–25 s, so the
-//! whole bench takes about five minutes. `cargo bench -p runtime --bench optimise -- carry`
-//! runs the carry ones only.
+//! Ten samples each: the blue shaft's Nelder–Mead clubhead optimisation takes 15–25 s, so the
+//! whole bench takes about six minutes. `cargo bench -p runtime --bench optimise -- cobyla`
+//! runs the COBYLA ones only.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use runtime::objective::Goal;
-use runtime::optimize::NelderMeadOptions;
+use runtime::optimize::{NelderMeadOptions, Optimizer};
 use runtime::simulator::{Job, Simulator, run_simulator};
 use runtime::study::DEFAULT_START;
 use std::path::Path;
@@ -18,18 +18,24 @@ fn bench(c: &mut Criterion) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models/golfer.json");
     let model = model_spec::load_model(&path).expect("the golfer model loads");
     let carry = Goal::Carry { lateral_weight: 1.0 };
+    let nelder_mead = |restarts| {
+        Optimizer::from(NelderMeadOptions { max_restarts: restarts, ..Default::default() })
+    };
+    let cobyla = Optimizer::default();
     let cases = [
-        ("rigid clubhead", Simulator::Rigid, Goal::Clubhead, 5),
-        ("blue carry, no restarts", Simulator::Blue, carry, 0),
-        ("blue carry", Simulator::Blue, carry, 5),
-        ("blue clubhead, no restarts", Simulator::Blue, Goal::Clubhead, 0),
-        ("blue clubhead", Simulator::Blue, Goal::Clubhead, 5),
+        ("rigid clubhead, cobyla", Simulator::Rigid, Goal::Clubhead, cobyla),
+        ("rigid clubhead, nelder-mead", Simulator::Rigid, Goal::Clubhead, nelder_mead(5)),
+        ("blue carry, cobyla", Simulator::Blue, carry, cobyla),
+        ("blue carry, fminsearch", Simulator::Blue, carry, nelder_mead(0)),
+        ("blue carry, nelder-mead", Simulator::Blue, carry, nelder_mead(5)),
+        ("blue clubhead, cobyla", Simulator::Blue, Goal::Clubhead, cobyla),
+        ("blue clubhead, fminsearch", Simulator::Blue, Goal::Clubhead, nelder_mead(0)),
+        ("blue clubhead, nelder-mead", Simulator::Blue, Goal::Clubhead, nelder_mead(5)),
     ];
     let mut group = c.benchmark_group("optimise");
     group.sample_size(10);
-    for (name, shaft, goal, restarts) in cases {
-        let options = NelderMeadOptions { max_restarts: restarts, ..Default::default() };
-        let job = Job::Optimise { start: DEFAULT_START.to_vec(), options, goal };
+    for (name, shaft, goal, optimizer) in cases {
+        let job = Job::Optimise { start: DEFAULT_START.to_vec(), optimizer, goal };
         let run = || run_simulator(shaft, &model, &job, None, &mut |_| {}).expect("it optimises");
         let outcome = run();
         let summary = outcome.optimisation.expect("an optimisation");

@@ -5,6 +5,7 @@
 
 pub mod ball;
 pub mod clubhead;
+pub mod constrained;
 pub mod design;
 pub mod drive;
 pub mod dynamics;

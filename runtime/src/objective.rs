@@ -12,7 +12,7 @@
 //! paper).
 //!
 //! A swing whose shaft tip deflects more than [`Objective::max_tip_deflection`] (0.15 m in the
-//! model file) from the undeformed shaft line at any accepted step is **infeasible**: timings
+//! model file) from the undeformed shaft line at any instant is **infeasible**: timings
 //! tuned for a rigid club can whip a flexible shaft 0.35 m, far outside second-order beam theory
 //! (model reference section 5). Its terms and M are still computed and reported; only its cost
 //! is +∞.

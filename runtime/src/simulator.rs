@@ -16,7 +16,7 @@ use thiserror::Error;
 use crate::integrate::Stats;
 use crate::metrics::ImpactMetrics;
 use crate::objective::{Goal, ObjectiveTerms};
-use crate::optimize::NelderMeadOptions;
+use crate::optimize::Optimizer;
 use crate::study::{BallOutcome, Progress, Study, StudyError};
 use crate::swing::Trajectory;
 
@@ -81,8 +81,8 @@ pub enum Job {
     Optimise {
         /// Starting timings.
         start: Vec<f64>,
-        /// Optimiser settings.
-        options: NelderMeadOptions,
+        /// The optimiser and its settings.
+        optimizer: Optimizer,
         /// What to maximise.
         goal: Goal,
     },
@@ -91,12 +91,14 @@ pub enum Job {
 /// Optimisation work behind an [`Outcome`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OptimisationSummary {
+    /// The optimiser: `cobyla` or `nelder-mead` ([`Optimizer::name`]).
+    pub optimizer: &'static str,
     /// Objective evaluations (swings flown) over all runs, the feasibility phase's included.
     pub evaluations: usize,
     /// Of those, the ones before the optimisation proper: the start's check, the distal scan
     /// and the feasibility phase ([`Study::optimise`]).
     pub feasibility_evaluations: usize,
-    /// Nelder–Mead restarts.
+    /// Nelder–Mead restarts (0 for COBYLA).
     pub restarts: usize,
     /// Right-hand-side evaluations over the whole optimisation.
     pub rhs_evaluations: usize,
@@ -240,18 +242,19 @@ impl Run<'_> {
                 };
                 (study.assess(swing), None)
             }
-            Job::Optimise { start, options, goal } => {
+            Job::Optimise { start, optimizer, goal } => {
                 let o = study.optimise_for(
                     *goal,
                     start,
-                    options,
+                    optimizer,
                     self.sample_interval,
                     self.progress,
                 )?;
                 let summary = OptimisationSummary {
+                    optimizer: o.optimizer.name(),
                     evaluations: o.evaluations,
-                    feasibility_evaluations: o.evaluations - o.minimum.evaluations,
-                    restarts: o.minimum.restarts,
+                    feasibility_evaluations: o.evaluations - o.search_evaluations,
+                    restarts: o.nelder_mead.as_ref().map_or(0, |m| m.restarts),
                     rhs_evaluations: o.rhs_evaluations,
                 };
                 (o.best, Some(summary))

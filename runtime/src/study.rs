@@ -21,9 +21,10 @@ use crate::ball::{
     simulate_flight, solve_impact,
 };
 use crate::clubhead::clubhead_at_impact;
+use crate::constrained::{CobylaOptions, Flown, TimingProblem, search};
 use crate::metrics::ImpactMetrics;
 use crate::objective::{Goal, Objective, ObjectiveTerms};
-use crate::optimize::{CostFunction, Minimum, NelderMeadOptions, Parallel, minimize};
+use crate::optimize::{CostFunction, Minimum, NelderMeadOptions, Optimizer, Parallel, minimize};
 use crate::swing::{Swing, SwingError, SwingResult, swing_sections};
 
 /// The default starting timings `[t_on, t_off]` per generator (torso, shoulder, arm, wrist), in
@@ -134,15 +135,26 @@ pub struct Evaluation<const N: usize> {
 /// The outcome of an optimisation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Optimised<const N: usize> {
-    /// The optimiser's report (best timings, −M, evaluation counts, restarts).
-    pub minimum: Minimum,
-    /// The feasibility phase's report, when the start deflected the shaft tip too far and the
-    /// distal scan found no feasible swing (see [`Study::optimise`]).
+    /// The optimiser that ran, with its settings.
+    pub optimizer: Optimizer,
+    /// The best timings found.
+    pub timings: Vec<f64>,
+    /// Their cost as the search saw it, solved as a candidate
+    /// ([`Swing::simulate_candidate`]): −score.
+    pub search_cost: f64,
+    /// Swings flown by the optimisation proper (after the start's check, the distal scan and
+    /// the feasibility phase).
+    pub search_evaluations: usize,
+    /// Nelder–Mead's report (iterations, restarts, how the last run ended), when it ran.
+    pub nelder_mead: Option<Minimum>,
+    /// The feasibility phase's report, when Nelder–Mead ran, the start deflected the shaft tip
+    /// too far and the distal scan found no feasible swing (see [`Study::optimise`]).
     pub feasibility: Option<Minimum>,
     /// Swings flown for the objective in all: the start's check, the distal scan, the
     /// feasibility phase and the optimisation proper.
     pub evaluations: usize,
-    /// The best swing, flown again (with its trajectory if one was asked for).
+    /// The best swing, flown again to the accuracy a user reads (with its trajectory if one
+    /// was asked for).
     pub best: Evaluation<N>,
     /// Right-hand-side evaluations over the whole optimisation.
     pub rhs_evaluations: usize,
@@ -262,34 +274,38 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
         self.evaluate(timings).map_or(f64::INFINITY, |e| e.cost)
     }
 
-    /// Optimises the timings from `start`. The best swing is flown again at the end, recording
-    /// its trajectory every `sample_interval` seconds if one is given.
+    /// Optimises the timings from `start` with `optimizer` (a [`NelderMeadOptions`] is
+    /// Nelder–Mead's). Candidates are flown as [`Swing::simulate_candidate`]; the best swing is
+    /// flown again at the end to the accuracy a user reads, recording its trajectory every
+    /// `sample_interval` seconds if one is given.
     ///
-    /// **The start.** Nelder–Mead is local, and the timings' landscape has several optima: the
-    /// arm and wrist generators (the distal ones) can add speed, or bend a flexible shaft past
-    /// the deflection limit and twist the face (their full torque on the grip bends the shaft
-    /// about 0.3 m; timings that suit a rigid club, such as [`DEFAULT_START`], whip the tip
-    /// 0.35–0.41 m). So before the optimisation proper:
+    /// **The start.** Both optimisers are local, and the timings' landscape has several optima:
+    /// the arm and wrist generators (the distal ones) can add speed, or bend a flexible shaft
+    /// past the deflection limit and twist the face (their full torque on the grip bends the
+    /// shaft about 0.3 m; timings that suit a rigid club, such as [`DEFAULT_START`], whip the
+    /// tip 0.35–0.41 m). So before the optimisation proper the **distal scan** flies 240
+    /// variants of the start with the arm's and the wrist's timings from a fixed grid (off,
+    /// short pulses, late onsets). Every shaft, the rigid club included, starts from the same
+    /// candidates, so the comparison between shafts is not a comparison of local optima found
+    /// from different places.
     ///
-    /// 1. the **distal scan** flies 240 variants of the start with the arm's and the wrist's
-    ///    timings from a fixed grid (off, short pulses, late onsets), and the optimisation
-    ///    starts from the best feasible swing among them and the start itself. Every shaft,
-    ///    the rigid club included, starts from the best of the same candidates, so the
-    ///    comparison between shafts is not a comparison of local optima found from different
-    ///    places;
-    /// 2. if none is feasible, a **feasibility phase**, a first Nelder–Mead run (the same
-    ///    settings, no restarts), minimises a ranking cost — the largest tip deflection (m)
-    ///    plus 1e6 for an infeasible swing, the cost for a feasible one — from the start, and the
-    ///    optimisation proper (cost +∞ when infeasible) starts from its best point.
+    /// - **COBYLA** ([`crate::constrained`]) runs from the best [`CobylaOptions::starts`]
+    ///   candidates (feasible ones by cost, then infeasible ones by deflection) in parallel,
+    ///   then refines the best swing of all.
+    /// - **Nelder–Mead** starts from the best feasible candidate. If none is feasible, a
+    ///   **feasibility phase**, a first Nelder–Mead run (the same settings, no restarts),
+    ///   minimises a ranking cost — the largest tip deflection (m) plus 1e6 for an infeasible
+    ///   swing, the cost for a feasible one — from the start, and the optimisation proper (cost
+    ///   +∞ when infeasible) starts from its best point.
     ///
     /// Both are deterministic like the rest.
     pub fn optimise(
         &self,
         start: &[f64],
-        options: &NelderMeadOptions,
+        optimizer: impl Into<Optimizer>,
         sample_interval: Option<f64>,
     ) -> Result<Optimised<N>, StudyError> {
-        self.optimise_with_progress(start, options, sample_interval, &mut |_| {})
+        self.optimise_with_progress(start, optimizer, sample_interval, &mut |_| {})
     }
 
     /// As [`optimise`](Self::optimise), calling `progress` after every objective evaluation
@@ -297,11 +313,11 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
     pub fn optimise_with_progress(
         &self,
         start: &[f64],
-        options: &NelderMeadOptions,
+        optimizer: impl Into<Optimizer>,
         sample_interval: Option<f64>,
         progress: &mut dyn FnMut(&Progress),
     ) -> Result<Optimised<N>, StudyError> {
-        self.optimise_for(self.goal, start, options, sample_interval, progress)
+        self.optimise_for(self.goal, start, &optimizer.into(), sample_interval, progress)
     }
 
     /// As [`optimise_with_progress`](Self::optimise_with_progress), for `goal` instead of
@@ -310,7 +326,7 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
         &self,
         goal: Goal,
         start: &[f64],
-        options: &NelderMeadOptions,
+        optimizer: &Optimizer,
         sample_interval: Option<f64>,
         progress: &mut dyn FnMut(&Progress),
     ) -> Result<Optimised<N>, StudyError> {
@@ -320,18 +336,70 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
             status: Progress { evaluations: 0, best_value: f64::NEG_INFINITY },
             progress,
         };
-        let fly = |x: &[f64]| self.swing.simulate(x).map(|swing| self.assess_for(goal, swing));
-        let start_cost = Parallel::new(&fly, |f| books.book(f, Rank::Cost)).cost(start);
-        let scanned = self.distal.and_then(|distal| {
-            distal.scan(start, Parallel::new(&fly, |f| books.book(f, Rank::Cost)))
-        });
-        let feasible_start = match scanned {
-            Some((value, x)) if value < start_cost => Some(x),
-            _ => start_cost.is_finite().then(|| start.to_vec()),
+        let fly =
+            |x: &[f64]| self.swing.simulate_candidate(x).map(|swing| self.assess_for(goal, swing));
+        let found = match optimizer {
+            Optimizer::NelderMead(options) => self.nelder_mead(start, options, &fly, &mut books),
+            Optimizer::Cobyla(options) => self.cobyla(goal, start, options, &fly, &mut books),
         };
+        if !found.cost.is_finite() {
+            return Err(StudyError::NoFeasibleSwing { evaluations: books.status.evaluations });
+        }
+        let Books { rhs_evaluations, status, .. } = books;
+        let swing = match sample_interval {
+            Some(dt) => self.swing.simulate_recorded(&found.timings, dt)?,
+            None => self.swing.simulate(&found.timings)?,
+        };
+        Ok(Optimised {
+            optimizer: *optimizer,
+            best: self.assess_for(goal, swing),
+            timings: found.timings,
+            search_cost: found.cost,
+            search_evaluations: found.evaluations,
+            nelder_mead: found.nelder_mead,
+            feasibility: found.feasibility,
+            evaluations: status.evaluations,
+            rhs_evaluations,
+        })
+    }
+
+    /// The distal scan's candidates with the start first, flown and booked; each with its
+    /// cost under `rank`.
+    fn scanned(
+        &self,
+        start: &[f64],
+        rank: Rank,
+        fly: &(dyn Fn(&[f64]) -> Flown<N> + Sync),
+        books: &mut Books<'_>,
+    ) -> Vec<(f64, Vec<f64>)> {
+        let start_cost = Parallel::new(fly, |f| books.book(f, rank)).cost(start);
+        let mut ranked = vec![(start_cost, start.to_vec())];
+        if let Some(distal) = self.distal {
+            let points = distal.candidates(start);
+            let costs = Parallel::new(fly, |f| books.book(f, rank)).costs(&points);
+            ranked.extend(costs.into_iter().zip(points));
+        }
+        ranked
+    }
+
+    /// Nelder–Mead from the best feasible candidate of the distal scan (or the feasibility
+    /// phase's best point).
+    fn nelder_mead(
+        &self,
+        start: &[f64],
+        options: &NelderMeadOptions,
+        fly: &(dyn Fn(&[f64]) -> Flown<N> + Sync),
+        books: &mut Books<'_>,
+    ) -> Found {
+        let scanned = self.scanned(start, Rank::Cost, fly, books);
+        // The start, unless a scanned swing is strictly better (the first of equals).
+        let (best_cost, best) = scanned.iter().skip(1).fold(&scanned[0], |best, candidate| {
+            if candidate.0 < best.0 { candidate } else { best }
+        });
+        let feasible_start = best_cost.is_finite().then(|| best.clone());
         let feasibility = feasible_start.is_none().then(|| {
             let phase = NelderMeadOptions { max_restarts: 0, ..*options };
-            let ranked = Parallel::new(&fly, |f| books.book(f, Rank::Feasibility));
+            let ranked = Parallel::new(fly, |f| books.book(f, Rank::Feasibility));
             minimize(ranked, start, &phase)
         });
         let start = match (&feasible_start, &feasibility) {
@@ -339,23 +407,45 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
             (None, Some(m)) => &m.x[..],
             (None, None) => start,
         };
-        let minimum = minimize(Parallel::new(&fly, |f| books.book(f, Rank::Cost)), start, options);
-        if !minimum.fval.is_finite() {
-            return Err(StudyError::NoFeasibleSwing { evaluations: minimum.evaluations });
-        }
-        let Books { rhs_evaluations, status, .. } = books;
-        let swing = match sample_interval {
-            Some(dt) => self.swing.simulate_recorded(&minimum.x, dt)?,
-            None => self.swing.simulate(&minimum.x)?,
-        };
-        let evaluations = status.evaluations;
-        Ok(Optimised {
-            best: self.assess_for(goal, swing),
-            minimum,
+        let minimum = minimize(Parallel::new(fly, |f| books.book(f, Rank::Cost)), start, options);
+        Found {
+            timings: minimum.x.clone(),
+            cost: minimum.fval,
+            evaluations: minimum.evaluations,
+            nelder_mead: Some(minimum),
             feasibility,
-            evaluations,
-            rhs_evaluations,
-        })
+        }
+    }
+
+    /// COBYLA from the distal scan's best candidates, then from the best swing of all.
+    fn cobyla(
+        &self,
+        goal: Goal,
+        start: &[f64],
+        options: &CobylaOptions,
+        fly: &(dyn Fn(&[f64]) -> Flown<N> + Sync),
+        books: &mut Books<'_>,
+    ) -> Found {
+        let scanned = self.scanned(start, Rank::Feasibility, fly, books);
+        let before = books.status.evaluations;
+        let starts = best_distinct(scanned, options.starts);
+        let problem = TimingProblem::new(
+            self.objective,
+            goal,
+            self.swing.muscles().generators().len(),
+            self.swing.max_time(),
+        );
+        let best = search(&problem, &starts, options, fly, &mut |f| {
+            books.book(f, Rank::Cost);
+        });
+        let (cost, timings) = best.unwrap_or((f64::INFINITY, start.to_vec()));
+        Found {
+            timings,
+            cost,
+            evaluations: books.status.evaluations - before,
+            nelder_mead: None,
+            feasibility: None,
+        }
     }
 
     /// The clubhead at impact as the ball model needs it (see [`clubhead_at_impact`]).
@@ -418,11 +508,9 @@ impl Distal {
         Some(Self { arm: driving(nearest[1])?, wrist: driving(nearest[0])? })
     }
 
-    /// The scan: the start with the arm's and the wrist's timings replaced by each pair of
-    /// [`SCAN_ARM`] and [`SCAN_WRIST`] onsets and durations, 240 swings in a fixed order (flown
-    /// in parallel). Returns the lowest feasible cost and its timings, the first of equals
-    /// (deterministic), or `None` when none is feasible.
-    fn scan(self, start: &[f64], mut cost: impl CostFunction) -> Option<(f64, Vec<f64>)> {
+    /// The scan's candidates: the start with the arm's and the wrist's timings replaced by
+    /// each pair of [`SCAN_ARM`] and [`SCAN_WRIST`] onsets and durations, 240 in a fixed order.
+    fn candidates(self, start: &[f64]) -> Vec<Vec<f64>> {
         let mut points = Vec::new();
         for &arm_on in &SCAN_ARM.0 {
             for &arm_for in &SCAN_ARM.1 {
@@ -438,15 +526,41 @@ impl Distal {
                 }
             }
         }
-        let costs = cost.costs(&points);
-        let mut best: Option<(f64, Vec<f64>)> = None;
-        for (x, value) in points.into_iter().zip(costs) {
-            if value.is_finite() && best.as_ref().is_none_or(|(b, _)| value < *b) {
-                best = Some((value, x));
-            }
-        }
-        best
+        points
     }
+}
+
+/// What an optimiser found: the best timings, their cost, the swings the optimisation proper
+/// flew, and Nelder–Mead's reports when it ran.
+struct Found {
+    timings: Vec<f64>,
+    cost: f64,
+    evaluations: usize,
+    nelder_mead: Option<Minimum>,
+    feasibility: Option<Minimum>,
+}
+
+/// The `count` lowest-ranked candidates with a finite rank, in rank order (the earlier of
+/// equals), skipping any within a microsecond in every timing of one already taken; the
+/// first candidate alone if none has a finite rank.
+fn best_distinct(mut ranked: Vec<(f64, Vec<f64>)>, count: usize) -> Vec<Vec<f64>> {
+    let first = ranked[0].1.clone();
+    // A stable sort keeps the earlier of equals first.
+    ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut taken: Vec<Vec<f64>> = Vec::with_capacity(count);
+    for (rank, x) in ranked {
+        if taken.len() == count || !rank.is_finite() {
+            break;
+        }
+        let near = |y: &Vec<f64>| x.iter().zip(y).all(|(a, b)| (a - b).abs() < 1e-6);
+        if !taken.iter().any(near) {
+            taken.push(x);
+        }
+    }
+    if taken.is_empty() {
+        taken.push(first);
+    }
+    taken
 }
 
 /// How the optimisation ranks an evaluated swing (lower is better).
@@ -458,9 +572,6 @@ enum Rank {
     /// largest tip deflection (m) of an infeasible one.
     Feasibility,
 }
-
-/// A swing flown and assessed, or why it could not be.
-type Flown<const N: usize> = Result<Evaluation<N>, SwingError>;
 
 /// The bookkeeping of one optimisation: every evaluation the search makes, in its order
 /// (the swings themselves may be flown in parallel, see [`Parallel`]).

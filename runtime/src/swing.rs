@@ -17,9 +17,10 @@
 //! before the model's time limit (0.5 s), or when the integration fails (a singular pose or a
 //! diverging state). Each is a [`SwingError`] variant; the objective maps them to +∞. A swing
 //! whose shaft tip deflects too far is flown to impact all the same: an observer tracks the
-//! largest [`Club::tip_deflection`] over the accepted steps (at their ends, the impact state
-//! included; steps are a fraction of a millisecond against a 5 Hz bending mode, so the peak
-//! between step ends is the same to well under 1 %) and [`SwingResult::max_tip_deflection_m`]
+//! largest [`Club::tip_deflection`] over the swing, from t = 0 to impact, on each step's dense
+//! output (the step's samples, refined to the interpolant's maximum where one lies inside the
+//! step: between step ends a 33–68 Hz bending mode peaks up to a few tenths of a millimetre
+//! higher), and [`SwingResult::max_tip_deflection_m`]
 //! reports it; the objective decides feasibility ([`crate::objective`]).
 //!
 //! **Initial state.** The top of the backswing at rest, from the model file's joint angles. A
@@ -41,7 +42,7 @@ use thiserror::Error;
 
 use crate::dynamics::{DynamicsError, MechanicalJacobian, StateSpace, Stiffness};
 use crate::equilibrium::{Equilibrium, EquilibriumError, EquilibriumOptions, static_equilibrium};
-use crate::integrate::{Direction, IntegrateError, Options, Recorder, Solver, Stats, Stop};
+use crate::integrate::{Direction, IntegrateError, Options, Recorder, Solver, Stats, Step, Stop};
 use crate::muscle::{MuscleError, MuscleSet, Timing, switch_times};
 
 /// The golfer with the rigid club: 4 coordinates, state of 8.
@@ -136,8 +137,8 @@ pub struct SwingResult<const N: usize> {
     pub clubhead: ClubheadState,
     /// Integration work: accepted and rejected steps, right-hand-side evaluations.
     pub stats: Stats,
-    /// Largest distance of the shaft tip from the undeformed shaft line over the accepted
-    /// steps, from t = 0 to impact (m; 0 for a rigid club).
+    /// Largest distance of the shaft tip from the undeformed shaft line over the swing, from
+    /// t = 0 to impact, on the dense output (m; 0 for a rigid club).
     pub max_tip_deflection_m: f64,
     /// The trajectory, if it was asked for.
     pub trajectory: Option<Trajectory<N>>,
@@ -160,6 +161,7 @@ pub struct Swing<S, const N: usize, const M: usize> {
     u0: [f64; N],
     max_time: f64,
     options: Options,
+    search_options: Options,
     address: ClubheadState,
     equilibrium: Option<Equilibrium<N>>,
     method: Method,
@@ -271,7 +273,8 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
             q0,
             u0,
             max_time: objective.max_time,
-            options: if joints < N { flexible_options() } else { Options::default() },
+            options: if joints < N { flexible_options() } else { rigid_options() },
+            search_options: if joints < N { flexible_search_options() } else { Options::default() },
             address,
             equilibrium,
             method,
@@ -313,9 +316,18 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
         self.method
     }
 
-    /// Replaces the integrator settings (defaults: [`Options::default`]).
+    /// Replaces the integrator settings of the swings a user reads (defaults:
+    /// [`flexible_options`] with a flexible shaft, [`rigid_options`] with a rigid club).
     pub fn with_options(mut self, options: Options) -> Self {
         self.options = options;
+        self
+    }
+
+    /// Replaces the integrator settings of an optimiser's candidate swings
+    /// ([`simulate_candidate`](Self::simulate_candidate); defaults: [`flexible_search_options`]
+    /// with a flexible shaft, [`Options::default`] with a rigid club).
+    pub fn with_search_options(mut self, options: Options) -> Self {
+        self.search_options = options;
         self
     }
 
@@ -351,9 +363,14 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
         self.max_time
     }
 
-    /// Integrator settings.
+    /// Integrator settings of the swings a user reads.
     pub fn options(&self) -> &Options {
         &self.options
+    }
+
+    /// Integrator settings of an optimiser's candidate swings.
+    pub fn search_options(&self) -> &Options {
+        &self.search_options
     }
 
     /// The clubhead at the address pose (q = 0, at rest): its face centre is F_address, the
@@ -364,7 +381,15 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
 
     /// Flies one swing with the flat timings `[t_on, t_off]` per generator, in model order.
     pub fn simulate(&self, timings: &[f64]) -> Result<SwingResult<N>, SwingError> {
-        self.run(timings, None)
+        self.run(timings, None, &self.options)
+    }
+
+    /// As [`simulate`](Self::simulate), solved as an optimiser's candidate: to the looser
+    /// [`search_options`](Self::search_options), which rank swings as the contract's solve does
+    /// but need not keep the contract on what the user reads. An optimiser flies its best
+    /// candidate again with [`simulate`](Self::simulate).
+    pub fn simulate_candidate(&self, timings: &[f64]) -> Result<SwingResult<N>, SwingError> {
+        self.run(timings, None, &self.search_options)
     }
 
     /// As [`simulate`](Self::simulate), also recording the trajectory every `sample_interval`
@@ -380,7 +405,7 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
                 value: sample_interval,
             });
         }
-        self.run(timings, Some(sample_interval))
+        self.run(timings, Some(sample_interval), &self.options)
     }
 
     /// The generator torques at time t for rates u.
@@ -394,6 +419,7 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
         &self,
         values: &[f64],
         sample_interval: Option<f64>,
+        options: &Options,
     ) -> Result<SwingResult<N>, SwingError> {
         let timings = self.muscles.timings(values)?;
         let mut y0 = [0.0; M];
@@ -421,7 +447,7 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
         let mut max_tip_deflection = 0.0_f64;
         let TypicalMagnitudes { joint_angle, joint_rate, shaft_coordinate, shaft_rate } =
             TYPICAL_MAGNITUDES;
-        let Options { rtol, atol: floor, .. } = self.options;
+        let Options { rtol, atol: floor, .. } = *options;
         let atol: [f64; M] = std::array::from_fn(|i| {
             let shaft = i % N >= self.first_shaft_coordinate;
             let typical = match (i < N, shaft) {
@@ -432,13 +458,12 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
             };
             floor.max(rtol * typical)
         });
-        let solver = Solver::new(self.options)
+        let solver = Solver::new(*options)
             .absolute_tolerances(atol)
             .breakpoints(&switch_times(&timings))
             .event(Direction::Rising, impact_plane)
             .observer(|step| {
-                let (q, _) = split::<N, M>(step.y_end());
-                max_tip_deflection = max_tip_deflection.max(simulator.tip_deflection(&q));
+                max_tip_deflection = max_tip_deflection.max(step_max_deflection(simulator, step));
                 if let Some(recorder) = recorder.as_mut() {
                     recorder.record(step);
                 }
@@ -524,15 +549,80 @@ pub fn swing_sections(model: &Model) -> Result<(&ClubSpec, &Objective), SpecErro
     Ok((club, objective))
 }
 
-/// The integrator settings of a swing with a flexible shaft: [`Method::RosenbrockW`] at a
-/// relative tolerance of 1e-4 (absolute tolerances from [`TYPICAL_MAGNITUDES`]). Against a
-/// Dormand–Prince solve at 1e-10, the blue shaft's swing from
-/// [`crate::study::DEFAULT_START`] lands 8e-7 s late with the clubhead speed 6e-5
-/// m/s low and the face normal 2e-5 off (0.001°), far inside what is reported, in a fifth of
-/// the right-hand-side evaluations that 1e-6 needs (measured 2346 against 10682; see the
-/// swing tests).
+/// The integrator settings of a swing with a flexible shaft that a user reads:
+/// [`Method::RosenbrockW`] at a relative tolerance of 3e-5 (absolute tolerances from
+/// [`TYPICAL_MAGNITUDES`]), the loosest that keeps the accuracy contract (README *Accuracy*:
+/// impact time 1e-5 s, speed 5e-3 m/s, angles 0.01°, deflection 0.1 mm, carry 5 cm against
+/// Dormand–Prince at 1e-10) on the contract's 36 swings: measured worst 4.2e-3° of loft and
+/// 3.0 cm of carry, where 1e-4 errs 0.013° and 9.4 cm (see `tests/contract.rs`).
 pub fn flexible_options() -> Options {
+    Options { rtol: 3e-5, ..Options::default() }
+}
+
+/// The integrator settings of a swing with the rigid club that a user reads: Dormand–Prince
+/// at a relative tolerance of 1e-7, where the contract's worst rigid swing errs 4e-3° in face
+/// angle and 3 cm in carry (at 1e-6, the candidates' setting, 7.9e-3° of loft and 4.3 cm).
+pub fn rigid_options() -> Options {
+    Options { rtol: 1e-7, ..Options::default() }
+}
+
+/// The integrator settings of an optimiser's candidate swings with a flexible shaft: rtol
+/// 1e-4, with 1.5 times fewer right-hand sides than [`flexible_options`] (measured 1715
+/// against 2557 a swing on the contract's swings). Its worst errors there, 9e-4 m/s of speed,
+/// 0.013° of loft and 9 cm of carry, move M by about 0.01 m/s: enough to rank candidates, and
+/// the optimum is flown again to the contract.
+pub fn flexible_search_options() -> Options {
     Options { rtol: 1e-4, ..Options::default() }
+}
+
+/// Samples per step at which the tip deflection is compared before its maximum is refined: a
+/// step spans a small part of the fastest bending mode's period (about a twentieth in the
+/// optimised blue swing), so the deflection has at most one interior maximum in it.
+const DEFLECTION_SAMPLES: usize = 4;
+
+/// Golden-section iterations refining an interior maximum: each shrinks the bracket by 0.618,
+/// so 40 take a two-sample bracket of a millisecond to well under a nanosecond.
+const GOLDEN_ITERATIONS: usize = 40;
+
+/// The largest tip deflection over one step, from its dense output: the step's samples, and
+/// where the largest is inside the step, the maximum of the interpolant around it found by
+/// golden-section search (the deflection is smooth within a step).
+fn step_max_deflection<S: Club<N>, const N: usize, const M: usize>(
+    simulator: &S,
+    step: &Step<'_, M>,
+) -> f64 {
+    let (t0, t1) = (step.t_start(), step.t_end());
+    let deflection = |t: f64| simulator.tip_deflection(&split::<N, M>(&step.interpolate(t)).0);
+    let at = |k: usize| t0 + (t1 - t0) * k as f64 / DEFLECTION_SAMPLES as f64;
+    let samples: [f64; DEFLECTION_SAMPLES + 1] = std::array::from_fn(|k| {
+        if k == DEFLECTION_SAMPLES { deflection(t1) } else { deflection(at(k)) }
+    });
+    let (k, &largest) = samples
+        .iter()
+        .enumerate()
+        .fold((0, &f64::NEG_INFINITY), |best, (k, d)| if *d > *best.1 { (k, d) } else { best });
+    if k == 0 || k == DEFLECTION_SAMPLES {
+        return largest;
+    }
+    let ratio = (5f64.sqrt() - 1.0) / 2.0;
+    let (mut a, mut b) = (at(k - 1), at(k + 1));
+    let mut c = b - ratio * (b - a);
+    let mut d = a + ratio * (b - a);
+    let (mut fc, mut fd) = (deflection(c), deflection(d));
+    for _ in 0..GOLDEN_ITERATIONS {
+        if fc > fd {
+            b = d;
+            (d, fd) = (c, fc);
+            c = b - ratio * (b - a);
+            fc = deflection(c);
+        } else {
+            a = c;
+            (c, fc) = (d, fd);
+            d = a + ratio * (b - a);
+            fd = deflection(d);
+        }
+    }
+    largest.max(fc).max(fd)
 }
 
 /// (q, q̇) from the solver's state y.

@@ -321,7 +321,8 @@ fn a_single_swing_writes_what_compare_writes() {
     // An output directory that cannot be made is refused before the swing.
     let blocked = dir.file("blocked", "");
     let args = ["optimize", "--shaft", "rigid", "--out", arg(&blocked)];
-    fails(&dir, &[&args[..], &["--tol-fun", "1"]].concat(), 2, &["output directory"]);
+    let quick = ["--optimizer", "nelder-mead", "--tol-fun", "1"];
+    fails(&dir, &[&args[..], &quick].concat(), 2, &["output directory"]);
 }
 
 #[test]
@@ -402,7 +403,18 @@ fn a_full_stdout_is_one_line_and_exit_1() {
 fn save_refuses_what_is_not_a_file_and_follows_links() {
     let dir = Scratch::new("save_refuses_what_is_not_a_file_and_follows_links");
     let optimise = |save: &Path| {
-        ["optimize", "--shaft", "rigid", "--restarts", "0", "--save", arg(save)].map(String::from)
+        [
+            "optimize",
+            "--shaft",
+            "rigid",
+            "--optimizer",
+            "nelder-mead",
+            "--restarts",
+            "0",
+            "--save",
+            arg(save),
+        ]
+        .map(String::from)
     };
     // A device was replaced by a regular file holding the timings.
     if Path::new("/dev/null").exists() {
@@ -609,11 +621,32 @@ fn a_directory_in_the_way_of_a_plot() {
     let out = dir.0.join("out");
     std::fs::create_dir_all(out.join("torques.svg")).expect("a directory in the plot's place");
     let blocked = out.join("torques.svg");
-    let args = ["compare", "--shaft", "rigid", "--restarts", "0", "--out", arg(&out)];
+    let args = [
+        "compare",
+        "--shaft",
+        "rigid",
+        "--optimizer",
+        "nelder-mead",
+        "--restarts",
+        "0",
+        "--out",
+        arg(&out),
+    ];
     fails(&dir, &args, 1, &[arg(&blocked), "a directory is in the way"]);
     assert_eq!(entries(&out), ["torques.svg"]);
-    let args =
-        ["fit", "--shaft", "rigid", "--strength", "1", "--restarts", "0", "--out", arg(&out)];
+    let args = [
+        "fit",
+        "--shaft",
+        "rigid",
+        "--strength",
+        "1",
+        "--optimizer",
+        "nelder-mead",
+        "--restarts",
+        "0",
+        "--out",
+        arg(&out),
+    ];
     std::fs::create_dir(out.join("fit.svg")).expect("a directory in the plot's place");
     fails(&dir, &args, 1, &[arg(&out.join("fit.svg")), "a directory is in the way"]);
     assert_eq!(entries(&out), ["fit.svg", "torques.svg"]);
@@ -828,11 +861,12 @@ fn search_settings_reach_the_optimiser() {
         model_spec::load_model(&path).expect("the golfer model loads")
     };
     let goal = runtime::objective::Goal::Clubhead;
-    let job = Job::Optimise { start: DEFAULT_START.to_vec(), options, goal };
+    let job = Job::Optimise { start: DEFAULT_START.to_vec(), optimizer: options.into(), goal };
     let want = run_simulator(Simulator::Rigid, &model, &job, None, &mut |_| {}).expect("optimises");
     let summary = want.optimisation.expect("an optimisation");
 
-    let args = ["--restarts", "1", "--tol-x-s", "1e-3", "--tol-fun", "1e-3"];
+    let args =
+        ["--optimizer", "nelder-mead", "--restarts", "1", "--tol-x-s", "1e-3", "--tol-fun", "1e-3"];
     let output = Command::new(env!("CARGO_BIN_EXE_swingsim"))
         .args(["optimize", "--shaft", "rigid", "--json"])
         .args(args)
@@ -848,8 +882,11 @@ fn search_settings_reach_the_optimiser() {
     assert_eq!(timings, want.timings);
 
     // Looser than the defaults, and at most one restart: fewer swings than the default search.
-    let default =
-        Job::Optimise { start: DEFAULT_START.to_vec(), options: Default::default(), goal };
+    let default = Job::Optimise {
+        start: DEFAULT_START.to_vec(),
+        optimizer: NelderMeadOptions::default().into(),
+        goal,
+    };
     let full =
         run_simulator(Simulator::Rigid, &model, &default, None, &mut |_| {}).expect("optimises");
     let full = full.optimisation.expect("an optimisation");
@@ -877,7 +914,8 @@ fn saved_timings_fly_the_same_swing_to_the_bit() {
         let end = start + text[start..].find(']').expect("the array ends");
         text[start..end].to_owned()
     };
-    let search = ["--restarts", "1", "--tol-x-s", "1e-3", "--tol-fun", "1e-3"];
+    let search =
+        ["--optimizer", "nelder-mead", "--restarts", "1", "--tol-x-s", "1e-3", "--tol-fun", "1e-3"];
     let (optimised_text, optimised) = swingsim(
         &[&["optimize", "--shaft", "rigid", "--json", "--save", arg(&saved)][..], &search].concat(),
     );

@@ -37,7 +37,7 @@ fn a_stronger_golfer_swings_faster_and_the_best_shaft_is_the_best_feasible_one()
     let model = model();
     let job = Job::Optimise {
         start: DEFAULT_START.to_vec(),
-        options: Default::default(),
+        optimizer: Default::default(),
         goal: Default::default(),
     };
     let optimised = |strength: f64| {

@@ -67,7 +67,11 @@ fn parallel_comparison_is_bit_identical_with_one_and_two_threads() {
     let model = model();
     let options =
         NelderMeadOptions { max_evaluations: Some(10), max_restarts: 0, ..Default::default() };
-    let job = Job::Optimise { start: DEFAULT_START.to_vec(), options, goal: Default::default() };
+    let job = Job::Optimise {
+        start: DEFAULT_START.to_vec(),
+        optimizer: options.into(),
+        goal: Default::default(),
+    };
     let shafts = [Simulator::Green, Simulator::Rigid];
     let run = |threads: usize| -> String {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
@@ -136,10 +140,11 @@ fn plots_are_written_as_png_and_svg() {
 
 #[test]
 fn optimised_blue_swing_is_square_in_time_and_proximal_to_distal() {
+    // The paper's method, whose optimum this checks against the paper's swing.
     let model = model();
     let job = Job::Optimise {
         start: DEFAULT_START.to_vec(),
-        options: Default::default(),
+        optimizer: NelderMeadOptions::default().into(),
         goal: Default::default(),
     };
     let blue = run_simulator(Simulator::Blue, &model, &job, Some(1e-4), &mut |_| {}).unwrap();
@@ -169,7 +174,8 @@ fn rosenbrock_swing_matches_a_tight_dormand_prince_swing_in_fewer_evaluations() 
     use runtime::swing::{Method, Swing};
     let swing = Swing::<Blue, 10, 20>::new(Blue, &model()).unwrap();
     assert_eq!(swing.method(), Method::RosenbrockW);
-    let fast = swing.simulate(&DEFAULT_START).unwrap();
+    // The candidates' setting, rtol 1e-4.
+    let fast = swing.simulate_candidate(&DEFAULT_START).unwrap();
     let reference = swing
         .clone()
         .with_method(Method::DormandPrince)
@@ -204,8 +210,11 @@ fn rosenbrock_swing_matches_a_tight_dormand_prince_swing_in_fewer_evaluations() 
     assert!(impact_error(&tight) * 10.0 < impact_error(&fast), "{:?}", tight.stats);
     assert!(speed_error(&tight) * 10.0 < speed_error(&fast), "{:?}", tight.stats);
     // The explicit solver at the same tolerances is bound by the 950 Hz axial mode.
-    let explicit =
-        swing.clone().with_method(Method::DormandPrince).simulate(&DEFAULT_START).unwrap();
+    let explicit = swing
+        .clone()
+        .with_method(Method::DormandPrince)
+        .simulate_candidate(&DEFAULT_START)
+        .unwrap();
     assert!(
         2 * fast.stats.rhs_evaluations < explicit.stats.rhs_evaluations,
         "Rosenbrock–W {:?}, Dormand–Prince {:?}",

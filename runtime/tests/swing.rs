@@ -242,8 +242,8 @@ fn swings_are_bit_identical_run_to_run() {
     // A short optimisation too (the full one runs in `optimised_swing_…`).
     let options =
         NelderMeadOptions { max_evaluations: Some(60), max_restarts: 0, ..Default::default() };
-    let x = study.optimise(&DEFAULT_START, &options, None).unwrap();
-    let y = study.optimise(&DEFAULT_START, &options, None).unwrap();
+    let x = study.optimise(&DEFAULT_START, options, None).unwrap();
+    let y = study.optimise(&DEFAULT_START, options, None).unwrap();
     assert_eq!(x, y);
 }
 
@@ -276,7 +276,7 @@ fn infeasible_timings_are_typed_errors_and_cost_infinity() {
 #[test]
 fn optimised_swing_hits_square_in_the_papers_time_window() {
     let study = study();
-    let optimised = study.optimise(&DEFAULT_START, &NelderMeadOptions::default(), None).unwrap();
+    let optimised = study.optimise(&DEFAULT_START, NelderMeadOptions::default(), None).unwrap();
     let best = &optimised.best;
     let m = &best.metrics;
     let t = best.swing.impact_time;
@@ -291,7 +291,10 @@ fn optimised_swing_hits_square_in_the_papers_time_window() {
     assert!(best.objective.value > plain.objective.value + 1.0, "{:?}", best.objective);
     // The optimum trades at most a little speed for the bands: penalties under 1 m/s.
     assert!(m.speed - best.objective.value < 1.0, "{:?}", best.objective);
-    assert_eq!(-optimised.minimum.fval, best.objective.value);
+    // The reported swing is the search's best flown again to the accuracy a user reads
+    // (rtol 1e-7 against the candidates' 1e-6): its M moves by the candidates' integration
+    // error (measured 2.1e-3 m/s).
+    assert!((-optimised.search_cost - best.objective.value).abs() < 5e-3, "{best:?}");
 
     // The ball from the real clubhead state: a drive, not a top.
     let ball = study.ball(&best.swing.clubhead).unwrap();
@@ -302,17 +305,18 @@ fn optimised_swing_hits_square_in_the_papers_time_window() {
 #[test]
 fn carry_goal_drives_farther_than_the_clubhead_objective() {
     use runtime::objective::Goal;
-    let clubhead = study().optimise(&DEFAULT_START, &NelderMeadOptions::default(), None).unwrap();
+    let clubhead = study().optimise(&DEFAULT_START, NelderMeadOptions::default(), None).unwrap();
     let goal = Goal::Carry { lateral_weight: 1.0 };
     let carry = study()
         .with_goal(goal)
-        .optimise(&DEFAULT_START, &NelderMeadOptions::default(), None)
+        .optimise(&DEFAULT_START, NelderMeadOptions::default(), None)
         .unwrap();
     let drive = carry.best.ball.as_ref().expect("the carry goal flies the ball");
     let (c, l) = (drive.flight.carry_m, drive.flight.lateral_m);
-    // The score is the carry less the lateral deviation, and it is what was minimised.
+    // The score is the carry less the lateral deviation, and it is what was minimised, up to
+    // the candidates' integration error (measured 3.3 cm).
     assert_eq!(carry.best.score, c - l.abs());
-    assert_eq!(carry.minimum.fval, -carry.best.score);
+    assert!((carry.search_cost + carry.best.score).abs() < 0.05, "{:?}", carry.best.score);
     // The clubhead objective's best drive, flown the same way, carries less: the carry goal
     // trades the eq. 3 bands for launch (measured 219.4 m against 214.7 m).
     let reference = study().ball(&clubhead.best.swing.clubhead).unwrap().flight;
@@ -329,10 +333,15 @@ fn a_diverging_swing_says_when_and_why() {
     model.torque_generators[0].max_torque = 1e9;
     let study: Study<_, 10, 20> = Study::new(generated::models::golfer_blue::Simulator, &model)
         .expect("the blue study builds");
-    let text = study.swing().simulate(&DEFAULT_START).expect_err("the swing diverges").to_string();
+    let swing = study.swing();
+    let text = swing.simulate_candidate(&DEFAULT_START).expect_err("it diverges").to_string();
     for words in ["failed at t = 0.00", "mass matrix is not positive definite"] {
         assert!(text.contains(words), "{text}");
     }
+    // Solved tighter, the steps follow the shaft coming apart until the step budget runs out,
+    // and the error says when.
+    let text = swing.simulate(&DEFAULT_START).expect_err("it diverges").to_string();
+    assert!(text.contains("integration failed") && text.contains("t = 0.0"), "{text}");
     let rigid: Study<_, 4, 8> = Study::new(Simulator, &model).expect("the rigid study builds");
     let text = rigid.swing().simulate(&DEFAULT_START).expect_err("the swing diverges").to_string();
     assert!(text.contains("integration failed") && text.contains("t = "), "{text}");

@@ -3,7 +3,7 @@
 
 use clap::{Parser, Subcommand};
 use runtime::objective::{Goal, MAX_LATERAL_WEIGHT};
-use runtime::optimize::NelderMeadOptions;
+use runtime::optimize::{NelderMeadOptions, Optimizer};
 use std::path::PathBuf;
 
 use crate::failure::Failure;
@@ -106,36 +106,79 @@ impl GoalArgs {
     }
 }
 
-/// How hard each Nelder–Mead search works: fminsearch's stopping tests and the restarts.
+/// Which optimiser flies the timings, and how hard Nelder–Mead works: fminsearch's stopping
+/// tests and the restarts.
 #[derive(clap::Args)]
 pub struct SearchArgs {
+    /// The timings' optimiser: `cobyla` (the bands and the deflection limit as constraints,
+    /// from the distal scan's four best swings: about 1,000 swings) or `nelder-mead`
+    /// (fminsearch with restarts on the penalised objective, as the paper: 3,000–6,000).
+    #[arg(long, value_enum, default_value_t = OptimizerName::Cobyla)]
+    pub optimizer: OptimizerName,
     /// Nelder–Mead restarts from the best point after the first run: the first always, each
     /// further one only while the previous restart improved the best value by more than
-    /// `--tol-fun`; 0 is plain fminsearch. Fewer are faster and may stop at a lower optimum.
-    #[arg(long, default_value_t = NelderMeadOptions::default().max_restarts, allow_hyphen_values = true)]
-    pub restarts: usize,
+    /// `--tol-fun`; 0 is plain fminsearch. Fewer are faster and may stop at a lower optimum
+    /// [default: 5].
+    #[arg(long, allow_hyphen_values = true)]
+    pub restarts: Option<usize>,
     /// fminsearch's TolX: a run stops once every vertex is within this of the best one, in
-    /// every timing (s), and the values are within `--tol-fun`.
-    #[arg(long, default_value_t = NelderMeadOptions::default().tol_x, allow_hyphen_values = true)]
-    pub tol_x_s: f64,
+    /// every timing (s), and the values are within `--tol-fun` [default: 0.0001].
+    #[arg(long, allow_hyphen_values = true)]
+    pub tol_x_s: Option<f64>,
     /// fminsearch's TolFun, in the objective's unit (m/s for `clubhead`, m for `carry`, which
-    /// `design` always optimises).
-    #[arg(long, default_value_t = NelderMeadOptions::default().tol_fun, allow_hyphen_values = true)]
-    pub tol_fun: f64,
+    /// `design` always optimises) [default: 0.0001].
+    #[arg(long, allow_hyphen_values = true)]
+    pub tol_fun: Option<f64>,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum OptimizerName {
+    Cobyla,
+    NelderMead,
 }
 
 impl SearchArgs {
-    pub fn options(&self) -> Result<NelderMeadOptions, Failure> {
-        for (name, value) in [("tol-x-s", self.tol_x_s), ("tol-fun", self.tol_fun)] {
+    /// Nelder–Mead's settings: the flags given, fminsearch's defaults and five restarts
+    /// otherwise.
+    pub fn nelder_mead(&self) -> Result<NelderMeadOptions, Failure> {
+        let defaults = NelderMeadOptions::default();
+        let tol_x = self.tol_x_s.unwrap_or(defaults.tol_x);
+        let tol_fun = self.tol_fun.unwrap_or(defaults.tol_fun);
+        for (name, value) in [("tol-x-s", tol_x), ("tol-fun", tol_fun)] {
             if !(value.is_finite() && value > 0.0) {
                 return Err(Failure::Input(format!("--{name} must be positive and finite")));
             }
         }
         Ok(NelderMeadOptions {
-            tol_x: self.tol_x_s,
-            tol_fun: self.tol_fun,
-            max_restarts: self.restarts,
-            ..NelderMeadOptions::default()
+            tol_x,
+            tol_fun,
+            max_restarts: self.restarts.unwrap_or(defaults.max_restarts),
+            ..defaults
+        })
+    }
+
+    /// The timings' optimiser. Nelder–Mead's flags are refused with COBYLA, which they would
+    /// not change.
+    pub fn optimizer(&self) -> Result<Optimizer, Failure> {
+        let nelder_mead = self.nelder_mead()?;
+        let given = self.restarts.is_some() || self.tol_x_s.is_some() || self.tol_fun.is_some();
+        match self.optimizer {
+            OptimizerName::NelderMead => Ok(Optimizer::NelderMead(nelder_mead)),
+            OptimizerName::Cobyla if given => Err(Failure::Input(
+                "--restarts, --tol-x-s and --tol-fun set Nelder–Mead's search: add \
+                 `--optimizer nelder-mead`"
+                    .into(),
+            )),
+            OptimizerName::Cobyla => Ok(Optimizer::default()),
+        }
+    }
+
+    /// The timings' optimiser of `design`, whose Nelder–Mead flags set the profile's search
+    /// ([`nelder_mead`](Self::nelder_mead)) whichever optimiser flies the timings.
+    pub fn timings_optimizer(&self) -> Result<Optimizer, Failure> {
+        Ok(match self.optimizer {
+            OptimizerName::NelderMead => Optimizer::NelderMead(self.nelder_mead()?),
+            OptimizerName::Cobyla => Optimizer::default(),
         })
     }
 }

@@ -26,7 +26,7 @@ pub fn run(args: CompareArgs) -> Result<(), Failure> {
     let model = swing_model(model.as_deref())?;
     let job = Job::Optimise {
         start: default_start(&model, "optimise it with `optimize --start FILE`")?,
-        options: search.options()?,
+        optimizer: search.optimizer()?,
         goal: goal.goal()?,
     };
     let output = Output::prepare(&out)?;

@@ -3,7 +3,7 @@
 use indicatif::ProgressBar;
 use runtime::design::{Design, ParametricEvaluation, base_shaft, design, parametric_study};
 use runtime::objective::Goal;
-use runtime::optimize::NelderMeadOptions;
+use runtime::optimize::{NelderMeadOptions, Optimizer};
 use runtime::study::DEFAULT_START;
 use serde_json::{Value, json};
 use std::io::IsTerminal;
@@ -46,7 +46,8 @@ pub struct DesignArgs {
 pub fn run(args: DesignArgs) -> Result<(), Failure> {
     let DesignArgs { strength, timings, lateral_weight, name, search, model, out, json } = args;
     let goal = GoalArgs { objective: GoalName::Carry, lateral_weight }.goal()?;
-    let options = search.options()?;
+    let options = search.nelder_mead()?;
+    let optimizer = search.timings_optimizer()?;
     // A file name on every system, and echoed on one line.
     let well_formed = name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
     if name.is_empty() || name.len() > 100 || !well_formed {
@@ -66,8 +67,15 @@ pub fn run(args: DesignArgs) -> Result<(), Failure> {
         Some(path) => Some(read_timings(&path, &model)?),
         None => default_start(&model, "give `--timings FILE`").map(|_| None)?,
     };
-    design_shaft(&golfer, timings, goal, &options, &name, &out, json)?;
+    let searches = Searches { profile: options, timings: optimizer };
+    design_shaft(&golfer, timings, goal, &searches, &name, &out, json)?;
     Ok(())
+}
+
+/// The searches of a design: Nelder–Mead over the profile, and the timings' optimiser.
+struct Searches {
+    profile: NelderMeadOptions,
+    timings: Optimizer,
 }
 
 /// `swingsim design`: the timings (given, or optimised for `goal` on the model's shaft), then
@@ -76,7 +84,7 @@ fn design_shaft(
     golfer: &model_spec::Model,
     timings: Option<Vec<f64>>,
     goal: Goal,
-    options: &NelderMeadOptions,
+    searches: &Searches,
     name: &str,
     out: &Path,
     json: bool,
@@ -90,9 +98,9 @@ fn design_shaft(
     let output = Output::prepare(out)?;
     let timings = match timings {
         Some(t) => t,
-        None => base_timings(golfer, base, goal, options, json)?,
+        None => base_timings(golfer, base, goal, searches.timings, json)?,
     };
-    let d = design(golfer, &timings, goal, options, name).map_err(design_failure)?;
+    let d = design(golfer, &timings, goal, &searches.profile, name).map_err(design_failure)?;
     let shaft_text = serde_json::to_string_pretty(&d.file).expect("a shaft file serialises") + "\n";
     output.write(&format!("{name}.json"), &shaft_text)?;
     let report = design_report(&timings, &d, &base.name, name);
@@ -117,7 +125,7 @@ fn base_timings(
     golfer: &model_spec::Model,
     base: &model_spec::Shaft,
     goal: Goal,
-    options: &NelderMeadOptions,
+    optimizer: Optimizer,
     json: bool,
 ) -> Result<Vec<f64>, Failure> {
     let study = parametric_study(golfer, base).map_err(design_failure)?.with_goal(goal);
@@ -128,12 +136,12 @@ fn base_timings(
     };
     bar.set_message("optimising the timings on the base shaft");
     let optimised = study
-        .optimise_with_progress(&DEFAULT_START, options, None, &mut |p| {
+        .optimise_with_progress(&DEFAULT_START, optimizer, None, &mut |p| {
             bar.set_position(p.evaluations as u64)
         })
         .map_err(study_failure)?;
     bar.finish_and_clear();
-    Ok(optimised.minimum.x)
+    Ok(optimised.timings)
 }
 
 /// `design.json`: the timings and both swings, the base shaft's and the design's.

@@ -2,7 +2,7 @@
 //! golfer's best shaft.
 
 use runtime::objective::Goal;
-use runtime::optimize::NelderMeadOptions;
+use runtime::optimize::Optimizer;
 use runtime::simulator::{Job, Outcome, Simulator};
 use runtime::study::DEFAULT_START;
 use serde_json::{Value, json};
@@ -30,7 +30,7 @@ pub fn run(args: FitArgs) -> Result<(), Failure> {
     let shafts = parse_shafts(&shaft)?;
     let model = swing_model(model.as_deref())?;
     default_start(&model, "optimise it with `optimize --start FILE`")?;
-    fit(&strength, &shafts, &model, goal.goal()?, search.options()?, &out, json)?;
+    fit(&strength, &shafts, &model, goal.goal()?, search.optimizer()?, &out, json)?;
     Ok(())
 }
 
@@ -40,7 +40,7 @@ fn fit(
     shafts: &[Simulator],
     model: &model_spec::Model,
     goal: Goal,
-    options: NelderMeadOptions,
+    optimizer: Optimizer,
     out: &Path,
     json: bool,
 ) -> Result<(), Failure> {
@@ -49,7 +49,7 @@ fn fit(
         .map(|&s| runtime::fit::with_strength(model, s).map_err(|e| Failure::Input(e.to_string())))
         .collect::<Result<Vec<_>, _>>()?;
     let output = Output::prepare(out)?;
-    let job = Job::Optimise { start: DEFAULT_START.to_vec(), options, goal };
+    let job = Job::Optimise { start: DEFAULT_START.to_vec(), optimizer, goal };
     let mut results = Vec::new();
     for (golfer, &strength) in golfers.iter().zip(strengths) {
         let runs = execute_all(shafts, golfer, job.clone(), json).map_err(|f| match f {

@@ -53,6 +53,8 @@ pub fn report_of(o: &Outcome) -> SwingReport {
     put("swing_rhs_evaluations", json!(o.stats.rhs_evaluations));
     put("swing_steps", json!(o.stats.accepted_steps + o.stats.rejected_steps));
     if let Some(s) = &o.optimisation {
+        put("optimizer", json!(s.optimizer));
+        put("swings", json!(s.evaluations));
         put("objective_evaluations", json!(s.evaluations));
         put("feasibility_evaluations", json!(s.feasibility_evaluations));
         put("restarts", json!(s.restarts));

@@ -1,0 +1,322 @@
+//! The timings' optimisation as a constrained problem, for COBYLA
+//! ([`crate::optimize::minimize_constrained`]).
+//!
+//! **Variables.** Each generator's onset and duration, `(t_on, d)` with both in `[0, T]` (T the
+//! model's time limit), flown as `t_on` and `t_off = min(t_on + d, T)`: every point is a valid
+//! timing (0 ≤ t_on ≤ t_off ≤ T) by construction. Then one slack per penalised term.
+//!
+//! **The objective's kinks as constraints.** Eq. 3's penalties are weighted distances outside
+//! bands, |ΔΘ|, whose kinks at the band edges stall a search that models the objective (the
+//! blue optimum lies on the loft band's edge). Written in epigraph form, each distance gets a
+//! slack s ≥ 0 with `s ≥ low − Θ` and `s ≥ Θ − high`, and the objective is the smooth
+//! `|V| − Σ W·s`: at a minimum every slack is as small as its constraints allow, so it equals
+//! the distance and the value equals M. The carry goal's `|lateral|` gets a slack the same way.
+//!
+//! **Feasibility.** The shaft tip's largest deflection is a constraint (in cm, so that a
+//! millimetre weighs like a tenth of a degree). A swing with no value (no impact before the
+//! time limit, a failed integration, a failed ball) gets [`FAILED_OBJECTIVE`] and violated
+//! constraints, so the linear models see it as worse than any swing that reaches the ball.
+
+use crate::objective::{Goal, Objective};
+use crate::optimize::{ConstrainedSearch, minimize_constrained};
+use crate::study::Evaluation;
+
+/// The objective of a swing with no value, above any −M (m/s) or −carry (m).
+pub const FAILED_OBJECTIVE: f64 = 100.0;
+
+/// The constraints' value at a swing with no value: violated.
+const FAILED_CONSTRAINT: f64 = -1.0;
+
+/// Centimetres per metre: the deflection constraint's unit.
+const DEFLECTION_SCALE: f64 = 100.0;
+
+/// The constrained problem of one optimisation: its variables, bounds and constraints.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TimingProblem {
+    objective: Objective,
+    goal: Goal,
+    generators: usize,
+    max_time: f64,
+}
+
+impl TimingProblem {
+    /// The problem of optimising `generators` generators' timings for `goal`, swings being
+    /// scored by `objective` and flown up to `max_time` (s).
+    pub fn new(objective: Objective, goal: Goal, generators: usize, max_time: f64) -> Self {
+        Self { objective, goal, generators, max_time }
+    }
+
+    /// Slack variables: one per band of eq. 3 (attack, path, face, loft), or one for the
+    /// carry goal's lateral deviation.
+    fn slacks(&self) -> usize {
+        match self.goal {
+            Goal::Clubhead => 4,
+            Goal::Carry { .. } => 1,
+        }
+    }
+
+    /// Variables: onset and duration per generator, then the slacks.
+    pub fn variables(&self) -> usize {
+        2 * self.generators + self.slacks()
+    }
+
+    /// Constraints `c ≥ 0`: the deflection limit, then two per slack.
+    pub fn constraints(&self) -> usize {
+        1 + 2 * self.slacks()
+    }
+
+    /// Each variable's bounds: onsets and durations within the time limit; slacks at least 0
+    /// and at most a half turn (degrees) or the greatest possible carry's order (m).
+    pub fn bounds(&self) -> Vec<(f64, f64)> {
+        let mut bounds = vec![(0.0, self.max_time); 2 * self.generators];
+        let slack = match self.goal {
+            Goal::Clubhead => 180.0,
+            Goal::Carry { .. } => 1000.0,
+        };
+        bounds.extend(std::iter::repeat_n((0.0, slack), self.slacks()));
+        bounds
+    }
+
+    /// The trust region's initial radius: `timing_step` (s) along onsets and durations,
+    /// `slack_step` (degrees or m) along slacks.
+    pub fn initial_step(&self, timing_step: f64, slack_step: f64) -> Vec<f64> {
+        let mut step = vec![timing_step; 2 * self.generators];
+        step.extend(std::iter::repeat_n(slack_step, self.slacks()));
+        step
+    }
+
+    /// The timings `[t_on, t_off]` per generator a point flies.
+    pub fn timings(&self, z: &[f64]) -> Vec<f64> {
+        let t = self.max_time;
+        z[..2 * self.generators]
+            .chunks_exact(2)
+            .flat_map(|p| {
+                let on = p[0].clamp(0.0, t);
+                [on, (on + p[1].max(0.0)).min(t)]
+            })
+            .collect()
+    }
+
+    /// The point of `timings` (valid ones, with t_off ≤ T), its slacks tight at the swing's
+    /// `evaluation` (0 if it has none).
+    pub fn point<const N: usize>(
+        &self,
+        timings: &[f64],
+        evaluation: Option<&Evaluation<N>>,
+    ) -> Vec<f64> {
+        let mut z: Vec<f64> = timings.chunks_exact(2).flat_map(|p| [p[0], p[1] - p[0]]).collect();
+        let slacks: Vec<f64> = match (self.goal, evaluation) {
+            (Goal::Clubhead, Some(e)) => {
+                let o = &e.objective;
+                vec![o.attack, o.path, o.face, o.loft]
+            }
+            (Goal::Carry { .. }, Some(Evaluation { ball: Some(b), .. })) => {
+                vec![b.flight.lateral_m.abs()]
+            }
+            _ => vec![0.0; self.slacks()],
+        };
+        z.extend(slacks);
+        z
+    }
+
+    /// The objective at point `z` whose swing was `evaluation` (`None`: no value), filling
+    /// the constraints `c`.
+    pub fn assess<const N: usize>(
+        &self,
+        z: &[f64],
+        evaluation: Option<&Evaluation<N>>,
+        c: &mut [f64],
+    ) -> f64 {
+        let s = &z[2 * self.generators..];
+        let drive = evaluation.and_then(|e| e.ball.as_ref()).map(|b| &b.flight);
+        let valued = match (self.goal, evaluation) {
+            (Goal::Clubhead, Some(e)) => e.score.is_finite().then_some((e, None)),
+            // A ball driven into the ground is no drive (see `Study::assess`).
+            (Goal::Carry { .. }, Some(e)) => {
+                drive.filter(|f| f.flight_time_s > 0.0 && e.score.is_finite()).map(|f| (e, Some(f)))
+            }
+            (_, None) => None,
+        };
+        let Some((e, drive)) = valued else {
+            c.fill(FAILED_CONSTRAINT);
+            return FAILED_OBJECTIVE;
+        };
+        c[0] =
+            (self.objective.max_tip_deflection - e.swing.max_tip_deflection_m) * DEFLECTION_SCALE;
+        match (self.goal, drive) {
+            (Goal::Carry { lateral_weight }, Some(flight)) => {
+                c[1] = s[0] - flight.lateral_m;
+                c[2] = s[0] + flight.lateral_m;
+                -(flight.carry_m - lateral_weight * s[0])
+            }
+            _ => {
+                let m = &e.metrics;
+                let [attack_low, attack_high] = self.objective.attack_band_deg;
+                let [loft_low, loft_high] = self.objective.loft_band_deg;
+                let (attack, path) = (m.attack_angle.to_degrees(), m.path_angle.to_degrees());
+                let (face, loft) = (m.face_angle.to_degrees(), m.dynamic_loft.to_degrees());
+                let beyond = [
+                    attack_low - attack,
+                    attack - attack_high,
+                    path,
+                    -path,
+                    face,
+                    -face,
+                    loft_low - loft,
+                    loft - loft_high,
+                ];
+                for (k, b) in beyond.iter().enumerate() {
+                    c[1 + k] = s[k / 2] - b;
+                }
+                let penalties: f64 = self.objective.weights.iter().zip(s).map(|(w, s)| w * s).sum();
+                let offset = self.objective.face_offset_weight * m.face_offset();
+                -(m.speed - penalties - offset)
+            }
+        }
+    }
+}
+
+/// The settings of the COBYLA search ([`search`]). The defaults are measured on the paper's
+/// golfer: from the distal scan's four best swings, 150 evaluations each with a 20 ms trust
+/// region, then 150 from the best with 5 ms, find higher optima for every shaft than the
+/// restarted Nelder–Mead with a third of its swings (see README's *Speed*).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CobylaOptions {
+    /// Starting points, the best of the global phase (flown in parallel).
+    pub starts: usize,
+    /// Evaluations per start.
+    pub start_evaluations: usize,
+    /// Evaluations of the refinement from the best point of all starts.
+    pub refine_evaluations: usize,
+    /// The starts' initial trust-region radius along the timings (s).
+    pub initial_step_s: f64,
+    /// The refinement's initial trust-region radius along the timings (s).
+    pub refine_step_s: f64,
+    /// The initial trust-region radius along the slacks (degrees, or m for the lateral).
+    pub slack_step: f64,
+    /// A run stops when a step changes the objective by less than this (m/s or m).
+    pub tol_fun: f64,
+}
+
+impl Default for CobylaOptions {
+    fn default() -> Self {
+        Self {
+            starts: 4,
+            start_evaluations: 150,
+            refine_evaluations: 150,
+            initial_step_s: 0.02,
+            refine_step_s: 0.005,
+            slack_step: 0.5,
+            tol_fun: 1e-5,
+        }
+    }
+}
+
+/// A swing flown and assessed, or why it could not be.
+pub type Flown<const N: usize> = Result<Evaluation<N>, crate::swing::SwingError>;
+
+/// One COBYLA run's outcome: its best feasible swing (cost and timings) and every evaluation
+/// in the order it was made.
+struct Run<const N: usize> {
+    best: Option<(f64, Vec<f64>)>,
+    flown: Vec<Flown<N>>,
+}
+
+/// The constrained search: one COBYLA run from each of `starts` (in parallel), then one from
+/// the best swing found. Every swing is passed to `book` in a fixed order (the runs' in
+/// start order, then the refinement's), so nothing it sees depends on the threads. Returns
+/// the best feasible swing's cost and timings, `None` if no swing was feasible.
+pub fn search<const N: usize>(
+    problem: &TimingProblem,
+    starts: &[Vec<f64>],
+    options: &CobylaOptions,
+    fly: &(dyn Fn(&[f64]) -> Flown<N> + Sync),
+    book: &mut dyn FnMut(Flown<N>),
+) -> Option<(f64, Vec<f64>)> {
+    use rayon::prelude::*;
+    let run = |start: &[f64], step: f64, evaluations: usize| {
+        constrained_run(problem, start, step, evaluations, options, fly)
+    };
+    let runs: Vec<Run<N>> = starts
+        .par_iter()
+        .map(|start| run(start, options.initial_step_s, options.start_evaluations))
+        .collect();
+    let mut best: Option<(f64, Vec<f64>)> = None;
+    for r in runs {
+        r.flown.into_iter().for_each(&mut *book);
+        keep_better(&mut best, r.best);
+    }
+    let from = best.as_ref().map(|(_, x)| x.clone()).or_else(|| starts.first().cloned())?;
+    let refined = run(&from, options.refine_step_s, options.refine_evaluations);
+    refined.flown.into_iter().for_each(&mut *book);
+    keep_better(&mut best, refined.best);
+    best
+}
+
+/// Keeps `candidate` in `best` if its cost is lower (the earlier of equals).
+fn keep_better(best: &mut Option<(f64, Vec<f64>)>, candidate: Option<(f64, Vec<f64>)>) {
+    if let Some((cost, x)) = candidate
+        && best.as_ref().is_none_or(|(b, _)| cost < *b)
+    {
+        *best = Some((cost, x));
+    }
+}
+
+/// One COBYLA run from `start` (timings), its trust region starting at `step` (s).
+fn constrained_run<const N: usize>(
+    problem: &TimingProblem,
+    start: &[f64],
+    step: f64,
+    max_evaluations: usize,
+    options: &CobylaOptions,
+    fly: &(dyn Fn(&[f64]) -> Flown<N> + Sync),
+) -> Run<N> {
+    let mut flown = Vec::with_capacity(max_evaluations + 1);
+    let mut best: Option<(f64, Vec<f64>)> = None;
+    // The start is flown once: for its slacks, and as COBYLA's first point.
+    let start = problem.timings(&problem.point::<N>(start, None));
+    let first = fly(&start);
+    let z0 = problem.point(&start, first.as_ref().ok());
+    let mut pending = Some(first);
+    let bounds = problem.bounds();
+    let initial_step = problem.initial_step(step, options.slack_step);
+    let search = ConstrainedSearch {
+        bounds: &bounds,
+        initial_step: &initial_step,
+        constraints: problem.constraints(),
+        max_evaluations,
+        tol_fun: options.tol_fun,
+    };
+    minimize_constrained(
+        |z, c| {
+            let timings = problem.timings(z);
+            let outcome = match pending.take() {
+                Some(first) if same_timings(&timings, &start) => first,
+                other => {
+                    pending = other;
+                    fly(&timings)
+                }
+            };
+            let value = problem.assess(z, outcome.as_ref().ok(), c);
+            if let Ok(e) = &outcome {
+                keep_better(&mut best, e.cost.is_finite().then_some((e.cost, timings)));
+            }
+            flown.push(outcome);
+            value
+        },
+        &z0,
+        &search,
+    );
+    if let Some(first) = pending {
+        if let Ok(e) = &first {
+            keep_better(&mut best, e.cost.is_finite().then_some((e.cost, start)));
+        }
+        flown.push(first);
+    }
+    Run { best, flown }
+}
+
+/// Whether two timings are the same to the bit.
+fn same_timings(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits())
+}

@@ -1,0 +1,49 @@
+//! The optimisers of the torque-generator timings: fminsearch's Nelder–Mead, as the paper ran
+//! it ([`minimize`]), and Powell's COBYLA with the objective's bands and the deflection limit
+//! as constraints ([`minimize_constrained`], set up by [`crate::constrained`]).
+
+mod cobyla;
+mod nelder_mead;
+
+pub use cobyla::{ConstrainedRun, ConstrainedSearch, minimize_constrained};
+pub use nelder_mead::{CostFunction, Minimum, NelderMeadOptions, Parallel, Termination, minimize};
+
+use crate::constrained::CobylaOptions;
+
+/// Which optimiser a study runs, with its settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Optimizer {
+    /// COBYLA on the constrained problem, from the distal scan's best swings (the default:
+    /// higher optima than Nelder–Mead's for every shaft with a third of its swings).
+    Cobyla(CobylaOptions),
+    /// fminsearch's Nelder–Mead with restarts on the penalised objective, as the paper ran it.
+    NelderMead(NelderMeadOptions),
+}
+
+impl Default for Optimizer {
+    fn default() -> Self {
+        Optimizer::Cobyla(CobylaOptions::default())
+    }
+}
+
+impl From<NelderMeadOptions> for Optimizer {
+    fn from(options: NelderMeadOptions) -> Self {
+        Optimizer::NelderMead(options)
+    }
+}
+
+impl From<CobylaOptions> for Optimizer {
+    fn from(options: CobylaOptions) -> Self {
+        Optimizer::Cobyla(options)
+    }
+}
+
+impl Optimizer {
+    /// The name used on the command line and in output files: `cobyla` or `nelder-mead`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Optimizer::Cobyla(_) => "cobyla",
+            Optimizer::NelderMead(_) => "nelder-mead",
+        }
+    }
+}
