@@ -1,0 +1,59 @@
+//! The default optimiser's optima against the restarted Nelder–Mead's (fminsearch with five
+//! restarts from the distal scan's best swing, as `swingsim optimize --optimizer nelder-mead`
+//! finds them): for every simulator and both goals, at least as good to 0.01 (m/s of M, m of
+//! the carry score), feasible, and within 1,000 swings (Nelder–Mead's took 952–5,814).
+
+use std::path::Path;
+
+use runtime::objective::Goal;
+use runtime::optimize::Optimizer;
+use runtime::simulator::{Job, Simulator, run_simulators};
+use runtime::study::DEFAULT_START;
+
+/// Nelder–Mead's optima from the default start on the shipped model: M (m/s) and the carry
+/// score (m, carry less the lateral deviation), and the swings each took.
+const NELDER_MEAD: [(Simulator, (f64, usize), (f64, usize)); 5] = [
+    (Simulator::Green, (45.52, 5814), (214.98, 3758)),
+    (Simulator::Orange, (45.64, 2735), (214.28, 2479)),
+    (Simulator::Red, (45.58, 3439), (214.31, 5340)),
+    (Simulator::Blue, (45.24, 3278), (214.60, 1776)),
+    (Simulator::Rigid, (45.70, 3241), (217.49, 952)),
+];
+
+/// How far below Nelder–Mead's optimum the default's may land.
+const QUALITY: f64 = 0.01;
+
+/// The most swings the default may fly for one optimisation.
+const SWINGS: usize = 1000;
+
+#[test]
+fn the_default_optimiser_finds_at_least_nelder_meads_optima_in_fewer_swings() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models/golfer.json");
+    let model = model_spec::load_model(&path).expect("the golfer model loads");
+    let simulators = NELDER_MEAD.map(|(s, _, _)| s);
+    let mut shortfalls = Vec::new();
+    for (goal, name) in [(Goal::Clubhead, "M"), (Goal::Carry { lateral_weight: 1.0 }, "carry")] {
+        let job =
+            Job::Optimise { start: DEFAULT_START.to_vec(), optimizer: Optimizer::default(), goal };
+        let runs = run_simulators(&simulators, &model, &job, None, &|_, _| {});
+        for (run, (simulator, clubhead, carry)) in runs.into_iter().zip(NELDER_MEAD) {
+            let outcome = run.result.expect("the optimisation succeeds");
+            let (optimum, nelder_mead_swings) = match goal {
+                Goal::Clubhead => clubhead,
+                Goal::Carry { .. } => carry,
+            };
+            let summary = outcome.optimisation.expect("an optimisation");
+            assert!(outcome.objective.feasible, "{simulator:?} {name}: {:?}", outcome.objective);
+            assert!(summary.evaluations <= SWINGS, "{simulator:?} {name}: {summary:?}");
+            println!(
+                "{simulator:?} {name}: {:.2} against {optimum:.2}, {} swings against \
+                 {nelder_mead_swings}",
+                outcome.score, summary.evaluations
+            );
+            if outcome.score < optimum - QUALITY {
+                shortfalls.push(format!("{simulator:?} {name}: {} < {optimum}", outcome.score));
+            }
+        }
+    }
+    assert!(shortfalls.is_empty(), "{shortfalls:#?}");
+}
