@@ -12,18 +12,27 @@
 //! not perpendicular to the velocity gives proportionally less; a ball without spin has no
 //! lift whatever `C_L(S = 0)` says, since the lift direction is undefined.
 //!
-//! The equations are integrated with the classical fourth-order Runge–Kutta method at a fixed
-//! step, 50 ms by default: the forces change on the scale of seconds, so a drive takes about
+//! The equations are integrated with the classical fourth-order Runge–Kutta method
+//! ([`rk4_step_from`], reusing each step's end derivative as the next one's first stage) at a
+//! fixed step, 50 ms by default: the forces change on the scale of seconds, so a drive takes about
 //! 110 steps and its carry is within a micrometre of a 1 ms step's (shots from a chip to a 60°
 //! pop-up within 0.1 mm), far below the centimetre carry is reported to. Landing and apex are
 //! located inside a step on the cubic Hermite interpolant built from the positions and
 //! velocities at its ends, which has the same order as the method and is exact for a vacuum
-//! trajectory. Nothing is allocated per step except the trajectory, when asked for.
+//! trajectory. That interpolant is written in its basis form, and the roots on it are found by
+//! bisection, rather than through the solver's dense output (the same cubic in nested form) and
+//! Brent's [`find_root`](crate::integrate::find_root): those agree with it to rounding (carry
+//! within 6e-14 m, apex 1.4e-14 m over a grid of 100 shots) but not to the bit, and reported
+//! flights stay the same to the bit. Nothing is allocated per step except the trajectory, when
+//! asked for.
+
+use std::convert::Infallible;
 
 use nalgebra::Vector3;
 use thiserror::Error;
 
 use super::impact::BallProperties;
+use crate::integrate::rk4_step_from;
 
 /// Drag and lift coefficient models.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -358,12 +367,17 @@ struct State {
 }
 
 impl State {
-    /// `self + h · rate`.
-    fn advanced(&self, rate: &State, h: f64) -> State {
+    /// Position, velocity and spin in one array, the integrator's state.
+    fn to_array(self) -> [f64; 9] {
+        let [p, v, w] = [self.position, self.velocity, self.spin];
+        [p.x, p.y, p.z, v.x, v.y, v.z, w.x, w.y, w.z]
+    }
+
+    fn from_array(y: &[f64; 9]) -> Self {
         State {
-            position: self.position + h * rate.position,
-            velocity: self.velocity + h * rate.velocity,
-            spin: self.spin + h * rate.spin,
+            position: Vector3::new(y[0], y[1], y[2]),
+            velocity: Vector3::new(y[3], y[4], y[5]),
+            spin: Vector3::new(y[6], y[7], y[8]),
         }
     }
 
@@ -424,20 +438,15 @@ impl Forces {
     }
 }
 
-/// One classical Runge–Kutta step; `rate` is the derivative at `state` (reused from the end of
-/// the previous step).
+/// One classical Runge–Kutta step ([`rk4_step_from`]); `rate` is the derivative at `state`
+/// (reused from the end of the previous step). The forces do not depend on time.
 fn rk4_step(forces: &Forces, state: &State, rate: &State, h: f64) -> State {
-    let k2 = forces.rates(&state.advanced(rate, 0.5 * h));
-    let k3 = forces.rates(&state.advanced(&k2, 0.5 * h));
-    let k4 = forces.rates(&state.advanced(&k3, h));
-    let sixth = h / 6.0;
-    State {
-        position: state.position
-            + sixth * (rate.position + 2.0 * (k2.position + k3.position) + k4.position),
-        velocity: state.velocity
-            + sixth * (rate.velocity + 2.0 * (k2.velocity + k3.velocity) + k4.velocity),
-        spin: state.spin + sixth * (rate.spin + 2.0 * (k2.spin + k3.spin) + k4.spin),
-    }
+    let mut rhs = |_t: f64, y: &[f64; 9], dy: &mut [f64; 9]| -> Result<(), Infallible> {
+        *dy = forces.rates(&State::from_array(y)).to_array();
+        Ok(())
+    };
+    let next = rk4_step_from(&mut rhs, 0.0, &state.to_array(), &rate.to_array(), h);
+    State::from_array(&next.unwrap_or_else(|never| match never {}))
 }
 
 /// Cubic Hermite interpolant of a scalar over one step, in the normalised time `s ∈ [0, 1]`.

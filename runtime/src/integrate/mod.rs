@@ -49,7 +49,7 @@ use dopri5::Dopri5;
 pub use dopri5::dopri5_step;
 pub use lu::Lu;
 pub use record::Recorder;
-pub use rk4::rk4_step;
+pub use rk4::{rk4_step, rk4_step_from};
 pub use root::find_root;
 use rosenbrock::RosenbrockW;
 pub use rosenbrock::{DenseJacobian, Linearization, ros34pw2_step};
