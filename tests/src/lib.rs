@@ -3,7 +3,11 @@
 
 #![warn(missing_docs)]
 
+pub mod alloc;
 pub mod hand;
+pub mod random;
+
+use std::path::PathBuf;
 
 use generated::Multibody;
 use runtime::dynamics::{DynamicsError, StateSpace};
@@ -32,9 +36,34 @@ pub fn rk4_step<S: Multibody<N>, const N: usize>(
 
 /// The golfer model of `model-spec/models/golfer.json`.
 pub fn golfer_model() -> model_spec::Model {
-    let path =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models/golfer.json");
-    model_spec::load_model(&path).expect("the shipped golfer model is valid")
+    load_model("golfer.json")
+}
+
+/// The path of a file under `model-spec/models`, e.g. `"shafts/blue.json"`.
+pub fn model_path(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models").join(name)
+}
+
+/// The model file `name` under `model-spec/models`; panics with the file's error if invalid.
+pub fn load_model(name: &str) -> model_spec::Model {
+    model_spec::load_model(&model_path(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// Largest absolute value (0 for none).
+pub fn max_abs(v: impl IntoIterator<Item = f64>) -> f64 {
+    v.into_iter().fold(0.0, |m, x| m.max(x.abs()))
+}
+
+/// Largest entry difference relative to the largest entry of the reference: entries that are
+/// zero in the reference (M₁₂ at θ₁ − θ₂ = ±90°) would make an entrywise ratio meaningless.
+pub fn rel_err(a: &[f64], reference: &[f64]) -> f64 {
+    assert_eq!(a.len(), reference.len());
+    max_abs(a.iter().zip(reference).map(|(x, y)| x - y)) / max_abs(reference.iter().copied())
+}
+
+/// `x + s·d`.
+pub fn along(x: &[f64], s: f64, d: &[f64]) -> Vec<f64> {
+    x.iter().zip(d).map(|(a, b)| a + s * b).collect()
 }
 
 /// The worst difference between computed values and a reference over many samples, each

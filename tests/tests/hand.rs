@@ -8,111 +8,24 @@
 //! different summation orders); finite-difference checks to a bound derived from their
 //! truncation error (∝ h²) and rounding (∝ ε/h), stated at each check.
 
-use model_spec::{BasisSpec, Model, ShaftFile, load_model};
+use model_spec::{BasisSpec, Model, ShaftFile};
 use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Point3, Unit, UnitQuaternion, Vector3};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::path::PathBuf;
-use swing_tests::hand::{HandModel, gauss_legendre};
-
-/// Counts this thread's heap allocations, so a test can prove the hot path allocates nothing
-/// (tests run on parallel threads; a global count would see the others').
-struct CountingAllocator;
-
-thread_local! {
-    static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
-}
-
-// SAFETY: forwards to the system allocator unchanged; the thread-local counter is a
-// const-initialised `Cell` that never allocates.
-unsafe impl GlobalAlloc for CountingAllocator {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|a| a.set(a.get() + 1));
-        // SAFETY: same contract as the caller's.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: same contract as the caller's.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.with(|a| a.set(a.get() + 1));
-        // SAFETY: same contract as the caller's.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
+use swing_tests::alloc::{CountingAllocator, allocations};
+use swing_tests::hand::{
+    HandModel, accelerations, forces, free_rk4_step, gauss_legendre, mass_matrix,
+};
+use swing_tests::random::Lcg;
+use swing_tests::{along, load_model, max_abs, model_path, rel_err};
 
 #[global_allocator]
 static GLOBAL: CountingAllocator = CountingAllocator;
 
-fn allocations() -> u64 {
-    ALLOCATIONS.with(Cell::get)
-}
-
-fn model_path(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models").join(name)
-}
-
-fn load(name: &str) -> Model {
-    load_model(&model_path(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
-}
-
 /// The golfer with a rigid club (every exponent list empty): 4 DOF. These tests check the
 /// rigid-body algorithms; the flexible shaft is checked in `hand_flexible.rs`.
 fn rigid_golfer() -> Model {
-    let mut model = load("golfer.json");
+    let mut model = load_model("golfer.json");
     model.club.as_mut().expect("the golfer holds a club").basis = BasisSpec::rigid();
     model
-}
-
-/// Knuth's MMIX linear congruential generator: deterministic states without a dependency.
-struct Lcg(u64);
-
-impl Lcg {
-    /// Uniform in [−1, 1).
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    }
-
-    fn vec(&mut self, n: usize, scale: f64) -> Vec<f64> {
-        (0..n).map(|_| scale * self.next()).collect()
-    }
-}
-
-fn max_abs(v: impl IntoIterator<Item = f64>) -> f64 {
-    v.into_iter().fold(0.0, |m, x| m.max(x.abs()))
-}
-
-/// Largest entry difference relative to the largest entry of the reference: entries that are
-/// zero in the reference (M₁₂ at θ₁ − θ₂ = ±90°) would make an entrywise ratio meaningless.
-fn rel_err(a: &[f64], reference: &[f64]) -> f64 {
-    assert_eq!(a.len(), reference.len());
-    max_abs(a.iter().zip(reference).map(|(x, y)| x - y)) / max_abs(reference.iter().copied())
-}
-
-fn mass_matrix(hand: &mut HandModel, q: &[f64]) -> DMatrix<f64> {
-    let n = hand.dof();
-    let mut m = DMatrix::zeros(n, n);
-    hand.mass_matrix(q, &mut m);
-    m
-}
-
-fn forces(hand: &mut HandModel, q: &[f64], qd: &[f64], tau: &[f64]) -> DVector<f64> {
-    let mut f = DVector::zeros(hand.dof());
-    hand.forces(q, qd, tau, &mut f);
-    f
-}
-
-fn accelerations(hand: &mut HandModel, q: &[f64], qd: &[f64], tau: &[f64]) -> DVector<f64> {
-    let m = mass_matrix(hand, q);
-    let f = forces(hand, q, qd, tau);
-    m.cholesky().expect("M must be positive definite").solve(&f)
-}
-
-/// `x + s·d`.
-fn along(x: &[f64], s: f64, d: &[f64]) -> Vec<f64> {
-    x.iter().zip(d).map(|(a, b)| a + s * b).collect()
 }
 
 /// A random golfer state around the top of the backswing, where the swings start, and
@@ -169,7 +82,7 @@ fn pendulum_closed_form(model: &Model, th: [f64; 2], thd: [f64; 2]) -> ([[f64; 2
 
 #[test]
 fn double_pendulum_matches_closed_form() {
-    let model = load("double_pendulum.json");
+    let model = load_model("double_pendulum.json");
     let mut hand = HandModel::new(&model);
     assert_eq!(hand.dof(), 2);
     assert!(hand.clubhead(&[0.0, 0.0], &[0.0, 0.0]).is_none());
@@ -407,27 +320,6 @@ fn golfer_energy_rate_equals_torque_power() {
     assert!(worst < 1e-6, "{worst:e}");
 }
 
-/// Classical RK4 on (q, q̇) with M q̈ = f and zero torques.
-fn rk4_step(hand: &mut HandModel, q: &mut [f64], qd: &mut [f64], dt: f64) {
-    let n = q.len();
-    let tau = vec![0.0; n];
-    let k1v = accelerations(hand, q, qd, &tau);
-    let k1q = qd.to_vec();
-    let q2 = along(q, 0.5 * dt, &k1q);
-    let v2 = along(qd, 0.5 * dt, k1v.as_slice());
-    let k2v = accelerations(hand, &q2, &v2, &tau);
-    let q3 = along(q, 0.5 * dt, &v2);
-    let v3 = along(qd, 0.5 * dt, k2v.as_slice());
-    let k3v = accelerations(hand, &q3, &v3, &tau);
-    let q4 = along(q, dt, &v3);
-    let v4 = along(qd, dt, k3v.as_slice());
-    let k4v = accelerations(hand, &q4, &v4, &tau);
-    for i in 0..n {
-        q[i] += dt / 6.0 * (k1q[i] + 2.0 * v2[i] + 2.0 * v3[i] + v4[i]);
-        qd[i] += dt / 6.0 * (k1v[i] + 2.0 * k2v[i] + 2.0 * k3v[i] + k4v[i]);
-    }
-}
-
 /// Largest |E(t) − E(0)| over 0.5 s of free motion, relative to max(|E(0)|, max T): E(0)
 /// alone can be near zero (the potential's zero is arbitrary), the kinetic energy reached is
 /// the energy actually exchanged.
@@ -439,7 +331,7 @@ fn free_motion_drift(model: &Model, q0: Vec<f64>, qd0: Vec<f64>) -> f64 {
     let dt = 1e-4;
     let (mut drift, mut kinetic_max) = (0.0f64, 0.0f64);
     for _ in 0..5000 {
-        rk4_step(&mut hand, &mut q, &mut qd, dt);
+        free_rk4_step(&mut hand, &mut q, &mut qd, dt);
         let e = hand.energy(&q, &qd);
         drift = drift.max((e - e0).abs());
         kinetic_max = kinetic_max.max(e - hand.energy(&q, &vec![0.0; n]));
@@ -456,7 +348,7 @@ fn golfer_free_motion_conserves_energy() {
         let (q, qd) = golfer_state(&model, &mut rng);
         worst = worst.max(free_motion_drift(&model, q, qd));
     }
-    let pendulum = load("double_pendulum.json");
+    let pendulum = load_model("double_pendulum.json");
     let pendulum_drift = free_motion_drift(&pendulum, vec![2.0, -1.0], vec![3.0, -4.0]);
     eprintln!(
         "RK4 dt = 1e-4 s over 0.5 s: golfer drift {worst:.2e}, pendulum {pendulum_drift:.2e}"

@@ -9,107 +9,21 @@
 //! at each check.
 
 use model_spec::{
-    BasisSpec, Body, Club, Clubhead, InitialState, Joint, Model, Polynomial, Shaft, load_model,
-    load_shaft,
+    BasisSpec, Body, Club, Clubhead, InitialState, Joint, Model, Polynomial, Shaft, load_shaft,
 };
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::path::PathBuf;
-use swing_tests::hand::{HandModel, HandOptions};
-
-/// Counts this thread's heap allocations (tests run on parallel threads).
-struct CountingAllocator;
-
-thread_local! {
-    static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
-}
-
-// SAFETY: forwards to the system allocator unchanged; the thread-local counter is a
-// const-initialised `Cell` that never allocates.
-unsafe impl GlobalAlloc for CountingAllocator {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|a| a.set(a.get() + 1));
-        // SAFETY: same contract as the caller's.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: same contract as the caller's.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.with(|a| a.set(a.get() + 1));
-        // SAFETY: same contract as the caller's.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
+use swing_tests::alloc::{CountingAllocator, allocations};
+use swing_tests::hand::{
+    HandModel, HandOptions, accelerations, forces, free_rk4_step, mass_matrix,
+};
+use swing_tests::random::Lcg;
+use swing_tests::{along, load_model, max_abs, model_path, rel_err};
 
 #[global_allocator]
 static GLOBAL: CountingAllocator = CountingAllocator;
 
-fn allocations() -> u64 {
-    ALLOCATIONS.with(Cell::get)
-}
-
-fn model_path(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models").join(name)
-}
-
-fn load(name: &str) -> Model {
-    load_model(&model_path(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
-}
-
 fn blue() -> Shaft {
     load_shaft(&model_path("shafts/blue.json")).expect("blue shaft")
-}
-
-/// Knuth's MMIX linear congruential generator: deterministic states without a dependency.
-struct Lcg(u64);
-
-impl Lcg {
-    /// Uniform in [−1, 1).
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    }
-
-    fn vec(&mut self, n: usize, scale: f64) -> Vec<f64> {
-        (0..n).map(|_| scale * self.next()).collect()
-    }
-}
-
-fn max_abs(v: impl IntoIterator<Item = f64>) -> f64 {
-    v.into_iter().fold(0.0, |m, x| m.max(x.abs()))
-}
-
-/// Largest entry difference relative to the largest entry of the reference.
-fn rel_err(a: &[f64], reference: &[f64]) -> f64 {
-    assert_eq!(a.len(), reference.len());
-    max_abs(a.iter().zip(reference).map(|(x, y)| x - y)) / max_abs(reference.iter().copied())
-}
-
-fn mass_matrix(hand: &mut HandModel, q: &[f64]) -> DMatrix<f64> {
-    let n = hand.dof();
-    let mut m = DMatrix::zeros(n, n);
-    hand.mass_matrix(q, &mut m);
-    m
-}
-
-fn forces(hand: &mut HandModel, q: &[f64], qd: &[f64], tau: &[f64]) -> DVector<f64> {
-    let mut f = DVector::zeros(hand.dof());
-    hand.forces(q, qd, tau, &mut f);
-    f
-}
-
-fn accelerations(hand: &mut HandModel, q: &[f64], qd: &[f64], tau: &[f64]) -> DVector<f64> {
-    let m = mass_matrix(hand, q);
-    let f = forces(hand, q, qd, tau);
-    m.cholesky().expect("M must be positive definite").solve(&f)
-}
-
-/// `x + s·d`.
-fn along(x: &[f64], s: f64, d: &[f64]) -> Vec<f64> {
-    x.iter().zip(d).map(|(a, b)| a + s * b).collect()
 }
 
 fn unit(n: usize, i: usize) -> Vec<f64> {
@@ -161,7 +75,7 @@ fn tip_body(mass: f64, axial: f64, transverse: f64) -> Clubhead {
 /// the tests, so the grip is clamped), the grip at the origin, e1 = X, e2 = Y, e3 = Z, no
 /// gravity. Built on the golfer model so that any field added to `Model` keeps a value.
 fn clamped_model(shaft: Shaft, basis: BasisSpec, head: Clubhead) -> Model {
-    let template = load("golfer.json");
+    let template = load_model("golfer.json");
     Model {
         name: "clamped".into(),
         gravity: [0.0; 3],
@@ -555,7 +469,7 @@ fn slopes(qf: &[f64], xi: f64, l: f64) -> (f64, f64) {
 
 #[test]
 fn section_rotation_is_second_order_consistent() {
-    let model = load("golfer.json");
+    let model = load_model("golfer.json");
     let l = model.club.as_ref().unwrap().shaft.length;
     let mut hand = HandModel::new(&model);
     assert_eq!(hand.dof(), 10);
@@ -648,7 +562,7 @@ fn flexible_state(model: &Model, hand: &HandModel, rng: &mut Lcg) -> (Vec<f64>, 
 
 #[test]
 fn flexible_golfer_mass_matrix_is_spd_and_matches_kinetic_energy() {
-    let model = load("golfer.json");
+    let model = load_model("golfer.json");
     let mut hand = HandModel::new(&model);
     let n = hand.dof();
     assert_eq!(n, 10);
@@ -684,7 +598,7 @@ fn flexible_golfer_forces_follow_lagrange_equations() {
     // differences; static terms: f(q, 0, 0) = −∂(V + U)/∂q by central differences of the
     // energy. Together with the mass-matrix check these pin f to Lagrange's equations of
     // exactly this T, V and U, including the power-free terms an energy balance cannot see.
-    let model = load("golfer.json");
+    let model = load_model("golfer.json");
     let mut hand = HandModel::new(&model);
     let n = hand.dof();
     let zero = vec![0.0; n];
@@ -739,7 +653,7 @@ fn flexible_velocities_match_finite_differences() {
     // Partial velocities (centroid Jacobian) and the clubhead's point velocities against
     // central differences of the positions along q + s q̇: the translational kinematics
     // that M and f are built from.
-    let model = load("golfer.json");
+    let model = load_model("golfer.json");
     let mut hand = HandModel::new(&model);
     let n = hand.dof();
     let mut rng = Lcg(27);
@@ -772,7 +686,7 @@ fn flexible_velocities_match_finite_differences() {
 
 #[test]
 fn damping_dissipates_beta_qd_k_qd() {
-    let mut model = load("golfer.json");
+    let mut model = load_model("golfer.json");
     // Large for a shaft (real ones: ~1e-4 s) so that the dissipation is a sizeable part
     // of the power balance.
     let beta = 0.02;
@@ -817,30 +731,9 @@ fn damping_dissipates_beta_qd_k_qd() {
     assert!(worst < 1e-5, "{worst:e}");
 }
 
-/// Classical RK4 on (q, q̇) with M q̈ = f and zero torques.
-fn rk4_step(hand: &mut HandModel, q: &mut [f64], qd: &mut [f64], dt: f64) {
-    let n = q.len();
-    let tau = vec![0.0; n];
-    let k1v = accelerations(hand, q, qd, &tau);
-    let k1q = qd.to_vec();
-    let q2 = along(q, 0.5 * dt, &k1q);
-    let v2 = along(qd, 0.5 * dt, k1v.as_slice());
-    let k2v = accelerations(hand, &q2, &v2, &tau);
-    let q3 = along(q, 0.5 * dt, &v2);
-    let v3 = along(qd, 0.5 * dt, k2v.as_slice());
-    let k3v = accelerations(hand, &q3, &v3, &tau);
-    let q4 = along(q, dt, &v3);
-    let v4 = along(qd, dt, k3v.as_slice());
-    let k4v = accelerations(hand, &q4, &v4, &tau);
-    for i in 0..n {
-        q[i] += dt / 6.0 * (k1q[i] + 2.0 * v2[i] + 2.0 * v3[i] + v4[i]);
-        qd[i] += dt / 6.0 * (k1v[i] + 2.0 * k2v[i] + 2.0 * k3v[i] + k4v[i]);
-    }
-}
-
 #[test]
 fn flexible_golfer_free_motion_conserves_energy() {
-    let model = load("golfer.json");
+    let model = load_model("golfer.json");
     assert_eq!(model.club.as_ref().unwrap().shaft.damping, 0.0);
     let mut hand = HandModel::new(&model);
     let (n, nj) = (hand.dof(), hand.joint_dof());
@@ -864,7 +757,7 @@ fn flexible_golfer_free_motion_conserves_energy() {
     let steps = (duration / dt).round() as usize;
     let (mut drift, mut kinetic_max, mut tip_max) = (0.0f64, 0.0f64, 0.0f64);
     for _ in 0..steps {
-        rk4_step(&mut hand, &mut q, &mut qd, dt);
+        free_rk4_step(&mut hand, &mut q, &mut qd, dt);
         let e = hand.energy(&q, &qd);
         drift = drift.max((e - e0).abs());
         kinetic_max = kinetic_max.max(e - hand.energy(&q, &vec![0.0; n]));
@@ -890,7 +783,7 @@ fn flexible_golfer_free_motion_conserves_energy() {
 
 #[test]
 fn empty_basis_reproduces_lumped_rigid_club() {
-    let mut model = load("golfer.json");
+    let mut model = load_model("golfer.json");
     model.club.as_mut().unwrap().basis = BasisSpec::rigid();
     let mut beam = HandModel::new(&model);
     let mut lumped =
@@ -953,7 +846,7 @@ fn quadrature_order_is_exact() {
     for (stretch, twist, bend) in
         [(&[1][..], &[1][..], &[2, 3][..]), (&[1, 2], &[1, 2, 3], &[2, 3, 4, 5, 6])]
     {
-        let mut model = load("golfer.json");
+        let mut model = load_model("golfer.json");
         model.club.as_mut().unwrap().basis = basis(stretch, twist, bend, bend);
         let mut exact = HandModel::new(&model);
         let nodes = exact.shaft_nodes().unwrap();
@@ -995,7 +888,7 @@ fn quadrature_order_is_exact() {
 
 #[test]
 fn flexible_hot_path_does_not_allocate() {
-    let model = load("golfer.json");
+    let model = load_model("golfer.json");
     let mut hand = HandModel::new(&model);
     let n = hand.dof();
     let mut rng = Lcg(26);

@@ -20,11 +20,13 @@
 mod beam;
 mod club;
 mod crba;
+mod evaluate;
 mod kinematics;
 mod rnea;
 mod spatial;
 
 pub use club::{RigidClub, SHAFT_NODES, gauss_legendre, gauss_legendre_rule};
+pub use evaluate::{accelerations, forces, free_rk4_step, mass_matrix};
 
 use beam::Beam;
 use kinematics::{Link, Workspace};
