@@ -9,29 +9,8 @@ use runtime::integrate::{
     Direction, IntegrateError, Options, Recorder, Solver, Stop, dopri5_step, find_root, rk4_step,
 };
 
-/// x'' = −x as a first-order system; x = cos t, v = −sin t from (1, 0).
-fn oscillator(_t: f64, y: &[f64; 2], dy: &mut [f64; 2]) -> Result<(), Infallible> {
-    *dy = [y[1], -y[0]];
-    Ok(())
-}
-
-fn oscillator_exact(t: f64) -> [f64; 2] {
-    [t.cos(), -t.sin()]
-}
-
-/// y' = −y; y = e^{−t} from 1.
-fn decay(_t: f64, y: &[f64; 1], dy: &mut [f64; 1]) -> Result<(), Infallible> {
-    dy[0] = -y[0];
-    Ok(())
-}
-
-const G: f64 = 9.81;
-
-/// Height and vertical speed of a projectile: y = v0 t − g t²/2.
-fn projectile(_t: f64, y: &[f64; 2], dy: &mut [f64; 2]) -> Result<(), Infallible> {
-    *dy = [y[1], -G];
-    Ok(())
-}
+mod common;
+use common::{G, decay, decay_exact, oscillator, oscillator_exact, projectile};
 
 fn tight() -> Options {
     Options { rtol: 1e-10, atol: 1e-12, ..Options::default() }
@@ -127,7 +106,7 @@ fn tight_tolerance_matches_the_exact_oscillator() {
 #[test]
 fn tight_tolerance_matches_exponential_decay() {
     let solution = Solver::new(tight()).solve(decay, 0.0, [1.0], 10.0).unwrap();
-    let relative = (solution.y[0] / (-10.0f64).exp() - 1.0).abs();
+    let relative = (solution.y[0] / decay_exact(10.0) - 1.0).abs();
     // At t = 10, y = 4.5e-5, so atol = 1e-12 is already 2e-8 of it and dominates the control;
     // earlier errors decay with the solution (measured 3e-9 relative).
     assert!(relative < 1e-8, "relative error {relative:e}");
@@ -367,7 +346,7 @@ fn nan_derivative_is_reported_with_its_time() {
             // The last trial stage before the step size underflowed: within rounding-level
             // steps of 1.
             assert!(t > 1.0 && t - 1.0 < 1e-12, "t = {t}");
-            assert!((y[0] - (-1.0f64).exp()).abs() < 1e-5);
+            assert!((y[0] - decay_exact(1.0)).abs() < 1e-5);
         }
         other => panic!("unexpected {other:?}"),
     }

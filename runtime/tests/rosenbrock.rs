@@ -3,27 +3,15 @@
 //! step-bound, exact event times on polynomial solutions, the LU solves, and the mechanical W
 //! (mass matrix and stiffness) against a closed-form beam stiffness.
 
-use std::convert::Infallible;
-
 use generated::Multibody;
 use runtime::dynamics::{MechanicalJacobian, Stiffness};
-use runtime::integrate::{
-    DenseJacobian, Direction, Linearization, Lu, Options, Solver, Stop, ros34pw2_step,
+use runtime::integrate::{Direction, Linearization, Lu, Options, Solver, Stop, ros34pw2_step};
+
+mod common;
+use common::{
+    G, oscillator, oscillator_exact, oscillator_w, projectile, projectile_w, prothero_robinson,
+    prothero_robinson_exact, prothero_robinson_w,
 };
-
-/// x'' = −x as a first-order system; x = cos t, v = −sin t from (1, 0).
-fn oscillator(_t: f64, y: &[f64; 2], dy: &mut [f64; 2]) -> Result<(), Infallible> {
-    *dy = [y[1], -y[0]];
-    Ok(())
-}
-
-/// The oscillator's Jacobian times `scale` (1 is exact; anything else is a wrong W).
-fn oscillator_w(scale: f64) -> impl Linearization<2, Error = Infallible> {
-    DenseJacobian::new(move |_t: f64, _y: &[f64; 2], w: &mut [[f64; 2]; 2]| {
-        *w = [[0.0, scale], [-scale, 0.0]];
-        Ok(())
-    })
-}
 
 /// Global error at t = 1 of `steps` fixed ROS34PW2 steps on the oscillator with W = scale·J.
 fn fixed_step_error(steps: usize, scale: f64) -> f64 {
@@ -33,7 +21,8 @@ fn fixed_step_error(steps: usize, scale: f64) -> f64 {
     for i in 0..steps {
         y = ros34pw2_step(&mut oscillator, &mut w, i as f64 * h, &y, h).unwrap().y;
     }
-    (y[0] - 1f64.cos()).abs().max((y[1] + 1f64.sin()).abs())
+    let exact = oscillator_exact(1.0);
+    (y[0] - exact[0]).abs().max((y[1] - exact[1]).abs())
 }
 
 #[test]
@@ -61,24 +50,6 @@ fn embedded_estimate_is_third_order_locally() {
     assert!((2.8..3.2).contains(&order), "order {order}");
 }
 
-/// Prothero–Robinson: y' = λ(y − sin t) + cos t, exact solution sin t from 0, with λ ≪ 0
-/// making every deviation from it decay at once: the classic stiff test.
-fn prothero_robinson(
-    lambda: f64,
-) -> impl FnMut(f64, &[f64; 1], &mut [f64; 1]) -> Result<(), Infallible> + Copy {
-    move |t, y, dy| {
-        dy[0] = lambda * (y[0] - t.sin()) + t.cos();
-        Ok(())
-    }
-}
-
-fn prothero_robinson_w(lambda: f64) -> impl Linearization<1, Error = Infallible> {
-    DenseJacobian::new(move |_t: f64, _y: &[f64; 1], w: &mut [[f64; 1]; 1]| {
-        w[0][0] = lambda;
-        Ok(())
-    })
-}
-
 #[test]
 fn very_stiff_problem_takes_accuracy_bound_steps() {
     let options = Options { rtol: 1e-6, atol: 1e-9, ..Options::default() };
@@ -86,7 +57,7 @@ fn very_stiff_problem_takes_accuracy_bound_steps() {
     let stiff = Solver::new(options)
         .solve_stiff(prothero_robinson(lambda), prothero_robinson_w(lambda), 0.0, [0.0], 2.0)
         .unwrap();
-    assert!((stiff.y[0] - 2f64.sin()).abs() < 1e-6, "{}", stiff.y[0]);
+    assert!((stiff.y[0] - prothero_robinson_exact(2.0)).abs() < 1e-6, "{}", stiff.y[0]);
     // Measured 30 steps: the smooth solution alone sets them.
     assert!(stiff.stats.accepted_steps < 100, "{:?}", stiff.stats);
 
@@ -101,21 +72,12 @@ fn very_stiff_problem_takes_accuracy_bound_steps() {
 fn events_on_a_quadratic_solution_are_exact() {
     // A projectile's height is quadratic in t: the third-order steps and the cubic Hermite
     // dense output are exact, so the landing time is located to the event tolerance (1e-12 s).
-    let g = 9.81;
-    let rhs = move |_t: f64, y: &[f64; 2], dy: &mut [f64; 2]| -> Result<(), Infallible> {
-        *dy = [y[1], -g];
-        Ok(())
-    };
-    let w = DenseJacobian::new(|_t: f64, _y: &[f64; 2], w: &mut [[f64; 2]; 2]| {
-        *w = [[0.0, 1.0], [0.0, 0.0]];
-        Ok::<(), Infallible>(())
-    });
     let solution = Solver::new(Options::default())
         .event(Direction::Falling, |_t, y: &[f64; 2]| y[0])
-        .solve_stiff(rhs, w, 0.0, [0.0, 10.0], 10.0)
+        .solve_stiff(projectile, projectile_w(), 0.0, [0.0, 10.0], 10.0)
         .unwrap();
     assert_eq!(solution.stop, Stop::Event { index: 0 });
-    assert!((solution.t - 20.0 / g).abs() < 1e-11, "{}", solution.t - 20.0 / g);
+    assert!((solution.t - 20.0 / G).abs() < 1e-11, "{}", solution.t - 20.0 / G);
 }
 
 #[test]
