@@ -21,7 +21,18 @@ pub fn rk4_step<S: Multibody<N>, const N: usize>(
     tau: &[f64; N],
     h: f64,
 ) -> Result<(), DynamicsError> {
-    let eval = |q: &[f64; N], u: &[f64; N]| sys.accelerations(q, u, tau).map(|a| (*u, a));
+    rk4_step_with(|q, u| sys.accelerations(q, u, tau), q, u, h)
+}
+
+/// One classical fixed-step RK4 step of (q, q̇) with q̈ = `accelerations(q, q̇)`, e.g. with a
+/// constraint held by the accelerations.
+pub fn rk4_step_with<E, const N: usize>(
+    mut accelerations: impl FnMut(&[f64; N], &[f64; N]) -> Result<[f64; N], E>,
+    q: &mut [f64; N],
+    u: &mut [f64; N],
+    h: f64,
+) -> Result<(), E> {
+    let mut eval = |q: &[f64; N], u: &[f64; N]| accelerations(q, u).map(|a| (*u, a));
     let shift = |x: &[f64; N], d: &[f64; N], s: f64| std::array::from_fn(|i| x[i] + s * d[i]);
     let (k1q, k1u) = eval(q, u)?;
     let (k2q, k2u) = eval(&shift(q, &k1q, h / 2.0), &shift(u, &k1u, h / 2.0))?;

@@ -300,20 +300,12 @@ fn rk4_clamped<const N: usize, S: Multibody<N>>(
     h: f64,
 ) -> f64 {
     let mut torque = 0.0f64;
-    let mut eval = |q: &[f64; N], u: &[f64; N]| {
+    let clamped = |q: &[f64; N], u: &[f64; N]| {
         let (a, t) = clamped_accelerations(sys, q, u);
         torque = torque.max(t.abs());
-        (*u, a)
+        Ok::<_, std::convert::Infallible>(a)
     };
-    let shift = |x: &[f64; N], d: &[f64; N], s: f64| std::array::from_fn(|i| x[i] + s * d[i]);
-    let (k1q, k1u) = eval(q, u);
-    let (k2q, k2u) = eval(&shift(q, &k1q, h / 2.0), &shift(u, &k1u, h / 2.0));
-    let (k3q, k3u) = eval(&shift(q, &k2q, h / 2.0), &shift(u, &k2u, h / 2.0));
-    let (k4q, k4u) = eval(&shift(q, &k3q, h), &shift(u, &k3u, h));
-    for i in 0..N {
-        q[i] += h / 6.0 * (k1q[i] + 2.0 * k2q[i] + 2.0 * k3q[i] + k4q[i]);
-        u[i] += h / 6.0 * (k1u[i] + 2.0 * k2u[i] + 2.0 * k3u[i] + k4u[i]);
-    }
+    swing_tests::rk4_step_with(clamped, q, u, h).unwrap_or_else(|never| match never {});
     torque
 }
 
