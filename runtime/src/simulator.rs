@@ -90,7 +90,7 @@ pub enum Job {
 
 /// Optimisation work behind an [`Outcome`].
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct OptimisationSummary {
+pub struct OptimizationSummary {
     /// The optimiser: `cobyla` or `nelder-mead` ([`Optimizer::name`]).
     pub optimizer: &'static str,
     /// Objective evaluations (swings flown) over all runs, the feasibility phase's included.
@@ -147,7 +147,7 @@ pub struct Outcome {
     /// The shaft tip's static sag at the top of the backswing (m; 0 for the rigid club).
     pub initial_tip_deflection_m: f64,
     /// Optimisation work, for an optimised swing.
-    pub optimisation: Option<OptimisationSummary>,
+    pub optimisation: Option<OptimizationSummary>,
     /// The recorded trajectory, if a sample interval was given.
     pub series: Option<Series>,
     /// Ball launch and flight from the impact.
@@ -250,7 +250,7 @@ impl Run<'_> {
                     self.sample_interval,
                     self.progress,
                 )?;
-                let summary = OptimisationSummary {
+                let summary = OptimizationSummary {
                     optimizer: o.optimizer.name(),
                     evaluations: o.evaluations,
                     feasibility_evaluations: o.evaluations - o.search_evaluations,

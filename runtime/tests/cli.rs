@@ -402,7 +402,7 @@ fn a_full_stdout_is_one_line_and_exit_1() {
 #[test]
 fn save_refuses_what_is_not_a_file_and_follows_links() {
     let dir = Scratch::new("save_refuses_what_is_not_a_file_and_follows_links");
-    let optimise = |save: &Path| {
+    let optimize = |save: &Path| {
         [
             "optimize",
             "--shaft",
@@ -418,7 +418,7 @@ fn save_refuses_what_is_not_a_file_and_follows_links() {
     };
     // A device was replaced by a regular file holding the timings.
     if Path::new("/dev/null").exists() {
-        let args = optimise(Path::new("/dev/null"));
+        let args = optimize(Path::new("/dev/null"));
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
         fails(&dir, &args, 2, &["/dev/null", "not a regular file"]);
     }
@@ -427,7 +427,7 @@ fn save_refuses_what_is_not_a_file_and_follows_links() {
         let target = dir.file("target.json", "");
         let link = dir.0.join("link.json");
         std::os::unix::fs::symlink(&target, &link).expect("make a link");
-        let args = optimise(&link);
+        let args = optimize(&link);
         let status = Command::new(env!("CARGO_BIN_EXE_swingsim"))
             .args(&args)
             .output()
@@ -442,7 +442,7 @@ fn save_refuses_what_is_not_a_file_and_follows_links() {
     let blocked = dir.0.join("blocked");
     std::fs::create_dir_all(blocked.join("results.json")).expect("block results.json");
     let saved = dir.0.join("saved.json");
-    let mut args = optimise(&saved).to_vec();
+    let mut args = optimize(&saved).to_vec();
     args.extend(["--out".into(), arg(&blocked).into()]);
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     fails(&dir, &args, 1, &["a directory is in the way"]);
@@ -452,12 +452,12 @@ fn save_refuses_what_is_not_a_file_and_follows_links() {
     // timings); a name over 255 bytes failed only after the run.
     let out = dir.0.join("runs");
     std::fs::create_dir(&out).expect("make the output directory");
-    let mut args = optimise(&out.join("results.json")).to_vec();
+    let mut args = optimize(&out.join("results.json")).to_vec();
     args.extend(["--out".into(), arg(&out).into()]);
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     fails(&dir, &args, 2, &["--save", "must not be inside --out"]);
     let long = dir.0.join("x".repeat(256));
-    let args = optimise(&long);
+    let args = optimize(&long);
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     fails(&dir, &args, 2, &["longer than 255 bytes"]);
 }
@@ -847,13 +847,13 @@ fn search_settings_out_of_range() {
 }
 
 #[test]
-fn search_settings_reach_the_optimiser() {
+fn search_settings_reach_the_optimizer() {
     // The rigid club's optimisation from the default start, as the library runs it with the
     // same settings: the command reports the library's best timings, value and counts.
     use runtime::optimize::NelderMeadOptions;
     use runtime::simulator::{Job, Simulator, run_simulator};
     use runtime::study::DEFAULT_START;
-    let dir = Scratch::new("search_settings_reach_the_optimiser");
+    let dir = Scratch::new("search_settings_reach_the_optimizer");
     let options =
         NelderMeadOptions { tol_x: 1e-3, tol_fun: 1e-3, max_restarts: 1, ..Default::default() };
     let model = {
@@ -916,14 +916,14 @@ fn saved_timings_fly_the_same_swing_to_the_bit() {
     };
     let search =
         ["--optimizer", "nelder-mead", "--restarts", "1", "--tol-x-s", "1e-3", "--tol-fun", "1e-3"];
-    let (optimised_text, optimised) = swingsim(
+    let (optimized_text, optimized) = swingsim(
         &[&["optimize", "--shaft", "rigid", "--json", "--save", arg(&saved)][..], &search].concat(),
     );
     let (flown_text, flown) =
         swingsim(&["simulate", "--shaft", "rigid", "--json", "--timings", arg(&saved)]);
-    assert_eq!(printed_timings(&flown_text), printed_timings(&optimised_text));
+    assert_eq!(printed_timings(&flown_text), printed_timings(&optimized_text));
     for field in ["objective", "clubhead_speed_mps", "impact_time_s", "carry_m"] {
-        let (a, b) = (flown[field].as_f64(), optimised[field].as_f64());
+        let (a, b) = (flown[field].as_f64(), optimized[field].as_f64());
         assert!(a.is_some() && a.map(f64::to_bits) == b.map(f64::to_bits), "{field}: {a:?} {b:?}");
     }
 }

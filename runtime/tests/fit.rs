@@ -40,11 +40,11 @@ fn a_stronger_golfer_swings_faster_and_the_best_shaft_is_the_best_feasible_one()
         optimizer: Default::default(),
         goal: Default::default(),
     };
-    let optimised = |strength: f64| {
+    let optimized = |strength: f64| {
         let golfer = with_strength(&model, strength).unwrap();
         run_simulator(Simulator::Rigid, &golfer, &job, None, &mut |_| {}).unwrap()
     };
-    let (weak, strong) = (optimised(0.8), optimised(1.2));
+    let (weak, strong) = (optimized(0.8), optimized(1.2));
     // Measured 41.9 and 49.3 m/s: more torque, more speed.
     assert!(
         strong.metrics.speed > weak.metrics.speed + 3.0,

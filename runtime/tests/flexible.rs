@@ -139,7 +139,7 @@ fn plots_are_written_as_png_and_svg() {
 }
 
 #[test]
-fn optimised_blue_swing_is_square_in_time_and_proximal_to_distal() {
+fn optimized_blue_swing_is_square_in_time_and_proximal_to_distal() {
     // The paper's method, whose optimum this checks against the paper's swing.
     let model = model();
     let job = Job::Optimise {

@@ -274,10 +274,10 @@ fn infeasible_timings_are_typed_errors_and_cost_infinity() {
 }
 
 #[test]
-fn optimised_swing_hits_square_in_the_papers_time_window() {
+fn optimized_swing_hits_square_in_the_papers_time_window() {
     let study = study();
-    let optimised = study.optimise(&DEFAULT_START, NelderMeadOptions::default(), None).unwrap();
-    let best = &optimised.best;
+    let optimized = study.optimise(&DEFAULT_START, NelderMeadOptions::default(), None).unwrap();
+    let best = &optimized.best;
     let m = &best.metrics;
     let t = best.swing.impact_time;
     assert!((0.20..=0.30).contains(&t), "impact at {t} s");
@@ -294,7 +294,7 @@ fn optimised_swing_hits_square_in_the_papers_time_window() {
     // The reported swing is the search's best flown again to the accuracy a user reads
     // (rtol 1e-7 against the candidates' 1e-6): its M moves by the candidates' integration
     // error (measured 2.1e-3 m/s).
-    assert!((-optimised.search_cost - best.objective.value).abs() < 5e-3, "{best:?}");
+    assert!((-optimized.search_cost - best.objective.value).abs() < 5e-3, "{best:?}");
 
     // The ball from the real clubhead state: a drive, not a top.
     let ball = study.ball(&best.swing.clubhead).unwrap();

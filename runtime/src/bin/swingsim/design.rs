@@ -135,13 +135,13 @@ fn base_timings(
         ProgressBar::new_spinner()
     };
     bar.set_message("optimising the timings on the base shaft");
-    let optimised = study
+    let optimized = study
         .optimise_with_progress(&DEFAULT_START, optimizer, None, &mut |p| {
             bar.set_position(p.evaluations as u64)
         })
         .map_err(study_failure)?;
     bar.finish_and_clear();
-    Ok(optimised.timings)
+    Ok(optimized.timings)
 }
 
 /// `design.json`: the timings and both swings, the base shaft's and the design's.

@@ -51,7 +51,7 @@ pub fn execute_all(
     let style =
         ProgressStyle::with_template("{spinner} {prefix:>7} {pos:>5} swings  {elapsed:>4}  {msg}")
             .expect("a valid progress template");
-    let optimising = matches!(job, Job::Optimise { .. });
+    let optimizing = matches!(job, Job::Optimise { .. });
     let unit = match job {
         Job::Optimise { goal: Goal::Carry { .. }, .. } => "m (carry score)",
         _ => "m/s (M)",
@@ -71,7 +71,7 @@ pub fn execute_all(
             bar.set_position(p.evaluations as u64);
             if p.best_value.is_finite() {
                 bar.set_message(format!("best {:.3} {unit}", p.best_value));
-            } else if optimising {
+            } else if optimizing {
                 bar.set_message("no feasible swing yet");
             }
         }
