@@ -27,7 +27,7 @@ pub fn striking_head(model: &Model) -> Result<ClubheadGeometry, SpecError> {
     }
     Ok(ClubheadGeometry {
         mass_kg: head.mass,
-        principal_inertia_kg_m2: Vector3::from(head.principal_inertia),
+        principal_inertia_kgm2: Vector3::from(head.principal_inertia),
         cg_depth_m: head.face_centre_depth,
         ..ClubheadGeometry::default()
     })
@@ -50,11 +50,11 @@ pub fn clubhead_at_impact(state: &ClubheadState, head: &Clubhead) -> ClubheadAtI
     let o = &state.orientation;
     ClubheadAtImpact {
         cm_position_m: Vector3::from(state.com),
-        cm_velocity_m_s: Vector3::from(state.com_velocity),
-        angular_velocity_rad_s: Vector3::from(state.angular_velocity),
+        cm_velocity_mps: Vector3::from(state.com_velocity),
+        angular_velocity_radps: Vector3::from(state.angular_velocity),
         orientation: nearest_rotation(&Matrix3::from_fn(|r, c| o[r][c])),
         mass_kg: head.mass,
-        principal_inertia_kg_m2: Vector3::from(head.principal_inertia),
+        principal_inertia_kgm2: Vector3::from(head.principal_inertia),
         contact_point_m: Vector3::from(state.face_centre),
         face_normal: Vector3::from(state.face_normal).normalize(),
     }

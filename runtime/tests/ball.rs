@@ -51,11 +51,11 @@ fn general_club() -> ClubheadAtImpact {
     let axis = Unit::new_normalize(Vector3::new(0.3, -1.0, 0.7));
     ClubheadAtImpact {
         cm_position_m: cm,
-        cm_velocity_m_s: Vector3::new(41.0, 1.5, -2.0),
-        angular_velocity_rad_s: Vector3::new(5.0, -10.0, 20.0),
+        cm_velocity_mps: Vector3::new(41.0, 1.5, -2.0),
+        angular_velocity_radps: Vector3::new(5.0, -10.0, 20.0),
         orientation: Rotation3::from_axis_angle(&axis, 0.9).into_inner(),
         mass_kg: 0.2,
-        principal_inertia_kg_m2: Vector3::new(5.7e-4, 2.1e-4, 4.2e-4),
+        principal_inertia_kgm2: Vector3::new(5.7e-4, 2.1e-4, 4.2e-4),
         contact_point_m: contact,
         face_normal,
     }
@@ -63,7 +63,7 @@ fn general_club() -> ClubheadAtImpact {
 
 fn club_inertia_in_ground(club: &ClubheadAtImpact) -> Matrix3<f64> {
     club.orientation
-        * Matrix3::from_diagonal(&club.principal_inertia_kg_m2)
+        * Matrix3::from_diagonal(&club.principal_inertia_kgm2)
         * club.orientation.transpose()
 }
 
@@ -77,7 +77,7 @@ fn contact_relative_velocity(
     let r_club = club.contact_point_m - club.cm_position_m;
     let u_ball = launch.ball_velocity_m_s + launch.ball_spin_rad_s.cross(&r_ball);
     let u_club =
-        launch.clubhead_velocity_m_s + launch.clubhead_angular_velocity_rad_s.cross(&r_club);
+        launch.clubhead_velocity_mps + launch.clubhead_angular_velocity_radps.cross(&r_club);
     u_ball - u_club
 }
 
@@ -97,7 +97,7 @@ fn centred_square_impact_matches_penner_closed_form() {
     let mut point_mass = default_club(&conditions);
     point_mass.cm_position_m = point_mass.contact_point_m;
     let mut rotation_free = default_club(&conditions);
-    rotation_free.principal_inertia_kg_m2 = Vector3::repeat(1e30);
+    rotation_free.principal_inertia_kgm2 = Vector3::repeat(1e30);
 
     let theta = (loft - attack).to_radians();
     let mass_ratio = ball.mass_kg / 0.2;
@@ -114,8 +114,8 @@ fn centred_square_impact_matches_penner_closed_form() {
         assert!(rel(v.dot(&n), normal_expected) < 1e-12, "normal {}", v.dot(&n));
         // The ball is carried down the face with the head's tangential motion.
         assert!(rel(v.dot(&down_face), tangential_expected) < 1e-12);
-        assert!(rel(launch.backspin_rad_s, backspin_expected) < 1e-12);
-        assert!(v.y.abs() < 1e-12 * speed && launch.sidespin_rad_s.abs() < 1e-9);
+        assert!(rel(launch.backspin_radps, backspin_expected) < 1e-12);
+        assert!(v.y.abs() < 1e-12 * speed && launch.sidespin_radps.abs() < 1e-9);
     }
 }
 
@@ -136,23 +136,23 @@ fn impact_conserves_momentum_and_obeys_restitution() {
         let launch = solve_impact(&club, &ball, &params).unwrap();
         regimes.push(launch.regime);
 
-        let p_before = club.mass_kg * club.cm_velocity_m_s;
+        let p_before = club.mass_kg * club.cm_velocity_mps;
         let p_after =
-            club.mass_kg * launch.clubhead_velocity_m_s + ball.mass_kg * launch.ball_velocity_m_s;
+            club.mass_kg * launch.clubhead_velocity_mps + ball.mass_kg * launch.ball_velocity_m_s;
         assert!((p_after - p_before).norm() < 1e-12 * p_before.norm());
 
         let ball_centre = club.contact_point_m + ball.radius_m * club.face_normal;
         let inertia = club_inertia_in_ground(&club);
         for origin in [club.contact_point_m, Vector3::new(-3.0, 2.0, 1.5)] {
             let h_before = (club.cm_position_m - origin).cross(&p_before)
-                + inertia * club.angular_velocity_rad_s;
+                + inertia * club.angular_velocity_radps;
             let h_after = (club.cm_position_m - origin)
-                .cross(&(club.mass_kg * launch.clubhead_velocity_m_s))
-                + inertia * launch.clubhead_angular_velocity_rad_s
+                .cross(&(club.mass_kg * launch.clubhead_velocity_mps))
+                + inertia * launch.clubhead_angular_velocity_radps
                 + (ball_centre - origin).cross(&(ball.mass_kg * launch.ball_velocity_m_s))
-                + ball.inertia_kg_m2 * launch.ball_spin_rad_s;
+                + ball.inertia_kgm2 * launch.ball_spin_rad_s;
             let scale = p_before.norm() * (club.cm_position_m - origin).norm().max(0.05)
-                + (inertia * club.angular_velocity_rad_s).norm();
+                + (inertia * club.angular_velocity_radps).norm();
             assert!(
                 (h_after - h_before).norm() < 1e-12 * scale,
                 "angular momentum about {origin:?}: {:e}",
@@ -162,7 +162,7 @@ fn impact_conserves_momentum_and_obeys_restitution() {
 
         let n = club.face_normal;
         let r_club = club.contact_point_m - club.cm_position_m;
-        let u_before = -(club.cm_velocity_m_s + club.angular_velocity_rad_s.cross(&r_club));
+        let u_before = -(club.cm_velocity_mps + club.angular_velocity_radps.cross(&r_club));
         let u_after = contact_relative_velocity(&club, &ball, &launch);
         let normal_before = u_before.dot(&n);
         assert!((u_after.dot(&n) + e * normal_before).abs() < 1e-12 * u_before.norm());
@@ -186,13 +186,13 @@ fn sliding_saturates_friction_against_initial_slip() {
     let launch = solve_impact(&club, &ball, &params).unwrap();
     assert_eq!(launch.regime, ContactRegime::Sliding);
     let n = club.face_normal;
-    let p = launch.impulse_n_s;
+    let p = launch.impulse_ns;
     let p_n = p.dot(&n);
     let p_t = p - p_n * n;
     assert!(rel(p_t.norm(), friction * p_n) < 1e-12);
 
     let r_club = club.contact_point_m - club.cm_position_m;
-    let u_before = -(club.cm_velocity_m_s + club.angular_velocity_rad_s.cross(&r_club));
+    let u_before = -(club.cm_velocity_mps + club.angular_velocity_radps.cross(&r_club));
     let slip_before = u_before - u_before.dot(&n) * n;
     assert!((p_t.normalize() + slip_before.normalize()).norm() < 1e-12);
     // The ball is still slipping the same way at separation (friction was too weak).
@@ -203,7 +203,7 @@ fn sliding_saturates_friction_against_initial_slip() {
     // The same shot with the default μ = 0.4 rolls, inside the friction cone.
     let rolling = solve_impact(&club, &ball, &ImpactParameters::default()).unwrap();
     assert_eq!(rolling.regime, ContactRegime::Rolling);
-    let q = rolling.impulse_n_s;
+    let q = rolling.impulse_ns;
     assert!((q - q.dot(&n) * n).norm() < 0.4 * q.dot(&n));
 }
 
@@ -217,12 +217,12 @@ fn sliding_and_rolling_agree_at_the_friction_threshold() {
     let club = default_club(&conditions_deg(40.0, 15.0, 1.0, 0.0, 0.0));
     let n = club.face_normal;
     let rolling = solve_impact(&club, &ball, &ImpactParameters::default()).unwrap();
-    let p_n = rolling.impulse_n_s.dot(&n);
-    let threshold = (rolling.impulse_n_s - p_n * n).norm() / p_n;
+    let p_n = rolling.impulse_ns.dot(&n);
+    let threshold = (rolling.impulse_ns - p_n * n).norm() / p_n;
     let params = ImpactParameters { restitution: 0.83, friction: threshold * (1.0 - 1e-9) };
     let sliding = solve_impact(&club, &ball, &params).unwrap();
     assert_eq!(sliding.regime, ContactRegime::Sliding);
-    assert!((sliding.impulse_n_s - rolling.impulse_n_s).norm() < 1e-8 * rolling.impulse_n_s.norm());
+    assert!((sliding.impulse_ns - rolling.impulse_ns).norm() < 1e-8 * rolling.impulse_ns.norm());
 }
 
 #[test]
@@ -238,10 +238,10 @@ fn open_face_starts_right_and_curves_right_and_mirrors_closed_face() {
         solve_impact(&default_club(&conditions_deg(40.0, 12.0, 2.0, -4.0, 0.0)), &ball, &params)
             .unwrap();
     assert!(open.launch_direction_rad > 0.0);
-    assert!(open.sidespin_rad_s > 0.0 && open.spin_axis_tilt_rad > 0.0);
+    assert!(open.sidespin_radps > 0.0 && open.spin_axis_tilt_rad > 0.0);
     assert!(rel(-closed.launch_direction_rad, open.launch_direction_rad) < 1e-12);
-    assert!(rel(-closed.sidespin_rad_s, open.sidespin_rad_s) < 1e-12);
-    assert!(rel(closed.backspin_rad_s, open.backspin_rad_s) < 1e-12);
+    assert!(rel(-closed.sidespin_radps, open.sidespin_radps) < 1e-12);
+    assert!(rel(closed.backspin_radps, open.backspin_radps) < 1e-12);
 
     let flight = |launch: &Launch| {
         simulate_flight(
@@ -307,11 +307,11 @@ fn blue_swing_carries_like_the_paper() {
         "blue: ball speed {:.3} m/s, launch {:.3} deg, direction {:.3} deg, backspin {:.1} rpm, \
          sidespin {:.1} rpm, regime {:?}; USGA: carry {:.3} m, lateral {:.3} m, apex {:.3} m, \
          landing {:.2} deg, time {:.3} s; Smits & Smith: carry {:.3} m, lateral {:.3} m",
-        launch.ball_speed_m_s,
+        launch.ball_speed_mps,
         launch.launch_angle_rad.to_degrees(),
         launch.launch_direction_rad.to_degrees(),
-        launch.backspin_rad_s * rpm,
-        launch.sidespin_rad_s * rpm,
+        launch.backspin_radps * rpm,
+        launch.sidespin_radps * rpm,
         launch.regime,
         flight.carry_m,
         flight.lateral_m,
@@ -454,7 +454,7 @@ fn invalid_or_impossible_inputs_give_typed_errors() {
     let away = default_club(&conditions_deg(40.0, 12.0, 0.0, 0.0, 180.0));
     assert!(matches!(
         solve_impact(&away, &ball, &params),
-        Err(ImpactError::NoApproach { normal_velocity_m_s }) if normal_velocity_m_s > 0.0
+        Err(ImpactError::NoApproach { normal_velocity_mps }) if normal_velocity_mps > 0.0
     ));
 
     let club = default_club(&blue_conditions());
@@ -493,7 +493,7 @@ fn invalid_or_impossible_inputs_give_typed_errors() {
     ));
     // Without gravity pulling down the ball would never come back to its start height.
     for gravity in [Vector3::zeros(), Vector3::new(0.0, 0.0, 9.81), Vector3::new(9.81, 0.0, 0.0)] {
-        let params = FlightParameters { gravity_m_s2: gravity, ..flight_params };
+        let params = FlightParameters { gravity_mps2: gravity, ..flight_params };
         assert!(matches!(
             simulate_flight(&Vector3::new(50.0, 0.0, 20.0), &spin, &ball, &params),
             Err(FlightError::InvalidParameter { name: "gravity's vertical component", .. })
@@ -502,7 +502,7 @@ fn invalid_or_impossible_inputs_give_typed_errors() {
     // Beyond Mach 0.5 or a spin ratio of 1 neither coefficient model means anything: at
     // 1e5 m/s the flight gave a NaN landing angle, at 3e5 rpm a negative carry.
     let fast = Vector3::new(1e5, 0.0, 2e4);
-    let limit = format!("at most {} m/s", runtime::ball::MAX_LAUNCH_SPEED_M_S);
+    let limit = format!("at most {} m/s", runtime::ball::MAX_LAUNCH_SPEED_MPS);
     assert!(matches!(
         simulate_flight(&fast, &spin, &ball, &flight_params),
         Err(FlightError::InvalidParameter { name: "launch speed", expected, .. })
@@ -546,11 +546,11 @@ fn centred_flat_club(c: &ClubheadConditions, g: &ClubheadGeometry) -> ClubheadAt
     let toe = normal.cross(&Vector3::z()).normalize();
     ClubheadAtImpact {
         cm_position_m: g.cg_depth_m * behind,
-        cm_velocity_m_s: c.speed_m_s * Vector3::new(cos_a * cos_p, -cos_a * sin_p, sin_a),
-        angular_velocity_rad_s: Vector3::zeros(),
+        cm_velocity_mps: c.speed_m_s * Vector3::new(cos_a * cos_p, -cos_a * sin_p, sin_a),
+        angular_velocity_radps: Vector3::zeros(),
         orientation: Matrix3::from_columns(&[toe.cross(&behind), toe, behind]),
         mass_kg: g.mass_kg,
-        principal_inertia_kg_m2: g.principal_inertia_kg_m2,
+        principal_inertia_kgm2: g.principal_inertia_kgm2,
         contact_point_m: Vector3::zeros(),
         face_normal: normal,
     }
@@ -560,9 +560,9 @@ fn centred_flat_club(c: &ClubheadConditions, g: &ClubheadGeometry) -> ClubheadAt
 fn club_bits(c: &ClubheadAtImpact) -> Vec<u64> {
     let vectors = [
         c.cm_position_m,
-        c.cm_velocity_m_s,
-        c.angular_velocity_rad_s,
-        c.principal_inertia_kg_m2,
+        c.cm_velocity_mps,
+        c.angular_velocity_radps,
+        c.principal_inertia_kgm2,
         c.contact_point_m,
         c.face_normal,
     ];
@@ -580,16 +580,16 @@ fn launch_bits(l: &Launch) -> Vec<u64> {
     let vectors = [
         l.ball_velocity_m_s,
         l.ball_spin_rad_s,
-        l.clubhead_velocity_m_s,
-        l.clubhead_angular_velocity_rad_s,
-        l.impulse_n_s,
+        l.clubhead_velocity_mps,
+        l.clubhead_angular_velocity_radps,
+        l.impulse_ns,
     ];
     let scalars = [
-        l.ball_speed_m_s,
+        l.ball_speed_mps,
         l.launch_angle_rad,
         l.launch_direction_rad,
-        l.backspin_rad_s,
-        l.sidespin_rad_s,
+        l.backspin_radps,
+        l.sidespin_radps,
         l.spin_axis_tilt_rad,
     ];
     vectors.iter().flat_map(|v| v.iter()).chain(scalars.iter()).map(|x| x.to_bits()).collect()
@@ -715,7 +715,7 @@ fn curved_face_on_a_rotation_free_head_acts_as_a_turned_face() {
     let ball = BallProperties::default();
     let params = ImpactParameters::default();
     let rotation_free = ClubheadGeometry {
-        principal_inertia_kg_m2: Vector3::repeat(1e30),
+        principal_inertia_kgm2: Vector3::repeat(1e30),
         ..curved_geometry(Some(BULGE_M), Some(0.25))
     };
     let flat_rotation_free =
@@ -781,18 +781,18 @@ fn bulge_starts_a_toe_hit_right_and_cancels_most_of_the_gear_effect_hook() {
         let alpha = toe_m / BULGE_M;
         let turn = bulged.launch_direction_rad - flat.launch_direction_rad;
         assert!((0.75 * alpha..0.9 * alpha).contains(&turn), "{toe_m} m: turn {turn} of {alpha}");
-        assert!(flat.sidespin_rad_s < 0.0, "{toe_m} m: flat-face toe hit should hook");
+        assert!(flat.sidespin_radps < 0.0, "{toe_m} m: flat-face toe hit should hook");
         assert!(
-            flat.sidespin_rad_s < bulged.sidespin_rad_s && bulged.sidespin_rad_s < 0.0,
+            flat.sidespin_radps < bulged.sidespin_radps && bulged.sidespin_radps < 0.0,
             "{toe_m} m: sidespin flat {} bulged {}",
-            flat.sidespin_rad_s,
-            bulged.sidespin_rad_s
+            flat.sidespin_radps,
+            bulged.sidespin_radps
         );
         // The default head is mirror-symmetric, so a heel hit is the toe hit mirrored: starts
         // left with a partly cancelled fade, to rounding (1e-12 as in the mirror test above).
         let heel = launch(-toe_m, Some(BULGE_M));
         assert!(rel(-heel.launch_direction_rad, bulged.launch_direction_rad) < 1e-12);
-        assert!(rel(-heel.sidespin_rad_s, bulged.sidespin_rad_s) < 1e-12);
+        assert!(rel(-heel.sidespin_radps, bulged.sidespin_radps) < 1e-12);
     }
 }
 
@@ -880,7 +880,7 @@ fn swingsim_ball_takes_face_radii_and_rejects_bad_ones() {
     let field = |name: &str| report[name].as_f64().expect("a number");
     assert!(rel(field("launch_direction_deg"), launch.launch_direction_rad.to_degrees()) < 1e-14);
     assert!(
-        rel(field("sidespin_rpm"), launch.sidespin_rad_s * 30.0 / std::f64::consts::PI) < 1e-14
+        rel(field("sidespin_rpm"), launch.sidespin_radps * 30.0 / std::f64::consts::PI) < 1e-14
     );
 }
 
@@ -962,7 +962,7 @@ fn a_study_flies_the_ball_of_its_model() {
     assert_eq!(outcome.launch, launch);
     let default_launch =
         solve_impact(&club, &BallProperties::default(), &ImpactParameters::default()).unwrap();
-    assert!(launch.ball_speed_m_s < default_launch.ball_speed_m_s);
+    assert!(launch.ball_speed_mps < default_launch.ball_speed_mps);
 }
 
 #[test]
@@ -991,8 +991,8 @@ fn swingsim_ball_strikes_with_the_models_clubhead() {
         solve_impact(&club, &BallProperties::default(), &ImpactParameters::default()).unwrap()
     };
     let heavy = launch(0.3);
-    assert!(heavy.ball_speed_m_s > launch(0.2).ball_speed_m_s + 1.0);
-    assert!(rel(report["ball_speed_mps"].as_f64().unwrap(), heavy.ball_speed_m_s) < 1e-12);
+    assert!(heavy.ball_speed_mps > launch(0.2).ball_speed_mps + 1.0);
+    assert!(rel(report["ball_speed_mps"].as_f64().unwrap(), heavy.ball_speed_mps) < 1e-12);
 }
 
 /// The workspace's golfer model edited by `edit`, written to a temporary file (its shaft file

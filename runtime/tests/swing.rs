@@ -298,7 +298,7 @@ fn optimized_swing_hits_square_in_the_papers_time_window() {
 
     // The ball from the real clubhead state: a drive, not a top.
     let ball = study.ball(&best.swing.clubhead).unwrap();
-    assert!(ball.launch.ball_speed_m_s > 1.3 * m.speed, "smash {}", ball.launch.ball_speed_m_s);
+    assert!(ball.launch.ball_speed_mps > 1.3 * m.speed, "smash {}", ball.launch.ball_speed_mps);
     assert!(ball.flight.carry_m > 150.0, "carry {} m", ball.flight.carry_m);
 }
 

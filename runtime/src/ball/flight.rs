@@ -56,7 +56,7 @@ pub enum AeroModel {
 /// Fastest launch flown (m/s): Mach 0.5 in air at 15 °C (sound at 340 m/s). The coefficient
 /// models are fits to incompressible flow, which Mach 0.3 (a 100 m/s long-drive ball)
 /// still is; by Mach 0.5 compressibility changes a sphere's drag.
-pub const MAX_LAUNCH_SPEED_M_S: f64 = 170.0;
+pub const MAX_LAUNCH_SPEED_MPS: f64 = 170.0;
 
 /// Largest launch spin ratio S = r|ω|/|v|: 1 would spin the surface as fast as the ball
 /// flies. Drives launch near 0.1, wedges below 0.6; both models' terms in S² make S > 1
@@ -109,7 +109,7 @@ pub struct FlightParameters {
     /// Dimensionless spin decay constant λ in `dω/dt = −λ ω |v| / r`.
     pub spin_decay: f64,
     /// Gravitational acceleration in N (m/s²).
-    pub gravity_m_s2: Vector3<f64>,
+    pub gravity_mps2: Vector3<f64>,
     /// Coefficient model.
     pub aero: AeroModel,
     /// Fixed integration step (s).
@@ -128,7 +128,7 @@ impl Default for FlightParameters {
             air_density_kg_m3: 1.225,
             air_viscosity_pa_s: 1.81e-5,
             spin_decay: 2e-5,
-            gravity_m_s2: Vector3::new(0.0, 0.0, -9.81),
+            gravity_mps2: Vector3::new(0.0, 0.0, -9.81),
             aero: AeroModel::Usga,
             time_step_s: 0.05,
             max_time_s: 30.0,
@@ -209,12 +209,12 @@ fn hint(aero: AeroModel) -> &'static str {
 /// at once (it is driven into the ground the flight starts from): carry, lateral, apex and
 /// time are zero and the landing angle is the launch's angle below the horizontal.
 pub fn simulate_flight(
-    velocity_m_s: &Vector3<f64>,
-    spin_rad_s: &Vector3<f64>,
+    velocity_mps: &Vector3<f64>,
+    spin_radps: &Vector3<f64>,
     ball: &BallProperties,
     params: &FlightParameters,
 ) -> Result<Flight, FlightError> {
-    validate(velocity_m_s, spin_rad_s, ball, params)?;
+    validate(velocity_mps, spin_radps, ball, params)?;
     let forces = Forces::new(ball, params);
     let dt = params.time_step_s;
     let mut trajectory = Vec::new();
@@ -222,15 +222,15 @@ pub fn simulate_flight(
         trajectory.push((0.0, Vector3::zeros()));
     }
     let mut state =
-        State { position: Vector3::zeros(), velocity: *velocity_m_s, spin: *spin_rad_s };
+        State { position: Vector3::zeros(), velocity: *velocity_mps, spin: *spin_radps };
     let mut rates = forces.rates(&state);
     // Launched level, the ball rises if its lift beats gravity.
-    if velocity_m_s.z < 0.0 || (velocity_m_s.z == 0.0 && rates.velocity.z <= 0.0) {
+    if velocity_mps.z < 0.0 || (velocity_mps.z == 0.0 && rates.velocity.z <= 0.0) {
         return Ok(Flight {
             carry_m: 0.0,
             lateral_m: 0.0,
             apex_m: 0.0,
-            landing_angle_rad: descent_angle(velocity_m_s),
+            landing_angle_rad: descent_angle(velocity_mps),
             flight_time_s: 0.0,
             trajectory,
         });
@@ -307,7 +307,7 @@ fn validate(
     params: &FlightParameters,
 ) -> Result<(), FlightError> {
     for (name, vector) in
-        [("launch velocity", velocity), ("launch spin", spin), ("gravity", &params.gravity_m_s2)]
+        [("launch velocity", velocity), ("launch spin", spin), ("gravity", &params.gravity_mps2)]
     {
         if !vector.iter().all(|x| x.is_finite()) {
             return Err(FlightError::NonFiniteInput { name });
@@ -329,7 +329,7 @@ fn validate(
             "launch speed",
             speed,
             "at most 170 m/s (Mach 0.5): both coefficient models are incompressible",
-            speed <= MAX_LAUNCH_SPEED_M_S,
+            speed <= MAX_LAUNCH_SPEED_MPS,
         ),
         (
             "launch spin ratio r|ω|/|v|",
@@ -340,9 +340,9 @@ fn validate(
         // The flight ends when the ball falls back to its start height.
         (
             "gravity's vertical component",
-            params.gravity_m_s2.z,
+            params.gravity_mps2.z,
             "a negative value (gravity pulls down, along −Z)",
-            params.gravity_m_s2.z < 0.0,
+            params.gravity_mps2.z < 0.0,
         ),
     ] {
         if !(ok && value.is_finite()) {
@@ -408,7 +408,7 @@ impl Forces {
             reynolds_per_speed: params.air_density_kg_m3 * 2.0 * r / params.air_viscosity_pa_s,
             radius: r,
             spin_decay_per_radius: params.spin_decay / r,
-            gravity: params.gravity_m_s2,
+            gravity: params.gravity_mps2,
             aero: params.aero,
         }
     }

@@ -44,7 +44,7 @@ pub struct BallProperties {
     /// Radius (m).
     pub radius_m: f64,
     /// Moment of inertia about any axis through the centre (kg·m²).
-    pub inertia_kg_m2: f64,
+    pub inertia_kgm2: f64,
 }
 
 impl Default for BallProperties {
@@ -52,7 +52,7 @@ impl Default for BallProperties {
     fn default() -> Self {
         let mass_kg = 0.04593;
         let radius_m = 0.021335;
-        Self { mass_kg, radius_m, inertia_kg_m2: 0.4 * mass_kg * radius_m * radius_m }
+        Self { mass_kg, radius_m, inertia_kgm2: 0.4 * mass_kg * radius_m * radius_m }
     }
 }
 
@@ -79,16 +79,16 @@ pub struct ClubheadAtImpact {
     /// Position of the centre of mass (m).
     pub cm_position_m: Vector3<f64>,
     /// Velocity of the centre of mass (m/s).
-    pub cm_velocity_m_s: Vector3<f64>,
+    pub cm_velocity_mps: Vector3<f64>,
     /// Angular velocity (rad/s).
-    pub angular_velocity_rad_s: Vector3<f64>,
+    pub angular_velocity_radps: Vector3<f64>,
     /// Rotation from the clubhead's principal body frame to N: column `i` is body axis `i`
     /// expressed in N.
     pub orientation: Matrix3<f64>,
     /// Mass (kg).
     pub mass_kg: f64,
     /// Principal moments of inertia about the centre of mass, about the body axes (kg·m²).
-    pub principal_inertia_kg_m2: Vector3<f64>,
+    pub principal_inertia_kgm2: Vector3<f64>,
     /// Contact point on the face, where the ball touches it (m). The ball's centre starts at
     /// `contact_point_m + r face_normal`.
     pub contact_point_m: Vector3<f64>,
@@ -141,7 +141,7 @@ pub struct ClubheadGeometry {
     /// Principal inertia about the body axes (e1, e2, e3) (kg·m²), where e3 points straight
     /// behind the face (−n_F), e2 horizontally toward the toe, and e1 = e2 × e3 (roughly along
     /// the shaft, grip to tip).
-    pub principal_inertia_kg_m2: Vector3<f64>,
+    pub principal_inertia_kgm2: Vector3<f64>,
     /// Depth of the centre of mass behind the face centre, along −n_F (m).
     pub cg_depth_m: f64,
     /// Bulge: radius of the face's convex curvature from heel to toe (m), or `None` for a face
@@ -162,7 +162,7 @@ impl Default for ClubheadGeometry {
     fn default() -> Self {
         Self {
             mass_kg: 0.2,
-            principal_inertia_kg_m2: Vector3::new(5.7e-4, 2.1e-4, 4.2e-4),
+            principal_inertia_kgm2: Vector3::new(5.7e-4, 2.1e-4, 4.2e-4),
             cg_depth_m: 0.035,
             bulge_radius_m: None,
             roll_radius_m: None,
@@ -195,26 +195,26 @@ pub struct Launch {
     /// Ball angular velocity in N (rad/s).
     pub ball_spin_rad_s: Vector3<f64>,
     /// Ball speed (m/s).
-    pub ball_speed_m_s: f64,
+    pub ball_speed_mps: f64,
     /// Elevation of the ball velocity above the horizontal (rad), positive upward.
     pub launch_angle_rad: f64,
     /// Horizontal direction of the ball velocity from +X (rad), positive toward −Y (right of
     /// target), the same convention as the clubhead's path and face angles.
     pub launch_direction_rad: f64,
     /// Backspin (rad/s), see the type's docs.
-    pub backspin_rad_s: f64,
+    pub backspin_radps: f64,
     /// Sidespin (rad/s), positive curving right, see the type's docs.
-    pub sidespin_rad_s: f64,
+    pub sidespin_radps: f64,
     /// Spin-axis tilt `atan2(sidespin, backspin)` (rad): positive when the axis leans so the
     /// ball curves right.
     pub spin_axis_tilt_rad: f64,
     /// Clubhead centre-of-mass velocity just after impact, in N (m/s).
-    pub clubhead_velocity_m_s: Vector3<f64>,
+    pub clubhead_velocity_mps: Vector3<f64>,
     /// Clubhead angular velocity just after impact, in N (rad/s).
-    pub clubhead_angular_velocity_rad_s: Vector3<f64>,
+    pub clubhead_angular_velocity_radps: Vector3<f64>,
     /// Impulse applied to the ball at the contact point, in N (N·s); the clubhead receives its
     /// opposite.
-    pub impulse_n_s: Vector3<f64>,
+    pub impulse_ns: Vector3<f64>,
     /// Tangential contact law that applied.
     pub regime: ContactRegime,
 }
@@ -258,18 +258,18 @@ pub enum ImpactError {
     #[error(
         "no approach: the face's closing speed on the ball along its normal is {:?} m/s; a \
          strike needs it positive, above rounding of zero",
-        -normal_velocity_m_s
+        -normal_velocity_mps
     )]
     NoApproach {
         /// `n·(u_ball − u_club)` before impact (m/s); an impact needs it negative.
-        normal_velocity_m_s: f64,
+        normal_velocity_mps: f64,
     },
     /// The contact law would need the face to pull the ball (`P_n ≤ 0`), which a contact cannot
     /// do; it happens only for extreme friction or geometry.
-    #[error("contact law gives a non-compressive normal impulse {normal_impulse_n_s} N·s")]
+    #[error("contact law gives a non-compressive normal impulse {normal_impulse_ns} N·s")]
     TensileImpulse {
         /// The normal impulse found (N·s).
-        normal_impulse_n_s: f64,
+        normal_impulse_ns: f64,
     },
     /// The contact matrix could not be factored (only for overflowing inputs: it is positive
     /// definite for positive masses and inertias).
@@ -377,11 +377,11 @@ impl ClubheadAtImpact {
         let face_centre = Vector3::zeros();
         Ok(Self {
             cm_position_m: geometry.cg_depth_m * behind,
-            cm_velocity_m_s: velocity,
-            angular_velocity_rad_s: Vector3::zeros(),
+            cm_velocity_mps: velocity,
+            angular_velocity_radps: Vector3::zeros(),
             orientation: Matrix3::from_columns(&[along_shaft, toe, behind]),
             mass_kg: geometry.mass_kg,
-            principal_inertia_kg_m2: geometry.principal_inertia_kg_m2,
+            principal_inertia_kgm2: geometry.principal_inertia_kgm2,
             contact_point_m: face_centre + across + up,
             face_normal,
         })
@@ -395,14 +395,14 @@ impl ClubheadAtImpact {
             "clubhead principal inertia about body axis 3",
         ]
         .into_iter()
-        .zip(self.principal_inertia_kg_m2.iter())
+        .zip(self.principal_inertia_kgm2.iter())
         {
             positive(name, *value)?;
         }
         for (name, finite) in [
             ("clubhead CM position", is_finite(&self.cm_position_m)),
-            ("clubhead CM velocity", is_finite(&self.cm_velocity_m_s)),
-            ("clubhead angular velocity", is_finite(&self.angular_velocity_rad_s)),
+            ("clubhead CM velocity", is_finite(&self.cm_velocity_mps)),
+            ("clubhead angular velocity", is_finite(&self.angular_velocity_radps)),
             ("contact point", is_finite(&self.contact_point_m)),
             ("face normal", is_finite(&self.face_normal)),
             ("clubhead orientation", self.orientation.iter().all(|x| x.is_finite())),
@@ -426,7 +426,7 @@ impl ClubheadAtImpact {
 
     /// Inverse inertia tensor about the centre of mass, in N: `R diag(1/I) Rᵀ`.
     fn inverse_inertia_in_ground(&self) -> Matrix3<f64> {
-        let inverse_principal = self.principal_inertia_kg_m2.map(f64::recip);
+        let inverse_principal = self.principal_inertia_kgm2.map(f64::recip);
         self.orientation * Matrix3::from_diagonal(&inverse_principal) * self.orientation.transpose()
     }
 }
@@ -450,7 +450,7 @@ pub fn solve_impact(
     let r_ball = -ball.radius_m * n;
     let r_club = club.contact_point_m - club.cm_position_m;
     let inverse_inertia_club = club.inverse_inertia_in_ground();
-    let inverse_inertia_ball = ball.inertia_kg_m2.recip();
+    let inverse_inertia_ball = ball.inertia_kgm2.recip();
 
     let cross_ball = r_ball.cross_matrix();
     let cross_club = r_club.cross_matrix();
@@ -460,12 +460,12 @@ pub fn solve_impact(
     let cholesky = contact_matrix.cholesky().ok_or(ImpactError::SingularContactMatrix)?;
 
     // The ball is at rest, so the relative velocity is minus the club contact point's.
-    let club_point_velocity = club.cm_velocity_m_s + club.angular_velocity_rad_s.cross(&r_club);
+    let club_point_velocity = club.cm_velocity_mps + club.angular_velocity_radps.cross(&r_club);
     let u_before = -club_point_velocity;
     let u_normal = n.dot(&u_before);
     // A closing speed within rounding of zero (a face parallel to the path) is a graze.
     if u_normal.is_nan() || u_normal >= -1e-12 * u_before.norm() {
-        return Err(ImpactError::NoApproach { normal_velocity_m_s: u_normal });
+        return Err(ImpactError::NoApproach { normal_velocity_mps: u_normal });
     }
     let slip = u_before - u_normal * n;
 
@@ -488,14 +488,14 @@ pub fn solve_impact(
     };
     let normal_impulse = n.dot(&impulse);
     if !(normal_impulse > 0.0 && normal_impulse.is_finite()) {
-        return Err(ImpactError::TensileImpulse { normal_impulse_n_s: normal_impulse });
+        return Err(ImpactError::TensileImpulse { normal_impulse_ns: normal_impulse });
     }
 
     let ball_velocity = impulse / ball.mass_kg;
     let ball_spin = inverse_inertia_ball * r_ball.cross(&impulse);
-    let clubhead_velocity = club.cm_velocity_m_s - impulse / club.mass_kg;
+    let clubhead_velocity = club.cm_velocity_mps - impulse / club.mass_kg;
     let clubhead_angular_velocity =
-        club.angular_velocity_rad_s - inverse_inertia_club * r_club.cross(&impulse);
+        club.angular_velocity_radps - inverse_inertia_club * r_club.cross(&impulse);
 
     let horizontal_speed = ball_velocity.xy().norm();
     let heading = Vector3::new(ball_velocity.x, ball_velocity.y, 0.0)
@@ -506,15 +506,15 @@ pub fn solve_impact(
     Ok(Launch {
         ball_velocity_m_s: ball_velocity,
         ball_spin_rad_s: ball_spin,
-        ball_speed_m_s: ball_velocity.norm(),
+        ball_speed_mps: ball_velocity.norm(),
         launch_angle_rad: ball_velocity.z.atan2(horizontal_speed),
         launch_direction_rad: (-ball_velocity.y).atan2(ball_velocity.x),
-        backspin_rad_s: backspin,
-        sidespin_rad_s: sidespin,
+        backspin_radps: backspin,
+        sidespin_radps: sidespin,
         spin_axis_tilt_rad: sidespin.atan2(backspin),
-        clubhead_velocity_m_s: clubhead_velocity,
-        clubhead_angular_velocity_rad_s: clubhead_angular_velocity,
-        impulse_n_s: impulse,
+        clubhead_velocity_mps: clubhead_velocity,
+        clubhead_angular_velocity_radps: clubhead_angular_velocity,
+        impulse_ns: impulse,
         regime,
     })
 }
@@ -548,7 +548,7 @@ fn elevation_direction(elevation: f64, heading: f64) -> Vector3<f64> {
 fn validate_ball(ball: &BallProperties) -> Result<(), ImpactError> {
     positive("ball mass", ball.mass_kg)?;
     positive("ball radius", ball.radius_m)?;
-    positive("ball inertia", ball.inertia_kg_m2)
+    positive("ball inertia", ball.inertia_kgm2)
 }
 
 fn validate_parameters(params: &ImpactParameters) -> Result<(), ImpactError> {

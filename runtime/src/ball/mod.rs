@@ -39,7 +39,7 @@
 //!     &ball,
 //!     &FlightParameters::default(),
 //! )?;
-//! assert!(launch.ball_speed_m_s > 55.0 && flight.carry_m > 150.0);
+//! assert!(launch.ball_speed_mps > 55.0 && flight.carry_m > 150.0);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
@@ -50,7 +50,7 @@ use model_spec::{Aerodynamics, Model};
 use nalgebra::Vector3;
 
 pub use flight::{
-    AeroCoefficients, AeroModel, Flight, FlightError, FlightParameters, MAX_LAUNCH_SPEED_M_S,
+    AeroCoefficients, AeroModel, Flight, FlightError, FlightParameters, MAX_LAUNCH_SPEED_MPS,
     MAX_LAUNCH_SPIN_RATIO, USGA_MIN_REYNOLDS, simulate_flight,
 };
 pub use impact::{
@@ -79,14 +79,14 @@ impl BallSetup {
             properties: BallProperties {
                 mass_kg: b.mass,
                 radius_m: b.radius,
-                inertia_kg_m2: b.inertia,
+                inertia_kgm2: b.inertia,
             },
             impact: ImpactParameters { restitution: b.restitution, friction: b.friction },
             flight: FlightParameters {
                 air_density_kg_m3: b.air_density,
                 air_viscosity_pa_s: b.air_viscosity,
                 spin_decay: b.spin_decay,
-                gravity_m_s2: Vector3::from(model.gravity),
+                gravity_mps2: Vector3::from(model.gravity),
                 aero: match b.aerodynamics {
                     Aerodynamics::Usga => AeroModel::Usga,
                     Aerodynamics::SmitsSmith => AeroModel::SmitsSmith,

@@ -212,15 +212,15 @@ pub fn finite(name: &str, v: f64) -> Result<f64, Failure> {
 
 /// Slowest speed for `ball` and `flight` (m/s): below, a ball hardly leaves the face (a long
 /// putt starts at about 2 m/s) and its spin ratio has no meaning.
-const MIN_SPEED_M_S: f64 = 0.1;
+const MIN_SPEED_MPS: f64 = 0.1;
 
-/// A speed flag within [`MIN_SPEED_M_S`, `max`]; `why` says why not faster.
+/// A speed flag within [`MIN_SPEED_MPS`, `max`]; `why` says why not faster.
 pub fn speed_within(name: &str, value: f64, max: f64, why: &str) -> Result<f64, Failure> {
-    if (MIN_SPEED_M_S..=max).contains(&finite(name, value)?) {
+    if (MIN_SPEED_MPS..=max).contains(&finite(name, value)?) {
         Ok(value)
     } else {
         Err(Failure::Input(format!(
-            "--{name} must lie within [{MIN_SPEED_M_S}, {max}] m/s (above: {why}), got {value:?}"
+            "--{name} must lie within [{MIN_SPEED_MPS}, {max}] m/s (above: {why}), got {value:?}"
         )))
     }
 }

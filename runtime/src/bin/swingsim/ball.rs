@@ -54,7 +54,7 @@ pub struct BallArgs {
 
 /// Fastest clubhead for `swingsim ball` (m/s): long drivers swing at about 67 m/s (150 mph),
 /// and a head at 100 m/s would launch the ball near the flight's Mach 0.5 limit.
-const MAX_CLUBHEAD_SPEED_M_S: f64 = 100.0;
+const MAX_CLUBHEAD_SPEED_MPS: f64 = 100.0;
 
 pub fn run(args: BallArgs) -> Result<(), Failure> {
     let BallArgs {
@@ -70,7 +70,7 @@ pub fn run(args: BallArgs) -> Result<(), Failure> {
         model: model_arg,
         json,
     } = args;
-    speed_within("speed-mps", speed_mps, MAX_CLUBHEAD_SPEED_M_S, "faster than any golfer swings")?;
+    speed_within("speed-mps", speed_mps, MAX_CLUBHEAD_SPEED_MPS, "faster than any golfer swings")?;
     // Half the largest head the rules allow: beyond, the ball misses the face.
     let on_face = |name: &str, value: f64, max: f64| {
         if finite(name, value)?.abs() <= max {

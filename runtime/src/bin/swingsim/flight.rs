@@ -3,7 +3,7 @@
 
 use nalgebra::Vector3;
 use runtime::ball::{
-    BallSetup, Flight, FlightError, Launch, MAX_LAUNCH_SPEED_M_S, simulate_flight,
+    BallSetup, Flight, FlightError, Launch, MAX_LAUNCH_SPEED_MPS, simulate_flight,
 };
 use serde_json::{Value, json};
 use std::path::PathBuf;
@@ -52,7 +52,7 @@ pub fn run(args: FlightArgs) -> Result<(), Failure> {
     speed_within(
         "ball-speed-mps",
         ball_speed_mps,
-        MAX_LAUNCH_SPEED_M_S,
+        MAX_LAUNCH_SPEED_MPS,
         "Mach 0.5: the coefficient models are incompressible",
     )?;
     let elevation = angle("launch-deg", launch_deg)?;
@@ -87,11 +87,11 @@ pub fn fly(v: &Vector3<f64>, w: &Vector3<f64>, setup: &BallSetup) -> Result<Flig
 
 pub fn launch_fields(l: &Launch) -> Vec<(&'static str, f64)> {
     vec![
-        ("ball_speed_mps", l.ball_speed_m_s),
+        ("ball_speed_mps", l.ball_speed_mps),
         ("launch_angle_deg", l.launch_angle_rad.to_degrees()),
         ("launch_direction_deg", l.launch_direction_rad.to_degrees()),
-        ("backspin_rpm", l.backspin_rad_s / RPM),
-        ("sidespin_rpm", l.sidespin_rad_s / RPM),
+        ("backspin_rpm", l.backspin_radps / RPM),
+        ("sidespin_rpm", l.sidespin_radps / RPM),
     ]
 }
 
