@@ -215,12 +215,6 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
         self.goal
     }
 
-    /// Replaces the swing problem (e.g. with another initial state or solver settings).
-    pub fn with_swing(mut self, swing: Swing<S, N, M>) -> Self {
-        self.swing = swing;
-        self
-    }
-
     /// The swing problem.
     pub fn swing(&self) -> &Swing<S, N, M> {
         &self.swing

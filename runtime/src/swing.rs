@@ -284,17 +284,6 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
         swing.with_max_time(objective.max_time)
     }
 
-    /// Replaces the initial state (top of the backswing). The shaft is then wherever `q0` puts
-    /// it: [`equilibrium`](Self::equilibrium) becomes `None`. The Rosenbrock–W stiffness is
-    /// taken about the new state.
-    pub fn with_initial_state(mut self, q0: [f64; N], u0: [f64; N]) -> Self {
-        self.stiffness = Stiffness::at(&self.dynamics.model, &q0, &u0);
-        self.q0 = q0;
-        self.u0 = u0;
-        self.equilibrium = None;
-        self
-    }
-
     /// Replaces the time limit by which impact must happen (s).
     pub fn with_max_time(mut self, max_time: f64) -> Result<Self, SwingError> {
         if !(max_time.is_finite() && max_time > 0.0) {
