@@ -1,6 +1,6 @@
 //! Objects read as maps (`angles_deg`, `derived_from_polynomials`) with every key given once:
 //! serde's maps keep the last of two equal keys silently, which hides a value from
-//! validation (the first of two `torso` angles was never checked).
+//! validation (of two `torso` angles, the first would never be checked).
 
 use serde::Deserializer;
 use serde::de::{Error, MapAccess, Visitor};

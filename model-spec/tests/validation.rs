@@ -240,8 +240,8 @@ fn the_golfer_and_the_objective_are_physical() {
 
 #[test]
 fn shaft_materials_are_physical() {
-    // A shaft's products (EI of 1e308 and more) used to pass, and `design` failed only when
-    // it wrote its stiffened shaft.
+    // A shaft's products (EI of 1e308 and more) are refused when the file is read, not when
+    // `design` writes its stiffened shaft.
     let refused = |edit: &dyn Fn(&mut Value)| {
         let mut v = blue();
         edit(&mut v);
@@ -310,7 +310,7 @@ fn json_of_the_wrong_shape_is_described_in_json_terms() {
             assert!(!message.contains(rust), "{text}: {message}");
         }
     }
-    // Text after the document is refused (it was ignored).
+    // Text after the document is refused, not ignored.
     let mut text = blue().to_string();
     text.push_str(" x");
     let e = parse_shaft(&text, Path::new("blue.json")).unwrap_err();

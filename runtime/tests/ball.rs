@@ -518,7 +518,7 @@ fn invalid_or_impossible_inputs_give_typed_errors() {
     let limit = Vector3::new(0.0, -level.norm() / ball.radius_m, 0.0);
     assert!(simulate_flight(&level, &limit, &ball, &flight_params).is_ok());
     // Launched level with backspin, the lift raises the ball: it flies as if launched a hair
-    // upward (it was taken to land at once: carry 0 at 0°, 148 m at 1e-9°).
+    // upward, continuous with launches just above level (148 m at 1e-9°), not landing at once.
     let backspin = Vector3::new(0.0, -3000.0 * std::f64::consts::PI / 30.0, 0.0);
     let level = simulate_flight(&Vector3::new(70.0, 0.0, 0.0), &backspin, &ball, &flight_params)
         .expect("a level launch flies");
@@ -609,7 +609,7 @@ fn at_contact(conditions: &ClubheadConditions, toe_m: f64, up_m: f64) -> Clubhea
 #[test]
 fn flat_face_default_reproduces_the_centred_clubhead_bit_for_bit() {
     // No radius and no offset must leave the clubhead, and so the launch and all flown from it,
-    // exactly as they were before the face could curve: bits, not a tolerance.
+    // exactly those of a flat face with centred contact: bits, not a tolerance.
     let ball = BallProperties::default();
     let geometry = ClubheadGeometry::default();
     assert_eq!((geometry.bulge_radius_m, geometry.roll_radius_m), (None, None));

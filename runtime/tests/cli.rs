@@ -256,7 +256,8 @@ fn launch_beyond_the_aerodynamic_models() {
 
 #[test]
 fn a_model_without_torque_generators_has_no_swing() {
-    // The timings file used to be blamed ("expected 0 timing values").
+    // The model is at fault, not the timings file: the error names the model's
+    // `$.torque_generators`.
     let dir = Scratch::new("a_model_without_torque_generators_has_no_swing");
     let passive = dir.model("passive.json", |m| m["torque_generators"] = Value::Array(vec![]));
     let timings = dir.file("timings.json", GOOD_TIMINGS);
@@ -304,8 +305,8 @@ fn a_single_swing_writes_what_compare_writes() {
     let header = csv.lines().next().expect("a header");
     assert!(header.starts_with("t_s,q_torso_rad,"), "{header}");
     assert!(header.contains(",u_wrist_radps,") && header.contains(",tau_arm_nm,"), "{header}");
-    // The shaft's stretch and bending coordinates are displacements, its twist an angle (the
-    // bending columns were headed `_rad`).
+    // The shaft's stretch and bending coordinates are displacements (headed `_m`), its twist an
+    // angle.
     let flexible = dir.0.join("runs/blue");
     let args = ["simulate", "--shaft", "blue", "--timings", arg(&timings), "--out", arg(&flexible)];
     let status = Command::new(env!("CARGO_BIN_EXE_swingsim")).args(args).output().expect("run");
@@ -340,8 +341,8 @@ fn flight_and_strike_flags_out_of_range() {
         }
         args
     };
-    // A launch at 1e10° was echoed and flown; 180° carried −188 m; 1e-170 m/s gave a spin ratio
-    // of NaN.
+    // Angles beyond ±90° (a launch at 1e10°, a direction of 180° that would carry backwards)
+    // and speeds too small for a finite spin ratio are refused.
     fails(&dir, &flight("--launch-deg", "1e10"), 2, &["--launch-deg", "90"]);
     fails(&dir, &flight("--direction-deg", "180"), 2, &["--direction-deg", "90"]);
     fails(&dir, &flight("--ball-speed-mps", "1e-170"), 2, &["--ball-speed-mps", "0.1"]);
@@ -369,7 +370,8 @@ fn models_that_cannot_fly_a_ball_or_strike_it() {
     let feather = dir.model("feather.json", |m| m["club"]["clubhead"]["mass_kg"] = 1e-6.into());
     let args = ["ball", "--speed-mps", "40", "--loft-deg", "12", "--model", arg(&feather)];
     fails(&dir, &args, 2, &["$.club.clubhead.mass_kg", "[0.05, 1]"]);
-    // Prescribed motions are not part of a swing; they were silently ignored.
+    // Prescribed motions are not part of a swing: a model with them is refused, not flown
+    // without them.
     let driven = dir.model("driven.json", |m| {
         m["torque_generators"].as_array_mut().expect("a list").pop();
         m["drives"] = serde_json::json!([{
@@ -385,7 +387,7 @@ fn models_that_cannot_fly_a_ball_or_strike_it() {
 #[cfg(target_os = "linux")]
 #[test]
 fn a_full_stdout_is_one_line_and_exit_1() {
-    // It panicked ("failed printing to stdout") with a backtrace.
+    // A write error on stdout is reported in one line, without a panic's backtrace.
     let full =
         std::fs::OpenOptions::new().write(true).open("/dev/full").expect("Linux's /dev/full");
     let output = Command::new(env!("CARGO_BIN_EXE_swingsim"))
@@ -416,7 +418,7 @@ fn save_refuses_what_is_not_a_file_and_follows_links() {
         ]
         .map(String::from)
     };
-    // A device was replaced by a regular file holding the timings.
+    // Saving to a device is refused: a device must never be replaced by a regular file.
     if Path::new("/dev/null").exists() {
         let args = optimize(Path::new("/dev/null"));
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
@@ -521,7 +523,8 @@ fn a_newline_in_a_path_stays_on_the_one_line() {
 
 #[test]
 fn the_default_model_is_the_workspaces() {
-    // A model-spec directory under the current one was read instead, silently.
+    // The default model is the workspace's, whatever model-spec directory lies under the
+    // current one.
     let dir = Scratch::new("the_default_model_is_the_workspaces");
     std::fs::create_dir_all(dir.0.join("model-spec/models")).expect("make the directories");
     dir.file("model-spec/models/golfer.json", "not a model");

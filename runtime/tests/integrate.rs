@@ -234,7 +234,7 @@ fn projectile_lands_at_the_exact_time() {
     assert_eq!(solution.stop, Stop::Event { index: 0 });
     let t_land = 2.0 * v0 / G;
     // The solution is quadratic, so the fourth-order dense output is exact up to rounding and
-    // the event time is limited by the root finder's 1e-12 s (the issue asks for 1e-9).
+    // the event time is limited by the root finder's 1e-12 s.
     assert!((solution.t - t_land).abs() < 1e-11, "t = {}", solution.t - t_land);
     assert!(solution.y[0].abs() < 1e-9);
     assert!((solution.y[1] + v0).abs() < 1e-9);

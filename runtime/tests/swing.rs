@@ -173,7 +173,7 @@ fn a_fixed_swing_reaches_impact_located_on_the_plane() {
     assert!(vx > 10.0, "face centre must move toward the target, v_x = {vx}");
 
     // The impact is the *rising* crossing: the face centre starts down-range of the plane at
-    // the top of the backswing and passes it toward −X first; that crossing was ignored.
+    // the top of the backswing and passes it toward −X first; that crossing does not count.
     let trajectory = result.trajectory.as_ref().expect("recorded");
     let face_x = |i: usize| {
         let mut h = ClubheadState::default();

@@ -146,7 +146,7 @@ fn static_tip_deflection_of_the_blue_shaft_converges() {
     // Simpson's error falls as h⁴: 16× between the two, so the difference bounds the error of
     // the coarser one, and 1e-10 is far below the tolerances below.
     assert!(quad_err < 1e-10, "quadrature {quad_err:e}");
-    // The bounds: the cubic basis cannot follow the blue shaft's sharp transition to a
+    // The bounds: the cubic basis cannot follow the blue shaft's sharp transition to a
     // soft tip (measured −1.25 %), seven terms can (measured −1.9e-4).
     assert!(err_cubic.abs() < 0.02, "cubic basis: {err_cubic:e}");
     assert!(err_fine.abs() < 0.001, "fine basis: {err_fine:e}");
@@ -237,7 +237,7 @@ fn first_bending_frequency_matches_the_frequency_equation() {
         emitted / (2.0 * PI),
         SECOND_MOMENT / AREA / (LENGTH * LENGTH)
     );
-    // The bound: a wrong tip-mass, tip-inertia or distributed-mass term shows at
+    // The bound: a wrong tip-mass, tip-inertia or distributed-mass term shows at
     // order one; the Ritz error of ξ² … ξ⁸ and the Rayleigh term are both far below it.
     assert!(err.abs() < 5e-3, "relative error {err:e}");
     // Sharper: what is left is the rotary inertia, as estimated. The estimate uses the static
@@ -329,7 +329,7 @@ fn released_cantilever_conserves_energy_and_swings_at_the_first_frequency() {
 
     // The stiffest Ritz mode of ξ² … ξ⁸ is at 1.6e4 rad/s (h ω = 0.08). RK4's energy error
     // in it falls as h⁵ (measured drift 8.6e-9, 2.9e-10, 9.7e-12 at h = 2e-5, 1e-5, 5e-6 s):
-    // at 5e-6 s the integrator's share is two orders below the 1e-9 bound.
+    // at 5e-6 s the integrator's share is two orders below the 1e-9 bound.
     let h: f64 = 5e-6;
     let steps = (0.2 / h).round() as usize;
     let (mut worst, mut clamp, mut lock) = (0.0f64, 0.0f64, 0.0f64);

@@ -45,7 +45,7 @@ fn energy_is_conserved_without_torques() {
         worst = worst.max((e - e0).abs());
     }
     // Relative to the kinetic energy the swing reaches: the potential's zero is arbitrary.
-    // RK4 at h = 1e-4 s drifts 1.4e-14 here: 1e-11 is far inside the 1e-8 and fails
+    // RK4 at h = 1e-4 s drifts 1.4e-14 here: 1e-11 leaves three orders for rounding and fails
     // for any inconsistency between M and f, which shows at order one.
     let relative = worst / peak_kinetic;
     assert!(peak_kinetic > 1.0, "the swing moves ({peak_kinetic} J)");

@@ -1,10 +1,21 @@
-//! Time integration of the equations of motion: an adaptive explicit Runge–Kutta solver with
-//! dense output, event location and breakpoints, for state vectors of fixed size `[f64; N]`.
+//! Time integration of the equations of motion: adaptive one-step solvers with dense output,
+//! event location and breakpoints, for state vectors of fixed size `[f64; N]`.
 //!
-//! The method is the Dormand–Prince 5(4) pair with FSAL, PI step-size control and its
-//! fourth-order continuous extension, as in Hairer's DOPRI5 (Hairer, Nørsett & Wanner, *Solving
-//! Ordinary Differential Equations I*, II.4–II.6); see [`dopri5_step`] for the tableau. The
-//! swing needs three things beyond stepping:
+//! Two methods share the step-size control, the events, the breakpoints and the observer:
+//!
+//! - **Dormand–Prince 5(4)** ([`Solver::solve`]): the explicit pair with FSAL, PI step-size
+//!   control and its fourth-order continuous extension, as in Hairer's DOPRI5 (Hairer, Nørsett
+//!   & Wanner, *Solving Ordinary Differential Equations I*, II.4–II.6); see [`dopri5_step`] for
+//!   the tableau. The swing's default for a rigid club, whose equations are not stiff.
+//! - **Rosenbrock–W ROS34PW2** ([`Solver::solve_stiff`]): linearly implicit, third order with
+//!   an embedded second-order estimate, L-stable (Rang & Angermann 2005), whatever W
+//!   approximates the Jacobian; its dense output is the cubic Hermite interpolant. See
+//!   [`ros34pw2_step`]. The swing's default with a flexible shaft, whose stiff axial mode would
+//!   otherwise bind an explicit method's steps.
+//!
+//! Classical fixed-step RK4 ([`rk4_step`]) is the independent reference the tests check the
+//! adaptive solvers against, and the ball flight's integrator. The swing needs three things
+//! beyond stepping:
 //!
 //! - **Events.** Impact is the first time the face centre crosses a plane moving one way (model
 //!   reference section 5): a scalar function g(t, y) with a [`Direction`]. A sign change over an
