@@ -3,6 +3,7 @@
 use crate::Polynomial;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
+use shaft_invariants::ShaftProperties;
 use std::collections::BTreeMap;
 
 /// A shaft file as written.
@@ -82,4 +83,20 @@ pub struct Shaft {
     pub second_moment: Polynomial,
     /// Stiffness-proportional damping coefficient (s).
     pub damping: f64,
+}
+
+impl Shaft {
+    /// The shaft's data as the shaft invariants take them: what the generator folds into a
+    /// simulator's constants and what a parametric simulator takes at run time.
+    pub fn properties(&self) -> ShaftProperties<'_> {
+        ShaftProperties {
+            length: self.length,
+            density: self.density,
+            area: &self.area.coefficients,
+            youngs_modulus: &self.youngs_modulus.coefficients,
+            shear_modulus: &self.shear_modulus.coefficients,
+            second_moment: &self.second_moment.coefficients,
+            damping: self.damping,
+        }
+    }
 }

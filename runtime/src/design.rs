@@ -19,7 +19,6 @@
 //! of swings. The design is therefore the best shaft *for that swing*; the golfer may gain a
 //! little more by re-optimising on the designed shaft.
 
-use generated::ShaftProperties;
 use generated::models::golfer_parametric;
 use model_spec::{Model, Shaft, ShaftFile, ShaftProperty, ShaftPropertySet};
 use thiserror::Error;
@@ -149,19 +148,6 @@ pub fn validated(file: &ShaftFile) -> Result<Shaft, model_spec::SpecError> {
     model_spec::parse_shaft(&text, std::path::Path::new(&format!("{}.json", file.name)))
 }
 
-/// A validated shaft's data as the parametric simulator takes them.
-pub fn shaft_properties(shaft: &Shaft) -> ShaftProperties<'_> {
-    ShaftProperties {
-        length: shaft.length,
-        density: shaft.density,
-        area: &shaft.area.coefficients,
-        youngs_modulus: &shaft.youngs_modulus.coefficients,
-        shear_modulus: &shaft.shear_modulus.coefficients,
-        second_moment: &shaft.second_moment.coefficients,
-        damping: shaft.damping,
-    }
-}
-
 /// The model's shaft, the base of a design: one the parametric simulator flies.
 pub fn base_shaft(model: &Model) -> Result<&Shaft, DesignError> {
     let (club, _) = swing_sections(model).map_err(|e| StudyError::from(SwingError::from(e)))?;
@@ -179,7 +165,7 @@ fn parametric_simulator(
     model: &Model,
     shaft: &Shaft,
 ) -> Result<golfer_parametric::Simulator, DesignError> {
-    golfer_parametric::Simulator::new(&shaft_properties(shaft)).ok_or_else(|| {
+    golfer_parametric::Simulator::new(&shaft.properties()).ok_or_else(|| {
         DesignError::UnsupportedShaft {
             file: model.file.clone(),
             shaft: shaft.name.clone(),

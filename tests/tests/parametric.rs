@@ -4,7 +4,6 @@
 use generated::models::{golfer_blue, golfer_parametric};
 use generated::{Club, ClubheadState, Multibody};
 use rand::{Rng, SeedableRng, rngs::StdRng};
-use runtime::design::shaft_properties;
 use std::path::Path;
 use swing_tests::RowDiscrepancy;
 
@@ -18,7 +17,7 @@ fn blue() -> model_spec::Shaft {
 #[test]
 fn run_time_shaft_data_reproduce_the_folded_simulator() {
     let shaft = blue();
-    let sim = golfer_parametric::Simulator::new(&shaft_properties(&shaft)).unwrap();
+    let sim = golfer_parametric::Simulator::new(&shaft.properties()).unwrap();
     let mut rng = StdRng::seed_from_u64(17);
     // Row by row: M's rows, f's and the face normal.
     let (mut wm, mut wf, mut wn) =
@@ -64,5 +63,5 @@ fn run_time_shaft_data_reproduce_the_folded_simulator() {
 fn a_shaft_of_another_length_is_refused() {
     let mut shaft = blue();
     shaft.length = 1.0;
-    assert!(golfer_parametric::Simulator::new(&shaft_properties(&shaft)).is_none());
+    assert!(golfer_parametric::Simulator::new(&shaft.properties()).is_none());
 }

@@ -4,20 +4,7 @@
 use super::polynomial::XiPoly;
 use crate::expr::{Arena, Id, Symbol};
 use model_spec::Shaft;
-use shaft_invariants::{Invariant, ShaftProperties, ShaftWeight};
-
-/// A validated shaft's data as the invariants take them.
-fn properties(shaft: &Shaft) -> ShaftProperties<'_> {
-    ShaftProperties {
-        length: shaft.length,
-        density: shaft.density,
-        area: &shaft.area.coefficients,
-        youngs_modulus: &shaft.youngs_modulus.coefficients,
-        shear_modulus: &shaft.shear_modulus.coefficients,
-        second_moment: &shaft.second_moment.coefficients,
-        damping: shaft.damping,
-    }
-}
+use shaft_invariants::{Invariant, ShaftWeight};
 
 /// One input of a parametric simulator: a shaft invariant (or the damping coefficient) and
 /// the symbol that stands for it.
@@ -41,7 +28,7 @@ pub enum ShaftData<'s> {
 impl ShaftData<'_> {
     pub(super) fn invariant(&mut self, a: &mut Arena, invariant: Invariant) -> Id {
         match self {
-            ShaftData::Folded(shaft) => a.constant(properties(shaft).invariant(invariant)),
+            ShaftData::Folded(shaft) => a.constant(shaft.properties().invariant(invariant)),
             ShaftData::Parametric(list) => {
                 if let Some(input) = list.iter().find(|i| i.invariant == invariant) {
                     return a.node_of_symbol(input.symbol);
