@@ -13,7 +13,9 @@
 //! the distance and the value equals M. The carry goal's `|lateral|` gets a slack the same way.
 //!
 //! **Feasibility.** The shaft tip's largest deflection is a constraint (in cm, so that a
-//! millimetre weighs like a tenth of a degree). A swing with no value (no impact before the
+//! millimetre weighs like a tenth of a degree), held a margin below the limit: candidates are
+//! solved more loosely than the swing a user reads ([`CobylaOptions::candidate_rtol_factor`]),
+//! and the margin covers the difference in the deflection. A swing with no value (no impact before the
 //! time limit, a failed integration, a failed ball) gets [`FAILED_OBJECTIVE`] and violated
 //! constraints, so the linear models see it as worse than any swing that reaches the ball.
 
@@ -37,13 +39,21 @@ pub struct TimingProblem {
     goal: Goal,
     generators: usize,
     max_time: f64,
+    deflection_margin: f64,
 }
 
 impl TimingProblem {
     /// The problem of optimising `generators` generators' timings for `goal`, swings being
-    /// scored by `objective` and flown up to `max_time` (s).
-    pub fn new(objective: Objective, goal: Goal, generators: usize, max_time: f64) -> Self {
-        Self { objective, goal, generators, max_time }
+    /// scored by `objective` and flown up to `max_time` (s), the deflection held
+    /// `deflection_margin` (m) below the objective's limit.
+    pub fn new(
+        objective: Objective,
+        goal: Goal,
+        generators: usize,
+        max_time: f64,
+        deflection_margin: f64,
+    ) -> Self {
+        Self { objective, goal, generators, max_time, deflection_margin }
     }
 
     /// Slack variables: one per band of eq. 3 (attack, path, face, loft), or one for the
@@ -141,8 +151,8 @@ impl TimingProblem {
             c.fill(FAILED_CONSTRAINT);
             return FAILED_OBJECTIVE;
         };
-        c[0] =
-            (self.objective.max_tip_deflection - e.swing.max_tip_deflection_m) * DEFLECTION_SCALE;
+        let limit = self.objective.max_tip_deflection - self.deflection_margin;
+        c[0] = (limit - e.swing.max_tip_deflection_m) * DEFLECTION_SCALE;
         match (self.goal, drive) {
             (Goal::Carry { lateral_weight }, Some(flight)) => {
                 c[1] = s[0] - flight.lateral_m;
@@ -178,8 +188,9 @@ impl TimingProblem {
 
 /// The settings of the COBYLA search ([`search`]). The defaults are measured on the paper's
 /// golfer: from the distal scan's four best swings, 150 evaluations each with a 20 ms trust
-/// region, then 150 from the best with 5 ms, find higher optima for every shaft than the
-/// restarted Nelder–Mead with a third of its swings (see README's *Speed*).
+/// region, then 150 from the best with 5 ms, with candidates solved at ten times the
+/// candidates' usual rtol, find higher optima for every shaft and both goals than the
+/// restarted Nelder–Mead with a sixth to a third of its swings (see README's *Speed*).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CobylaOptions {
     /// Starting points, the best of the global phase (flown in parallel).
@@ -196,6 +207,15 @@ pub struct CobylaOptions {
     pub slack_step: f64,
     /// A run stops when a step changes the objective by less than this (m/s or m).
     pub tol_fun: f64,
+    /// Candidates are solved at this many times the swing's candidate rtol
+    /// ([`crate::swing::Swing::search_options`]): at 10 (rtol 1e-3 with a flexible shaft) a
+    /// swing takes half the right-hand sides of 1e-4, and errs up to 9e-3 m/s in speed and
+    /// 0.1° in loft on the contract's swings, enough to rank candidates: the optima found are
+    /// as high as at 1e-4 (measured both ways), and the best is flown again to the contract.
+    pub candidate_rtol_factor: f64,
+    /// How far below the deflection limit candidates are held (m): three times the largest
+    /// deflection error of candidates at rtol 1e-3 on the contract's swings (0.086 mm).
+    pub deflection_margin_m: f64,
 }
 
 impl Default for CobylaOptions {
@@ -208,6 +228,8 @@ impl Default for CobylaOptions {
             refine_step_s: 0.005,
             slack_step: 0.5,
             tol_fun: 1e-5,
+            candidate_rtol_factor: 10.0,
+            deflection_margin_m: 2.5e-4,
         }
     }
 }

@@ -22,6 +22,7 @@ use crate::ball::{
 };
 use crate::clubhead::clubhead_at_impact;
 use crate::constrained::{CobylaOptions, Flown, TimingProblem, search};
+use crate::integrate::Options;
 use crate::metrics::ImpactMetrics;
 use crate::objective::{Goal, Objective, ObjectiveTerms};
 use crate::optimize::{CostFunction, Minimum, NelderMeadOptions, Optimizer, Parallel, minimize};
@@ -328,26 +329,55 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
         let mut books = Books {
             rhs_evaluations: 0,
             status: Progress { evaluations: 0, best_value: f64::NEG_INFINITY },
+            best: Vec::new(),
             progress,
         };
-        let fly =
-            |x: &[f64]| self.swing.simulate_candidate(x).map(|swing| self.assess_for(goal, swing));
         let found = match optimizer {
-            Optimizer::NelderMead(options) => self.nelder_mead(start, options, &fly, &mut books),
-            Optimizer::Cobyla(options) => self.cobyla(goal, start, options, &fly, &mut books),
+            Optimizer::NelderMead(options) => {
+                let fly = |x: &[f64]| {
+                    self.swing.simulate_candidate(x).map(|swing| self.assess_for(goal, swing))
+                };
+                self.nelder_mead(start, options, &fly, &mut books)
+            }
+            Optimizer::Cobyla(options) => {
+                let candidates = self.swing.search_options();
+                let loose = Options {
+                    rtol: candidates.rtol * options.candidate_rtol_factor,
+                    ..*candidates
+                };
+                let fly = |x: &[f64]| {
+                    self.swing.simulate_with(x, &loose).map(|swing| self.assess_for(goal, swing))
+                };
+                self.cobyla(goal, start, options, &fly, &mut books)
+            }
         };
         if !found.cost.is_finite() {
             return Err(StudyError::NoFeasibleSwing { evaluations: books.status.evaluations });
         }
-        let Books { rhs_evaluations, status, .. } = books;
-        let swing = match sample_interval {
-            Some(dt) => self.swing.simulate_recorded(&found.timings, dt)?,
-            None => self.swing.simulate(&found.timings)?,
+        let Books { rhs_evaluations, status, best, .. } = books;
+        // The best candidate flown to the accuracy a user reads, or the next best where that
+        // crosses the deflection limit, which candidates solved more loosely may miss.
+        let order = std::iter::once(found.timings.clone())
+            .chain(best.into_iter().map(|(_, t)| t).filter(|t| *t != found.timings));
+        let mut reported = None;
+        for timings in order {
+            let swing = match sample_interval {
+                Some(dt) => self.swing.simulate_recorded(&timings, dt)?,
+                None => self.swing.simulate(&timings)?,
+            };
+            let evaluation = self.assess_for(goal, swing);
+            if evaluation.cost.is_finite() {
+                reported = Some((timings, evaluation));
+                break;
+            }
+        }
+        let Some((timings, best)) = reported else {
+            return Err(StudyError::NoFeasibleSwing { evaluations: status.evaluations });
         };
         Ok(Optimised {
             optimizer: *optimizer,
-            best: self.assess_for(goal, swing),
-            timings: found.timings,
+            best,
+            timings,
             search_cost: found.cost,
             search_evaluations: found.evaluations,
             nelder_mead: found.nelder_mead,
@@ -428,6 +458,7 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
             goal,
             self.swing.muscles().generators().len(),
             self.swing.max_time(),
+            options.deflection_margin_m,
         );
         let best = search(&problem, &starts, options, fly, &mut |f| {
             books.book(f, Rank::Cost);
@@ -572,8 +603,15 @@ enum Rank {
 struct Books<'a> {
     rhs_evaluations: usize,
     status: Progress,
+    /// The [`KEPT`] lowest-cost feasible swings so far, cost and timings, lowest first (the
+    /// earlier of equals).
+    best: Vec<(f64, Vec<f64>)>,
     progress: &'a mut dyn FnMut(&Progress),
 }
+
+/// Feasible candidates kept, in case the best crosses the deflection limit when it is flown
+/// to the accuracy a user reads.
+const KEPT: usize = 8;
 
 impl Books<'_> {
     /// Books one evaluation and returns its cost under `rank`.
@@ -583,6 +621,11 @@ impl Books<'_> {
                 self.rhs_evaluations += e.swing.stats.rhs_evaluations;
                 if e.cost.is_finite() {
                     self.status.best_value = self.status.best_value.max(e.score);
+                    let at = self.best.partition_point(|(c, _)| *c <= e.cost);
+                    if at < KEPT {
+                        self.best.insert(at, (e.cost, e.swing.timings.clone()));
+                        self.best.truncate(KEPT);
+                    }
                 }
                 match rank {
                     Rank::Cost => e.cost,

@@ -381,6 +381,15 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
         self.run(timings, None, &self.search_options)
     }
 
+    /// As [`simulate`](Self::simulate), solved to `options` instead of the swing's own.
+    pub fn simulate_with(
+        &self,
+        timings: &[f64],
+        options: &Options,
+    ) -> Result<SwingResult<N>, SwingError> {
+        self.run(timings, None, options)
+    }
+
     /// As [`simulate`](Self::simulate), also recording the trajectory every `sample_interval`
     /// seconds from t = 0, plus the impact instant.
     pub fn simulate_recorded(

@@ -10,9 +10,12 @@ use runtime::optimize::Optimizer;
 use runtime::simulator::{Job, Simulator, run_simulators};
 use runtime::study::DEFAULT_START;
 
+/// An optimum's value and the swings it took.
+type Optimum = (f64, usize);
+
 /// Nelder–Mead's optima from the default start on the shipped model: M (m/s) and the carry
 /// score (m, carry less the lateral deviation), and the swings each took.
-const NELDER_MEAD: [(Simulator, (f64, usize), (f64, usize)); 5] = [
+const NELDER_MEAD: [(Simulator, Optimum, Optimum); 5] = [
     (Simulator::Green, (45.52, 5814), (214.98, 3758)),
     (Simulator::Orange, (45.64, 2735), (214.28, 2479)),
     (Simulator::Red, (45.58, 3439), (214.31, 5340)),
@@ -47,8 +50,12 @@ fn the_default_optimiser_finds_at_least_nelder_meads_optima_in_fewer_swings() {
             assert!(summary.evaluations <= SWINGS, "{simulator:?} {name}: {summary:?}");
             println!(
                 "{simulator:?} {name}: {:.2} against {optimum:.2}, {} swings against \
-                 {nelder_mead_swings}",
-                outcome.score, summary.evaluations
+                 {nelder_mead_swings}, {} right-hand sides, tip {:.4} m, {:.1} s",
+                outcome.score,
+                summary.evaluations,
+                summary.rhs_evaluations,
+                outcome.objective.max_tip_deflection,
+                run.wall_time.as_secs_f64()
             );
             if outcome.score < optimum - QUALITY {
                 shortfalls.push(format!("{simulator:?} {name}: {} < {optimum}", outcome.score));
