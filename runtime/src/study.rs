@@ -1,13 +1,14 @@
 //! The paper's study (section 2.3): optimise the eight torque-generator timings of a swing for
-//! the objective of eq. 3 with fminsearch-style Nelder–Mead, then launch and fly the ball from
-//! the optimised impact (model reference sections 5 and 6).
+//! the objective of eq. 3 (or the drive's carry), then launch and fly the ball from the
+//! optimised impact (model reference sections 5 and 6). The optimiser is COBYLA on the
+//! constrained problem of [`crate::constrained`] by default, or fminsearch-style Nelder–Mead
+//! on the penalised objective, as the paper ran it ([`Optimizer`]).
 //!
-//! Infeasibility is handled by the objective, not by constraints: timings violating
+//! For Nelder–Mead, infeasibility is handled by the objective: timings violating
 //! `0 ≤ t_on ≤ t_off`, a swing that misses the ball before the time limit and a failed
-//! integration all cost +∞, which Nelder–Mead treats as worse than any feasible point.
-//!
-//! A swing whose shaft tip deflects more than the objective's limit is infeasible too (+∞), but
-//! it is still flown to impact and assessed, so that [`Study::evaluate`] can report it.
+//! integration all cost +∞, which it treats as worse than any feasible point. A swing whose
+//! shaft tip deflects more than the objective's limit is infeasible too (+∞), but it is still
+//! flown to impact and assessed, so that [`Study::evaluate`] can report it.
 //!
 //! Everything here is deterministic: the same model, start and options give bit-identical
 //! timings and results. The simulators are run by name through [`crate::simulator`].

@@ -404,20 +404,8 @@ fn a_full_stdout_is_one_line_and_exit_1() {
 #[test]
 fn save_refuses_what_is_not_a_file_and_follows_links() {
     let dir = Scratch::new("save_refuses_what_is_not_a_file_and_follows_links");
-    let optimize = |save: &Path| {
-        [
-            "optimize",
-            "--shaft",
-            "rigid",
-            "--optimizer",
-            "nelder-mead",
-            "--restarts",
-            "0",
-            "--save",
-            arg(save),
-        ]
-        .map(String::from)
-    };
+    let optimize =
+        |save: &Path| ["optimize", "--shaft", "rigid", "--save", arg(save)].map(String::from);
     // Saving to a device is refused: a device must never be replaced by a regular file.
     if Path::new("/dev/null").exists() {
         let args = optimize(Path::new("/dev/null"));
@@ -624,32 +612,10 @@ fn a_directory_in_the_way_of_a_plot() {
     let out = dir.0.join("out");
     std::fs::create_dir_all(out.join("torques.svg")).expect("a directory in the plot's place");
     let blocked = out.join("torques.svg");
-    let args = [
-        "compare",
-        "--shaft",
-        "rigid",
-        "--optimizer",
-        "nelder-mead",
-        "--restarts",
-        "0",
-        "--out",
-        arg(&out),
-    ];
+    let args = ["compare", "--shaft", "rigid", "--out", arg(&out)];
     fails(&dir, &args, 1, &[arg(&blocked), "a directory is in the way"]);
     assert_eq!(entries(&out), ["torques.svg"]);
-    let args = [
-        "fit",
-        "--shaft",
-        "rigid",
-        "--strength",
-        "1",
-        "--optimizer",
-        "nelder-mead",
-        "--restarts",
-        "0",
-        "--out",
-        arg(&out),
-    ];
+    let args = ["fit", "--shaft", "rigid", "--strength", "1", "--out", arg(&out)];
     std::fs::create_dir(out.join("fit.svg")).expect("a directory in the plot's place");
     fails(&dir, &args, 1, &[arg(&out.join("fit.svg")), "a directory is in the way"]);
     assert_eq!(entries(&out), ["fit.svg", "torques.svg"]);
