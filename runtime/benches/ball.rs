@@ -12,7 +12,7 @@ use std::hint::black_box;
 /// 40.15 m/s, dynamic loft 15.28°, attack −0.14°, face 0.7° open, square path.
 fn blue_conditions() -> ClubheadConditions {
     ClubheadConditions {
-        speed_m_s: 40.15,
+        speed_mps: 40.15,
         dynamic_loft_rad: 15.28f64.to_radians(),
         attack_angle_rad: (-0.14f64).to_radians(),
         face_angle_rad: 0.7f64.to_radians(),
@@ -38,8 +38,8 @@ fn bench(c: &mut Criterion) {
     group.bench_function("flight", |b| {
         b.iter(|| {
             simulate_flight(
-                black_box(&launch.ball_velocity_m_s),
-                black_box(&launch.ball_spin_rad_s),
+                black_box(&launch.ball_velocity_mps),
+                black_box(&launch.ball_spin_radps),
                 &ball,
                 &flight,
             )
@@ -52,7 +52,7 @@ fn bench(c: &mut Criterion) {
             let club =
                 ClubheadAtImpact::from_conditions(black_box(&conditions), &geometry).unwrap();
             let launch = solve_impact(&club, &ball, &impact).unwrap();
-            simulate_flight(&launch.ball_velocity_m_s, &launch.ball_spin_rad_s, &ball, &flight)
+            simulate_flight(&launch.ball_velocity_mps, &launch.ball_spin_radps, &ball, &flight)
                 .unwrap()
         })
     });

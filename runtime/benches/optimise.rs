@@ -35,10 +35,10 @@ fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("optimise");
     group.sample_size(10);
     for (name, shaft, goal, optimizer) in cases {
-        let job = Job::Optimise { start: DEFAULT_START.to_vec(), optimizer, goal };
+        let job = Job::Optimize { start: DEFAULT_START.to_vec(), optimizer, goal };
         let run = || run_simulator(shaft, &model, &job, None, &mut |_| {}).expect("it optimises");
         let outcome = run();
-        let summary = outcome.optimisation.expect("an optimisation");
+        let summary = outcome.optimization.expect("an optimisation");
         println!(
             "{name}: score {:.4}, {} swings ({} restarts), {} RHS evaluations",
             outcome.score, summary.evaluations, summary.restarts, summary.rhs_evaluations

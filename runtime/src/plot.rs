@@ -99,7 +99,7 @@ pub fn write_plots(outcomes: &[&Outcome], dir: &Path) -> Result<Vec<PathBuf>, Pl
     let mut written = Vec::new();
     for outcome in outcomes {
         let panels = swing_panels(outcome)?;
-        let swing = if outcome.optimisation.is_some() { "optimised swing" } else { "swing" };
+        let swing = if outcome.optimization.is_some() { "optimised swing" } else { "swing" };
         let title = format!("{} shaft: {swing}", outcome.simulator.name());
         written.extend(write_figure(
             dir,
@@ -208,7 +208,7 @@ pub fn write_fit_plot(
             .collect(),
     };
     let panels = [
-        panel("Optimised objective", score_label, &|o| o.score),
+        panel("Optimized objective", score_label, &|o| o.score),
         panel("Clubhead speed at impact", "speed (m/s)", &|o| o.metrics.speed),
         panel("Carry", "carry (m)", &|o| o.ball.flight.carry_m),
     ];

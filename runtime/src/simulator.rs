@@ -78,7 +78,7 @@ pub enum Job {
     /// Fly these timings (`[t_on, t_off]` per generator, s).
     Simulate(Vec<f64>),
     /// Optimise the timings from `start`.
-    Optimise {
+    Optimize {
         /// Starting timings.
         start: Vec<f64>,
         /// The optimiser and its settings.
@@ -96,7 +96,7 @@ pub struct OptimizationSummary {
     /// Objective evaluations (swings flown) over all runs, the feasibility phase's included.
     pub evaluations: usize,
     /// Of those, the ones before the optimisation proper: the start's check, the distal scan
-    /// and the feasibility phase ([`Study::optimise`]).
+    /// and the feasibility phase ([`Study::optimize`]).
     pub feasibility_evaluations: usize,
     /// Nelder–Mead restarts (0 for COBYLA).
     pub restarts: usize,
@@ -147,7 +147,7 @@ pub struct Outcome {
     /// The shaft tip's static sag at the top of the backswing (m; 0 for the rigid club).
     pub initial_tip_deflection_m: f64,
     /// Optimisation work, for an optimised swing.
-    pub optimisation: Option<OptimizationSummary>,
+    pub optimization: Option<OptimizationSummary>,
     /// The recorded trajectory, if a sample interval was given.
     pub series: Option<Series>,
     /// Ball launch and flight from the impact.
@@ -234,7 +234,7 @@ impl Run<'_> {
         club: S,
     ) -> Result<Outcome, StudyError> {
         let study = Study::<S, N, M>::new(club, self.model)?;
-        let (evaluation, optimisation) = match self.job {
+        let (evaluation, optimization) = match self.job {
             Job::Simulate(timings) => {
                 let swing = match self.sample_interval {
                     Some(dt) => study.swing().simulate_recorded(timings, dt)?,
@@ -242,8 +242,8 @@ impl Run<'_> {
                 };
                 (study.assess(swing), None)
             }
-            Job::Optimise { start, optimizer, goal } => {
-                let o = study.optimise_for(
+            Job::Optimize { start, optimizer, goal } => {
+                let o = study.optimize_for(
                     *goal,
                     start,
                     optimizer,
@@ -264,7 +264,7 @@ impl Run<'_> {
         let ball = study.fly(&evaluation.swing.clubhead, true)?;
         let goal = match self.job {
             Job::Simulate(_) => Goal::Clubhead,
-            Job::Optimise { goal, .. } => *goal,
+            Job::Optimize { goal, .. } => *goal,
         };
         let series =
             evaluation.swing.trajectory.as_ref().map(|t| series(study.swing().simulator(), t));
@@ -280,7 +280,7 @@ impl Run<'_> {
             score: evaluation.score,
             stats: swing.stats,
             initial_tip_deflection_m: study.swing().initial_tip_deflection(),
-            optimisation,
+            optimization,
             series,
             ball,
         })

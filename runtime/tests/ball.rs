@@ -16,7 +16,7 @@ fn rel(actual: f64, expected: f64) -> f64 {
 
 fn conditions_deg(speed: f64, loft: f64, attack: f64, face: f64, path: f64) -> ClubheadConditions {
     ClubheadConditions {
-        speed_m_s: speed,
+        speed_mps: speed,
         dynamic_loft_rad: loft.to_radians(),
         attack_angle_rad: attack.to_radians(),
         face_angle_rad: face.to_radians(),
@@ -75,7 +75,7 @@ fn contact_relative_velocity(
 ) -> Vector3<f64> {
     let r_ball = -ball.radius_m * club.face_normal;
     let r_club = club.contact_point_m - club.cm_position_m;
-    let u_ball = launch.ball_velocity_m_s + launch.ball_spin_rad_s.cross(&r_ball);
+    let u_ball = launch.ball_velocity_mps + launch.ball_spin_radps.cross(&r_ball);
     let u_club =
         launch.clubhead_velocity_mps + launch.clubhead_angular_velocity_radps.cross(&r_club);
     u_ball - u_club
@@ -109,7 +109,7 @@ fn centred_square_impact_matches_penner_closed_form() {
         let launch = solve_impact(&club, &ball, &params).unwrap();
         let n = club.face_normal;
         let down_face = Vector3::new(loft.to_radians().sin(), 0.0, -loft.to_radians().cos());
-        let v = launch.ball_velocity_m_s;
+        let v = launch.ball_velocity_mps;
         assert_eq!(launch.regime, ContactRegime::Rolling);
         assert!(rel(v.dot(&n), normal_expected) < 1e-12, "normal {}", v.dot(&n));
         // The ball is carried down the face with the head's tangential motion.
@@ -138,7 +138,7 @@ fn impact_conserves_momentum_and_obeys_restitution() {
 
         let p_before = club.mass_kg * club.cm_velocity_mps;
         let p_after =
-            club.mass_kg * launch.clubhead_velocity_mps + ball.mass_kg * launch.ball_velocity_m_s;
+            club.mass_kg * launch.clubhead_velocity_mps + ball.mass_kg * launch.ball_velocity_mps;
         assert!((p_after - p_before).norm() < 1e-12 * p_before.norm());
 
         let ball_centre = club.contact_point_m + ball.radius_m * club.face_normal;
@@ -149,8 +149,8 @@ fn impact_conserves_momentum_and_obeys_restitution() {
             let h_after = (club.cm_position_m - origin)
                 .cross(&(club.mass_kg * launch.clubhead_velocity_mps))
                 + inertia * launch.clubhead_angular_velocity_radps
-                + (ball_centre - origin).cross(&(ball.mass_kg * launch.ball_velocity_m_s))
-                + ball.inertia_kgm2 * launch.ball_spin_rad_s;
+                + (ball_centre - origin).cross(&(ball.mass_kg * launch.ball_velocity_mps))
+                + ball.inertia_kgm2 * launch.ball_spin_radps;
             let scale = p_before.norm() * (club.cm_position_m - origin).norm().max(0.05)
                 + (inertia * club.angular_velocity_radps).norm();
             assert!(
@@ -245,8 +245,8 @@ fn open_face_starts_right_and_curves_right_and_mirrors_closed_face() {
 
     let flight = |launch: &Launch| {
         simulate_flight(
-            &launch.ball_velocity_m_s,
-            &launch.ball_spin_rad_s,
+            &launch.ball_velocity_mps,
+            &launch.ball_spin_radps,
             &ball,
             &FlightParameters::default(),
         )
@@ -289,15 +289,15 @@ fn blue_swing_carries_like_the_paper() {
         solve_impact(&default_club(&blue_conditions()), &ball, &ImpactParameters::default())
             .unwrap();
     let flight = simulate_flight(
-        &launch.ball_velocity_m_s,
-        &launch.ball_spin_rad_s,
+        &launch.ball_velocity_mps,
+        &launch.ball_spin_radps,
         &ball,
         &FlightParameters::default(),
     )
     .unwrap();
     let smits = simulate_flight(
-        &launch.ball_velocity_m_s,
-        &launch.ball_spin_rad_s,
+        &launch.ball_velocity_mps,
+        &launch.ball_spin_radps,
         &ball,
         &FlightParameters { aero: AeroModel::SmitsSmith, ..FlightParameters::default() },
     )
@@ -343,8 +343,8 @@ fn flight_integrator_converges_at_fourth_order() {
             .unwrap();
     let carry = |dt: f64| {
         simulate_flight(
-            &launch.ball_velocity_m_s,
-            &launch.ball_spin_rad_s,
+            &launch.ball_velocity_mps,
+            &launch.ball_spin_radps,
             &ball,
             &FlightParameters { time_step_s: dt, ..FlightParameters::default() },
         )
@@ -546,7 +546,7 @@ fn centred_flat_club(c: &ClubheadConditions, g: &ClubheadGeometry) -> ClubheadAt
     let toe = normal.cross(&Vector3::z()).normalize();
     ClubheadAtImpact {
         cm_position_m: g.cg_depth_m * behind,
-        cm_velocity_mps: c.speed_m_s * Vector3::new(cos_a * cos_p, -cos_a * sin_p, sin_a),
+        cm_velocity_mps: c.speed_mps * Vector3::new(cos_a * cos_p, -cos_a * sin_p, sin_a),
         angular_velocity_radps: Vector3::zeros(),
         orientation: Matrix3::from_columns(&[toe.cross(&behind), toe, behind]),
         mass_kg: g.mass_kg,
@@ -578,8 +578,8 @@ fn club_bits(c: &ClubheadAtImpact) -> Vec<u64> {
 /// Every number of a launch, as bits.
 fn launch_bits(l: &Launch) -> Vec<u64> {
     let vectors = [
-        l.ball_velocity_m_s,
-        l.ball_spin_rad_s,
+        l.ball_velocity_mps,
+        l.ball_spin_radps,
         l.clubhead_velocity_mps,
         l.clubhead_angular_velocity_radps,
         l.impulse_ns,
@@ -738,10 +738,10 @@ fn curved_face_on_a_rotation_free_head_acts_as_a_turned_face() {
     for (curved, turned) in cases {
         let on_curve = launch(&curved, &rotation_free);
         let on_turned = launch(&turned, &flat_rotation_free);
-        let v = on_turned.ball_velocity_m_s;
-        let w = on_turned.ball_spin_rad_s;
-        assert!((on_curve.ball_velocity_m_s - v).norm() < 1e-12 * v.norm());
-        assert!((on_curve.ball_spin_rad_s - w).norm() < 1e-12 * w.norm());
+        let v = on_turned.ball_velocity_mps;
+        let w = on_turned.ball_spin_radps;
+        assert!((on_curve.ball_velocity_mps - v).norm() < 1e-12 * v.norm());
+        assert!((on_curve.ball_spin_radps - w).norm() < 1e-12 * w.norm());
     }
     // The toe hit starts right (open), the high hit higher, as the turned faces do.
     let [(toe_hit, _), (high_hit, _)] = cases;
@@ -977,7 +977,7 @@ fn swingsim_ball_strikes_with_the_models_clubhead() {
     assert_eq!(output.status.code(), Some(0), "{}", String::from_utf8_lossy(&output.stderr));
     let report: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
     let conditions = ClubheadConditions {
-        speed_m_s: 40.15,
+        speed_mps: 40.15,
         dynamic_loft_rad: 15.28f64.to_radians(),
         attack_angle_rad: 0.0,
         face_angle_rad: 0.0,

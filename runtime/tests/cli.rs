@@ -830,9 +830,9 @@ fn search_settings_reach_the_optimizer() {
         model_spec::load_model(&path).expect("the golfer model loads")
     };
     let goal = runtime::objective::Goal::Clubhead;
-    let job = Job::Optimise { start: DEFAULT_START.to_vec(), optimizer: options.into(), goal };
+    let job = Job::Optimize { start: DEFAULT_START.to_vec(), optimizer: options.into(), goal };
     let want = run_simulator(Simulator::Rigid, &model, &job, None, &mut |_| {}).expect("optimises");
-    let summary = want.optimisation.expect("an optimisation");
+    let summary = want.optimization.expect("an optimisation");
 
     let args =
         ["--optimizer", "nelder-mead", "--restarts", "1", "--tol-x-s", "1e-3", "--tol-fun", "1e-3"];
@@ -851,14 +851,14 @@ fn search_settings_reach_the_optimizer() {
     assert_eq!(timings, want.timings);
 
     // Looser than the defaults, and at most one restart: fewer swings than the default search.
-    let default = Job::Optimise {
+    let default = Job::Optimize {
         start: DEFAULT_START.to_vec(),
         optimizer: NelderMeadOptions::default().into(),
         goal,
     };
     let full =
         run_simulator(Simulator::Rigid, &model, &default, None, &mut |_| {}).expect("optimises");
-    let full = full.optimisation.expect("an optimisation");
+    let full = full.optimization.expect("an optimisation");
     assert!(summary.restarts <= 1 && full.restarts > 1, "{summary:?} vs {full:?}");
     assert!(summary.evaluations < full.evaluations, "{summary:?} vs {full:?}");
 }

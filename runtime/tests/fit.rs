@@ -35,7 +35,7 @@ fn strength_scales_every_maximum_torque_and_nothing_else() {
 #[test]
 fn a_stronger_golfer_swings_faster_and_the_best_shaft_is_the_best_feasible_one() {
     let model = model();
-    let job = Job::Optimise {
+    let job = Job::Optimize {
         start: DEFAULT_START.to_vec(),
         optimizer: Default::default(),
         goal: Default::default(),

@@ -67,7 +67,7 @@ fn parallel_comparison_is_bit_identical_with_one_and_two_threads() {
     let model = model();
     let options =
         NelderMeadOptions { max_evaluations: Some(10), max_restarts: 0, ..Default::default() };
-    let job = Job::Optimise {
+    let job = Job::Optimize {
         start: DEFAULT_START.to_vec(),
         optimizer: options.into(),
         goal: Default::default(),
@@ -142,7 +142,7 @@ fn plots_are_written_as_png_and_svg() {
 fn optimized_blue_swing_is_square_in_time_and_proximal_to_distal() {
     // The paper's method, whose optimum this checks against the paper's swing.
     let model = model();
-    let job = Job::Optimise {
+    let job = Job::Optimize {
         start: DEFAULT_START.to_vec(),
         optimizer: NelderMeadOptions::default().into(),
         goal: Default::default(),

@@ -37,7 +37,7 @@ fn the_default_optimiser_finds_at_least_nelder_meads_optima_in_fewer_swings() {
     let mut shortfalls = Vec::new();
     for (goal, name) in [(Goal::Clubhead, "M"), (Goal::Carry { lateral_weight: 1.0 }, "carry")] {
         let job =
-            Job::Optimise { start: DEFAULT_START.to_vec(), optimizer: Optimizer::default(), goal };
+            Job::Optimize { start: DEFAULT_START.to_vec(), optimizer: Optimizer::default(), goal };
         let runs = run_simulators(&simulators, &model, &job, None, &|_, _| {});
         for (run, (simulator, clubhead, carry)) in runs.into_iter().zip(NELDER_MEAD) {
             let outcome = run.result.expect("the optimisation succeeds");
@@ -45,7 +45,7 @@ fn the_default_optimiser_finds_at_least_nelder_meads_optima_in_fewer_swings() {
                 Goal::Clubhead => clubhead,
                 Goal::Carry { .. } => carry,
             };
-            let summary = outcome.optimisation.expect("an optimisation");
+            let summary = outcome.optimization.expect("an optimisation");
             assert!(outcome.objective.feasible, "{simulator:?} {name}: {:?}", outcome.objective);
             assert!(summary.evaluations <= SWINGS, "{simulator:?} {name}: {summary:?}");
             println!(

@@ -242,8 +242,8 @@ fn swings_are_bit_identical_run_to_run() {
     // A short optimisation too (the full one runs in `optimised_swing_…`).
     let options =
         NelderMeadOptions { max_evaluations: Some(60), max_restarts: 0, ..Default::default() };
-    let x = study.optimise(&DEFAULT_START, options, None).unwrap();
-    let y = study.optimise(&DEFAULT_START, options, None).unwrap();
+    let x = study.optimize(&DEFAULT_START, options, None).unwrap();
+    let y = study.optimize(&DEFAULT_START, options, None).unwrap();
     assert_eq!(x, y);
 }
 
@@ -276,7 +276,7 @@ fn infeasible_timings_are_typed_errors_and_cost_infinity() {
 #[test]
 fn optimized_swing_hits_square_in_the_papers_time_window() {
     let study = study();
-    let optimized = study.optimise(&DEFAULT_START, NelderMeadOptions::default(), None).unwrap();
+    let optimized = study.optimize(&DEFAULT_START, NelderMeadOptions::default(), None).unwrap();
     let best = &optimized.best;
     let m = &best.metrics;
     let t = best.swing.impact_time;
@@ -305,11 +305,11 @@ fn optimized_swing_hits_square_in_the_papers_time_window() {
 #[test]
 fn carry_goal_drives_farther_than_the_clubhead_objective() {
     use runtime::objective::Goal;
-    let clubhead = study().optimise(&DEFAULT_START, NelderMeadOptions::default(), None).unwrap();
+    let clubhead = study().optimize(&DEFAULT_START, NelderMeadOptions::default(), None).unwrap();
     let goal = Goal::Carry { lateral_weight: 1.0 };
     let carry = study()
         .with_goal(goal)
-        .optimise(&DEFAULT_START, NelderMeadOptions::default(), None)
+        .optimize(&DEFAULT_START, NelderMeadOptions::default(), None)
         .unwrap();
     let drive = carry.best.ball.as_ref().expect("the carry goal flies the ball");
     let (c, l) = (drive.flight.carry_m, drive.flight.lateral_m);

@@ -101,7 +101,7 @@ pub struct ClubheadAtImpact {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ClubheadConditions {
     /// Clubhead centre-of-mass speed |V| (m/s).
-    pub speed_m_s: f64,
+    pub speed_mps: f64,
     /// Elevation of the face normal above the horizontal.
     pub dynamic_loft_rad: f64,
     /// Elevation of V above the horizontal, positive upward.
@@ -187,13 +187,13 @@ pub enum ContactRegime {
 ///   going toward +X), positive for ordinary backspin that lifts the ball;
 /// * sidespin is `−ω_z`: positive for clockwise spin seen from above, which curves the ball
 ///   right (toward −Y), a fade or slice for the right-handed golfer;
-/// * rifle spin about ĥ itself enters neither component (it is in `ball_spin_rad_s`).
+/// * rifle spin about ĥ itself enters neither component (it is in `ball_spin_radps`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Launch {
     /// Ball centre velocity in N (m/s).
-    pub ball_velocity_m_s: Vector3<f64>,
+    pub ball_velocity_mps: Vector3<f64>,
     /// Ball angular velocity in N (rad/s).
-    pub ball_spin_rad_s: Vector3<f64>,
+    pub ball_spin_radps: Vector3<f64>,
     /// Ball speed (m/s).
     pub ball_speed_mps: f64,
     /// Elevation of the ball velocity above the horizontal (rad), positive upward.
@@ -314,7 +314,7 @@ impl ClubheadAtImpact {
         conditions: &ClubheadConditions,
         geometry: &ClubheadGeometry,
     ) -> Result<Self, ImpactError> {
-        positive("clubhead speed", conditions.speed_m_s)?;
+        positive("clubhead speed", conditions.speed_mps)?;
         for (name, value) in [
             ("attack angle", conditions.attack_angle_rad),
             ("face angle", conditions.face_angle_rad),
@@ -363,7 +363,7 @@ impl ClubheadAtImpact {
         }
 
         let centre_normal = elevation_direction(loft, conditions.face_angle_rad);
-        let velocity = conditions.speed_m_s
+        let velocity = conditions.speed_mps
             * elevation_direction(conditions.attack_angle_rad, conditions.path_angle_rad);
         let behind = -centre_normal;
         let toe = centre_normal.cross(&Vector3::z()).normalize();
@@ -504,8 +504,8 @@ pub fn solve_impact(
     let backspin = ball_spin.dot(&heading.cross(&Vector3::z()));
     let sidespin = -ball_spin.z;
     Ok(Launch {
-        ball_velocity_m_s: ball_velocity,
-        ball_spin_rad_s: ball_spin,
+        ball_velocity_mps: ball_velocity,
+        ball_spin_radps: ball_spin,
         ball_speed_mps: ball_velocity.norm(),
         launch_angle_rad: ball_velocity.z.atan2(horizontal_speed),
         launch_direction_rad: (-ball_velocity.y).atan2(ball_velocity.x),

@@ -22,7 +22,7 @@
 //! };
 //!
 //! let conditions = ClubheadConditions {
-//!     speed_m_s: 40.0,
+//!     speed_mps: 40.0,
 //!     dynamic_loft_rad: 14f64.to_radians(),
 //!     attack_angle_rad: 2f64.to_radians(),
 //!     face_angle_rad: 0.0,
@@ -34,8 +34,8 @@
 //! let ball = BallProperties::default();
 //! let launch = solve_impact(&club, &ball, &ImpactParameters::default())?;
 //! let flight = simulate_flight(
-//!     &launch.ball_velocity_m_s,
-//!     &launch.ball_spin_rad_s,
+//!     &launch.ball_velocity_mps,
+//!     &launch.ball_spin_radps,
 //!     &ball,
 //!     &FlightParameters::default(),
 //! )?;

@@ -82,7 +82,7 @@ pub fn run(args: BallArgs) -> Result<(), Failure> {
         }
     };
     let conditions = ClubheadConditions {
-        speed_m_s: speed_mps,
+        speed_mps,
         dynamic_loft_rad: angle("loft-deg", loft_deg)?,
         attack_angle_rad: angle("attack-deg", attack_deg)?,
         face_angle_rad: angle("face-deg", face_deg)?,
@@ -110,7 +110,7 @@ pub fn run(args: BallArgs) -> Result<(), Failure> {
     // Every input of the strike is the command line's or the model file's.
     let launch = solve_impact(&club, &setup.properties, &setup.impact)
         .map_err(|e| Failure::Input(format!("impact: {e}")))?;
-    let flight = fly(&launch.ball_velocity_m_s, &launch.ball_spin_rad_s, &setup)?;
+    let flight = fly(&launch.ball_velocity_mps, &launch.ball_spin_radps, &setup)?;
     print_flight(launch_fields(&launch), &flight, json);
     Ok(())
 }

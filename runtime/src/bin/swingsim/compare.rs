@@ -24,7 +24,7 @@ pub fn run(args: CompareArgs) -> Result<(), Failure> {
     let CompareArgs { study: StudyArgs { shaft, model, out, json, goal, search } } = args;
     let shafts = parse_shafts(&shaft)?;
     let model = swing_model(model.as_deref())?;
-    let job = Job::Optimise {
+    let job = Job::Optimize {
         start: default_start(&model, "optimise it with `optimize --start FILE`")?,
         optimizer: search.optimizer()?,
         goal: goal.goal()?,
@@ -95,10 +95,10 @@ fn print_timings(runs: &[Run], wall: Duration) {
         "ms/swing"
     );
     for run in runs {
-        let swings = run.outcome.optimisation.map_or(1, |s| s.evaluations).max(1);
+        let swings = run.outcome.optimization.map_or(1, |s| s.evaluations).max(1);
         let rhs = run
             .outcome
-            .optimisation
+            .optimization
             .map_or(run.outcome.stats.rhs_evaluations, |s| s.rhs_evaluations);
         let wall = run.wall_time.as_secs_f64();
         say!(

@@ -136,7 +136,7 @@ fn base_timings(
     };
     bar.set_message("optimising the timings on the base shaft");
     let optimized = study
-        .optimise_with_progress(&DEFAULT_START, optimizer, None, &mut |p| {
+        .optimize_with_progress(&DEFAULT_START, optimizer, None, &mut |p| {
             bar.set_position(p.evaluations as u64)
         })
         .map_err(study_failure)?;

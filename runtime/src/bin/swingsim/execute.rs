@@ -40,7 +40,7 @@ pub fn execute_all(
     job: Job,
     json: bool,
 ) -> Result<Vec<Run>, Failure> {
-    if let Job::Optimise { start, .. } = &job {
+    if let Job::Optimize { start, .. } = &job {
         check_start(model.torque_generators.len(), start).map_err(study_failure)?;
     }
     let bars = MultiProgress::with_draw_target(if json || !std::io::stderr().is_terminal() {
@@ -51,9 +51,9 @@ pub fn execute_all(
     let style =
         ProgressStyle::with_template("{spinner} {prefix:>7} {pos:>5} swings  {elapsed:>4}  {msg}")
             .expect("a valid progress template");
-    let optimizing = matches!(job, Job::Optimise { .. });
+    let optimizing = matches!(job, Job::Optimize { .. });
     let unit = match job {
-        Job::Optimise { goal: Goal::Carry { .. }, .. } => "m (carry score)",
+        Job::Optimize { goal: Goal::Carry { .. }, .. } => "m (carry score)",
         _ => "m/s (M)",
     };
     let shaft_bars: Vec<ProgressBar> = shafts

@@ -49,7 +49,7 @@ fn fit(
         .map(|&s| runtime::fit::with_strength(model, s).map_err(|e| Failure::Input(e.to_string())))
         .collect::<Result<Vec<_>, _>>()?;
     let output = Output::prepare(out)?;
-    let job = Job::Optimise { start: DEFAULT_START.to_vec(), optimizer, goal };
+    let job = Job::Optimize { start: DEFAULT_START.to_vec(), optimizer, goal };
     let mut results = Vec::new();
     for (golfer, &strength) in golfers.iter().zip(strengths) {
         let runs = execute_all(shafts, golfer, job.clone(), json).map_err(|f| match f {

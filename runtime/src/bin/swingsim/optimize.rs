@@ -49,7 +49,7 @@ pub fn run(args: OptimizeArgs) -> Result<(), Failure> {
         Some(path) => read_timings(&path, &model)?,
         None => default_start(&model, "give `--start FILE`")?,
     };
-    let job = Job::Optimise { start, optimizer: search.optimizer()?, goal: goal.goal()? };
+    let job = Job::Optimize { start, optimizer: search.optimizer()?, goal: goal.goal()? };
     let output = common.out.as_deref().map(Output::prepare).transpose()?;
     let [run] = execute(&[shaft], &model, job, common.json)?;
     let text = json!({ "timings": run.report.get("timings") }).to_string() + "\n";

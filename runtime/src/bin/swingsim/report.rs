@@ -48,11 +48,11 @@ pub fn report_of(o: &Outcome) -> SwingReport {
     put("goal", json!(o.goal.name()));
     put("score", json!(o.score));
     put("timings", json!(o.timings));
-    let rhs = o.optimisation.map_or(o.stats.rhs_evaluations, |s| s.rhs_evaluations);
+    let rhs = o.optimization.map_or(o.stats.rhs_evaluations, |s| s.rhs_evaluations);
     put("rhs_evaluations", json!(rhs));
     put("swing_rhs_evaluations", json!(o.stats.rhs_evaluations));
     put("swing_steps", json!(o.stats.accepted_steps + o.stats.rejected_steps));
-    if let Some(s) = &o.optimisation {
+    if let Some(s) = &o.optimization {
         put("optimizer", json!(s.optimizer));
         put("swings", json!(s.evaluations));
         put("objective_evaluations", json!(s.evaluations));

@@ -42,8 +42,16 @@ use thiserror::Error;
 
 use crate::dynamics::{DynamicsError, MechanicalJacobian, StateSpace, Stiffness};
 use crate::equilibrium::{Equilibrium, EquilibriumError, EquilibriumOptions, static_equilibrium};
-use crate::integrate::{Direction, IntegrateError, Options, Recorder, Solver, Stats, Step, Stop};
+use crate::integrate::{Direction, IntegrateError, Options, Recorder, Solver, Stats, Stop};
 use crate::muscle::{MuscleError, MuscleSet, Timing, switch_times};
+
+mod accuracy;
+mod deflection;
+
+pub use accuracy::{
+    TYPICAL_MAGNITUDES, TypicalMagnitudes, flexible_options, flexible_search_options, rigid_options,
+};
+use deflection::step_max_deflection;
 
 /// The golfer with the rigid club: 4 coordinates, state of 8.
 pub type RigidSwing =
@@ -169,34 +177,6 @@ pub struct Swing<S, const N: usize, const M: usize> {
     /// Coordinates from this index on are the shaft's.
     first_shaft_coordinate: usize,
 }
-
-/// The size below which a coordinate's error is held to an absolute rather than a relative
-/// tolerance: each component's absolute tolerance is `rtol` times its typical magnitude (or
-/// [`Options::atol`] if larger), so that a state component passing through zero, as every rate
-/// does at the top of the backswing, is not resolved to 1e-9 of nothing. At the flexible
-/// swing's rtol of 1e-4 the magnitudes below give a micro-radian and a micrometre at the tip,
-/// a milliradian and a millimetre per second: far below what moves the metrics (mm, 0.01 m/s
-/// and 0.01°), and for the shaft large against the axial mode's oscillation (about 0.1 µm),
-/// which the Rosenbrock–W steps can then damp instead of resolve.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TypicalMagnitudes {
-    /// Joint angles (rad).
-    pub joint_angle: f64,
-    /// Joint rates (rad/s): the downswing's peak rates are 10–30 rad/s.
-    pub joint_rate: f64,
-    /// Shaft coordinates (m, or rad for twist): the tip deflects centimetres.
-    pub shaft_coordinate: f64,
-    /// Shaft coordinate rates (m/s, rad/s).
-    pub shaft_rate: f64,
-}
-
-/// The magnitudes of every swing.
-pub const TYPICAL_MAGNITUDES: TypicalMagnitudes = TypicalMagnitudes {
-    joint_angle: 0.01,
-    joint_rate: 10.0,
-    shaft_coordinate: 0.01,
-    shaft_rate: 10.0,
-};
 
 /// The integration method of a swing.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -547,83 +527,7 @@ pub fn swing_sections(model: &Model) -> Result<(&ClubSpec, &Objective), SpecErro
     Ok((club, objective))
 }
 
-/// The integrator settings of a swing with a flexible shaft that a user reads:
-/// [`Method::RosenbrockW`] at a relative tolerance of 3e-5 (absolute tolerances from
-/// [`TYPICAL_MAGNITUDES`]), the loosest that keeps the accuracy contract (README *Accuracy*:
-/// impact time 1e-5 s, speed 5e-3 m/s, angles 0.01°, deflection 0.1 mm, carry 5 cm against
-/// Dormand–Prince at 1e-10) on the contract's 36 swings: measured worst 4.2e-3° of loft and
-/// 3.0 cm of carry, where 1e-4 errs 0.013° and 9.4 cm (see `tests/contract.rs`).
-pub fn flexible_options() -> Options {
-    Options { rtol: 3e-5, ..Options::default() }
-}
-
-/// The integrator settings of a swing with the rigid club that a user reads: Dormand–Prince
-/// at a relative tolerance of 1e-7, where the contract's worst rigid swing errs 4e-3° in face
-/// angle and 3 cm in carry (at 1e-6, the candidates' setting, 7.9e-3° of loft and 4.3 cm).
-pub fn rigid_options() -> Options {
-    Options { rtol: 1e-7, ..Options::default() }
-}
-
-/// The integrator settings of an optimiser's candidate swings with a flexible shaft: rtol
-/// 1e-4, with 1.5 times fewer right-hand sides than [`flexible_options`] (measured 1715
-/// against 2557 a swing on the contract's swings). Its worst errors there, 9e-4 m/s of speed,
-/// 0.013° of loft and 9 cm of carry, move M by about 0.01 m/s: enough to rank candidates, and
-/// the optimum is flown again to the contract.
-pub fn flexible_search_options() -> Options {
-    Options { rtol: 1e-4, ..Options::default() }
-}
-
-/// Samples per step at which the tip deflection is compared before its maximum is refined: a
-/// step spans a small part of the fastest bending mode's period (about a twentieth in the
-/// optimised blue swing), so the deflection has at most one interior maximum in it.
-const DEFLECTION_SAMPLES: usize = 4;
-
-/// Golden-section iterations refining an interior maximum: each shrinks the bracket by 0.618,
-/// so 40 take a two-sample bracket of a millisecond to well under a nanosecond.
-const GOLDEN_ITERATIONS: usize = 40;
-
-/// The largest tip deflection over one step, from its dense output: the step's samples, and
-/// where the largest is inside the step, the maximum of the interpolant around it found by
-/// golden-section search (the deflection is smooth within a step).
-fn step_max_deflection<S: Club<N>, const N: usize, const M: usize>(
-    simulator: &S,
-    step: &Step<'_, M>,
-) -> f64 {
-    let (t0, t1) = (step.t_start(), step.t_end());
-    let deflection = |t: f64| simulator.tip_deflection(&split::<N, M>(&step.interpolate(t)).0);
-    let at = |k: usize| t0 + (t1 - t0) * k as f64 / DEFLECTION_SAMPLES as f64;
-    let samples: [f64; DEFLECTION_SAMPLES + 1] = std::array::from_fn(|k| {
-        if k == DEFLECTION_SAMPLES { deflection(t1) } else { deflection(at(k)) }
-    });
-    let (k, &largest) = samples
-        .iter()
-        .enumerate()
-        .fold((0, &f64::NEG_INFINITY), |best, (k, d)| if *d > *best.1 { (k, d) } else { best });
-    if k == 0 || k == DEFLECTION_SAMPLES {
-        return largest;
-    }
-    let ratio = (5f64.sqrt() - 1.0) / 2.0;
-    let (mut a, mut b) = (at(k - 1), at(k + 1));
-    let mut c = b - ratio * (b - a);
-    let mut d = a + ratio * (b - a);
-    let (mut fc, mut fd) = (deflection(c), deflection(d));
-    for _ in 0..GOLDEN_ITERATIONS {
-        if fc > fd {
-            b = d;
-            (d, fd) = (c, fc);
-            c = b - ratio * (b - a);
-            fc = deflection(c);
-        } else {
-            a = c;
-            (c, fc) = (d, fd);
-            d = a + ratio * (b - a);
-            fd = deflection(d);
-        }
-    }
-    largest.max(fc).max(fd)
-}
-
 /// (q, q̇) from the solver's state y.
-fn split<const N: usize, const M: usize>(y: &[f64; M]) -> ([f64; N], [f64; N]) {
+pub(crate) fn split<const N: usize, const M: usize>(y: &[f64; M]) -> ([f64; N], [f64; N]) {
     (std::array::from_fn(|i| y[i]), std::array::from_fn(|i| y[N + i]))
 }

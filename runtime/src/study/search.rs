@@ -1,70 +1,21 @@
-//! The paper's study (section 2.3): optimise the eight torque-generator timings of a swing for
-//! the objective of eq. 3 (or the drive's carry), then launch and fly the ball from the
-//! optimised impact (model reference sections 5 and 6). The optimiser is COBYLA on the
-//! constrained problem of [`crate::constrained`] by default, or fminsearch-style Nelder–Mead
-//! on the penalised objective, as the paper ran it ([`Optimizer`]).
-//!
-//! For Nelder–Mead, infeasibility is handled by the objective: timings violating
-//! `0 ≤ t_on ≤ t_off`, a swing that misses the ball before the time limit and a failed
-//! integration all cost +∞, which it treats as worse than any feasible point. A swing whose
-//! shaft tip deflects more than the objective's limit is infeasible too (+∞), but it is still
-//! flown to impact and assessed, so that [`Study::evaluate`] can report it.
-//!
-//! Everything here is deterministic: the same model, start and options give bit-identical
-//! timings and results. The simulators are run by name through [`crate::simulator`].
+//! The optimisation of a study's timings: the distal scan, then COBYLA on the constrained
+//! problem ([`crate::constrained`]) or Nelder–Mead on the penalised objective, and the best
+//! swing flown again to the accuracy a user reads.
 
-use generated::{Club, ClubheadState};
-use model_spec::{Clubhead, Model};
-use thiserror::Error;
+use generated::Club;
+use model_spec::Model;
 
-use crate::ball::{
-    BallSetup, ClubheadAtImpact, Flight, FlightError, FlightParameters, ImpactError, Launch,
-    simulate_flight, solve_impact,
-};
-use crate::clubhead::clubhead_at_impact;
+use super::{Optimized, Progress, Study, StudyError, check_start};
 use crate::constrained::{CobylaOptions, Flown, TimingProblem, search};
 use crate::integrate::Options;
-use crate::metrics::ImpactMetrics;
-use crate::objective::{Goal, Objective, ObjectiveTerms};
+use crate::objective::Goal;
 use crate::optimize::{CostFunction, Minimum, NelderMeadOptions, Optimizer, Parallel, minimize};
-use crate::swing::{Swing, SwingError, SwingResult, swing_sections};
-
-/// The default starting timings `[t_on, t_off]` per generator (torso, shoulder, arm, wrist), in
-/// seconds: a proximal-to-distal sequence, as in measured swings and MacKenzie's (2009)
-/// optimised ones. The torso fires first; the shoulder follows almost at once; the arm
-/// (pronation, which squares the face) and the wrist (uncocking, the release) come last. Every
-/// generator stays on until 0.30 s, past the expected impact (0.20–0.30 s), so the start swings
-/// with full effort and the optimiser only has to learn when to switch off. Nonzero everywhere,
-/// so fminsearch's initial simplex (5 % of each value) perturbs every timing.
-///
-/// From the calibrated top-of-backswing posture this start reaches the ball (see the tests).
-pub const DEFAULT_START: [f64; 8] = [0.001, 0.30, 0.03, 0.30, 0.08, 0.30, 0.10, 0.30];
-
-/// [`DEFAULT_START`] for `model`, whose generators must be the reference golfer's four.
-pub fn default_start(model: &Model) -> Result<Vec<f64>, StudyError> {
-    let generators = model.torque_generators.len();
-    if 2 * generators == DEFAULT_START.len() {
-        Ok(DEFAULT_START.to_vec())
-    } else {
-        Err(StudyError::NoDefaultStart { generators })
-    }
-}
-
-/// Whether `start` holds two timings for each of `generators`.
-pub fn check_start(generators: usize, start: &[f64]) -> Result<(), StudyError> {
-    let expected = 2 * generators;
-    if start.len() == expected {
-        Ok(())
-    } else {
-        Err(StudyError::InvalidStart { expected, found: start.len() })
-    }
-}
 
 /// The feasibility phase's cost of an infeasible swing, above any −M (M is a speed in m/s).
 const INFEASIBLE_RANK: f64 = 1e6;
 
 /// Onsets (s) and durations (s) of the arm generator tried by the distal scan
-/// ([`Study::optimise`]). A zero duration is the weakest setting, not off: under eq. 1 the
+/// ([`Study::optimize`]). A zero duration is the weakest setting, not off: under eq. 1 the
 /// activation term (τ_act) outgrows the deactivation term (τ_deact = 2τ_act) after the switch,
 /// so the torque still rises to a quarter of Tm, 28 ms later (at s = τ_deact ln 2).
 const SCAN_ARM: ([f64; 3], [f64; 4]) = ([0.03, 0.08, 0.12], [0.0, 0.02, 0.05, 0.22]);
@@ -76,200 +27,7 @@ const SCAN_ARM: ([f64; 3], [f64; 4]) = ([0.03, 0.08, 0.12], [0.0, 0.02, 0.05, 0.
 /// stiffness of about 250 N/m at the tip).
 const SCAN_WRIST: ([f64; 4], [f64; 5]) = ([0.0, 0.10, 0.15, 0.18], [0.0, 0.005, 0.02, 0.08, 0.2]);
 
-/// Why a study could not be set up or run.
-#[derive(Debug, Error)]
-pub enum StudyError {
-    /// Setting up or flying the swing failed.
-    #[error(transparent)]
-    Swing(#[from] SwingError),
-    /// The model's generators are not the reference golfer's four, which [`DEFAULT_START`]
-    /// times.
-    #[error(
-        "the default start times the reference golfer's {} torque generators and the model has \
-         {generators}",
-        DEFAULT_START.len() / 2
-    )]
-    NoDefaultStart {
-        /// The model's torque generators.
-        generators: usize,
-    },
-    /// The starting timings are not two per generator.
-    #[error("expected {expected} starting timings, got {found}")]
-    InvalidStart {
-        /// Two per generator.
-        expected: usize,
-        /// Given.
-        found: usize,
-    },
-    /// The optimiser found no timing that reaches the ball within the deflection limit.
-    #[error("no feasible swing found after {evaluations} evaluations")]
-    NoFeasibleSwing {
-        /// Objective evaluations spent.
-        evaluations: usize,
-    },
-    /// The impact could not be solved.
-    #[error("ball impact: {0}")]
-    Impact(#[from] ImpactError),
-    /// The ball flight could not be integrated.
-    #[error("ball flight: {0}")]
-    Flight(#[from] FlightError),
-}
-
-/// One swing evaluated: its impact, metrics and objective terms.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Evaluation<const N: usize> {
-    /// The simulated swing.
-    pub swing: SwingResult<N>,
-    /// Clubhead metrics at impact.
-    pub metrics: ImpactMetrics,
-    /// The objective's terms and value M.
-    pub objective: ObjectiveTerms,
-    /// The ball's launch and flight, when the goal needs them ([`Goal::Carry`]).
-    pub ball: Option<BallOutcome>,
-    /// The goal's value, larger is better: M (m/s) or the drive's score (m); computed for
-    /// infeasible swings too.
-    pub score: f64,
-    /// What the optimiser minimises: −score, or +∞ when the swing is infeasible (or, for the
-    /// carry goal, when the impact or flight fails or the ball is driven into the ground).
-    pub cost: f64,
-}
-
-/// The outcome of an optimisation.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Optimised<const N: usize> {
-    /// The optimiser that ran, with its settings.
-    pub optimizer: Optimizer,
-    /// The best timings found.
-    pub timings: Vec<f64>,
-    /// Their cost as the search saw it, solved as a candidate
-    /// ([`Swing::simulate_candidate`]): −score.
-    pub search_cost: f64,
-    /// Swings flown by the optimisation proper (after the start's check, the distal scan and
-    /// the feasibility phase).
-    pub search_evaluations: usize,
-    /// Nelder–Mead's report (iterations, restarts, how the last run ended), when it ran.
-    pub nelder_mead: Option<Minimum>,
-    /// The feasibility phase's report, when Nelder–Mead ran, the start deflected the shaft tip
-    /// too far and the distal scan found no feasible swing (see [`Study::optimise`]).
-    pub feasibility: Option<Minimum>,
-    /// Swings flown for the objective in all: the start's check, the distal scan, the
-    /// feasibility phase and the optimisation proper.
-    pub evaluations: usize,
-    /// The best swing, flown again to the accuracy a user reads (with its trajectory if one
-    /// was asked for).
-    pub best: Evaluation<N>,
-    /// Right-hand-side evaluations over the whole optimisation.
-    pub rhs_evaluations: usize,
-}
-
-/// How an optimisation is going, passed to the progress callback after every evaluation.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Progress {
-    /// Objective evaluations so far.
-    pub evaluations: usize,
-    /// The best feasible score so far (M in m/s, or the drive's score in m for the carry
-    /// goal), −∞ before the first feasible swing.
-    pub best_value: f64,
-}
-
-/// The ball's launch and flight from one impact.
-#[derive(Debug, Clone, PartialEq)]
-pub struct BallOutcome {
-    /// Launch conditions after the impact.
-    pub launch: Launch,
-    /// The flight to the landing.
-    pub flight: Flight,
-}
-
-/// A swing problem with its objective and clubhead.
-#[derive(Debug, Clone)]
-pub struct Study<S, const N: usize, const M: usize> {
-    swing: Swing<S, N, M>,
-    objective: Objective,
-    clubhead: Clubhead,
-    ball: BallSetup,
-    goal: Goal,
-    distal: Option<Distal>,
-}
-
 impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
-    /// The study of `model` flown with `simulator`.
-    pub fn new(simulator: S, model: &Model) -> Result<Self, StudyError> {
-        let (club, objective) = swing_sections(model).map_err(SwingError::from)?;
-        Ok(Self {
-            swing: Swing::new(simulator, model)?,
-            objective: Objective::from(objective),
-            clubhead: club.clubhead.clone(),
-            ball: BallSetup::of(model),
-            goal: Goal::default(),
-            distal: Distal::of(model),
-        })
-    }
-
-    /// Replaces what optimisations maximise (default: [`Goal::Clubhead`], eq. 3).
-    pub fn with_goal(mut self, goal: Goal) -> Self {
-        self.goal = goal;
-        self
-    }
-
-    /// What optimisations maximise.
-    pub fn goal(&self) -> Goal {
-        self.goal
-    }
-
-    /// The swing problem.
-    pub fn swing(&self) -> &Swing<S, N, M> {
-        &self.swing
-    }
-
-    /// The objective.
-    pub fn objective(&self) -> &Objective {
-        &self.objective
-    }
-
-    /// The clubhead's properties.
-    pub fn clubhead(&self) -> &Clubhead {
-        &self.clubhead
-    }
-
-    /// Metrics, objective and (for the carry goal) the ball of a simulated swing.
-    pub fn assess(&self, swing: SwingResult<N>) -> Evaluation<N> {
-        self.assess_for(self.goal, swing)
-    }
-
-    fn assess_for(&self, goal: Goal, swing: SwingResult<N>) -> Evaluation<N> {
-        let metrics = ImpactMetrics::new(&swing.clubhead, &self.swing.address().face_centre);
-        let objective = self.objective.terms(&metrics, swing.max_tip_deflection_m);
-        let (ball, score, drive) = match goal {
-            Goal::Clubhead => (None, objective.value, true),
-            Goal::Carry { .. } => match self.ball(&swing.clubhead) {
-                Ok(b) => {
-                    let score = goal.drive_score(b.flight.carry_m, b.flight.lateral_m);
-                    // A ball driven into the ground is no drive: its carry and lateral of 0
-                    // would beat every real drive once the lateral weight makes their scores
-                    // negative.
-                    let airborne = b.flight.flight_time_s > 0.0;
-                    (Some(b), score.unwrap_or(f64::NAN), airborne)
-                }
-                Err(_) => (None, f64::NAN, false),
-            },
-        };
-        let cost =
-            if objective.feasible && drive && score.is_finite() { -score } else { f64::INFINITY };
-        Evaluation { swing, metrics, objective, ball, score, cost }
-    }
-
-    /// Flies and assesses one swing.
-    pub fn evaluate(&self, timings: &[f64]) -> Result<Evaluation<N>, SwingError> {
-        Ok(self.assess(self.swing.simulate(timings)?))
-    }
-
-    /// What the optimiser minimises: −score, or +∞ for infeasible timings or swings
-    /// (including a shaft tip deflecting beyond the limit).
-    pub fn cost(&self, timings: &[f64]) -> f64 {
-        self.evaluate(timings).map_or(f64::INFINITY, |e| e.cost)
-    }
-
     /// Optimises the timings from `start` with `optimizer` (a [`NelderMeadOptions`] is
     /// Nelder–Mead's). Candidates are flown as [`Swing::simulate_candidate`]; the best swing is
     /// flown again at the end to the accuracy a user reads, recording its trajectory every
@@ -295,37 +53,37 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
     ///   +∞ when infeasible) starts from its best point.
     ///
     /// Both are deterministic like the rest.
-    pub fn optimise(
+    pub fn optimize(
         &self,
         start: &[f64],
         optimizer: impl Into<Optimizer>,
         sample_interval: Option<f64>,
-    ) -> Result<Optimised<N>, StudyError> {
-        self.optimise_with_progress(start, optimizer, sample_interval, &mut |_| {})
+    ) -> Result<Optimized<N>, StudyError> {
+        self.optimize_with_progress(start, optimizer, sample_interval, &mut |_| {})
     }
 
-    /// As [`optimise`](Self::optimise), calling `progress` after every objective evaluation
+    /// As [`optimize`](Self::optimize), calling `progress` after every objective evaluation
     /// (the callback sees the optimisation; it cannot change it).
-    pub fn optimise_with_progress(
+    pub fn optimize_with_progress(
         &self,
         start: &[f64],
         optimizer: impl Into<Optimizer>,
         sample_interval: Option<f64>,
         progress: &mut dyn FnMut(&Progress),
-    ) -> Result<Optimised<N>, StudyError> {
-        self.optimise_for(self.goal, start, &optimizer.into(), sample_interval, progress)
+    ) -> Result<Optimized<N>, StudyError> {
+        self.optimize_for(self.goal, start, &optimizer.into(), sample_interval, progress)
     }
 
-    /// As [`optimise_with_progress`](Self::optimise_with_progress), for `goal` instead of
+    /// As [`optimize_with_progress`](Self::optimize_with_progress), for `goal` instead of
     /// the study's.
-    pub(crate) fn optimise_for(
+    pub(crate) fn optimize_for(
         &self,
         goal: Goal,
         start: &[f64],
         optimizer: &Optimizer,
         sample_interval: Option<f64>,
         progress: &mut dyn FnMut(&Progress),
-    ) -> Result<Optimised<N>, StudyError> {
+    ) -> Result<Optimized<N>, StudyError> {
         check_start(self.swing.muscles().generators().len(), start)?;
         let mut books = Books {
             rhs_evaluations: 0,
@@ -375,7 +133,7 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
         let Some((timings, best)) = reported else {
             return Err(StudyError::NoFeasibleSwing { evaluations: status.evaluations });
         };
-        Ok(Optimised {
+        Ok(Optimized {
             optimizer: *optimizer,
             best,
             timings,
@@ -473,43 +231,13 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
             feasibility: None,
         }
     }
-
-    /// The clubhead at impact as the ball model needs it (see [`clubhead_at_impact`]).
-    pub fn clubhead_at_impact(&self, state: &ClubheadState) -> ClubheadAtImpact {
-        clubhead_at_impact(state, &self.clubhead)
-    }
-
-    /// Launch and flight of the ball from a simulated impact, with the model's ball, contact
-    /// law and air ([`BallSetup`]).
-    pub fn ball(&self, state: &ClubheadState) -> Result<BallOutcome, StudyError> {
-        self.fly(state, false)
-    }
-
-    /// The ball, contact law and air the study flies the ball with.
-    pub fn ball_setup(&self) -> &BallSetup {
-        &self.ball
-    }
-
-    /// As [`ball`](Self::ball), keeping the flight's trajectory if `record`.
-    pub(crate) fn fly(
-        &self,
-        state: &ClubheadState,
-        record: bool,
-    ) -> Result<BallOutcome, StudyError> {
-        let BallSetup { properties, impact, flight } = &self.ball;
-        let launch = solve_impact(&self.clubhead_at_impact(state), properties, impact)?;
-        let air = FlightParameters { record_trajectory: record, ..*flight };
-        let flight =
-            simulate_flight(&launch.ball_velocity_m_s, &launch.ball_spin_rad_s, properties, &air)?;
-        Ok(BallOutcome { launch, flight })
-    }
 }
 
 /// The generators the distal scan retimes: those driving the two joint coordinates nearest
 /// the club along its chain to the ground (the arm's pronation and the wrist's uncocking for
 /// the paper's golfer), which whip the shaft. Indices into the model's generators.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-struct Distal {
+pub(super) struct Distal {
     arm: usize,
     wrist: usize,
 }
@@ -517,7 +245,7 @@ struct Distal {
 impl Distal {
     /// The distal generators of `model`, or `None` when it has no club or a generator is
     /// missing on one of those two coordinates.
-    fn of(model: &Model) -> Option<Self> {
+    pub(super) fn of(model: &Model) -> Option<Self> {
         let mut body = model.club.as_ref()?.held_by;
         let mut nearest = Vec::new();
         loop {
