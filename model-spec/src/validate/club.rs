@@ -1,0 +1,132 @@
+//! The club: where it is held, its axes, the shaft's basis and file, the clubhead.
+
+use super::checks::{err, finite, positive, within};
+use super::geometry::{MAX_POSITION_M, perpendicular, position, principal_inertia, unit};
+use super::joints::BODY_MASS_KG;
+use super::{Validator, parse_shaft};
+use crate::SpecError;
+use crate::file::*;
+use crate::model::*;
+use std::collections::HashSet;
+use std::path::Path;
+
+/// Largest shape-function exponent accepted: beyond it the monomial basis is numerically
+/// useless (its Gram matrix is hopelessly ill-conditioned in double precision).
+const MAX_EXPONENT: u32 = 12;
+
+/// Shape functions of a shaft in all fields together. The symbolic derivation grows steeply
+/// with them: measured for the golfer (with its other targets), 6 take 2 s, 18 take 18 s and
+/// 0.33 GB, 24 take 53 s and 0.72 GB, and 46 exhausted 8 GB.
+const MAX_SHAPE_FUNCTIONS: usize = 24;
+
+impl Validator<'_> {
+    pub(super) fn club(
+        &self,
+        c: &ClubSpec,
+        body_index: &dyn Fn(&str) -> Option<usize>,
+    ) -> Result<Club, SpecError> {
+        let f = self.file;
+        let held_by = body_index(&c.held_by)
+            .ok_or_else(|| err(f, "$.club.held_by", format!("unknown body `{}`", c.held_by)))?;
+        position(f, "$.club.grip_m", c.grip_m)?;
+        let shaft_axis = unit(f, "$.club.shaft_axis", c.shaft_axis)?;
+        let toe_axis = unit(f, "$.club.toe_axis", c.toe_axis)?;
+        perpendicular(f, "$.club.toe_axis", toe_axis, shaft_axis)?;
+        self.basis(&c.shaft.basis)?;
+        let shaft_path = self.file.parent().unwrap_or(Path::new(".")).join(&c.shaft.file);
+        let shaft = match std::fs::read_to_string(&shaft_path) {
+            Ok(text) => parse_shaft(&text, &shaft_path)?,
+            Err(e) => {
+                return Err(err(
+                    f,
+                    "$.club.shaft.file",
+                    format!("cannot read shaft file {}: {e}", shaft_path.display()),
+                ));
+            }
+        };
+        let h = &c.clubhead;
+        within(f, "$.club.clubhead.mass_kg", h.mass_kg, BODY_MASS_KG, "kg", "a body's mass")?;
+        position(f, "$.club.clubhead.com_m", h.com_m)?;
+        let inertia_path = "$.club.clubhead.principal_inertia_kgm2";
+        principal_inertia(f, inertia_path, h.principal_inertia_kgm2)?;
+        // A clubhead is a solid: the ball's impact turns it about every axis.
+        for (k, &moment) in h.principal_inertia_kgm2.iter().enumerate() {
+            positive(f, &format!("{inertia_path}[{k}]"), moment, "clubhead principal inertia")?;
+        }
+        // The CG sits behind the face (or on it, for a test body whose face is not used).
+        let depth_path = "$.club.clubhead.face_centre_depth_m";
+        finite(f, depth_path, &[h.face_centre_depth_m])?;
+        if h.face_centre_depth_m < 0.0 {
+            return Err(err(f, depth_path, "the CG cannot lie in front of the face"));
+        }
+        within(f, depth_path, h.face_centre_depth_m, (0.0, MAX_POSITION_M), "m", "an offset")?;
+        finite(f, "$.club.clubhead.static_loft_deg", &[h.static_loft_deg])?;
+        if !(0.0..90.0).contains(&h.static_loft_deg) {
+            return Err(err(
+                f,
+                "$.club.clubhead.static_loft_deg",
+                "static loft must lie in [0°, 90°)",
+            ));
+        }
+        Ok(Club {
+            held_by,
+            grip: c.grip_m,
+            shaft_axis,
+            toe_axis,
+            shaft,
+            basis: c.shaft.basis.clone(),
+            foreshortening: c.shaft.foreshortening,
+            clubhead: Clubhead {
+                mass: h.mass_kg,
+                com: h.com_m,
+                principal_inertia: h.principal_inertia_kgm2,
+                face_centre_depth: h.face_centre_depth_m,
+                static_loft: h.static_loft_deg.to_radians(),
+            },
+        })
+    }
+
+    /// Clamped at the grip: stretch and twist need ξ^k with k ≥ 1 (zero at x = 0), bending
+    /// k ≥ 2 (zero deflection and zero slope at x = 0).
+    fn basis(&self, b: &BasisSpec) -> Result<(), SpecError> {
+        // The smallest exponent of each field, in the order of `BasisSpec::fields`.
+        const MINIMUM: [u32; 4] = [1, 1, 2, 2];
+        for ((name, exps), min) in b.fields().into_iter().zip(MINIMUM) {
+            let mut seen = HashSet::new();
+            for (i, &k) in exps.iter().enumerate() {
+                let p = format!("$.club.shaft.basis.{name}[{i}]");
+                if k < min {
+                    return Err(err(
+                        self.file,
+                        p,
+                        format!(
+                            "exponent {k} breaks the clamped grip: {name} shape functions need exponents ≥ {min}"
+                        ),
+                    ));
+                }
+                if k > MAX_EXPONENT {
+                    return Err(err(
+                        self.file,
+                        p,
+                        format!("exponent {k} is out of range (at most {MAX_EXPONENT})"),
+                    ));
+                }
+                if !seen.insert(k) {
+                    return Err(err(self.file, p, format!("exponent {k} is repeated")));
+                }
+            }
+        }
+        let count = b.coordinate_names().len();
+        if count > MAX_SHAPE_FUNCTIONS {
+            return Err(err(
+                self.file,
+                "$.club.shaft.basis",
+                format!(
+                    "{count} shape functions are more than the {MAX_SHAPE_FUNCTIONS} the \
+                     equations can be derived for in reasonable time and memory"
+                ),
+            ));
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,62 @@
+//! Parsing and validation. Every rejection names the file, the JSON path and the fix.
+//!
+//! One file per part of a model: its structure and names (`structure`), the bodies and the
+//! joint tree (`joints`), what moves the coordinates (`generators`), the `objective`, the
+//! `club` and its `shaft`, and the `ball` and the air. The field checks they share (finite,
+//! positive, within a range, a name) are in `checks`; points, directions and inertias in
+//! `geometry`; reading JSON in `json`.
+
+mod ball;
+mod checks;
+mod club;
+mod generators;
+mod geometry;
+mod joints;
+mod json;
+mod objective;
+mod shaft;
+mod structure;
+
+use crate::SpecError;
+use crate::file::ModelFile;
+use crate::model::Model;
+use crate::shaft::{Shaft, ShaftFile};
+use std::path::Path;
+
+pub use checks::within;
+use json::deserialize;
+pub use json::without_byte_order_mark;
+use shaft::validate_shaft;
+
+/// Reads, parses and validates a model file (and the shaft file it names).
+pub fn load_model(path: &Path) -> Result<Model, SpecError> {
+    let text = read(path)?;
+    parse_model(&text, path)
+}
+
+/// Reads, parses and validates a shaft file.
+pub fn load_shaft(path: &Path) -> Result<Shaft, SpecError> {
+    let text = read(path)?;
+    parse_shaft(&text, path)
+}
+
+fn read(path: &Path) -> Result<String, SpecError> {
+    std::fs::read_to_string(path).map_err(|source| SpecError::Io { file: path.to_owned(), source })
+}
+
+/// Parses and validates model text; `file` names it in errors and anchors the shaft path.
+pub fn parse_model(text: &str, file: &Path) -> Result<Model, SpecError> {
+    let raw: ModelFile = deserialize(text, file)?;
+    Validator { file }.model(&raw)
+}
+
+/// Parses and validates shaft text; `file` names it in errors.
+pub fn parse_shaft(text: &str, file: &Path) -> Result<Shaft, SpecError> {
+    let raw: ShaftFile = deserialize(text, file)?;
+    validate_shaft(&raw, file)
+}
+
+/// Checks a model file; `file` names it in every error.
+struct Validator<'a> {
+    file: &'a Path,
+}
