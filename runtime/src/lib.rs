@@ -18,6 +18,7 @@ pub mod objective;
 pub mod optimize;
 pub mod plot;
 pub mod simulator;
+pub mod spec_sheet;
 pub mod study;
 pub mod swing;
 pub mod timings;
