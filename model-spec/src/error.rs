@@ -35,14 +35,28 @@ pub enum SpecError {
         /// What is wrong and what would fix it.
         message: String,
     },
+    /// A measured profile (CSV) is malformed, or the fit through it is refused.
+    #[error("{file}: line {line}, column {column}: {message}")]
+    Profile {
+        /// The file.
+        file: PathBuf,
+        /// 1-based line of the offending row (the header's for a missing column).
+        line: usize,
+        /// The column, as its header names it.
+        column: String,
+        /// What is wrong and what would fix it.
+        message: String,
+    },
 }
 
 impl SpecError {
-    /// The JSON path the error points at (`$` when it concerns the whole file).
+    /// The JSON path the error points at (`$` when it concerns the whole file); for a
+    /// profile, the column.
     pub fn path(&self) -> &str {
         match self {
             SpecError::Io { .. } => "$",
             SpecError::Syntax { path, .. } | SpecError::Invalid { path, .. } => path,
+            SpecError::Profile { column, .. } => column,
         }
     }
 }
