@@ -16,6 +16,7 @@ mod file;
 mod fingerprint;
 mod model;
 mod polynomial;
+mod profile;
 mod shaft;
 mod unique;
 mod validate;
@@ -31,6 +32,9 @@ pub use model::{
     TorqueGenerator,
 };
 pub use polynomial::Polynomial;
+pub use profile::{
+    FitError, FitReport, FittedProfile, ProfileOptions, load_profile, parse_profile,
+};
 pub use shaft::{Shaft, ShaftFile, ShaftProperty, ShaftPropertySet};
 pub use validate::{
     load_model, load_shaft, parse_model, parse_shaft, within, without_byte_order_mark,
