@@ -362,3 +362,30 @@ fn too_few_stations_are_refused() {
     let e = reject(|l| l.truncate(8));
     assert_located(&e, 1, "from_butt_m", "7 stations");
 }
+
+/// A modulus beside its stiffness must agree with it through the second moment.
+#[test]
+fn a_modulus_that_contradicts_its_stiffness_is_located() {
+    let text = std::fs::read_to_string(shafts_dir().join("green.csv")).unwrap();
+    let mut lines: Vec<String> = text.lines().map(str::to_owned).collect();
+    set(&mut lines, 9, 2, "1.0e11");
+    let e = parse_profile(&lines.join("\n"), Path::new("bent.csv"), &options("green"))
+        .expect_err("E × I no longer gives EI");
+    assert_located(&e, 10, "youngs_modulus_pa", "but column `EI_Nm2` says");
+}
+
+/// A wall too thick for the mass per length would make the tube solid.
+#[test]
+fn a_wall_too_thick_for_the_mass_is_located() {
+    let rows = design_rows("green");
+    let mut text = "x_m,mass_per_length_kg_m,EI_Nm2,GJ_Nm2\n".to_owned();
+    for r in &rows {
+        text.push_str(&format!("{},{},{},{}\n", r[0], r[7], r[5], r[6]));
+    }
+    let o = ProfileOptions { wall_thickness_m: Some(5e-3), ..options("green") };
+    let e = parse_profile(&text, Path::new("bent.csv"), &o).expect_err("a 5 mm wall");
+    assert_located(&e, 2, "mass_per_length_kg_m", "would be solid");
+    let e =
+        parse_profile(&text, Path::new("bent.csv"), &options("green")).expect_err("no wall given");
+    assert_located(&e, 1, "mass_per_length_kg_m", "ProfileOptions::wall_thickness_m");
+}
