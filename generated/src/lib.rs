@@ -42,6 +42,10 @@ pub trait Multibody<const N: usize> {
     /// switch, which they compile in); `None` without shape functions or for hand-written
     /// equations.
     const FORESHORTENING: Option<bool> = None;
+    /// The shaft folded into the equations: its name and `model_spec::Shaft::fingerprint`,
+    /// so that a run can refuse a shaft file edited since; `None` for a parametric simulator,
+    /// one without a club, or hand-written equations.
+    const SHAFT: Option<(&'static str, u64)> = None;
     /// Names of the generalized coordinates, in state order.
     fn coordinates(&self) -> [&'static str; N];
     /// The symmetric positive-definite mass matrix M(q).

@@ -2,7 +2,7 @@
 //! from a serialisation of its own, so that the value depends on the data only, not on how
 //! the Rust types spell or print them.
 
-use crate::{Body, Clubhead, Joint, Model};
+use crate::{Body, Clubhead, Joint, Model, Shaft};
 use serde::Serialize;
 
 /// What every simulator compiles in, in a fixed order with fixed names: changing either
@@ -108,9 +108,46 @@ impl Model {
                 clubhead: ClubheadMechanics::of(&c.clubhead),
             }),
         };
-        let text = serde_json::to_string(&mechanics).expect("plain data serialises");
-        text.bytes().fold(0xcbf2_9ce4_8422_2325, |hash: u64, byte| {
-            (hash ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3)
+        fnv1a(&mechanics)
+    }
+}
+
+/// What a simulator with a folded-in shaft compiles in from its shaft file, in a fixed order
+/// with fixed names.
+#[derive(Serialize)]
+struct ShaftData<'s> {
+    length: f64,
+    density: f64,
+    area: &'s [f64],
+    youngs_modulus: &'s [f64],
+    shear_modulus: &'s [f64],
+    second_moment: &'s [f64],
+    damping: f64,
+}
+
+impl Shaft {
+    /// A fingerprint of what a simulator folds in from this shaft: its length, density,
+    /// property polynomials and damping (not its name or notes). A simulator carries the
+    /// fingerprint of the shaft file it was generated from, so that a shaft edited since is
+    /// refused instead of flown as it was. FNV-1a of the data as JSON, as
+    /// [`Model::mechanics_fingerprint`].
+    pub fn fingerprint(&self) -> u64 {
+        fnv1a(&ShaftData {
+            length: self.length,
+            density: self.density,
+            area: &self.area.coefficients,
+            youngs_modulus: &self.youngs_modulus.coefficients,
+            shear_modulus: &self.shear_modulus.coefficients,
+            second_moment: &self.second_moment.coefficients,
+            damping: self.damping,
         })
     }
+}
+
+/// FNV-1a (64 bit) of `data` as JSON, every float written exactly.
+fn fnv1a(data: &impl Serialize) -> u64 {
+    let text = serde_json::to_string(data).expect("plain data serialises");
+    text.bytes().fold(0xcbf2_9ce4_8422_2325, |hash: u64, byte| {
+        (hash ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3)
+    })
 }

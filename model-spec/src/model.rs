@@ -2,6 +2,7 @@
 //! every parent comes before its children.
 
 use crate::{BasisSpec, Shaft};
+use std::path::PathBuf;
 
 /// A rigid body, with its inertial data expressed in N at the address pose.
 #[derive(Debug, Clone, PartialEq)]
@@ -61,6 +62,9 @@ pub struct Club {
     pub toe_axis: [f64; 3],
     /// The shaft's properties.
     pub shaft: Shaft,
+    /// The shaft file they were read from (the model's directory joined with its `file`):
+    /// the simulators' own shaft files sit beside it, as `<name>.json`.
+    pub shaft_file: PathBuf,
     /// The shaft's deformation basis.
     pub basis: BasisSpec,
     /// Whether the axial displacement keeps its foreshortening term.

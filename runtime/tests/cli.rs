@@ -788,6 +788,7 @@ fn design_from_a_shaft_of_another_length() {
     let blue = Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models/shafts/blue.json");
     let mut shaft: Value = serde_json::from_str(&std::fs::read_to_string(blue).unwrap()).unwrap();
     shaft["length_m"] = Value::from(1.0);
+    shaft["name"] = Value::from("long");
     // Its mass changes with its length: the reader's figures would no longer hold.
     shaft.as_object_mut().expect("a shaft file is an object").remove("derived_from_polynomials");
     let shaft = dir.file("long.json", &shaft.to_string());
@@ -895,4 +896,66 @@ fn saved_timings_fly_the_same_swing_to_the_bit() {
         let (a, b) = (flown[field].as_f64(), optimized[field].as_f64());
         assert!(a.is_some() && a.map(f64::to_bits) == b.map(f64::to_bits), "{field}: {a:?} {b:?}");
     }
+}
+
+/// The spec sheet of a shipped shaft: every figure in the JSON, in the shafts' ranges, and the
+/// profile plot in `--out`.
+#[test]
+fn shaft_spec_sheet() {
+    let dir = Scratch::new("shaft_spec_sheet");
+    let out = dir.0.join("out");
+    let output = succeeds(&dir, &["shaft", "blue", "--json", "--out", arg(&out)]);
+    let sheet: Value = serde_json::from_slice(&output.stdout).expect("one JSON object");
+    let number = |key: &str| sheet[key].as_f64().unwrap_or_else(|| panic!("no `{key}`: {sheet}"));
+    for key in [
+        "length_m",
+        "balance_point_from_butt_m",
+        "balance_point_from_tip_pct",
+        "ei_butt_nm2",
+        "ei_butt_station_from_butt_m",
+        "ei_mid_nm2",
+        "ei_mid_station_from_butt_m",
+        "ei_tip_nm2",
+        "ei_tip_station_from_butt_m",
+        "clamp_length_m",
+        "tip_mass_kg",
+        "frequency_hz",
+        "torque_test_nm",
+        "torque_span_m",
+        "bend_point_from_tip_m",
+        "bend_point_from_tip_pct",
+        "buckling_load_n",
+    ] {
+        number(key);
+    }
+    assert_eq!(sheet["name"], "blue");
+    // The shafts' design data: 51.6 g below the hands (model reference sec. 4); frequency and
+    // torque in the ranges the shafts span on these rigs.
+    assert!((number("mass_kg") - 0.0516).abs() < 1e-4, "{sheet}");
+    assert!((300.0..450.0).contains(&number("frequency_cpm")), "{sheet}");
+    assert!((3.0..7.0).contains(&number("torque_deg")), "{sheet}");
+    assert_eq!(entries(&out), ["blue_profile.png", "blue_profile.svg"]);
+    // The table names the rig.
+    let table = succeeds(&dir, &["shaft", "green"]);
+    let table = String::from_utf8(table.stdout).expect("UTF-8");
+    assert!(table.contains("cpm") && table.contains("0.127 m") && table.contains("0.205 kg"));
+}
+
+#[test]
+fn shaft_file_with_a_bad_value() {
+    let dir = Scratch::new("shaft_file_with_a_bad_value");
+    let shafts = Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models/shafts");
+    let text = std::fs::read_to_string(shafts.join("green.json")).expect("read a shaft");
+    let mut shaft: Value = serde_json::from_str(&text).expect("the shaft is JSON");
+    shaft["properties"]["second_moment_m4"]["coefficients_xi_ascending"][2] = Value::from("x");
+    let bad = dir.file("bad.json", &shaft.to_string());
+    let path = "$.properties.second_moment_m4.coefficients_xi_ascending[2]";
+    fails(&dir, &["shaft", arg(&bad), "--json"], 2, &[arg(&bad), path]);
+    // Valid, but too short for the EI stations 0.15 m from each end.
+    shaft = serde_json::from_str(&text).expect("the shaft is JSON");
+    shaft["length_m"] = Value::from(0.25);
+    shaft.as_object_mut().expect("an object").remove("derived_from_polynomials");
+    let short = dir.file("short.json", &shaft.to_string());
+    fails(&dir, &["shaft", arg(&short)], 2, &[arg(&short), "$.length_m", "0.3 m"]);
+    fails(&dir, &["shaft", "purple"], 2, &["`purple`", "green, orange, red, blue"]);
 }

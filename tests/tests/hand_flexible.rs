@@ -103,6 +103,7 @@ fn clamped_model(shaft: Shaft, basis: BasisSpec, head: Clubhead) -> Model {
             basis,
             foreshortening: true,
             clubhead: head,
+            shaft_file: model_path("shafts/blue.json"),
         }),
         torque_generators: vec![],
         objective: None,

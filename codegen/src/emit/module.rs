@@ -125,6 +125,19 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
         ),
         None => (TokenStream::new(), TokenStream::new()),
     };
+    let (shaft_item, shaft_const) = match &eq.shaft {
+        Some((name, fingerprint)) => {
+            let fingerprint = Literal::u64_suffixed(*fingerprint);
+            (
+                quote! {
+                    /// The folded-in shaft: its name and `Shaft::fingerprint` of its file.
+                    pub const SHAFT: (&str, u64) = (#name, #fingerprint);
+                },
+                quote! { const SHAFT: Option<(&'static str, u64)> = Some(SHAFT); },
+            )
+        }
+        None => (TokenStream::new(), TokenStream::new()),
+    };
     let allowed: TokenStream = ALLOWED_LINTS.parse().expect("lint list parses");
     let tokens = quote! {
         #![doc = #header]
@@ -141,11 +154,14 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
 
         #foreshortening_item
 
+        #shaft_item
+
         #simulator
 
         impl crate::Multibody<DOF> for Simulator {
             const MECHANICS_FINGERPRINT: Option<u64> = Some(MECHANICS_FINGERPRINT);
             #foreshortening_const
+            #shaft_const
 
             fn coordinates(&self) -> [&'static str; DOF] {
                 COORDINATES

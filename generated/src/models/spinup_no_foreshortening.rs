@@ -26,12 +26,15 @@ pub const COORDINATES: [&str; DOF] = [
 pub const MECHANICS_FINGERPRINT: u64 = 14069376004715645312u64;
 /// Whether the shaft keeps the foreshortening term (the model's switch).
 pub const FORESHORTENING: bool = false;
+/// The folded-in shaft: its name and `Shaft::fingerprint` of its file.
+pub const SHAFT: (&str, u64) = ("spinup_beam", 16358653843028423466u64);
 /// The simulator: equations of motion M(q) q̈ = f(q, q̇, τ).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Simulator;
 impl crate::Multibody<DOF> for Simulator {
     const MECHANICS_FINGERPRINT: Option<u64> = Some(MECHANICS_FINGERPRINT);
     const FORESHORTENING: Option<bool> = Some(FORESHORTENING);
+    const SHAFT: Option<(&'static str, u64)> = Some(SHAFT);
     fn coordinates(&self) -> [&'static str; DOF] {
         COORDINATES
     }

@@ -76,6 +76,7 @@ impl Validator<'_> {
             shaft,
             basis: c.shaft.basis.clone(),
             foreshortening: c.shaft.foreshortening,
+            shaft_file: shaft_path,
             clubhead: Clubhead {
                 mass: h.mass_kg,
                 com: h.com_m,

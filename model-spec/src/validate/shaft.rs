@@ -126,6 +126,20 @@ pub(super) fn validate_shaft(raw: &ShaftFile, file: &Path) -> Result<Shaft, Spec
         }
     }
     derived_figures(raw, file, &area, &e, &g, &i)?;
+    // Simulators and commands find a shaft by its name, as `<name>.json`.
+    if let Some(stem) = file.file_stem().and_then(|s| s.to_str())
+        && stem != raw.name
+    {
+        return Err(err(
+            file,
+            "$.name",
+            format!(
+                "the shaft is named `{}` and its file `{stem}`: a shaft file carries its \
+                 shaft's name",
+                raw.name
+            ),
+        ));
+    }
     Ok(Shaft {
         name: raw.name.clone(),
         length: raw.length_m,

@@ -87,6 +87,27 @@ pub enum SwingError {
         /// Its file.
         file: String,
     },
+    /// The shaft file a simulator folded in (the file of its shaft's name beside the model's
+    /// shaft file) has changed since it was generated: flying it would silently use the old
+    /// shaft.
+    #[error(
+        "shaft file {file} has changed since the `{shaft}` simulator was generated from it: \
+         run `cargo xtask gen` to fly it"
+    )]
+    StaleShaft {
+        /// The shaft's name.
+        shaft: String,
+        /// Its file.
+        file: String,
+    },
+    /// The shaft file a simulator folded in cannot be read or is not a valid shaft.
+    #[error("the `{shaft}` simulator's shaft file: {source}")]
+    ShaftFile {
+        /// The shaft's name.
+        shaft: String,
+        /// Why the file was refused.
+        source: SpecError,
+    },
     /// The model has no swing to fly ([`swing_sections`]).
     #[error(transparent)]
     NotASwing(#[from] SpecError),
@@ -204,6 +225,9 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
                 model: model.name.clone(),
                 file: model.file.display().to_string(),
             });
+        }
+        if let (Some((name, fingerprint)), Some(club)) = (S::SHAFT, model.club.as_ref()) {
+            unchanged_shaft(name, fingerprint, club)?;
         }
         let joints = model.joint_dof();
         let generators = model.torque_generators.len();
@@ -525,6 +549,19 @@ pub fn swing_sections(model: &Model) -> Result<(&ClubSpec, &Objective), SpecErro
         ));
     }
     Ok((club, objective))
+}
+
+/// Whether the shaft file a simulator folded in, `name`.json beside the model's shaft file,
+/// is the one it was generated from (its [`model_spec::Shaft::fingerprint`]).
+fn unchanged_shaft(name: &str, fingerprint: u64, club: &ClubSpec) -> Result<(), SwingError> {
+    let file = club.shaft_file.with_file_name(format!("{name}.json"));
+    let shaft = model_spec::load_shaft(&file)
+        .map_err(|source| SwingError::ShaftFile { shaft: name.to_owned(), source })?;
+    if shaft.fingerprint() == fingerprint {
+        Ok(())
+    } else {
+        Err(SwingError::StaleShaft { shaft: name.to_owned(), file: file.display().to_string() })
+    }
 }
 
 /// (q, q̇) from the solver's state y.

@@ -74,6 +74,9 @@ pub struct Equations {
     pub shaft_length: Option<f64>,
     /// [`Model::mechanics_fingerprint`] of the model derived.
     pub mechanics_fingerprint: u64,
+    /// The folded-in shaft's name and [`model_spec::Shaft::fingerprint`] (`None` for a
+    /// parametric simulator or a model without a club).
+    pub shaft: Option<(String, u64)>,
     /// Whether the shaft keeps the foreshortening term, for a club with shape functions.
     pub foreshortening: Option<bool>,
 }
@@ -172,6 +175,10 @@ pub fn derive(model: &Model, options: BeamOptions) -> Equations {
         tip_deflection,
         shaft_length: model.club.as_ref().map(|c| c.shaft.length),
         mechanics_fingerprint: model.mechanics_fingerprint(),
+        shaft: match &data {
+            beam::ShaftData::Folded(shaft) => Some((shaft.name.clone(), shaft.fingerprint())),
+            beam::ShaftData::Parametric(_) => None,
+        },
         foreshortening: model
             .club
             .as_ref()

@@ -18,7 +18,9 @@ pub fn swing_failure(e: SwingError) -> Failure {
         SwingError::Timing(_) | SwingError::InvalidSetting { .. } => Failure::Input(e.to_string()),
         SwingError::NotASwing(_)
         | SwingError::DimensionMismatch { .. }
-        | SwingError::StaleSimulator { .. } => Failure::Input(e.to_string()),
+        | SwingError::StaleSimulator { .. }
+        | SwingError::StaleShaft { .. }
+        | SwingError::ShaftFile { .. } => Failure::Input(e.to_string()),
         SwingError::NoImpact { .. } | SwingError::Integration(_) | SwingError::Equilibrium(_) => {
             Failure::Run(format!("swing: {e}"))
         }
