@@ -29,14 +29,14 @@ const SCAN_WRIST: ([f64; 4], [f64; 5]) = ([0.0, 0.10, 0.15, 0.18], [0.0, 0.005, 
 
 impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
     /// Optimises the timings from `start` with `optimizer` (a [`NelderMeadOptions`] is
-    /// Nelder–Mead's). Candidates are flown as [`Swing::simulate_candidate`]; the best swing is
+    /// Nelder–Mead's). Candidates are flown as [`Swing::simulate_candidate`](crate::swing::Swing::simulate_candidate) (COBYLA's more loosely); the best swing is
     /// flown again at the end to the accuracy a user reads, recording its trajectory every
     /// `sample_interval` seconds if one is given.
     ///
     /// **The start.** Both optimisers are local, and the timings' landscape has several optima:
     /// the arm and wrist generators (the distal ones) can add speed, or bend a flexible shaft
     /// past the deflection limit and twist the face (their full torque on the grip bends the
-    /// shaft about 0.3 m; timings that suit a rigid club, such as [`DEFAULT_START`], whip the
+    /// shaft about 0.3 m; timings that suit a rigid club, such as [`DEFAULT_START`](super::DEFAULT_START), whip the
     /// tip 0.35–0.41 m). So before the optimisation proper the **distal scan** flies 240
     /// variants of the start with the arm's and the wrist's timings from a fixed grid (off,
     /// short pulses, late onsets). Every shaft, the rigid club included, starts from the same
