@@ -954,6 +954,7 @@ fn shaft_file_with_a_bad_value() {
     // Valid, but too short for the EI stations 0.15 m from each end.
     shaft = serde_json::from_str(&text).expect("the shaft is JSON");
     shaft["length_m"] = Value::from(0.25);
+    shaft["name"] = Value::from("short");
     shaft.as_object_mut().expect("an object").remove("derived_from_polynomials");
     let short = dir.file("short.json", &shaft.to_string());
     fails(&dir, &["shaft", arg(&short)], 2, &[arg(&short), "$.length_m", "0.3 m"]);

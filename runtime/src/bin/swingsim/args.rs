@@ -7,7 +7,7 @@ use runtime::optimize::{NelderMeadOptions, Optimizer};
 use std::path::PathBuf;
 
 use crate::failure::Failure;
-use crate::{ball, compare, design, fit, flight, optimize, simulate};
+use crate::{ball, compare, design, fit, flight, optimize, shaft, simulate};
 
 /// Predictive golf-swing simulation with flexible shafts.
 #[derive(Parser)]
@@ -44,6 +44,10 @@ pub enum Command {
     /// every shaft for every golfer, print each golfer's results and best shaft, and write
     /// `fit.json` and `fit.{png,svg}` into the output directory.
     Fit(fit::FitArgs),
+    /// A shaft's spec sheet: mass, balance point, EI at the butt, middle and tip, frequency
+    /// (cpm) on a 5 in clamp with 205 g at the tip, torque (degrees under 1 ft·lbf) and bend
+    /// point, from its model; `--out` also writes the EI/GJ profile plot.
+    Shaft(shaft::ShaftArgs),
 }
 
 /// What `compare` and `fit` study: the shafts, the model, where results go, and the goal.

@@ -28,6 +28,7 @@ mod model;
 mod optimize;
 mod output;
 mod report;
+mod shaft;
 mod simulate;
 
 use args::{Cli, Command};
@@ -72,6 +73,7 @@ fn run(command: Command) -> Result<(), Failure> {
         Command::Compare(args) => compare::run(args),
         Command::Design(args) => design::run(args),
         Command::Fit(args) => fit::run(args),
+        Command::Shaft(args) => shaft::run(args),
     }
 }
 
