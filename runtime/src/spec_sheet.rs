@@ -68,9 +68,9 @@ pub enum SpecSheetError {
         /// The shortest length accepted (m).
         min_length_m: f64,
     },
-    /// The clamp leaves no free span.
-    #[error("the clamp ({clamp_length_m} m) must be shorter than the shaft ({length_m} m)")]
-    ClampTooLong {
+    /// The clamp is negative or leaves no free span.
+    #[error("the clamp ({clamp_length_m} m) must lie within [0, {length_m}) m, the shaft's length")]
+    ClampOutsideShaft {
         /// The clamp's length (m).
         clamp_length_m: f64,
         /// The shaft's length (m).
@@ -207,7 +207,10 @@ impl BeamProfile {
         if (0.0..self.length_m).contains(&clamp_m) {
             Ok(())
         } else {
-            Err(SpecSheetError::ClampTooLong { clamp_length_m: clamp_m, length_m: self.length_m })
+            Err(SpecSheetError::ClampOutsideShaft {
+                clamp_length_m: clamp_m,
+                length_m: self.length_m,
+            })
         }
     }
 }
@@ -234,7 +237,7 @@ pub struct SpecSheet {
     pub ei_stations_m: [f64; 3],
     /// EI at the stations (N·m²).
     pub ei_nm2: [f64; 3],
-    /// The frequency analyser's clamp (m) and tip mass (kg).
+    /// The frequency analyser's clamp, also the torque test's (m).
     pub clamp_length_m: f64,
     /// The analyser's tip mass (kg).
     pub tip_mass_kg: f64,
