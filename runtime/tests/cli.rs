@@ -960,3 +960,25 @@ fn shaft_file_with_a_bad_value() {
     fails(&dir, &["shaft", arg(&short)], 2, &[arg(&short), "$.length_m", "0.3 m"]);
     fails(&dir, &["shaft", "purple"], 2, &["`purple`", "green, orange, red, blue"]);
 }
+
+/// A bend profile: fitted, its error printed, its shaft saved as a file that reads back with
+/// the same sheet; without a length it is refused.
+#[test]
+fn shaft_from_a_bend_profile() {
+    let dir = Scratch::new("shaft_from_a_bend_profile");
+    let csv = Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models/shafts/blue.csv");
+    let saved = dir.0.join("measured.json");
+    let args = ["--length-m", "0.91", "--density-kg-m3", "1510", "--json"];
+    let output =
+        succeeds(&dir, &[&["shaft", arg(&csv), "--save", arg(&saved)][..], &args].concat());
+    let fitted: Value = serde_json::from_slice(&output.stdout).expect("one JSON object");
+    assert_eq!(fitted["name"], "measured");
+    let ei = fitted["fit"]["bending_stiffness"]["max_rel"].as_f64().expect("the EI fit error");
+    assert!(ei > 0.0 && ei <= fitted["fit"]["bound"].as_f64().expect("a bound"), "{fitted}");
+    let output = succeeds(&dir, &["shaft", arg(&saved), "--json"]);
+    let read: Value = serde_json::from_slice(&output.stdout).expect("one JSON object");
+    assert_eq!(read["frequency_cpm"], fitted["frequency_cpm"]);
+    fails(&dir, &["shaft", arg(&csv)], 2, &[arg(&csv), "--length-m"]);
+    let strict = [&["shaft", arg(&csv), "--max-rel-error", "0.05"][..], &args[..2]].concat();
+    fails(&dir, &[&strict[..], &["--density-kg-m3", "1510"]].concat(), 2, &[arg(&csv), "line"]);
+}

@@ -6,13 +6,32 @@ use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
 
 use crate::failure::{Failure, one_line};
-use crate::output::Output;
+use crate::output::{Output, StagedFile};
 
 /// The flags of `swingsim shaft`.
 #[derive(clap::Args)]
 pub struct ShaftArgs {
-    /// A shipped shaft (green, orange, red, blue) or a shaft file.
+    /// A shipped shaft (green, orange, red, blue), a shaft file (JSON), or a measured bend
+    /// profile (CSV: stations from the butt or the tip in m, mm or in; EI and GJ in N·m²,
+    /// lbf·in² or kgf·mm²; mass per length, diameters or the section), fitted to the shaft
+    /// polynomials by least squares.
     shaft: String,
+    /// A bend profile's length below the hands (m).
+    #[arg(long, allow_hyphen_values = true)]
+    length_m: Option<f64>,
+    /// A bend profile's density (kg/m³), unless it has a density column.
+    #[arg(long, allow_hyphen_values = true)]
+    density_kg_m3: Option<f64>,
+    /// A bend profile's tube wall (m), when it gives the mass per length and no section.
+    #[arg(long, allow_hyphen_values = true)]
+    wall_m: Option<f64>,
+    /// The largest relative error of ρA, EI or GJ at a station that a profile's fit may
+    /// leave [default: 0.15].
+    #[arg(long, allow_hyphen_values = true)]
+    max_rel_error: Option<f64>,
+    /// Write a bend profile's fitted shaft to this shaft file (its stem is the shaft's name).
+    #[arg(long)]
+    save: Option<PathBuf>,
     /// Print the figures as one JSON object on stdout instead of the table.
     #[arg(long)]
     json: bool,
@@ -28,8 +47,19 @@ const METRES_PER_INCH: f64 = 0.0254;
 
 pub fn run(args: ShaftArgs) -> Result<(), Failure> {
     let path = shaft_path(&args.shaft)?;
-    let shaft =
-        model_spec::load_shaft(&path).map_err(|e| Failure::Input(one_line(&e.to_string())))?;
+    let (shaft, fit) = if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("csv")) {
+        let fitted = fit_profile(&path, &args)?;
+        (fitted.shaft, Some(fitted.report))
+    } else {
+        if args.save.is_some() || args.length_m.is_some() {
+            return Err(Failure::Input(
+                "--length-m and --save are for a bend profile (a .csv file)".into(),
+            ));
+        }
+        let shaft =
+            model_spec::load_shaft(&path).map_err(|e| Failure::Input(one_line(&e.to_string())))?;
+        (shaft, None)
+    };
     let sheet = spec_sheet(&shaft).map_err(|e| match e {
         SpecSheetError::TooShort { .. } => {
             Failure::Input(format!("{}: $.length_m: {e}", path.display()))
@@ -41,13 +71,79 @@ pub fn run(args: ShaftArgs) -> Result<(), Failure> {
         plot_profile(&output, &BeamProfile::of(&shaft), &shaft.name)?;
         output.commit()?;
     }
-    let figures = figures(&shaft.name, &sheet);
+    let mut figures = figures(&shaft.name, &sheet);
+    if let Some(report) = &fit {
+        figures["fit"] = fit_figures(report);
+    }
     if args.json {
         say!("{figures}");
     } else {
         print_sheet(&figures, &path);
+        if let Some(report) = &fit {
+            print_fit(report);
+        }
     }
     Ok(())
+}
+
+/// A bend profile read and fitted (and saved with `--save`), its shaft named after `--save`'s
+/// file or the profile's.
+fn fit_profile(path: &Path, args: &ShaftArgs) -> Result<model_spec::FittedProfile, Failure> {
+    let Some(length_m) = args.length_m else {
+        return Err(Failure::Input(format!(
+            "{}: a bend profile needs the shaft's length below the hands: give --length-m",
+            path.display()
+        )));
+    };
+    let named = args.save.as_deref().unwrap_or(path);
+    let name = named.file_stem().and_then(|s| s.to_str()).unwrap_or("profile");
+    let mut options = model_spec::ProfileOptions::new(name, length_m);
+    options.density_kg_m3 = args.density_kg_m3;
+    options.wall_thickness_m = args.wall_m;
+    if let Some(bound) = args.max_rel_error {
+        options.max_rel_error = bound;
+    }
+    let fitted = model_spec::load_profile(path, &options)
+        .map_err(|e| Failure::Input(one_line(&e.to_string())))?;
+    if let Some(save) = &args.save {
+        let text = serde_json::to_string_pretty(&fitted.file).expect("a shaft file serialises");
+        StagedFile::write(save, &(text + "\n"))?.commit()?;
+    }
+    Ok(fitted)
+}
+
+/// The fit's worst errors, as JSON.
+fn fit_figures(r: &model_spec::FitReport) -> Value {
+    let error =
+        |e: &model_spec::FitError| json!({ "max_rel": e.max_rel, "x_m": e.x_m, "line": e.line });
+    json!({
+        "stations": r.stations,
+        "span_m": [r.span_m.0, r.span_m.1],
+        "mass_per_length": error(&r.mass_per_length),
+        "bending_stiffness": error(&r.bending_stiffness),
+        "torsional_stiffness": error(&r.torsional_stiffness),
+        "second_moment": error(&r.second_moment),
+        "bound": r.bound,
+    })
+}
+
+/// The fit's worst errors, one line each.
+fn print_fit(r: &model_spec::FitReport) {
+    say!(
+        "fitted to {} stations from {:.3} m to {:.3} m (bound {:.1} % at any station):",
+        r.stations,
+        r.span_m.0,
+        r.span_m.1,
+        100.0 * r.bound
+    );
+    for (label, e) in [
+        ("mass per length", &r.mass_per_length),
+        ("EI", &r.bending_stiffness),
+        ("GJ", &r.torsional_stiffness),
+        ("I", &r.second_moment),
+    ] {
+        say!("  {label:<16} worst {:.2} % at {:.3} m (line {})", 100.0 * e.max_rel, e.x_m, e.line);
+    }
 }
 
 /// A shipped shaft's file for its name, else the argument as a file.
