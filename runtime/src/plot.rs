@@ -85,6 +85,7 @@ fn shaft_colour(shaft: Simulator) -> RGBColor {
         Simulator::Red => RGBColor(210, 0, 0),
         Simulator::Blue => RGBColor(0, 70, 220),
         Simulator::Rigid => BLACK,
+        Simulator::Parametric => RGBColor(120, 0, 160),
     }
 }
 
@@ -100,13 +101,8 @@ pub fn write_plots(outcomes: &[&Outcome], dir: &Path) -> Result<Vec<PathBuf>, Pl
     for outcome in outcomes {
         let panels = swing_panels(outcome)?;
         let swing = if outcome.optimization.is_some() { "optimised swing" } else { "swing" };
-        let title = format!("{} shaft: {swing}", outcome.simulator.name());
-        written.extend(write_figure(
-            dir,
-            &format!("{}_swing", outcome.simulator.name()),
-            &title,
-            &panels,
-        )?);
+        let title = format!("{} shaft: {swing}", outcome.shaft);
+        written.extend(write_figure(dir, &format!("{}_swing", outcome.shaft), &title, &panels)?);
     }
     if !outcomes.is_empty() {
         let panels = overlay_panels(outcomes)?;
@@ -127,7 +123,7 @@ fn trajectory_panels(outcomes: &[&Outcome]) -> Vec<Panel> {
         lines: outcomes
             .iter()
             .map(|o| Line {
-                label: o.simulator.name().to_owned(),
+                label: o.shaft.clone(),
                 colour: shaft_colour(o.simulator),
                 points: o.ball.flight.trajectory.iter().map(|(_, p)| (p[0], p[k])).collect(),
             })
@@ -292,7 +288,7 @@ fn overlay_panels(outcomes: &[&Outcome]) -> Result<Vec<Panel>, PlotError> {
                 .ok_or(PlotError::NoTrajectory { shaft: outcome.simulator.name() })?;
             let Some(i) = outcome.coordinates.iter().position(|c| *c == name) else { continue };
             lines.push(Line {
-                label: outcome.simulator.name().to_owned(),
+                label: outcome.shaft.clone(),
                 colour: shaft_colour(outcome.simulator),
                 points: series.times.iter().zip(&series.torques).map(|(&t, r)| (t, r[i])).collect(),
             });

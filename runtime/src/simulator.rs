@@ -7,7 +7,9 @@
 
 use std::time::{Duration, Instant};
 
-use generated::models::{golfer_blue, golfer_green, golfer_orange, golfer_red, golfer_rigid};
+use generated::models::{
+    golfer_blue, golfer_green, golfer_orange, golfer_parametric, golfer_red, golfer_rigid,
+};
 use generated::{Club, ClubheadState};
 use model_spec::Model;
 use rayon::prelude::*;
@@ -18,7 +20,7 @@ use crate::metrics::ImpactMetrics;
 use crate::objective::{Goal, ObjectiveTerms};
 use crate::optimize::Optimizer;
 use crate::study::{BallOutcome, Progress, Study, StudyError};
-use crate::swing::Trajectory;
+use crate::swing::{SwingError, Trajectory, swing_sections};
 
 /// A simulator by name: the paper's four flexible shafts and the rigid club (the blue shaft's
 /// mass distribution, rigid).
@@ -34,6 +36,9 @@ pub enum Simulator {
     Blue,
     /// `generated::models::golfer_rigid`: rigid club.
     Rigid,
+    /// `generated::models::golfer_parametric`: the model's own shaft, its section properties
+    /// read at run time (any shaft of the length it was generated for), without a rebuild.
+    Parametric,
 }
 
 /// A name that is not one of [`Simulator::ALL`]'s.
@@ -60,6 +65,7 @@ impl Simulator {
             Simulator::Red => "red",
             Simulator::Blue => "blue",
             Simulator::Rigid => "rigid",
+            Simulator::Parametric => "parametric",
         }
     }
 
@@ -128,6 +134,9 @@ pub struct Series {
 pub struct Outcome {
     /// Which simulator.
     pub simulator: Simulator,
+    /// The shaft's name, what reports label the swing with: the simulator's, or for
+    /// [`Simulator::Parametric`] the model's shaft.
+    pub shaft: String,
     /// Names of its generalized coordinates.
     pub coordinates: Vec<&'static str>,
     /// The timings flown (s).
@@ -180,7 +189,24 @@ pub fn run_simulator(
         Simulator::Rigid => {
             run.on::<_, { golfer_rigid::DOF }, { 2 * golfer_rigid::DOF }>(golfer_rigid::Simulator)
         }
+        Simulator::Parametric => run
+            .on::<_, { golfer_parametric::DOF }, { 2 * golfer_parametric::DOF }>(parametric(
+                model,
+            )?),
     }
+}
+
+/// The parametric simulator with `model`'s shaft, which must have the length the simulator
+/// was generated for.
+pub fn parametric(model: &Model) -> Result<golfer_parametric::Simulator, StudyError> {
+    let (club, _) = swing_sections(model).map_err(SwingError::from)?;
+    golfer_parametric::Simulator::new(&club.shaft.properties()).ok_or_else(|| {
+        StudyError::UnsupportedShaft {
+            file: club.shaft_file.clone(),
+            shaft: club.shaft.name.clone(),
+            length: club.shaft.length,
+        }
+    })
 }
 
 /// One simulator's result from [`run_simulators`], with the wall time it took (not
@@ -206,13 +232,24 @@ pub fn run_simulators(
     sample_interval: Option<f64>,
     progress: &(dyn Fn(Simulator, &Progress) + Sync),
 ) -> Vec<SimulatorRun> {
-    simulators
-        .par_iter()
-        .map(|&simulator| {
+    let runs: Vec<(Simulator, &Model)> = simulators.iter().map(|&s| (s, model)).collect();
+    run_each(&runs, job, sample_interval, &|k, p| progress(simulators[k], p))
+}
+
+/// As [`run_simulators`], each simulator with a model of its own (a shaft file flown by the
+/// parametric simulator is its model's shaft); `progress` is told the run's index.
+pub fn run_each(
+    runs: &[(Simulator, &Model)],
+    job: &Job,
+    sample_interval: Option<f64>,
+    progress: &(dyn Fn(usize, &Progress) + Sync),
+) -> Vec<SimulatorRun> {
+    runs.par_iter()
+        .enumerate()
+        .map(|(k, &(simulator, model))| {
             let clock = Instant::now();
-            let result = run_simulator(simulator, model, job, sample_interval, &mut |p| {
-                progress(simulator, p)
-            });
+            let result =
+                run_simulator(simulator, model, job, sample_interval, &mut |p| progress(k, p));
             SimulatorRun { simulator, result, wall_time: clock.elapsed() }
         })
         .collect()
@@ -269,8 +306,15 @@ impl Run<'_> {
         let series =
             evaluation.swing.trajectory.as_ref().map(|t| series(study.swing().simulator(), t));
         let swing = evaluation.swing;
+        let shaft = match self.simulator {
+            Simulator::Parametric => {
+                self.model.club.as_ref().map_or("parametric", |c| c.shaft.name.as_str())
+            }
+            named => named.name(),
+        };
         Ok(Outcome {
             simulator: self.simulator,
+            shaft: shaft.to_owned(),
             coordinates: study.swing().simulator().coordinates().to_vec(),
             timings: swing.timings,
             impact_time: swing.impact_time,

@@ -53,11 +53,15 @@ pub enum Command {
 /// What `compare` and `fit` study: the shafts, the model, where results go, and the goal.
 #[derive(clap::Args)]
 pub struct StudyArgs {
-    /// Shafts: green, orange, red, blue, rigid (repeat the flag or separate by commas).
-    /// Default: the four flexible shafts, as in the paper (each optimisation flies three to
-    /// five thousand swings of about 5 ms).
+    /// Shafts: green, orange, red, blue, rigid, or shaft files (`.json`, flown by the
+    /// parametric simulator without a rebuild; `compare` only), repeating the flag or
+    /// separated by commas. Default: the four flexible shafts, as in the paper.
     #[arg(long, value_delimiter = ',')]
     pub shaft: Vec<String>,
+    /// Shaft files to fly besides `--shaft`'s (`compare` only): any shaft of the parametric
+    /// simulator's length (0.91 m), its section properties read at run time.
+    #[arg(long, value_delimiter = ',')]
+    pub shaft_file: Vec<PathBuf>,
     /// Model file.
     #[arg(long)]
     pub model: Option<PathBuf>,
@@ -190,9 +194,14 @@ impl SearchArgs {
 /// Options shared by `simulate` and `optimize`.
 #[derive(clap::Args)]
 pub struct Common {
-    /// Which simulator: green, orange, red, blue (flexible shafts) or rigid.
+    /// Which simulator: green, orange, red, blue (flexible shafts) or rigid, or a shaft file
+    /// (`.json`) flown by the parametric simulator without a rebuild.
     #[arg(long, default_value = "blue")]
     pub shaft: String,
+    /// A shaft file to fly instead of `--shaft`: any shaft of the parametric simulator's
+    /// length (0.91 m), its section properties read at run time.
+    #[arg(long, conflicts_with = "shaft")]
+    pub shaft_file: Option<PathBuf>,
     /// Model file (default: the workspace's model-spec/models/golfer.json).
     #[arg(long)]
     pub model: Option<PathBuf>,

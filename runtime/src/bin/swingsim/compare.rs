@@ -21,8 +21,9 @@ pub struct CompareArgs {
 }
 
 pub fn run(args: CompareArgs) -> Result<(), Failure> {
-    let CompareArgs { study: StudyArgs { shaft, model, out, json, goal, search } } = args;
-    let shafts = parse_shafts(&shaft)?;
+    let CompareArgs { study: StudyArgs { shaft, shaft_file, model, out, json, goal, search } } =
+        args;
+    let shafts = parse_shafts(&shaft, &shaft_file)?;
     let model = swing_model(model.as_deref())?;
     let job = Job::Optimize {
         start: default_start(&model, "optimise it with `optimize --start FILE`")?,
@@ -103,7 +104,7 @@ fn print_timings(runs: &[Run], wall: Duration) {
         let wall = run.wall_time.as_secs_f64();
         say!(
             "{:<8} {:>10.1} {:>8} {:>12} {:>12.0} {:>11.2}",
-            run.outcome.simulator.name(),
+            run.outcome.shaft,
             wall,
             swings,
             rhs,

@@ -2,9 +2,10 @@
 
 use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use runtime::objective::Goal;
-use runtime::simulator::{Job, Outcome, Simulator, run_simulators};
+use runtime::simulator::{Job, Outcome, Simulator, parametric, run_each};
 use runtime::study::{Progress, check_start};
 use std::io::IsTerminal;
+use std::path::PathBuf;
 use std::time::Duration;
 
 use crate::failure::{Failure, study_failure};
@@ -25,7 +26,7 @@ const SAMPLE_INTERVAL: f64 = 1e-3;
 /// stderr is not a terminal or the output is JSON). The first failure, in the order of
 /// `shafts`, is the error; the others' results are dropped with it.
 pub fn execute<const K: usize>(
-    shafts: &[Simulator; K],
+    shafts: &[Shaft; K],
     model: &model_spec::Model,
     job: Job,
     json: bool,
@@ -35,13 +36,21 @@ pub fn execute<const K: usize>(
 }
 
 pub fn execute_all(
-    shafts: &[Simulator],
+    shafts: &[Shaft],
     model: &model_spec::Model,
     job: Job,
     json: bool,
 ) -> Result<Vec<Run>, Failure> {
     if let Job::Optimize { start, .. } = &job {
         check_start(model.torque_generators.len(), start).map_err(study_failure)?;
+    }
+    let models = shafts.iter().map(|s| s.model(model)).collect::<Result<Vec<_>, _>>()?;
+    let labels: Vec<String> = models.iter().zip(shafts).map(|(m, s)| s.label(m)).collect();
+    if let Some(twice) = labels.iter().enumerate().find(|(k, l)| labels[..*k].contains(l)) {
+        return Err(Failure::Input(format!(
+            "two shafts are named `{}`: their results would overwrite each other",
+            twice.1
+        )));
     }
     let bars = MultiProgress::with_draw_target(if json || !std::io::stderr().is_terminal() {
         ProgressDrawTarget::hidden()
@@ -58,35 +67,37 @@ pub fn execute_all(
     };
     let shaft_bars: Vec<ProgressBar> = shafts
         .iter()
-        .map(|s| {
+        .zip(&labels)
+        .map(|(_, label)| {
             let bar = bars.add(ProgressBar::new_spinner());
             bar.set_style(style.clone());
-            bar.set_prefix(s.name());
+            bar.set_prefix(label.clone());
             bar
         })
         .collect();
-    let progress = |shaft: Simulator, p: &Progress| {
-        if let Some(i) = shafts.iter().position(|s| *s == shaft) {
-            let bar = &shaft_bars[i];
-            bar.set_position(p.evaluations as u64);
-            if p.best_value.is_finite() {
-                bar.set_message(format!("best {:.3} {unit}", p.best_value));
-            } else if optimizing {
-                bar.set_message("no feasible swing yet");
-            }
+    let progress = |k: usize, p: &Progress| {
+        let bar = &shaft_bars[k];
+        bar.set_position(p.evaluations as u64);
+        if p.best_value.is_finite() {
+            bar.set_message(format!("best {:.3} {unit}", p.best_value));
+        } else if optimizing {
+            bar.set_message("no feasible swing yet");
         }
     };
-    let runs = run_simulators(shafts, model, &job, Some(SAMPLE_INTERVAL), &progress);
+    let entries: Vec<(Simulator, &model_spec::Model)> =
+        shafts.iter().zip(&models).map(|(s, m)| (s.simulator(), m)).collect();
+    let runs = run_each(&entries, &job, Some(SAMPLE_INTERVAL), &progress);
     for bar in &shaft_bars {
         bar.finish_and_clear();
     }
     runs.into_iter()
-        .map(|run| {
+        .zip(&labels)
+        .map(|(run, label)| {
             let outcome = run.result.map_err(|e| {
                 let failure = study_failure(e);
                 match failure {
-                    Failure::Input(m) => Failure::Input(format!("{}: {m}", run.simulator.name())),
-                    Failure::Run(m) => Failure::Run(format!("{}: {m}", run.simulator.name())),
+                    Failure::Input(m) => Failure::Input(format!("{label}: {m}")),
+                    Failure::Run(m) => Failure::Run(format!("{label}: {m}")),
                 }
             })?;
             let report = report_of(&outcome);
@@ -95,19 +106,68 @@ pub fn execute_all(
         .collect()
 }
 
-pub fn parse_shaft(name: &str) -> Result<Simulator, Failure> {
-    Simulator::from_name(name).map_err(|e| Failure::Input(e.to_string()))
+/// A shaft to fly: a compiled simulator by name, or a shaft file flown by the parametric
+/// simulator (without a rebuild).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Shaft {
+    Named(Simulator),
+    File(PathBuf),
 }
 
-/// The shafts named on the command line, in order and without repeats; the four flexible
-/// shafts when none is named.
-pub fn parse_shafts(names: &[String]) -> Result<Vec<Simulator>, Failure> {
-    if names.is_empty() {
-        return Ok(Simulator::FLEXIBLE.to_vec());
+impl Shaft {
+    /// The simulator that flies it.
+    pub fn simulator(&self) -> Simulator {
+        match self {
+            Shaft::Named(s) => *s,
+            Shaft::File(_) => Simulator::Parametric,
+        }
+    }
+
+    /// The model it flies with: `model`, or for a shaft file `model` with that shaft, refused
+    /// (naming the file) when it cannot be read or has another length than the parametric
+    /// simulator's.
+    pub fn model(&self, model: &model_spec::Model) -> Result<model_spec::Model, Failure> {
+        let Shaft::File(path) = self else { return Ok(model.clone()) };
+        let shaft = model_spec::load_shaft(path)
+            .map_err(|e| Failure::Input(crate::failure::one_line(&e.to_string())))?;
+        let mut model = model.clone();
+        if let Some(club) = model.club.as_mut() {
+            club.shaft = shaft;
+            club.shaft_file = path.clone();
+        }
+        parametric(&model).map_err(study_failure)?;
+        Ok(model)
+    }
+
+    /// What its results are labelled with: the simulator's name, or the file's shaft.
+    fn label(&self, model: &model_spec::Model) -> String {
+        match self {
+            Shaft::Named(s) => s.name().to_owned(),
+            Shaft::File(_) => model.club.as_ref().map_or("parametric", |c| &c.shaft.name).into(),
+        }
+    }
+}
+
+/// A shaft named on the command line: a simulator's name, or a shaft file (a `.json` path).
+pub fn parse_shaft(name: &str) -> Result<Shaft, Failure> {
+    if name.ends_with(".json") {
+        return Ok(Shaft::File(PathBuf::from(name)));
+    }
+    Simulator::from_name(name).map(Shaft::Named).map_err(|e| {
+        Failure::Input(format!("{e}, or a shaft file (`.json`) to fly without a rebuild"))
+    })
+}
+
+/// The shafts named on the command line (`--shaft` names and files, then `--shaft-file`
+/// files), in order and without repeats; the four flexible shafts when none is named.
+pub fn parse_shafts(names: &[String], files: &[PathBuf]) -> Result<Vec<Shaft>, Failure> {
+    if names.is_empty() && files.is_empty() {
+        return Ok(Simulator::FLEXIBLE.map(Shaft::Named).to_vec());
     }
     let mut list = Vec::new();
-    for name in names {
-        let s = parse_shaft(name)?;
+    let given = names.iter().map(|n| parse_shaft(n));
+    for s in given.chain(files.iter().map(|f| Ok(Shaft::File(f.clone())))) {
+        let s = s?;
         if !list.contains(&s) {
             list.push(s);
         }

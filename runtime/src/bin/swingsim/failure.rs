@@ -30,9 +30,9 @@ pub fn swing_failure(e: SwingError) -> Failure {
 pub fn study_failure(e: StudyError) -> Failure {
     match e {
         StudyError::Swing(e) => swing_failure(e),
-        StudyError::NoDefaultStart { .. } | StudyError::InvalidStart { .. } => {
-            Failure::Input(e.to_string())
-        }
+        StudyError::NoDefaultStart { .. }
+        | StudyError::InvalidStart { .. }
+        | StudyError::UnsupportedShaft { .. } => Failure::Input(e.to_string()),
         StudyError::NoFeasibleSwing { .. } | StudyError::Impact(_) | StudyError::Flight(_) => {
             Failure::Run(e.to_string())
         }

@@ -9,7 +9,7 @@ use serde_json::{Value, json};
 use std::path::Path;
 
 use crate::args::StudyArgs;
-use crate::execute::{execute_all, parse_shafts};
+use crate::execute::{Shaft, execute_all, parse_shafts};
 use crate::failure::Failure;
 use crate::model::{default_start, swing_model};
 use crate::output::Output;
@@ -26,8 +26,18 @@ pub struct FitArgs {
 }
 
 pub fn run(args: FitArgs) -> Result<(), Failure> {
-    let FitArgs { strength, study: StudyArgs { shaft, model, out, json, goal, search } } = args;
-    let shafts = parse_shafts(&shaft)?;
+    let FitArgs {
+        strength,
+        study: StudyArgs { shaft, shaft_file, model, out, json, goal, search },
+    } = args;
+    let shafts = parse_shafts(&shaft, &shaft_file)?;
+    if shafts.iter().any(|s| matches!(s, Shaft::File(_))) {
+        return Err(Failure::Input(
+            "fit ranks the compiled shafts (green, orange, red, blue, rigid); fly a shaft file \
+             with `compare --shaft-file`"
+                .into(),
+        ));
+    }
     let model = swing_model(model.as_deref())?;
     default_start(&model, "optimise it with `optimize --start FILE`")?;
     fit(&strength, &shafts, &model, goal.goal()?, search.optimizer()?, &out, json)?;
@@ -37,7 +47,7 @@ pub fn run(args: FitArgs) -> Result<(), Failure> {
 /// `swingsim fit`: every shaft optimised for every golfer strength, in the order given.
 fn fit(
     strengths: &[f64],
-    shafts: &[Simulator],
+    shafts: &[Shaft],
     model: &model_spec::Model,
     goal: Goal,
     optimizer: Optimizer,

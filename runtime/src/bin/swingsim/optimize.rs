@@ -5,7 +5,7 @@ use serde_json::json;
 use std::path::{Path, PathBuf};
 
 use crate::args::{Common, GoalArgs, SearchArgs};
-use crate::execute::{execute, parse_shaft};
+use crate::execute::{Shaft, execute, parse_shaft};
 use crate::failure::Failure;
 use crate::model::{default_start, read_timings, swing_model};
 use crate::output::{Output, StagedFile};
@@ -43,7 +43,10 @@ pub fn run(args: OptimizeArgs) -> Result<(), Failure> {
             )));
         }
     }
-    let shaft = parse_shaft(&common.shaft)?;
+    let shaft = match &common.shaft_file {
+        Some(file) => Shaft::File(file.clone()),
+        None => parse_shaft(&common.shaft)?,
+    };
     let model = swing_model(common.model.as_deref())?;
     let start = match start {
         Some(path) => read_timings(&path, &model)?,

@@ -31,7 +31,7 @@ pub fn report_of(o: &Outcome) -> SwingReport {
     let m = &o.metrics;
     let mut fields = Vec::new();
     let mut put = |k: &'static str, v: Value| fields.push((k, v));
-    put("shaft", json!(o.simulator.name()));
+    put("shaft", json!(o.shaft));
     put("impact_time_s", json!(o.impact_time));
     put("clubhead_speed_mps", json!(m.speed));
     put("attack_angle_deg", json!(m.attack_angle.to_degrees()));
@@ -120,7 +120,7 @@ pub fn write_results(output: Output, runs: &[Run]) -> Result<Vec<Value>, Failure
         &(serde_json::to_string_pretty(&results).expect("JSON values serialise") + "\n"),
     )?;
     for run in runs {
-        let name = run.outcome.simulator.name();
+        let name = &run.outcome.shaft;
         output.write(&format!("{name}_timeseries.csv"), &run.report.csv)?;
     }
     let outcomes: Vec<&Outcome> = runs.iter().map(|r| &r.outcome).collect();

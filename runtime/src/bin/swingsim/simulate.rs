@@ -4,7 +4,7 @@ use runtime::simulator::Job;
 use std::path::PathBuf;
 
 use crate::args::Common;
-use crate::execute::{execute, parse_shaft};
+use crate::execute::{Shaft, execute, parse_shaft};
 use crate::failure::Failure;
 use crate::model::{read_timings, swing_model};
 use crate::output::Output;
@@ -23,7 +23,10 @@ pub struct SimulateArgs {
 
 pub fn run(args: SimulateArgs) -> Result<(), Failure> {
     let SimulateArgs { timings, common } = args;
-    let shaft = parse_shaft(&common.shaft)?;
+    let shaft = match &common.shaft_file {
+        Some(file) => Shaft::File(file.clone()),
+        None => parse_shaft(&common.shaft)?,
+    };
     let model = swing_model(common.model.as_deref())?;
     let timings = read_timings(&timings, &model)?;
     let output = common.out.as_deref().map(Output::prepare).transpose()?;
