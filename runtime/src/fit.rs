@@ -31,6 +31,14 @@ pub enum FitError {
          golfer)"
     )]
     InvalidStrength(f64),
+    /// Per-generator strengths whose count is not the model's number of generators.
+    #[error("{given} strength factors for a model with {generators} torque generators")]
+    StrengthCount {
+        /// Factors given.
+        given: usize,
+        /// Torque generators in the model.
+        generators: usize,
+    },
 }
 
 /// The golfer of `model` with every Tm multiplied by `strength` (1 is the model's golfer).
@@ -40,6 +48,24 @@ pub fn with_strength(model: &Model, strength: f64) -> Result<Model, FitError> {
     }
     let mut golfer = model.clone();
     for generator in &mut golfer.torque_generators {
+        generator.max_torque *= strength;
+    }
+    Ok(golfer)
+}
+
+/// The golfer of `model` with generator k's Tm multiplied by `strengths[k]`: a golfer
+/// stronger in some joints than others (one factor per generator, in the model's order), each
+/// within the bounds of [`with_strength`]. Equal factors give [`with_strength`]'s golfer.
+pub fn with_strengths(model: &Model, strengths: &[f64]) -> Result<Model, FitError> {
+    let generators = model.torque_generators.len();
+    if strengths.len() != generators {
+        return Err(FitError::StrengthCount { given: strengths.len(), generators });
+    }
+    if let Some(&bad) = strengths.iter().find(|s| !(MIN_STRENGTH..=MAX_STRENGTH).contains(*s)) {
+        return Err(FitError::InvalidStrength(bad));
+    }
+    let mut golfer = model.clone();
+    for (generator, strength) in golfer.torque_generators.iter_mut().zip(strengths) {
         generator.max_torque *= strength;
     }
     Ok(golfer)
