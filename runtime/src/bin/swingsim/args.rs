@@ -7,7 +7,7 @@ use runtime::optimize::{NelderMeadOptions, Optimizer};
 use std::path::PathBuf;
 
 use crate::failure::Failure;
-use crate::{ball, compare, design, fit, flight, optimize, shaft, simulate};
+use crate::{ball, compare, design, fit, flight, optimize, shaft, simulate, sweep};
 
 /// Predictive golf-swing simulation with flexible shafts.
 #[derive(Parser)]
@@ -48,6 +48,11 @@ pub enum Command {
     /// (cpm) on a 5 in clamp with 205 g at the tip, torque (degrees under 1 ft·lbf) and bend
     /// point, from its model; `--out` also writes the EI/GJ profile plot.
     Shaft(shaft::ShaftArgs),
+    /// Many independent optimisations, one job per line of a JSON-lines file (golfers ×
+    /// shafts for a study), run in parallel; each result line is appended to `--out` as its
+    /// job finishes, a rerun skips the jobs already there, and `--shard I/N` runs one task's
+    /// share of a batch array.
+    Sweep(sweep::SweepArgs),
 }
 
 /// What `compare` and `fit` study: the shafts, the model, where results go, and the goal.

@@ -30,6 +30,7 @@ mod output;
 mod report;
 mod shaft;
 mod simulate;
+mod sweep;
 
 use args::{Cli, Command};
 use failure::{Failure, one_line};
@@ -74,6 +75,7 @@ fn run(command: Command) -> Result<(), Failure> {
         Command::Design(args) => design::run(args),
         Command::Fit(args) => fit::run(args),
         Command::Shaft(args) => shaft::run(args),
+        Command::Sweep(args) => sweep::run(args),
     }
 }
 
