@@ -208,3 +208,21 @@ fn bad_files_stop_the_sweep_with_one_located_line() {
     dir.write("r.jsonl", "{\"id\": \"x\"}\nnot json\n");
     refused(&["sweep", "jobs.jsonl", "--out", "r.jsonl"], "r.jsonl:2: not a result line");
 }
+
+#[test]
+fn the_results_do_not_depend_on_the_thread_count() {
+    let dir = Scratch::new("threads");
+    dir.write("jobs.jsonl", RIGID_JOBS);
+    let mut runs = Vec::new();
+    for threads in ["1", "3"] {
+        let output = Command::new(env!("CARGO_BIN_EXE_swingsim"))
+            .args(["sweep", "jobs.jsonl", "--out", &format!("{threads}.jsonl")])
+            .env("RAYON_NUM_THREADS", threads)
+            .current_dir(&dir.0)
+            .output()
+            .expect("run swingsim");
+        assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+        runs.push(dir.results(&format!("{threads}.jsonl")));
+    }
+    assert_eq!(runs[0], runs[1]);
+}
