@@ -205,6 +205,7 @@ fn bad_files_stop_the_sweep_with_one_located_line() {
     dir.write("no-id.jsonl", &format!("{job}\n{{\"shaft\": \"rigid\"}}\n"));
     refused(&["sweep", "no-id.jsonl", "--out", "r.jsonl"], "no-id.jsonl:2: a job needs an `id`");
     dir.write("jobs.jsonl", &format!("{job}\n"));
+    refused(&["sweep", "jobs.jsonl", "--out", "./jobs.jsonl"], "is the jobs file");
     dir.write("r.jsonl", "{\"id\": \"x\"}\nnot json\n");
     refused(&["sweep", "jobs.jsonl", "--out", "r.jsonl"], "r.jsonl:2: not a result line");
 }

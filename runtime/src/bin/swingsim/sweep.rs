@@ -107,6 +107,14 @@ struct JobEntry {
 pub fn run(args: SweepArgs) -> Result<(), Failure> {
     let SweepArgs { jobs, out, shard, json } = args;
     let entries = read_jobs(&jobs)?;
+    // Its job lines would read as results (each has an id), and results be appended to it.
+    if std::fs::canonicalize(&out).is_ok_and(|o| std::fs::canonicalize(&jobs).is_ok_and(|j| j == o))
+    {
+        return Err(Failure::Input(format!(
+            "--out {} is the jobs file: name another results file",
+            out.display()
+        )));
+    }
     let done = resume(&out)?;
     let shard = shard.unwrap_or(Shard { index: 0, count: 1 });
     let mine: Vec<&JobEntry> = entries
