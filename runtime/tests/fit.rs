@@ -84,3 +84,25 @@ fn a_stronger_golfer_swings_faster_and_the_best_shaft_is_the_best_feasible_one()
     assert_eq!(best_shaft([&tie, &high]), Some(Simulator::Orange));
     assert_eq!(best_shaft([&high, &tie]), Some(Simulator::Red));
 }
+
+#[test]
+fn one_strength_per_generator_scales_each_and_checks_each() {
+    let model = model();
+    let factors = [0.8, 1.0, 1.25, 2.0];
+    let golfer = runtime::fit::with_strengths(&model, &factors).unwrap();
+    for ((a, b), f) in model.torque_generators.iter().zip(&golfer.torque_generators).zip(factors) {
+        assert_eq!(b.max_torque, f * a.max_torque);
+    }
+    assert_eq!(
+        runtime::fit::with_strengths(&model, &[1.1; 4]).unwrap(),
+        with_strength(&model, 1.1).unwrap()
+    );
+    assert!(matches!(
+        runtime::fit::with_strengths(&model, &[1.0; 3]),
+        Err(FitError::StrengthCount { given: 3, generators: 4 })
+    ));
+    assert!(matches!(
+        runtime::fit::with_strengths(&model, &[1.0, 1.0, 3.5, 1.0]),
+        Err(FitError::InvalidStrength(s)) if s == 3.5
+    ));
+}
