@@ -4,6 +4,7 @@
 
 use crate::{Body, Clubhead, Joint, Model, Shaft};
 use serde::Serialize;
+use shaft_invariants::ShaftProperties;
 
 /// What every simulator compiles in, in a fixed order with fixed names: changing either
 /// changes every fingerprint, and the simulators must be generated again.
@@ -112,8 +113,8 @@ impl Model {
     }
 }
 
-/// What a simulator with a folded-in shaft compiles in from its shaft file, in a fixed order
-/// with fixed names.
+/// What a simulator with a folded-in shaft compiles in from its shaft file
+/// ([`Shaft::properties`]), in a fixed order with fixed names.
 #[derive(Serialize)]
 struct ShaftData<'s> {
     length: f64,
@@ -132,14 +133,24 @@ impl Shaft {
     /// refused instead of flown as it was. FNV-1a of the data as JSON, as
     /// [`Model::mechanics_fingerprint`].
     pub fn fingerprint(&self) -> u64 {
+        // Taken apart whole, so that what the invariants take and what is hashed cannot differ.
+        let ShaftProperties {
+            length,
+            density,
+            area,
+            youngs_modulus,
+            shear_modulus,
+            second_moment,
+            damping,
+        } = self.properties();
         fnv1a(&ShaftData {
-            length: self.length,
-            density: self.density,
-            area: &self.area.coefficients,
-            youngs_modulus: &self.youngs_modulus.coefficients,
-            shear_modulus: &self.shear_modulus.coefficients,
-            second_moment: &self.second_moment.coefficients,
-            damping: self.damping,
+            length,
+            density,
+            area,
+            youngs_modulus,
+            shear_modulus,
+            second_moment,
+            damping,
         })
     }
 }

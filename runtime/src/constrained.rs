@@ -20,7 +20,7 @@
 //! constraints, so the linear models see it as worse than any swing that reaches the ball.
 
 use crate::objective::{Goal, Objective};
-use crate::optimize::{ConstrainedSearch, minimize_constrained};
+use crate::optimize::{ConstrainedSearch, minimize_constrained, same_point};
 use crate::study::Evaluation;
 
 /// The objective of a swing with no value, above any −M (m/s) or −carry (m).
@@ -313,7 +313,7 @@ fn constrained_run<const N: usize>(
         |z, c| {
             let timings = problem.timings(z);
             let outcome = match pending.take() {
-                Some(first) if same_timings(&timings, &start) => first,
+                Some(first) if same_point(&timings, &start) => first,
                 other => {
                     pending = other;
                     fly(&timings)
@@ -336,9 +336,4 @@ fn constrained_run<const N: usize>(
         flown.push(first);
     }
     Run { best, flown }
-}
-
-/// Whether two timings are the same to the bit.
-fn same_timings(a: &[f64], b: &[f64]) -> bool {
-    a.len() == b.len() && a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits())
 }

@@ -19,6 +19,8 @@ use std::cell::RefCell;
 
 use cobyla::{RhoBeg, StopTols};
 
+use super::same_point;
+
 /// The result of [`minimize_constrained`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct ConstrainedRun {
@@ -104,11 +106,6 @@ pub fn minimize_constrained(
     drop(constraints);
     let x = x.iter().zip(search.bounds).map(|(&v, &(low, high))| v.clamp(low, high)).collect();
     ConstrainedRun { x, evaluations: state.into_inner().2 }
-}
-
-/// Bit-for-bit equality of two points.
-fn same_point(a: &[f64], b: &[f64]) -> bool {
-    a.len() == b.len() && a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits())
 }
 
 #[cfg(test)]

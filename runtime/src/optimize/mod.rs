@@ -38,6 +38,12 @@ impl From<CobylaOptions> for Optimizer {
     }
 }
 
+/// Bit-for-bit equality of two points: a point evaluated once is answered from its value
+/// only when it is exactly the point asked for.
+pub(crate) fn same_point(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits())
+}
+
 impl Optimizer {
     /// The name used on the command line and in output files: `cobyla` or `nelder-mead`.
     pub fn name(&self) -> &'static str {

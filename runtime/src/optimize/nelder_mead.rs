@@ -27,6 +27,8 @@
 //! (Over a swing optimisation 40 % of the iterations contract inside, 17 % expand, 3 %
 //! contract outside and 40 % only reflect.)
 
+use super::same_point;
+
 /// Reflection coefficient ρ.
 const RHO: f64 = 1.0;
 /// Expansion coefficient χ.
@@ -178,11 +180,6 @@ where
         self.ahead = ahead.map(|a| (lookahead.to_vec(), a));
         (self.book)(outcome)
     }
-}
-
-/// Bit-for-bit equality of two points.
-fn same_point(a: &[f64], b: &[f64]) -> bool {
-    a.len() == b.len() && a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits())
 }
 
 /// Minimises `objective` from `x0` by fminsearch's Nelder–Mead, with restarts.
