@@ -46,6 +46,9 @@ pub trait Multibody<const N: usize> {
     /// so that a run can refuse a shaft file edited since; `None` for a parametric simulator,
     /// one without a club, or hand-written equations.
     const SHAFT: Option<(&'static str, u64)> = None;
+    /// Whether the clubhead is a run-time input (a parametric simulator): the simulator's
+    /// `MECHANICS_FINGERPRINT` is then `model_spec::Model::fingerprint_without_clubhead`.
+    const CLUBHEAD_AT_RUN_TIME: bool = false;
     /// Names of the generalized coordinates, in state order.
     fn coordinates(&self) -> [&'static str; N];
     /// The symmetric positive-definite mass matrix M(q).
@@ -98,4 +101,4 @@ pub trait Club<const N: usize>: Multibody<N> {
 }
 
 // What a parametric simulator takes at run time, defined once with the generator.
-pub use shaft_invariants::{Invariant, ShaftProperties, ShaftWeight};
+pub use shaft_invariants::{HeadInput, HeadProperties, Invariant, ShaftProperties, ShaftWeight};

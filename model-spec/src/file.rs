@@ -325,6 +325,23 @@ impl BasisSpec {
     }
 }
 
+/// A club file: a club's length and clubhead to fly with a model's golfer and any shaft, on
+/// the parametric simulator, without a rebuild. What it leaves out stays the model's.
+#[derive(Debug, Clone, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ClubFile {
+    /// The shaft's length from the grip to the tip (m). The shaft's property polynomials are
+    /// in ξ = x/L, so another length stretches its profile evenly.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub length_m: Option<f64>,
+    /// The clubhead.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clubhead: Option<ClubheadSpec>,
+    /// Where the values come from.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub source: Option<String>,
+}
+
 /// The clubhead, fixed to the tip section frame (e1 along the shaft, e2 toward the toe,
 /// e3 = e1 × e2 behind the face).
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]

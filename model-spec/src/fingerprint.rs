@@ -41,7 +41,8 @@ struct ClubMechanics {
     grip: [f64; 3],
     shaft_axis: [f64; 3],
     toe_axis: [f64; 3],
-    clubhead: ClubheadMechanics,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    clubhead: Option<ClubheadMechanics>,
 }
 
 #[derive(Serialize)]
@@ -96,6 +97,17 @@ impl Model {
     /// FNV-1a (64 bit) of the data as JSON, fields in a fixed order, every float written
     /// exactly (the shortest text that reads back to it).
     pub fn mechanics_fingerprint(&self) -> u64 {
+        self.fingerprint(true)
+    }
+
+    /// As [`mechanics_fingerprint`](Self::mechanics_fingerprint) without the clubhead: what a
+    /// parametric simulator compiles in, which takes the clubhead at run time as it takes the
+    /// shaft.
+    pub fn fingerprint_without_clubhead(&self) -> u64 {
+        self.fingerprint(false)
+    }
+
+    fn fingerprint(&self, with_clubhead: bool) -> u64 {
         let mechanics = Mechanics {
             gravity: self.gravity,
             bodies: self.bodies.iter().map(BodyMechanics::of).collect(),
@@ -106,7 +118,7 @@ impl Model {
                 grip: c.grip,
                 shaft_axis: c.shaft_axis,
                 toe_axis: c.toe_axis,
-                clubhead: ClubheadMechanics::of(&c.clubhead),
+                clubhead: with_clubhead.then(|| ClubheadMechanics::of(&c.clubhead)),
             }),
         };
         fnv1a(&mechanics)

@@ -23,13 +23,13 @@ mod validate;
 
 pub use error::SpecError;
 pub use file::{
-    AerodynamicsSpec, BallSpec, BasisSpec, BodySpec, ClubSpec, ClubheadSpec, DriveSpec, FrameSpec,
-    InitialStateSpec, JointKind, JointSpec, ModelFile, MotionSpec, ObjectiveSpec, ObjectiveWeights,
-    ShaftRef, TorqueGeneratorSpec,
+    AerodynamicsSpec, BallSpec, BasisSpec, BodySpec, ClubFile, ClubSpec, ClubheadSpec, DriveSpec,
+    FrameSpec, InitialStateSpec, JointKind, JointSpec, ModelFile, MotionSpec, ObjectiveSpec,
+    ObjectiveWeights, ShaftRef, TorqueGeneratorSpec,
 };
 pub use model::{
-    Aerodynamics, Ball, Body, Club, Clubhead, Drive, InitialState, Joint, Model, Motion, Objective,
-    TorqueGenerator,
+    Aerodynamics, Ball, Body, Club, ClubChange, Clubhead, Drive, InitialState, Joint, Model,
+    Motion, Objective, TorqueGenerator,
 };
 pub use polynomial::Polynomial;
 pub use profile::{
@@ -37,5 +37,6 @@ pub use profile::{
 };
 pub use shaft::{Shaft, ShaftFile, ShaftProperty, ShaftPropertySet};
 pub use validate::{
-    load_model, load_shaft, parse_model, parse_shaft, within, without_byte_order_mark,
+    load_club, load_model, load_shaft, parse_club, parse_model, parse_shaft, within,
+    without_byte_order_mark,
 };

@@ -2,6 +2,7 @@
 //! every parent comes before its children.
 
 use crate::{BasisSpec, Shaft};
+use shaft_invariants::HeadProperties;
 use std::path::PathBuf;
 
 /// A rigid body, with its inertial data expressed in N at the address pose.
@@ -47,6 +48,46 @@ pub struct Clubhead {
     pub face_centre_depth: f64,
     /// Static loft (rad).
     pub static_loft: f64,
+}
+
+impl Clubhead {
+    /// The clubhead as the generator folds it into a simulator and as a parametric simulator
+    /// takes it at run time.
+    pub fn properties(&self) -> HeadProperties {
+        HeadProperties {
+            mass: self.mass,
+            com: self.com,
+            principal_inertia: self.principal_inertia,
+            face_centre_depth: self.face_centre_depth,
+            static_loft: self.static_loft,
+        }
+    }
+}
+
+/// A club to fly instead of the model's: a validated [`ClubFile`](crate::ClubFile).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ClubChange {
+    /// The shaft's length (m), its profile stretched to it.
+    pub length: Option<f64>,
+    /// The clubhead.
+    pub clubhead: Option<Clubhead>,
+}
+
+impl ClubChange {
+    /// Whether it changes nothing.
+    pub fn is_empty(&self) -> bool {
+        self.length.is_none() && self.clubhead.is_none()
+    }
+
+    /// `club` with the change.
+    pub fn apply(&self, club: &mut Club) {
+        if let Some(length) = self.length {
+            club.shaft.length = length;
+        }
+        if let Some(head) = &self.clubhead {
+            club.clubhead = head.clone();
+        }
+    }
 }
 
 /// The club.

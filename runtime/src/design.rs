@@ -25,6 +25,7 @@ use thiserror::Error;
 
 use crate::objective::Goal;
 use crate::optimize::{Minimum, NelderMeadOptions, Parallel, minimize};
+use crate::simulator::parametric_with;
 use crate::study::{Evaluation, Study, StudyError};
 use crate::swing::{SwingError, swing_sections};
 
@@ -41,22 +42,6 @@ pub const MAX_CHANGE: f64 = 0.5;
 /// Why a design could not be made.
 #[derive(Debug, Error)]
 pub enum DesignError {
-    /// The shaft does not fit the parametric simulator (another length or basis than the one
-    /// generated).
-    #[error(
-        "{}: $.club.shaft.file: shaft `{shaft}` is {length} m long; designs are flown by the \
-         parametric simulator, which was generated for {} m",
-        file.display(),
-        golfer_parametric::LENGTH
-    )]
-    UnsupportedShaft {
-        /// The model file.
-        file: std::path::PathBuf,
-        /// The shaft's name.
-        shaft: String,
-        /// The shaft's length (m).
-        length: f64,
-    },
     /// A changed modulus is not a valid shaft (E' not positive somewhere along it).
     #[error("designed shaft is invalid: {0}")]
     InvalidShaft(#[from] model_spec::SpecError),
@@ -148,30 +133,17 @@ pub fn validated(file: &ShaftFile) -> Result<Shaft, model_spec::SpecError> {
     model_spec::parse_shaft(&text, std::path::Path::new(&format!("{}.json", file.name)))
 }
 
-/// The model's shaft, the base of a design: one the parametric simulator flies.
+/// The model's shaft, the base of a design.
 pub fn base_shaft(model: &Model) -> Result<&Shaft, DesignError> {
     let (club, _) = swing_sections(model).map_err(|e| StudyError::from(SwingError::from(e)))?;
-    parametric_simulator(model, &club.shaft)?;
     Ok(&club.shaft)
 }
 
-/// The study of `model`'s golfer swinging `shaft` through the parametric simulator.
+/// The study of `model`'s golfer swinging `shaft` (with the model's clubhead) through the
+/// parametric simulator.
 pub fn parametric_study(model: &Model, shaft: &Shaft) -> Result<ParametricStudy, DesignError> {
-    Ok(Study::new(parametric_simulator(model, shaft)?, model)?)
-}
-
-/// The parametric simulator with `shaft`, which must have the length it was generated for.
-fn parametric_simulator(
-    model: &Model,
-    shaft: &Shaft,
-) -> Result<golfer_parametric::Simulator, DesignError> {
-    golfer_parametric::Simulator::new(&shaft.properties()).ok_or_else(|| {
-        DesignError::UnsupportedShaft {
-            file: model.file.clone(),
-            shaft: shaft.name.clone(),
-            length: shaft.length,
-        }
-    })
+    let (club, _) = swing_sections(model).map_err(|e| StudyError::from(SwingError::from(e)))?;
+    Ok(Study::new(parametric_with(club, shaft), model)?)
 }
 
 /// A finished design.

@@ -196,17 +196,19 @@ pub fn run_simulator(
     }
 }
 
-/// The parametric simulator with `model`'s shaft, which must have the length the simulator
-/// was generated for.
+/// The parametric simulator with `model`'s shaft and clubhead, at run time: the shaft's
+/// length and data and the clubhead's figures are its inputs.
 pub fn parametric(model: &Model) -> Result<golfer_parametric::Simulator, StudyError> {
     let (club, _) = swing_sections(model).map_err(SwingError::from)?;
-    golfer_parametric::Simulator::new(&club.shaft.properties()).ok_or_else(|| {
-        StudyError::UnsupportedShaft {
-            file: club.shaft_file.clone(),
-            shaft: club.shaft.name.clone(),
-            length: club.shaft.length,
-        }
-    })
+    Ok(parametric_with(club, &club.shaft))
+}
+
+/// The parametric simulator with `club`'s clubhead and `shaft`.
+pub fn parametric_with(
+    club: &model_spec::Club,
+    shaft: &model_spec::Shaft,
+) -> golfer_parametric::Simulator {
+    golfer_parametric::Simulator::new(&shaft.properties(), &club.clubhead.properties())
 }
 
 /// One simulator's result from [`run_simulators`], with the wall time it took (not

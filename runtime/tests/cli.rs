@@ -780,24 +780,6 @@ fn design_name_of_the_report() {
     fails(&dir, &["design", "--name", "blue"], 2, &["--name `blue`", "the model's shaft"]);
 }
 
-/// A shaft of another length than the parametric simulator's is bad input, refused before the
-/// run with the model file and the shaft's path.
-#[test]
-fn design_from_a_shaft_of_another_length() {
-    let dir = Scratch::new("design_from_a_shaft_of_another_length");
-    let blue = Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models/shafts/blue.json");
-    let mut shaft: Value = serde_json::from_str(&std::fs::read_to_string(blue).unwrap()).unwrap();
-    shaft["length_m"] = Value::from(1.0);
-    shaft["name"] = Value::from("long");
-    // Its mass changes with its length: the reader's figures would no longer hold.
-    shaft.as_object_mut().expect("a shaft file is an object").remove("derived_from_polynomials");
-    let shaft = dir.file("long.json", &shaft.to_string());
-    let model = dir.model("model.json", |m| m["club"]["shaft"]["file"] = Value::from(arg(&shaft)));
-    let out = dir.0.join("out");
-    let args = ["design", "--model", arg(&model), "--out", arg(&out)];
-    refused_before_output(&dir, &args, &[arg(&model), "$.club.shaft.file", "1 m", "0.91 m"], &out);
-}
-
 #[test]
 fn search_settings_out_of_range() {
     let dir = Scratch::new("search_settings_out_of_range");

@@ -96,10 +96,7 @@ fn a_compared_file_is_labelled_with_its_shaft() {
 }
 
 #[test]
-fn a_shaft_the_parametric_simulator_cannot_fly_is_refused() {
-    let beam = shafts().join("spinup_beam.json");
-    let beam = beam.to_str().expect("UTF-8");
-    refused(&swingsim(&["optimize", "--shaft", beam]), &[beam, "$.length_m", "0.91 m"]);
+fn a_shaft_file_that_cannot_fly_is_refused() {
     let blue = shafts().join("blue.json");
     let blue = blue.to_str().expect("UTF-8");
     refused(&swingsim(&["compare", "--shaft", "blue", "--shaft-file", blue]), &["`blue`"]);

@@ -1,6 +1,6 @@
-//! The integrals along a shaft that its equations of motion need, defined once for the
-//! generator (which folds one shaft's values into a simulator as constants) and for the
-//! parametric simulator (which computes them from a shaft's data at run time).
+//! The integrals along a shaft that its equations of motion need, and the clubhead's figures,
+//! defined once for the generator (which folds one club's values into a simulator as
+//! constants) and for the parametric simulator (which takes them at run time).
 //!
 //! The beam's energies integrate products of its displacement fields, polynomials in
 //! ξ = x/L, against a section property (model reference sec. 4). Term by term, every such
@@ -82,6 +82,11 @@ pub enum Invariant {
     Moment(ShaftWeight, usize),
     /// The stiffness-proportional damping coefficient (s).
     Damping,
+    /// The length L (m): the deformed sections' positions along the shaft.
+    Length,
+    /// 1/L (1/m): the slopes and curvatures, d/dx = (1/L) d/dξ. An input of its own so that
+    /// the emitted code multiplies instead of dividing.
+    InverseLength,
 }
 
 /// A shaft's data as the integrals need them: polynomial coefficients in ascending powers of
@@ -116,6 +121,55 @@ impl ShaftProperties<'_> {
         match invariant {
             Invariant::Moment(weight, k) => self.moment(weight, k),
             Invariant::Damping => self.damping,
+            Invariant::Length => self.length,
+            Invariant::InverseLength => 1.0 / self.length,
+        }
+    }
+}
+
+/// One run-time figure of the clubhead in a parametric simulator, in the tip section's frame
+/// (e1 along the shaft, e2 toward the toe, e3 behind the face).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum HeadInput {
+    /// Mass (kg).
+    Mass,
+    /// The centre of mass's offset from the tip centroid along e1, e2 or e3 (m).
+    Com(usize),
+    /// Principal inertia about the centre of mass along e1, e2 or e3 (kg·m²).
+    Inertia(usize),
+    /// The face centre's depth in front of the centre of mass, along −e3 (m).
+    FaceCentreDepth,
+    /// cos λ of the static loft λ: the face normal at address is (cos λ, 0, sin λ) in N.
+    LoftCos,
+    /// sin λ.
+    LoftSin,
+}
+
+/// The clubhead as a parametric simulator takes it: SI units, the loft in radians.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HeadProperties {
+    /// Mass (kg).
+    pub mass: f64,
+    /// Centre of mass from the tip centroid along e1, e2, e3 (m).
+    pub com: [f64; 3],
+    /// Principal inertia along e1, e2, e3 (kg·m²).
+    pub principal_inertia: [f64; 3],
+    /// Face centre depth in front of the centre of mass along −e3 (m).
+    pub face_centre_depth: f64,
+    /// Static loft λ (rad).
+    pub static_loft: f64,
+}
+
+impl HeadProperties {
+    /// The value of one input.
+    pub fn input(&self, input: HeadInput) -> f64 {
+        match input {
+            HeadInput::Mass => self.mass,
+            HeadInput::Com(k) => self.com[k],
+            HeadInput::Inertia(k) => self.principal_inertia[k],
+            HeadInput::FaceCentreDepth => self.face_centre_depth,
+            HeadInput::LoftCos => self.static_loft.cos(),
+            HeadInput::LoftSin => self.static_loft.sin(),
         }
     }
 }

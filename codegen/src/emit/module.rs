@@ -6,7 +6,7 @@ use crate::mechanics::vector::V3;
 use crate::mechanics::{ClubheadExprs, Equations};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
-use shaft_invariants::Invariant;
+use shaft_invariants::{HeadInput, Invariant};
 use std::collections::HashMap;
 
 /// Operation count of one emitted function.
@@ -48,6 +48,10 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
     for (i, inv) in eq.invariants.iter().enumerate() {
         let i = Literal::usize_unsuffixed(i);
         names.insert(inv.symbol, quote!(self.invariants[#i]));
+    }
+    for (i, input) in eq.head_inputs.iter().enumerate() {
+        let i = Literal::usize_unsuffixed(i);
+        names.insert(input.symbol, quote!(self.head[#i]));
     }
     let inputs = |s: Symbol| names[&s].clone();
     let idx = Literal::usize_unsuffixed;
@@ -138,6 +142,18 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
         }
         None => (TokenStream::new(), TokenStream::new()),
     };
+    let (fingerprint_doc, head_const) = if eq.head_inputs.is_empty() {
+        (
+            " `Model::mechanics_fingerprint` of the model these equations were derived from.",
+            quote!(),
+        )
+    } else {
+        (
+            " `Model::fingerprint_without_clubhead` of the model these equations were derived \
+             from: the clubhead is a run-time input.",
+            quote! { const CLUBHEAD_AT_RUN_TIME: bool = true; },
+        )
+    };
     let allowed: TokenStream = ALLOWED_LINTS.parse().expect("lint list parses");
     let tokens = quote! {
         #![doc = #header]
@@ -149,7 +165,7 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
         /// Names of the generalized coordinates, in state order.
         pub const COORDINATES: [&str; DOF] = [#(#coordinates),*];
 
-        /// `Model::mechanics_fingerprint` of the model these equations were derived from.
+        #[doc = #fingerprint_doc]
         pub const MECHANICS_FINGERPRINT: u64 = #fingerprint;
 
         #foreshortening_item
@@ -162,6 +178,7 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
             const MECHANICS_FINGERPRINT: Option<u64> = Some(MECHANICS_FINGERPRINT);
             #foreshortening_const
             #shaft_const
+            #head_const
 
             fn coordinates(&self) -> [&'static str; DOF] {
                 COORDINATES
@@ -275,8 +292,8 @@ fn reduced(eq: &Equations) -> (Arena, HashMap<Id, Id>) {
     (arena, roots.into_iter().zip(reduced).collect())
 }
 
-/// The simulator type: a unit struct, or for a parametric model a struct carrying the shaft
-/// invariants, built from a shaft's data at run time.
+/// The simulator type: a unit struct, or for a parametric model a struct carrying the shaft's
+/// invariants and the clubhead's figures, built from a club's data at run time.
 fn simulator_type(eq: &Equations) -> TokenStream {
     if eq.invariants.is_empty() {
         return quote! {
@@ -288,35 +305,51 @@ fn simulator_type(eq: &Equations) -> TokenStream {
     let count = Literal::usize_unsuffixed(eq.invariants.len());
     let list = eq.invariants.iter().map(|input| match input.invariant {
         Invariant::Damping => quote!(crate::Invariant::Damping),
+        Invariant::Length => quote!(crate::Invariant::Length),
+        Invariant::InverseLength => quote!(crate::Invariant::InverseLength),
         Invariant::Moment(w, k) => {
             let w = format_ident!("{}", w.name());
             let k = Literal::usize_unsuffixed(k);
             quote!(crate::Invariant::Moment(crate::ShaftWeight::#w, #k))
         }
     });
-    let length = Literal::f64_unsuffixed(eq.shaft_length.expect("a parametric model has a shaft"));
+    let head_count = Literal::usize_unsuffixed(eq.head_inputs.len());
+    let head_list = eq.head_inputs.iter().map(|p| match p.input {
+        HeadInput::Mass => quote!(crate::HeadInput::Mass),
+        HeadInput::Com(k) => {
+            let k = Literal::usize_unsuffixed(k);
+            quote!(crate::HeadInput::Com(#k))
+        }
+        HeadInput::Inertia(k) => {
+            let k = Literal::usize_unsuffixed(k);
+            quote!(crate::HeadInput::Inertia(#k))
+        }
+        HeadInput::FaceCentreDepth => quote!(crate::HeadInput::FaceCentreDepth),
+        HeadInput::LoftCos => quote!(crate::HeadInput::LoftCos),
+        HeadInput::LoftSin => quote!(crate::HeadInput::LoftSin),
+    });
     quote! {
-        /// The run-time inputs, in order.
+        /// The shaft's run-time inputs, in order.
         pub const INVARIANTS: [crate::Invariant; #count] = [#(#list),*];
 
-        /// The shaft length the geometry was generated for (m).
-        pub const LENGTH: f64 = #length;
+        /// The clubhead's run-time inputs, in order.
+        pub const HEAD_INPUTS: [crate::HeadInput; #head_count] = [#(#head_list),*];
 
-        /// The simulator: equations of motion M(q) q̈ = f(q, q̇, τ) for the shaft whose
-        /// invariants it carries.
+        /// The simulator: equations of motion M(q) q̈ = f(q, q̇, τ) for the shaft and clubhead
+        /// whose figures it carries.
         #[derive(Debug, Clone, Copy)]
         pub struct Simulator {
             invariants: [f64; #count],
+            head: [f64; #head_count],
         }
 
         impl Simulator {
-            /// The simulator for one shaft; `None` when its length differs from [`LENGTH`]
-            /// (the joint geometry depends on it).
-            pub fn new(shaft: &crate::ShaftProperties) -> Option<Self> {
-                if (shaft.length - LENGTH).abs() > 1e-12 * LENGTH {
-                    return None;
+            /// The simulator for one shaft, of any length, and one clubhead.
+            pub fn new(shaft: &crate::ShaftProperties, head: &crate::HeadProperties) -> Self {
+                Simulator {
+                    invariants: INVARIANTS.map(|i| shaft.invariant(i)),
+                    head: HEAD_INPUTS.map(|i| head.input(i)),
                 }
-                Some(Simulator { invariants: INVARIANTS.map(|i| shaft.invariant(i)) })
             }
         }
     }

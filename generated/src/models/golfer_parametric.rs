@@ -3,11 +3,11 @@
  Golfer with a flexible shaft whose data are given at run time: 10 degrees of freedom.
 
  Emitted operations:
- - `mass_matrix`: 1361 ops (91 add, 646 mul, 621 fma, 0 div, 0 powi, 3 trig, 0 sqrt), 316 statements
- - `forces`: 3696 ops (311 add, 1437 mul, 1944 fma, 0 div, 0 powi, 4 trig, 0 sqrt), 753 statements
- - `dynamics`: 4348 ops (338 add, 1780 mul, 2226 fma, 0 div, 0 powi, 4 trig, 0 sqrt), 926 statements
- - `energy`: 1084 ops (105 add, 461 mul, 514 fma, 0 div, 0 powi, 4 trig, 0 sqrt), 208 statements
- - `clubhead`: 524 ops (64 add, 180 mul, 276 fma, 0 div, 0 powi, 4 trig, 0 sqrt), 168 statements
+ - `mass_matrix`: 1481 ops (120 add, 757 mul, 600 fma, 0 div, 1 powi, 3 trig, 0 sqrt), 401 statements
+ - `forces`: 4132 ops (335 add, 1861 mul, 1931 fma, 0 div, 1 powi, 4 trig, 0 sqrt), 916 statements
+ - `dynamics`: 4786 ops (362 add, 2206 mul, 2213 fma, 0 div, 1 powi, 4 trig, 0 sqrt), 1113 statements
+ - `energy`: 1230 ops (119 add, 596 mul, 510 fma, 0 div, 1 powi, 4 trig, 0 sqrt), 259 statements
+ - `clubhead`: 590 ops (65 add, 239 mul, 282 fma, 0 div, 0 powi, 4 trig, 0 sqrt), 194 statements
  - `tip_deflection`: 6 ops (3 add, 0 mul, 0 fma, 0 div, 2 powi, 0 trig, 1 sqrt), 1 statements
 */
 #![allow(clippy::all, unused_variables)]
@@ -26,12 +26,14 @@ pub const COORDINATES: [&str; DOF] = [
     "shaft_bend_face_2",
     "shaft_bend_face_3",
 ];
-/// `Model::mechanics_fingerprint` of the model these equations were derived from.
-pub const MECHANICS_FINGERPRINT: u64 = 14165043990680642558u64;
+/// `Model::fingerprint_without_clubhead` of the model these equations were derived from: the clubhead is a run-time input.
+pub const MECHANICS_FINGERPRINT: u64 = 15478713145383398055u64;
 /// Whether the shaft keeps the foreshortening term (the model's switch).
 pub const FORESHORTENING: bool = true;
-/// The run-time inputs, in order.
-pub const INVARIANTS: [crate::Invariant; 26] = [
+/// The shaft's run-time inputs, in order.
+pub const INVARIANTS: [crate::Invariant; 28] = [
+    crate::Invariant::InverseLength,
+    crate::Invariant::Length,
     crate::Invariant::Moment(crate::ShaftWeight::MassPerLength, 0),
     crate::Invariant::Moment(crate::ShaftWeight::MassPerLength, 1),
     crate::Invariant::Moment(crate::ShaftWeight::MassPerLength, 2),
@@ -59,29 +61,39 @@ pub const INVARIANTS: [crate::Invariant; 26] = [
     crate::Invariant::Moment(crate::ShaftWeight::TorsionalStiffness, 0),
     crate::Invariant::Damping,
 ];
-/// The shaft length the geometry was generated for (m).
-pub const LENGTH: f64 = 0.91;
-/// The simulator: equations of motion M(q) q̈ = f(q, q̇, τ) for the shaft whose
-/// invariants it carries.
+/// The clubhead's run-time inputs, in order.
+pub const HEAD_INPUTS: [crate::HeadInput; 10] = [
+    crate::HeadInput::Com(0),
+    crate::HeadInput::Com(1),
+    crate::HeadInput::Com(2),
+    crate::HeadInput::FaceCentreDepth,
+    crate::HeadInput::Mass,
+    crate::HeadInput::Inertia(0),
+    crate::HeadInput::Inertia(1),
+    crate::HeadInput::Inertia(2),
+    crate::HeadInput::LoftCos,
+    crate::HeadInput::LoftSin,
+];
+/// The simulator: equations of motion M(q) q̈ = f(q, q̇, τ) for the shaft and clubhead
+/// whose figures it carries.
 #[derive(Debug, Clone, Copy)]
 pub struct Simulator {
-    invariants: [f64; 26],
+    invariants: [f64; 28],
+    head: [f64; 10],
 }
 impl Simulator {
-    /// The simulator for one shaft; `None` when its length differs from [`LENGTH`]
-    /// (the joint geometry depends on it).
-    pub fn new(shaft: &crate::ShaftProperties) -> Option<Self> {
-        if (shaft.length - LENGTH).abs() > 1e-12 * LENGTH {
-            return None;
-        }
-        Some(Simulator {
+    /// The simulator for one shaft, of any length, and one clubhead.
+    pub fn new(shaft: &crate::ShaftProperties, head: &crate::HeadProperties) -> Self {
+        Simulator {
             invariants: INVARIANTS.map(|i| shaft.invariant(i)),
-        })
+            head: HEAD_INPUTS.map(|i| head.input(i)),
+        }
     }
 }
 impl crate::Multibody<DOF> for Simulator {
     const MECHANICS_FINGERPRINT: Option<u64> = Some(MECHANICS_FINGERPRINT);
     const FORESHORTENING: Option<bool> = Some(FORESHORTENING);
+    const CLUBHEAD_AT_RUN_TIME: bool = true;
     fn coordinates(&self) -> [&'static str; DOF] {
         COORDINATES
     }
@@ -89,757 +101,813 @@ impl crate::Multibody<DOF> for Simulator {
         let (s1, c1) = q[1].sin_cos();
         let (s2, c2) = q[2].sin_cos();
         let (s3, c3) = q[3].sin_cos();
-        let x317 = q[6] * q[6];
-        let x322 = q[7] * q[7];
-        let x325 = q[6] * q[7];
-        let x328 = q[8] * q[8];
-        let x331 = q[9] * q[9];
-        let x333 = q[8] * q[9];
-        let x352 = 0.91 + q[4];
-        let x359 = -q[5];
-        let x379 = q[6] * q[8];
-        let x380 = q[6] * q[9];
-        let x381 = q[7] * q[8];
-        let x383 = q[7] * q[9];
-        let x396 = q[5] * q[5];
-        let x399 = -0.5 * x396;
-        let x403 = q[6] * x396;
-        let x404 = q[7] * x396;
-        let x407 = q[5] * q[8];
-        let x408 = q[5] * q[9];
-        let x413 = q[5] * q[6];
-        let x414 = q[5] * q[7];
-        let x417 = q[8] * x396;
-        let x418 = q[9] * x396;
-        let x1001 = fma_sum!(2.1978021978021975 * q[6]; 3.2967032967032965, q[7]);
-        let x1004 = fma_sum!(2.1978021978021975 * q[8]; 3.2967032967032965, q[9]);
-        let x1136 = fma_sum!(- 7.245501750996255 * q[7]; - 4.83033450066417, q[6]);
-        let x1139 = fma_sum!(- 2.1978021978021975; 1.0989010989010988, x396);
-        let x1151 = fma_sum!(- 7.245501750996255 * q[6]; - 10.868252626494384, q[7]);
-        let x1154 = fma_sum!(- 3.2967032967032965; 1.6483516483516483, x396);
-        let x1164 = fma_sum!(- 7.245501750996255 * q[9]; - 4.83033450066417, q[8]);
-        let x1175 = fma_sum!(- 7.245501750996255 * q[8]; - 10.868252626494384, q[9]);
-        let x1900 = x1001 * x1001;
-        let x1901 = x1004 * x1004;
-        let x2006 = fma_sum!(- 2.415167250332085 * q[8]; - 3.6227508754981277, q[9]);
-        let x2101 = fma_sum!(- 3.6227508754981277 * q[8]; - 5.434126313247192, q[9]);
-        let x2213 = fma_sum!(2.415167250332085 * q[6]; 3.6227508754981277, q[7]);
-        let x2310 = fma_sum!(3.6227508754981277 * q[6]; 5.434126313247192, q[7]);
-        let x2478 = fma_sum!(- 2.415167250332085 * q[6]; - 3.6227508754981277, q[7]);
-        let x2484 = fma_sum!(- 3.6227508754981277 * q[6]; - 5.434126313247192, q[7]);
-        let x3456 = 0.5 * fma_sum!(0.4; 2.0, self.invariants[0]);
-        let x3470 = x352 * self.invariants[1];
-        let x3498 = 2.0 * x317;
-        let x3517 = 2.0 * x322;
-        let x3612 = 2.0 * x328;
-        let x3619 = 2.0 * x331;
-        let x3734 = fma_sum!(- 0.4; - 2.0, self.invariants[1]);
-        let x3737 = q[6] * self.invariants[3];
-        let x3739 = q[7] * self.invariants[4];
-        let x3743 = q[8] * self.invariants[3];
-        let x3745 = q[9] * self.invariants[4];
-        let x3748 = 2.0 * self.invariants[2];
-        let x3862 = -0.39999999999999925 * self.invariants[2];
-        let x3893 = q[8] * self.invariants[4];
-        let x3895 = q[9] * self.invariants[5];
-        let x3939 = q[6] * self.invariants[4];
-        let x3942 = q[7] * self.invariants[5];
-        let x4031 = x352 * self.invariants[4];
-        let x10992 = 0.411 + x3456;
-        let x12014 = x322 + x331;
-        let x12015 = 10.868252626494384 * x12014;
-        let x12016 = self.invariants[8] * x12015;
-        let x12021 = x317 + x328;
-        let x12022 = 4.83033450066417 * x12021;
-        let x12023 = self.invariants[5] * x12022;
-        let x12030 = -x381 - x380;
-        let x12031 = 7.245501750996255 * x12030;
-        let x12036 = fma_sum!(
-            fma_sum!(0.5 * x12031; - 2.415167250332085, x379); - 5.434126313247192, x383
-        );
-        let x12042 = fma_sum!(x12036; 2.717063156623596 * x383, x396)
-            + fma_sum!(- 0.25 * (x396 * x12031); 1.2075836251660426 * x379, x396);
-        let x12046 = fma_sum!(
-            5.434126313247192 * (q[5] * x322); 7.245501750996255 * q[5], x325
-        ) + fma_sum!(x359; 2.415167250332085 * q[5], x317);
-        let x12047 = x12042 + x12046;
-        let x12055 = fma_sum!(3.2967032967032965 * x414; 2.1978021978021975, x413)
-            + fma_sum!(- 2.1978021978021975 * q[8]; - 3.2967032967032965, q[9]);
-        let x12056 = fma_sum!(1.6483516483516483 * x418; 1.0989010989010988, x417)
-            + x12055;
-        let x12065 = fma_sum!(
-            1.0 + x399; - 2.415167250332085, x317; - 5.434126313247192, x322; x396,
-            fma_sum!(2.717063156623596 * x322; 3.6227508754981277, x325;
-            1.2075836251660426, x317); q[5], x12036; - 7.245501750996255, x325
-        );
-        let x12074 = fma_sum!(1.6483516483516483 * x404; 1.0989010989010988, x403)
-            + fma_sum!(- 2.1978021978021975 * q[6]; - 3.2967032967032965, q[7])
-            + fma_sum!(- 3.2967032967032965 * x408; - 2.1978021978021975, x407);
-        let x12089 = fma_sum!(
-            fma_sum!(7.245501750996255 * (- x333 - x325); 2.415167250332085, - x328 -
-            x317); 5.434126313247192, - x331 - x322
-        );
-        let x12090 = 1.0 + x12089;
-        let x12093 = x325 + x333;
-        let x12094 = 14.49100350199251 * x12093;
-        let x12107 = -0.19999999999999962
-            - fma_sum!(
-                0.91 + (fma_sum!(- 0.09100000000000001 * x12015; - 0.11375, x12094) +
-                fma_sum!(q[4]; - 0.15166666666666667, x12022) + fma_sum!(0.0635 * x12074;
-                0.0375, x12090)); 0.0265, x12056
+        let x315 = q[6] * q[6];
+        let x316 = self.invariants[0] * self.invariants[0];
+        let x321 = q[7] * q[7];
+        let x329 = q[8] * q[8];
+        let x332 = q[9] * q[9];
+        let x359 = q[4] + self.invariants[1];
+        let x366 = -q[5];
+        let x394 = q[6] * self.invariants[0];
+        let x395 = q[7] * self.invariants[0];
+        let x406 = q[5] * q[5];
+        let x408 = -0.5 * x406;
+        let x535 = q[6] * x316;
+        let x541 = q[8] * x316;
+        let x549 = q[7] * x316;
+        let x558 = q[9] * x316;
+        let x674 = self.invariants[1] * self.invariants[1];
+        let x1087 = self.invariants[0] * self.head[0];
+        let x1151 = self.invariants[0] * x406;
+        let x1152 = fma_sum!(x1151; - 2.0, self.invariants[0]);
+        let x1155 = q[5] * self.invariants[0];
+        let x2760 = x316 * x406;
+        let x2764 = q[5] * x316;
+        let x2786 = x316 * self.invariants[1];
+        let x3529 = 2.0 * self.head[4];
+        let x3531 = 0.5 * fma_sum!(x3529; 2.0, self.invariants[2]);
+        let x3546 = x359 * self.invariants[3];
+        let x3575 = 2.0 * x315;
+        let x3586 = q[6] * q[7];
+        let x3595 = 2.0 * x321;
+        let x3697 = 2.0 * x329;
+        let x3701 = q[8] * q[9];
+        let x3705 = 2.0 * x332;
+        let x3745 = q[6] * q[8];
+        let x3749 = q[7] * q[8];
+        let x3751 = q[6] * q[9];
+        let x3755 = q[7] * q[9];
+        let x3836 = q[6] * self.invariants[5];
+        let x3838 = q[7] * self.invariants[6];
+        let x3842 = q[8] * self.invariants[5];
+        let x3844 = q[9] * self.invariants[6];
+        let x3847 = 2.0 * self.invariants[4];
+        let x3970 = -0.39999999999999925 * self.invariants[4];
+        let x4005 = q[8] * self.invariants[6];
+        let x4007 = q[9] * self.invariants[7];
+        let x4082 = self.invariants[0].powi(4);
+        let x4099 = x316 * self.invariants[15];
+        let x4156 = x359 * self.invariants[6];
+        let x4185 = q[8] * self.invariants[7];
+        let x4274 = x316 * self.invariants[16];
+        let x4317 = x316 * self.invariants[17];
+        let x4385 = q[6] * self.invariants[6];
+        let x4387 = q[7] * self.invariants[7];
+        let x11353 = 0.411 + x3531;
+        let x12367 = x3586 + x3701;
+        let x12369 = x316 * (12.0 * x12367);
+        let x12372 = x321 + x332;
+        let x12373 = 9.0 * (x316 * x12372);
+        let x12380 = x315 + x329;
+        let x12381 = 4.0 * (x316 * x12380);
+        let x12397 = fma_sum!(3.0 * (q[7] * x1155); 2.0 * q[6], x1155)
+            + fma_sum!(
+                - 3.0 * (q[9] * self.invariants[0]); - 2.0, q[8] * self.invariants[0]
             );
-        let x12112 = fma_sum!(
-            fma_sum!(fma_sum!(q[6] + q[7]; 0.0375, x1001); 0.0635, x12065); 0.0265,
-            x12047
+        let x12398 = fma_sum!(1.5 * (q[9] * x1151); q[8], x1151) + x12397;
+        let x12399 = self.head[7] * x12398;
+        let x12402 = -x3749 - x3751;
+        let x12403 = 6.0 * (x316 * x12402);
+        let x12405 = q[8] * x535;
+        let x12408 = q[7] * x558;
+        let x12410 = fma_sum!(fma_sum!(0.5 * x12403; - 2.0, x12405); - 4.5, x12408);
+        let x12411 = x406 * x558;
+        let x12415 = x406 * x535;
+        let x12418 = fma_sum!(x12410; 2.25 * q[7], x12411)
+            + fma_sum!(- 0.25 * (x406 * x12403); q[8], x12415);
+        let x12420 = q[5] * x535;
+        let x12425 = fma_sum!(4.5 * (x321 * x2764); 6.0 * q[7], x12420)
+            + fma_sum!(x366; 2.0 * x315, x2764);
+        let x12426 = x12418 + x12425;
+        let x12436 = q[9] * x1155;
+        let x12438 = q[8] * x1155;
+        let x12441 = fma_sum!(1.5 * (q[7] * x1151); q[6], x1151)
+            + fma_sum!(- 3.0 * x395; - 2.0, x394)
+            + fma_sum!(- 3.0 * x12436; - 2.0, x12438);
+        let x12442 = self.head[6] * x12441;
+        let x12458 = q[5] * x12403;
+        let x12460 = fma_sum!(
+            1.0 + x408; x316, fma_sum!(x321 * fma_sum!(- 4.5; 2.25, x406); x315, - 2.0 +
+            x406; q[6], fma_sum!(q[7] * fma_sum!(- 6.0; 3.0, x406); - 2.0, q[5] * q[8]);
+            - 4.5 * q[5], x3755); 0.5, x12458
         );
-        let x12129 = fma_sum!(
-            q[7] * fma_sum!(- 0.18200000000000002 * x12016; 2.0, x4031); q[6], fma_sum!(-
-            0.30333333333333334 * x12023; 0.39999999999999925, self.invariants[2]); -
-            0.00084 * x12047, x12056; - 0.00042 * x12065, x12074; - 0.00114 * x1001,
-            x12090; - 0.4 * x12107, x12112; self.invariants[7], fma_sum!(- 0.2275 * (q[7]
-            * x12094); - 0.18200000000000002, q[6] * x12015); self.invariants[6],
-            fma_sum!(- 0.2275 * (q[6] * x12094); - 0.30333333333333334, q[7] * x12022);
-            self.invariants[3], fma_sum!(0.39999999999999925 * q[7]; 2.0, q[6] * x352)
+        let x12465 = fma_sum!(3.0 * x395; 2.0, x394);
+        let x12466 = self.head[5] * x12465;
+        let x12480 = fma_sum!(
+            fma_sum!(6.0 * (x316 * (- x3701 - x3586)); 2.0 * x316, - x329 - x315); 4.5 *
+            x316, - x332 - x321
         );
-        let x12130 = c3 * x12129;
-        let x12132 = x380 + x381;
-        let x12145 = fma_sum!(
-            fma_sum!(- 0.5 * (q[5] * x12031); 2.415167250332085, q[5] * x379);
-            5.434126313247192, q[5] * x383
+        let x12481 = 1.0 + x12480;
+        let x12489 = fma_sum!(
+            fma_sum!(fma_sum!(q[6] + q[7]; self.head[0], x12465); self.head[1], x12460);
+            self.head[2], x12426
         );
-        let x12148 = fma_sum!(
-            fma_sum!(- 2.415167250332085 * x328; - 7.245501750996255, x333); -
-            5.434126313247192, x331
+        let x12490 = self.head[4] * x12489;
+        let x12491 = self.invariants[1] * x12373;
+        let x12494 = self.invariants[1] * x12369;
+        let x12496 = self.invariants[1] * x12381;
+        let x12507 = -0.19999999999999962
+            - fma_sum!(
+                fma_sum!(x359; - 0.1, x12491) + fma_sum!(- 0.125 * x12494; -
+                0.16666666666666666, x12496) + fma_sum!(self.head[1] * x12441; self
+                .head[0], x12481); self.head[2], x12398
+            );
+        let x12512 = self.invariants[10] * x12491;
+        let x12517 = self.invariants[7] * x12496;
+        let x12525 = fma_sum!(
+            self.invariants[1] * fma_sum!(self.invariants[9] * fma_sum!(- 0.25 * (q[7] *
+            x12369); - 0.2, q[6] * x12373); self.invariants[8], fma_sum!(- 0.25 * (q[6] *
+            x12369); - 0.3333333333333333, q[7] * x12381)); 2.0, - (x12399 * x12426) -
+            x12442 * x12460 - x12466 * x12481 - x12490 * x12507; q[7], fma_sum!(- 0.2 *
+            x12512; 2.0, x4156); q[6], fma_sum!(- 0.3333333333333333 * x12517;
+            0.39999999999999925, self.invariants[4]); self.invariants[5],
+            fma_sum!(0.39999999999999925 * q[7]; 2.0, q[6] * x359)
         );
-        let x12149 = x12145 + x12148;
-        let x12155 = fma_sum!(
-            1.0 + x399 + x12149; x396, fma_sum!(2.717063156623596 * x331;
-            3.6227508754981277, x333; 1.2075836251660426, x328)
+        let x12526 = c3 * x12525;
+        let x12528 = x3749 + x3751;
+        let x12530 = fma_sum!(2.0 * q[8]; 3.0, q[9]);
+        let x12531 = self.invariants[0] * x12530;
+        let x12540 = fma_sum!(
+            fma_sum!(- 2.0 * (x316 * x329); - 6.0, q[8] * x558); - 4.5, x316 * x332
         );
-        let x12158 = fma_sum!(q[5] + x12042; q[5], x12148);
-        let x12164 = fma_sum!(
-            fma_sum!(fma_sum!(q[8] + q[9]; 0.0375, x1004); 0.0635, x12158); 0.0265,
-            x12155
+        let x12542 = fma_sum!(q[5] + x12418; q[5], x12540);
+        let x12549 = q[5] * x558;
+        let x12552 = fma_sum!(
+            fma_sum!(- 0.5 * x12458; 2.0, q[8] * x12420); 4.5, q[7] * x12549
         );
-        let x12166 = fma_sum!(
-            - 0.00114 * (x1001 * x1004); 2.0, fma_sum!(fma_sum!(x383 * self
-            .invariants[6]; x379, self.invariants[4]); self.invariants[5], x12132); -
-            0.00084 * x12047, x12155; - 0.00042 * x12065, x12158; 0.4 * x12112, x12164
+        let x12553 = x12540 + x12552;
+        let x12558 = fma_sum!(
+            1.0 + x408 + x12553; x2760, fma_sum!(x329; 2.25, x332; 3.0, x3701)
         );
-        let x12167 = s3 * x12166;
-        let x12173 = 0.4 * x12112;
-        let x12174 = fma_sum!(
-            x12173; 2.0, fma_sum!(q[6] * self.invariants[2]; q[7], self.invariants[3])
+        let x12560 = fma_sum!(
+            fma_sum!(fma_sum!(q[8] + q[9]; self.head[0], x12531); self.head[1], x12542);
+            self.head[2], x12558
         );
-        let x12175 = -0.3000000000000002 * x12174;
-        let x12176 = fma_sum!(x12175; 0.5, - x12130 - x12167);
-        let x12186 = self.invariants[3] * x12022;
-        let x12190 = fma_sum!(
-            - 0.03698999999999999; 0.5, fma_sum!(fma_sum!(fma_sum!(0.2275 * (self
-            .invariants[4] * x12094); - 2.0, x3470); 0.18200000000000002, self
-            .invariants[5] * x12015); - 0.39999999999999925, self.invariants[0]; 0.4,
-            x12107; 0.30333333333333334, x12186)
+        let x12567 = self.head[7] * x12426;
+        let x12570 = self.head[6] * x12460;
+        let x12576 = 2.0
+            * fma_sum!(
+                fma_sum!(- (x12466 * x12531); x12490, x12560) + fma_sum!(self
+                .invariants[8] * x3755; self.invariants[6], x3745) + (- (x12558 * x12567)
+                - x12542 * x12570); self.invariants[7], x12528
+            );
+        let x12577 = s3 * x12576;
+        let x12583 = 2.0 * x12490;
+        let x12584 = fma_sum!(
+            x12583; 2.0, fma_sum!(q[6] * self.invariants[4]; q[7], self.invariants[5])
         );
-        let x12197 = fma_sum!(
-            2.0 * (- (q[9] * self.invariants[3]) - q[8] * self.invariants[2]); - 0.4,
-            x12164
+        let x12585 = -0.3000000000000002 * x12584;
+        let x12586 = fma_sum!(x12585; 0.5, - x12526 - x12577);
+        let x12602 = fma_sum!(
+            - 0.03698999999999999; 0.5, fma_sum!(- 0.39999999999999925 * self
+            .invariants[2]; self.invariants[1], fma_sum!(fma_sum!(0.2 * (self
+            .invariants[7] * x12373); 0.25, self.invariants[6] * x12369);
+            0.3333333333333333, self.invariants[5] * x12381); 2.0, self.head[4] * x12507;
+            - 2.0, x3546)
         );
-        let x12199 = fma_sum!(- (s3 * x12190); 0.5 * c3, x12197);
-        let x12200 = 0.6000000000000004 * x12199;
-        let x12208 = 2.0 * (x12164 * x12164);
-        let x12210 = 2.0 * (x12112 * x12112);
-        let x12213 = 4.0 * x333;
-        let x12214 = 4.0 * x325;
-        let x12219 = fma_sum!(
-            0.0006039999999999999; 0.5, fma_sum!(self.invariants[4] * (x3498 + x3612);
-            self.invariants[6], x3517 + x3619; 4.0, self.invariants[11]; 0.00084, x12056
-            * x12056; 0.00042, x12074 * x12074; 0.00114, x12090 * x12090; 0.2, x12208 +
-            x12210; self.invariants[5], x12213 + x12214)
+        let x12604 = self.head[4] * x12560;
+        let x12609 = 2.0
+            * (-x12604 - q[9] * self.invariants[5] - q[8] * self.invariants[4]);
+        let x12611 = fma_sum!(- (s3 * x12602); 0.5 * c3, x12609);
+        let x12612 = 0.6000000000000004 * x12611;
+        let x12622 = 2.0 * (x12560 * x12560);
+        let x12624 = 2.0 * (x12489 * x12489);
+        let x12627 = 4.0 * x3701;
+        let x12628 = 4.0 * x3586;
+        let x12633 = fma_sum!(
+            0.0006039999999999999; 0.5, fma_sum!(self.invariants[6] * (x3575 + x3697);
+            self.invariants[8], x3595 + x3705; 4.0, self.invariants[13]; 2.0,
+            fma_sum!(self.head[7] * (x12398 * x12398); self.head[6], x12441 * x12441;
+            self.head[5], x12481 * x12481); self.head[4], x12622 + x12624; self
+            .invariants[7], x12627 + x12628)
         );
-        let x12222 = -2.0 * x4031;
-        let x12247 = fma_sum!(
-            q[9] * fma_sum!(x12222; 0.18200000000000002, x12016); q[8], fma_sum!(x3862;
-            0.30333333333333334, x12023); 0.00084 * x12056, x12155; 0.00042 * x12074,
-            x12158; 0.00114 * x1004, x12090; 0.4 * x12107, x12164; self.invariants[7],
-            fma_sum!(0.2275 * (q[9] * x12094); 0.18200000000000002, q[8] * x12015); self
-            .invariants[6], fma_sum!(0.2275 * (q[8] * x12094); 0.30333333333333334, q[9]
-            * x12022); self.invariants[3], fma_sum!(- 0.39999999999999925 * q[9]; - 2.0,
-            q[8] * x352)
+        let x12651 = self.head[5] * x12481;
+        let x12657 = -2.0 * x4156;
+        let x12666 = fma_sum!(
+            self.invariants[1] * fma_sum!(self.invariants[9] * fma_sum!(0.25 * (q[9] *
+            x12369); 0.2, q[8] * x12373); self.invariants[8], fma_sum!(0.25 * (q[8] *
+            x12369); 0.3333333333333333, q[9] * x12381)); 2.0, fma_sum!(x12399 * x12558;
+            x12442, x12542; x12531, x12651; x12507, x12604); q[9], fma_sum!(x12657; 0.2,
+            x12512); q[8], fma_sum!(x3970; 0.3333333333333333, x12517); self
+            .invariants[5], fma_sum!(- 0.39999999999999925 * q[9]; - 2.0, q[8] * x359)
         );
-        let x12248 = 0.5 * (c3 * x12247);
-        let x12249 = fma_sum!(x12248; - s3, x12219);
-        let x12251 = s3 * x12247;
-        let x12274 = fma_sum!(
-            self.invariants[8] * fma_sum!(0.055206666666666675 * (x12015 * x12022);
-            0.025878125000000002, x12094 * x12094); 0.06900833333333334 * (self
-            .invariants[7] * x12022), x12094
+        let x12667 = 0.5 * (c3 * x12666);
+        let x12668 = fma_sum!(x12667; - s3, x12633);
+        let x12670 = s3 * x12666;
+        let x12672 = x674 * self.invariants[10];
+        let x12687 = x674 * self.invariants[12];
+        let x12697 = fma_sum!(
+            x12672 * fma_sum!(0.06666666666666667 * (x12373 * x12381); 0.03125, x12369 *
+            x12369); 0.08333333333333333 * (self.invariants[9] * x12369), x674 * x12381
         )
             + fma_sum!(
-                2.0 * (x352 * x352 * self.invariants[2]); - 0.12133333333333311, x12186
+                2.0 * (x359 * x359 * self.invariants[4]); - 0.13333333333333308 * self
+                .invariants[5], x12496
             )
             + (fma_sum!(
-                0.0799999999999997 * self.invariants[0]; 0.7999999999999985, x3470
+                0.0799999999999997 * self.invariants[2]; 0.7999999999999985, x3546
             )
                 + fma_sum!(
-                    fma_sum!(0.016562000000000004 * (self.invariants[10] * (x12015 *
-                    x12015)); 0.041405000000000004 * x12094, self.invariants[9] *
-                    x12015); 2.0, self.invariants[11]
+                    fma_sum!(0.020000000000000004 * (x12687 * (x12373 * x12373)); 0.05 *
+                    (x674 * x12369), self.invariants[11] * x12373); 2.0, self
+                    .invariants[13]
                 ));
-        let x12280 = 2.0 * (x12107 * x12107);
-        let x12286 = fma_sum!(
-            - 0.36400000000000005 * (x352 * x12015); 0.046005555555555556, x12022 *
-            x12022
+        let x12702 = x12531 * x12531;
+        let x12707 = 2.0 * (x12507 * x12507);
+        let x12713 = fma_sum!(
+            - 0.4 * (x359 * x12491); 0.05555555555555555 * x674, x12381 * x12381
         );
-        let x12291 = fma_sum!(- 0.07279999999999986 * x12015; - 0.455 * x352, x12094);
-        let x12297 = fma_sum!(
-            - 0.6066666666666667 * (x352 * x12022); - 0.09099999999999983, x12094
+        let x12718 = fma_sum!(- 0.07999999999999985 * x12491; - 0.5 * x359, x12494);
+        let x12723 = fma_sum!(
+            - 0.6666666666666666 * (x359 * x12496); - 0.09999999999999981, x12494
         );
-        let x12302 = fma_sum!(
-            0.004353099999999998; 0.5, fma_sum!(x12274; 0.00114, x1901; 0.00084, x12155 *
-            x12155; 0.00042, x12158 * x12158; 0.2, x12210 + x12280; self.invariants[6],
-            x3517 + x12286; self.invariants[5], x12214 + x12291; self.invariants[4],
-            x3498 + x12297)
+        let x12728 = fma_sum!(
+            0.004353099999999998; 0.5, fma_sum!(x12697; 2.0, fma_sum!(self.head[7] *
+            (x12558 * x12558); self.head[6], x12542 * x12542; self.head[5], x12702); self
+            .head[4], x12624 + x12707; self.invariants[8], x3595 + x12713; self
+            .invariants[7], x12628 + x12718; self.invariants[6], x3575 + x12723)
         );
-        let x12304 = fma_sum!(- 0.5 * x12251; c3, x12302);
-        let x12306 = fma_sum!(x12200; c3, x12249; s3, x12304);
-        let x12308 = fma_sum!(- (c2 * x12176); - s2, x12306);
-        let x12312 = fma_sum!(c3 * x12219; 0.5, x12251);
-        let x12315 = fma_sum!(x12248; s3, x12302);
-        let x12317 = fma_sum!(0.005805999999999992; c3, x12312; s3, x12315);
-        let x12318 = 0.17364817766693036 * (c1 * x12317);
-        let x12326 = 0.5 * (x12130 + x12167);
-        let x12328 = x12175 - x12326;
-        let x12332 = fma_sum!(x12200; - s3, x12312; c3, x12315);
-        let x12334 = fma_sum!(- (s2 * x12328); c2, x12332);
-        let x12336 = c3 * x12190;
-        let x12337 = s3 * x12197;
-        let x12339 = fma_sum!(x12336; 0.5, x12337);
-        let x12341 = fma_sum!(0.3600000000000005 * x10992; - 1.2000000000000008, x12339);
-        let x12355 = 0.5
+        let x12730 = fma_sum!(- 0.5 * x12670; c3, x12728);
+        let x12732 = fma_sum!(x12612; c3, x12668; s3, x12730);
+        let x12734 = fma_sum!(- (c2 * x12586); - s2, x12732);
+        let x12738 = fma_sum!(c3 * x12633; 0.5, x12670);
+        let x12741 = fma_sum!(x12667; s3, x12728);
+        let x12743 = fma_sum!(0.005805999999999992; c3, x12738; s3, x12741);
+        let x12744 = 0.17364817766693036 * (c1 * x12743);
+        let x12752 = 0.5 * (x12526 + x12577);
+        let x12754 = x12585 - x12752;
+        let x12758 = fma_sum!(x12612; - s3, x12738; c3, x12741);
+        let x12760 = fma_sum!(- (s2 * x12754); c2, x12758);
+        let x12762 = c3 * x12602;
+        let x12763 = s3 * x12609;
+        let x12765 = fma_sum!(x12762; 0.5, x12763);
+        let x12767 = fma_sum!(0.3600000000000005 * x11353; - 1.2000000000000008, x12765);
+        let x12772 = x12465 * x12465;
+        let x12785 = 0.5
             * fma_sum!(
-                x12274; 0.00114, x1900; 0.00084, x12047 * x12047; 0.00042, x12065 *
-                x12065; 0.2, x12208 + x12280; self.invariants[6], x3619 + x12286; self
-                .invariants[5], x12213 + x12291; self.invariants[4], x3612 + x12297
+                x12697; 2.0, fma_sum!(self.head[7] * (x12426 * x12426); self.head[6],
+                x12460 * x12460; self.head[5], x12772); self.head[4], x12622 + x12707;
+                self.invariants[8], x3705 + x12713; self.invariants[7], x12627 + x12718;
+                self.invariants[6], x3697 + x12723
             );
-        let x12356 = 0.345676251 + x12341 + x12355;
-        let x12358 = s3 * x12129;
-        let x12360 = c3 * x12166;
-        let x12362 = 0.5 * (-x12358 + x12360);
-        let x12363 = c2 * x12362;
-        let x12365 = fma_sum!(- x12363; - s2, x12356);
-        let x12369 = 0.5 * (x12358 - x12360);
-        let x12373 = fma_sum!(0.343323151 + x12341; - s3, x12249; c3, x12304);
-        let x12375 = fma_sum!(- (s2 * x12369); c2, x12373);
-        let x12382 = s2 * x12362;
-        let x12383 = fma_sum!(x12382; - c2, x12356);
-        let x12387 = fma_sum!(- (c2 * x12369); - s2, x12373);
-        let x12389 = fma_sum!(- (s2 * x12383); c2, x12387);
-        let x12398 = s2 * x12174;
-        let x12400 = c2 * x12199;
-        let x12403 = fma_sum!(
-            - (s1 * fma_sum!(- 0.895491 + x12339; - 0.6000000000000004, x10992)); c1,
-            fma_sum!(x12400; 0.5, x12398)
-        );
-        let x12407 = fma_sum!(- (c2 * x12328); - s2, x12332);
-        let x12417 = fma_sum!(- (c2 * x12383); - s2, x12387);
-        let x12418 = 0.9848077530122082 * x12417;
-        let x12444 = fma_sum!(- x12336; - 0.5, x12337);
-        let x12446 = 0.004353099999999998 + x12355;
-        let x12448 = fma_sum!(- x12446; - 0.6000000000000004, x12444);
-        let x12455 = s1 * c2;
-        let x12464 = fma_sum!(- x12382; - c2, x12448);
-        let x12480 = fma_sum!(2.0 * (x3743 + x3745); 0.4, x12164);
-        let x12482 = fma_sum!(0.3000000000000002 * (s3 * x3734); - 0.5, x12480);
-        let x12486 = fma_sum!(x12173; 2.0, x3737 + x3739);
-        let x12487 = c3 * x12486;
-        let x12489 = fma_sum!(- (c2 * x12482); - 0.5 * s2, x12487);
-        let x12491 = s3 * x12486;
-        let x12500 = fma_sum!(x12056; x1004, x12155; x1001, x12047);
-        let x12504 = fma_sum!(x12074; x1004, x12158; x1001, x12065);
-        let x12506 = 1.0 + x1900 + x1901 + x12089;
-        let x12515 = fma_sum!(
-            0.0265 * (- 1.0 + x12145 + fma_sum!(fma_sum!(2.415167250332085 * x317;
-            7.245501750996255, x325); 5.434126313247192, x322)); 0.0635, x12036 + x12046
-        );
-        let x12530 = fma_sum!(
-            0.0265 * fma_sum!(x359 + fma_sum!(fma_sum!(- 0.5 * x12031; 2.415167250332085,
-            x379); 5.434126313247192, x383); q[5], fma_sum!(fma_sum!(2.415167250332085 *
-            x328; 7.245501750996255, x333); 5.434126313247192, x331)); 0.0635, 1.0 +
-            x12149
-        );
-        let x12535 = fma_sum!(
-            - 4.0 * self.invariants[12]; - 0.00084 * x12056, x12500; - 0.00042 * x12074,
-            x12504; - 0.00114 * x12090, x12506; 0.4, fma_sum!(- (x12112 * x12530);
-            x12164, x12515)
-        );
-        let x12547 = fma_sum!(
-            0.0265 * fma_sum!(fma_sum!(x1001; 2.1978021978021975, x407);
-            3.2967032967032965, x408); 0.0635, x12055
-        );
-        let x12553 = fma_sum!(
-            - 0.00084 * (x12155 * x12500); - 0.00042 * x12158, x12504; - 0.00114 * x1004,
-            x12506; 0.4, fma_sum!(x12107 * x12515; x12112, x12547); - 6.593406593406593,
-            q[9] * self.invariants[14]; - 4.395604395604395, q[8] * self.invariants[13]
-        );
-        let x12556 = 0.5 * fma_sum!(c3 * x12535; s3, x12553);
-        let x12562 = 0.2 * fma_sum!(- (c3 * x12530); s3, x12547);
-        let x12573 = fma_sum!(
-            0.00084 * (x12047 * x12500); 0.00042 * x12065, x12504; 0.00114 * x1001,
-            x12506; 0.4, fma_sum!(x12164 * x12547; x12107, x12530); 6.593406593406593,
-            q[7] * self.invariants[14]; 4.395604395604395, q[6] * self.invariants[13]
-        );
-        let x12575 = fma_sum!(- 0.6000000000000004 * x12562; - 0.5, x12573);
-        let x12583 = fma_sum!(
-            0.5 * fma_sum!(- (s3 * x12535); c3, x12553); - 0.12000000000000009, x12515
-        );
-        let x12609 = fma_sum!(- (c2 * x12575); - s2, x12583);
-        let x12612 = fma_sum!(
-            2.0 * self.invariants[5]; 14.49100350199251, self.invariants[14]
-        );
-        let x12614 = fma_sum!(
-            2.0 * self.invariants[4]; 9.66066900132834, self.invariants[13]
-        );
-        let x12618 = fma_sum!(2.1978021978021975 * x12155; x2006, x12056);
-        let x12622 = fma_sum!(2.1978021978021975 * x12158; x2006, x12074);
-        let x12625 = fma_sum!(2.1978021978021975 * x1004; x2006, x12090);
-        let x12633 = x2006
-            + fma_sum!(1.8113754377490638 * x418; 1.2075836251660426, x417);
-        let x12639 = fma_sum!(
-            1.0824175824175823; 0.0265, fma_sum!(7.245501750996255 * x414;
-            4.83033450066417, x413) + x12633; 0.0635, fma_sum!(x1136; q[5], x2006; x396,
-            x2213)
-        );
-        let x12646 = fma_sum!(
-            0.0265 * fma_sum!(3.6227508754981277 * x408; 2.415167250332085, x407);
-            0.0635, x12633
-        );
-        let x12651 = fma_sum!(
-            q[9] * x12612; q[8], x12614; - 0.00084 * x12056, x12618; - 0.00042 * x12074,
-            x12622; - 0.00114 * x12090, x12625; 0.4, fma_sum!(- (x12112 * x12646);
-            x12164, x12639)
-        );
-        let x12654 = fma_sum!(
-            fma_sum!(x3862; - 2.0 * x352, self.invariants[3]); - 4.395604395604395, self
-            .invariants[12]
-        );
-        let x12662 = fma_sum!(
-            fma_sum!(0.0375 * x1136; 0.0635, x1139) + fma_sum!(- 1.465201465201465 *
-            q[6]; - 1.648351648351648, q[7]); 0.058241758241758236, q[5]
-        );
-        let x12666 = 0.18200000000000002 * x12015;
-        let x12670 = 0.2275 * x12094;
-        let x12673 = 0.30333333333333334 * x12022;
-        let x12676 = fma_sum!(
-            x12654; - 0.00084 * x12155, x12618; - 0.00042 * x12158, x12622; - 0.00114 *
-            x1004, x12625; 0.4, fma_sum!(x12107 * x12639; x12112, x12662); self
-            .invariants[7], fma_sum!(x12666; - 3.296703296703296, x322); self
-            .invariants[6], fma_sum!(x12670; - 6.227106227106226, x325); self
-            .invariants[5], fma_sum!(x12673; - 2.93040293040293, x317)
-        );
-        let x12679 = 0.5 * fma_sum!(c3 * x12651; s3, x12676);
-        let x12685 = fma_sum!(
-            fma_sum!(3.296703296703296 * x3739; 2.93040293040293, x3737); - 0.4, x12662
-        );
-        let x12688 = fma_sum!(- 0.5 * (s3 * x12685); - 0.2 * c3, x12646);
-        let x12692 = fma_sum!(
-            - 3.296703296703296 * (x383 * self.invariants[7]); - 2.93040293040293 * x379,
-            self.invariants[5]
-        );
-        let x12700 = -3.296703296703296 * x381;
-        let x12704 = fma_sum!(
-            x12692; 0.00084 * x12047, x12618; 0.00042 * x12065, x12622; 0.00114 * x1001,
-            x12625; 0.4, fma_sum!(x12164 * x12662; x12107, x12646); self.invariants[6],
-            fma_sum!(x12700; - 2.93040293040293, x380)
-        );
-        let x12706 = fma_sum!(- 0.6000000000000004 * x12688; - 0.5, x12704);
-        let x12714 = fma_sum!(x3748; 0.4, x12639);
-        let x12716 = fma_sum!(
-            0.5 * fma_sum!(- (s3 * x12651); c3, x12676); - 0.3000000000000002, x12714
-        );
-        let x12740 = fma_sum!(- (c2 * x12706); - s2, x12716);
-        let x12743 = fma_sum!(
-            2.0 * self.invariants[6]; 21.736505252988767, self.invariants[15]
-        );
-        let x12748 = fma_sum!(3.2967032967032965 * x12155; x2101, x12056);
-        let x12752 = fma_sum!(3.2967032967032965 * x12158; x2101, x12074);
-        let x12755 = fma_sum!(3.2967032967032965 * x1004; x2101, x12090);
-        let x12763 = x2101
-            + fma_sum!(2.717063156623596 * x418; 1.8113754377490638, x417);
-        let x12769 = fma_sum!(
-            1.1236263736263736; 0.0265, fma_sum!(10.868252626494384 * x414;
-            7.245501750996255, x413) + x12763; 0.0635, fma_sum!(x1151; q[5], x2101; x396,
-            x2310)
-        );
-        let x12776 = fma_sum!(
-            0.0265 * fma_sum!(5.434126313247192 * x408; 3.6227508754981277, x407);
-            0.0635, x12763
-        );
-        let x12781 = fma_sum!(
-            q[9] * x12743; q[8], x12612; - 0.00084 * x12056, x12748; - 0.00042 * x12074,
-            x12752; - 0.00114 * x12090, x12755; 0.4, fma_sum!(- (x12112 * x12776);
-            x12164, x12769)
-        );
-        let x12784 = fma_sum!(
-            fma_sum!(x12222; - 0.39999999999999925, self.invariants[3]); -
-            6.593406593406593, self.invariants[13]
-        );
-        let x12792 = fma_sum!(
-            fma_sum!(0.0375 * x1151; 0.0635, x1154) + fma_sum!(- 1.648351648351648 *
-            q[6]; - 1.978021978021978, q[7]); 0.08736263736263736, q[5]
-        );
-        let x12803 = fma_sum!(
-            x12784; - 0.00084 * x12155, x12748; - 0.00042 * x12158, x12752; - 0.00114 *
-            x1004, x12755; 0.4, fma_sum!(x12107 * x12769; x12112, x12792); self
-            .invariants[8], fma_sum!(x12666; - 3.956043956043956, x322); self
-            .invariants[7], fma_sum!(x12670; - 7.252747252747252, x325); self
-            .invariants[6], fma_sum!(x12673; - 3.296703296703296, x317)
-        );
-        let x12806 = 0.5 * fma_sum!(c3 * x12781; s3, x12803);
-        let x12812 = fma_sum!(
-            fma_sum!(3.956043956043956 * x3942; 3.296703296703296, x3939); - 0.4, x12792
-        );
-        let x12815 = fma_sum!(- 0.5 * (s3 * x12812); - 0.2 * c3, x12776);
-        let x12821 = fma_sum!(
-            - 3.956043956043956 * (x383 * self.invariants[8]); - 3.296703296703296, x379
-            * self.invariants[6]
-        );
-        let x12829 = -3.296703296703296 * x380;
+        let x12786 = 0.345676251 + x12767 + x12785;
+        let x12788 = s3 * x12525;
+        let x12790 = c3 * x12576;
+        let x12792 = 0.5 * (-x12788 + x12790);
+        let x12793 = c2 * x12792;
+        let x12795 = fma_sum!(- x12793; - s2, x12786);
+        let x12799 = 0.5 * (x12788 - x12790);
+        let x12803 = fma_sum!(0.343323151 + x12767; - s3, x12668; c3, x12730);
+        let x12805 = fma_sum!(- (s2 * x12799); c2, x12803);
+        let x12812 = s2 * x12792;
+        let x12813 = fma_sum!(x12812; - c2, x12786);
+        let x12817 = fma_sum!(- (c2 * x12799); - s2, x12803);
+        let x12819 = fma_sum!(- (s2 * x12813); c2, x12817);
+        let x12828 = s2 * x12584;
+        let x12830 = c2 * x12611;
         let x12833 = fma_sum!(
-            x12821; 0.00084 * x12047, x12748; 0.00042 * x12065, x12752; 0.00114 * x1001,
-            x12755; 0.4, fma_sum!(x12164 * x12792; x12107, x12776); self.invariants[7],
-            fma_sum!(x12829; - 3.956043956043956, x381)
+            - (s1 * fma_sum!(- 0.895491 + x12765; - 0.6000000000000004, x11353)); c1,
+            fma_sum!(x12830; 0.5, x12828)
         );
-        let x12835 = fma_sum!(- 0.6000000000000004 * x12815; - 0.5, x12833);
-        let x12843 = fma_sum!(2.0 * self.invariants[3]; 0.4, x12769);
-        let x12845 = fma_sum!(
-            0.5 * fma_sum!(- (s3 * x12781); c3, x12803); - 0.3000000000000002, x12843
+        let x12837 = fma_sum!(- (c2 * x12754); - s2, x12758);
+        let x12847 = fma_sum!(- (c2 * x12813); - s2, x12817);
+        let x12848 = 0.9848077530122082 * x12847;
+        let x12874 = fma_sum!(- x12762; - 0.5, x12763);
+        let x12876 = 0.004353099999999998 + x12785;
+        let x12878 = fma_sum!(- x12876; - 0.6000000000000004, x12874);
+        let x12885 = s1 * c2;
+        let x12894 = fma_sum!(- x12812; - c2, x12878);
+        let x12900 = 2.0 * (-self.head[4] - self.invariants[3]);
+        let x12913 = fma_sum!(2.0 * (x3842 + x3844); 2.0, x12604);
+        let x12915 = fma_sum!(0.3000000000000002 * (s3 * x12900); - 0.5, x12913);
+        let x12919 = fma_sum!(x12583; 2.0, x3836 + x3838);
+        let x12920 = c3 * x12919;
+        let x12922 = fma_sum!(- (c2 * x12915); - 0.5 * s2, x12920);
+        let x12924 = s3 * x12919;
+        let x12941 = fma_sum!(
+            self.head[2] * (- 1.0 + x12552 + fma_sum!(fma_sum!(2.0 * (x315 * x316); 6.0,
+            q[7] * x535); 4.5, x316 * x321)); self.head[1], x12410 + x12425
         );
-        let x12869 = fma_sum!(- (c2 * x12835); - s2, x12845);
-        let x12874 = fma_sum!(
-            - 14.49100350199251 * self.invariants[14]; - 2.0, self.invariants[5]
+        let x12957 = fma_sum!(
+            self.head[2] * fma_sum!(x366 + fma_sum!(fma_sum!(- 0.5 * x12403; 2.0,
+            x12405); 4.5, x12408); q[5], x316 * fma_sum!(x3697; 4.5, x332; 6.0, x3701));
+            self.head[1], 1.0 + x12553
         );
-        let x12882 = fma_sum!(- 2.1978021978021975 * x12047; x2213, x12056);
-        let x12886 = fma_sum!(- 2.1978021978021975 * x12065; x2213, x12074);
-        let x12889 = fma_sum!(- 2.1978021978021975 * x1001; x2213, x12090);
-        let x12894 = x2478
-            + fma_sum!(1.8113754377490638 * x404; 1.2075836251660426, x403);
-        let x12898 = fma_sum!(0.0265 * x12894; 0.0635, q[5] * x2478);
-        let x12910 = fma_sum!(
-            1.0824175824175823; 0.0265, fma_sum!(x1164 + fma_sum!(3.6227508754981277 *
-            x414; 2.415167250332085, x413); x396, fma_sum!(2.415167250332085 * q[8];
-            3.6227508754981277, q[9])); 0.0635, fma_sum!(x12894; q[5], x1164)
+        let x12964 = fma_sum!(x12441; x12531, x12542; x12460, x12465);
+        let x12967 = 1.0 + x12480 + x12702 + x12772;
+        let x12973 = fma_sum!(x12398; x12531, x12558; x12426, x12465);
+        let x12979 = fma_sum!(
+            - 4.0 * self.invariants[14]; 2.0, fma_sum!(- (x12442 * x12964) - x12651 *
+            x12967 - x12399 * x12973; self.head[4], fma_sum!(- (x12489 * x12957); x12560,
+            x12941))
         );
-        let x12915 = fma_sum!(
-            q[7] * x12874; q[6], fma_sum!(- 9.66066900132834 * self.invariants[13]; -
-            2.0, self.invariants[4]); - 0.00084 * x12056, x12882; - 0.00042 * x12074,
-            x12886; - 0.00114 * x12090, x12889; 0.4, fma_sum!(- (x12112 * x12910);
-            x12164, x12898)
+        let x12988 = fma_sum!(
+            self.head[2] * fma_sum!(fma_sum!(x12465; 2.0, x12438); 3.0, x12436); self
+            .head[1], x12397
         );
-        let x12924 = fma_sum!(
-            fma_sum!(0.0375 * x1164; - 0.13956043956043954, q[5]) + fma_sum!(-
-            1.465201465201465 * q[8]; - 1.648351648351648, q[9]); 0.0265, x1139
+        let x12992 = self.head[6] * x12542;
+        let x12995 = self.head[5] * x12967;
+        let x12998 = self.head[7] * x12558;
+        let x13008 = fma_sum!(
+            2.0 * fma_sum!(fma_sum!(- (x12964 * x12992); - x12531, x12995) - x12973 *
+            x12998; self.head[4], fma_sum!(x12507 * x12941; x12489, x12988)); self
+            .invariants[0], fma_sum!(- 6.0 * (q[9] * self.invariants[16]); - 4.0 * q[8],
+            self.invariants[15])
         );
-        let x12931 = fma_sum!(
-            x12692; - 0.00084 * x12155, x12882; - 0.00042 * x12158, x12886; - 0.00114 *
-            x1004, x12889; 0.4, fma_sum!(x12107 * x12898; x12112, x12924); self
-            .invariants[6], fma_sum!(x12829; - 2.93040293040293, x381)
+        let x13011 = 0.5 * fma_sum!(c3 * x12979; s3, x13008);
+        let x13016 = self.head[4] * fma_sum!(s3 * x12988; - c3, x12957);
+        let x13033 = fma_sum!(
+            2.0 * fma_sum!(fma_sum!(fma_sum!(x12570 * x12964; x12466, x12967); x12567,
+            x12973); self.head[4], fma_sum!(x12560 * x12988; x12507, x12957)); self
+            .invariants[0], fma_sum!(6.0 * (q[7] * self.invariants[16]); 4.0 * q[6], self
+            .invariants[15])
         );
-        let x12934 = 0.5 * fma_sum!(c3 * x12915; s3, x12931);
-        let x12940 = fma_sum!(
-            fma_sum!(3.296703296703296 * x3745; 2.93040293040293, x3743); - 0.4, x12924
+        let x13035 = fma_sum!(- 0.6000000000000004 * x13016; - 0.5, x13033);
+        let x13042 = self.head[4] * x12941;
+        let x13044 = fma_sum!(
+            0.5 * fma_sum!(- (s3 * x12979); c3, x13008); - 0.6000000000000004, x13042
         );
-        let x12944 = fma_sum!(- 2.0 * self.invariants[2]; - 0.4, x12910);
-        let x12947 = 0.5 * fma_sum!(- (s3 * x12940); c3, x12944);
-        let x12963 = fma_sum!(
-            x12654; 0.00084 * x12047, x12882; 0.00042 * x12065, x12886; 0.00114 * x1001,
-            x12889; 0.4, fma_sum!(x12164 * x12924; x12107, x12910); self.invariants[7],
-            fma_sum!(x12666; - 3.296703296703296, x331); self.invariants[6],
-            fma_sum!(x12670; - 6.227106227106226, x333); self.invariants[5],
-            fma_sum!(x12673; - 2.93040293040293, x328)
+        let x13069 = fma_sum!(- (c2 * x13035); - s2, x13044);
+        let x13081 = fma_sum!(- 4.0 * x535; - 6.0, x549);
+        let x13084 = 2.0 * x1087;
+        let x13086 = q[5] * x549;
+        let x13091 = x406 * x541;
+        let x13095 = fma_sum!(- 3.0 * x558; - 2.0, x541);
+        let x13096 = fma_sum!(x13091; 1.5, x12411) + x13095;
+        let x13099 = fma_sum!(
+            1.0 + fma_sum!(x13084; self.head[1], fma_sum!(x13081; x316, fma_sum!(x406 *
+            fma_sum!(2.0 * q[6]; 3.0, q[7]); q[5], fma_sum!(- 2.0 * q[8]; - 3.0,
+            q[9])))); self.head[2], fma_sum!(6.0 * x13086; 4.0, x12420) + x13096
         );
-        let x12965 = fma_sum!(- 0.6000000000000004 * x12947; - 0.5, x12963);
-        let x12973 = fma_sum!(
-            0.5 * fma_sum!(- (s3 * x12915); c3, x12931); - 0.12000000000000009, x12898
+        let x13102 = q[5] * x541;
+        let x13107 = fma_sum!(
+            self.head[2] * fma_sum!(3.0 * x12549; 2.0, x13102); self.head[1], x13096
         );
-        let x12997 = fma_sum!(- (c2 * x12965); - s2, x12973);
-        let x13007 = fma_sum!(- 3.2967032967032965 * x12047; x2310, x12056);
-        let x13011 = fma_sum!(- 3.2967032967032965 * x12065; x2310, x12074);
-        let x13014 = fma_sum!(- 3.2967032967032965 * x1001; x2310, x12090);
-        let x13019 = x2484
-            + fma_sum!(2.717063156623596 * x404; 1.8113754377490638, x403);
-        let x13023 = fma_sum!(0.0265 * x13019; 0.0635, q[5] * x2484);
-        let x13035 = fma_sum!(
-            1.1236263736263736; 0.0265, fma_sum!(x1175 + fma_sum!(5.434126313247192 *
-            x414; 3.6227508754981277, x413); x396, fma_sum!(3.6227508754981277 * q[8];
-            5.434126313247192, q[9])); 0.0635, fma_sum!(x13019; q[5], x1175)
+        let x13112 = self.invariants[0] * x12542;
+        let x13115 = fma_sum!(2.0 * x13112; x12441, x13095);
+        let x13118 = self.invariants[0] * x12531;
+        let x13121 = fma_sum!(2.0 * x13118; x12481, x13095);
+        let x13125 = self.invariants[0] * x12558;
+        let x13128 = fma_sum!(2.0 * x13125; x12398, x13095);
+        let x13135 = fma_sum!(2.0 * self.invariants[7]; 12.0, x4274);
+        let x13138 = fma_sum!(2.0 * self.invariants[6]; 8.0, x4099);
+        let x13140 = fma_sum!(
+            2.0 * fma_sum!(- (x12442 * x13115) - x12651 * x13121 - x12399 * x13128; self
+            .head[4], fma_sum!(- (x12489 * x13107); x12560, x13099)); q[9], x13135; q[8],
+            x13138
         );
-        let x13040 = fma_sum!(
-            q[7] * fma_sum!(- 21.736505252988767 * self.invariants[15]; - 2.0, self
-            .invariants[6]); q[6], x12874; - 0.00084 * x12056, x13007; - 0.00042 *
-            x12074, x13011; - 0.00114 * x12090, x13014; 0.4, fma_sum!(- (x12112 *
-            x13035); x12164, x13023)
+        let x13144 = fma_sum!(
+            fma_sum!(x3970; - 2.0 * x359, self.invariants[5]); - 4.0, self.invariants[0]
+            * self.invariants[14]
         );
-        let x13049 = fma_sum!(
-            fma_sum!(0.0375 * x1175; - 0.20934065934065935, q[5]) + fma_sum!(-
-            1.648351648351648 * q[8]; - 1.978021978021978, q[9]); 0.0265, x1154
+        let x13148 = q[7] * x2786;
+        let x13150 = q[6] * x2786;
+        let x13154 = self.head[2] * x1155;
+        let x13156 = fma_sum!(
+            fma_sum!(self.head[1] * x1152; self.head[0], x13081) + fma_sum!(- 1.5 *
+            x13148; - 1.3333333333333333, x13150); 2.0, x13154
         );
-        let x13056 = fma_sum!(
-            x12821; - 0.00084 * x12155, x13007; - 0.00042 * x12158, x13011; - 0.00114 *
-            x1004, x13014; 0.4, fma_sum!(x12107 * x13023; x12112, x13049); self
-            .invariants[7], fma_sum!(x12700; - 3.956043956043956, x380)
+        let x13162 = self.head[5] * x13121;
+        let x13170 = x321 * x2786;
+        let x13172 = 0.2 * x12491;
+        let x13175 = q[7] * x13150;
+        let x13177 = 0.25 * x12494;
+        let x13180 = x315 * x2786;
+        let x13182 = 0.3333333333333333 * x12496;
+        let x13185 = fma_sum!(
+            x13144; 2.0, fma_sum!(fma_sum!(- (x12992 * x13115); - x12531, x13162) -
+            x12998 * x13128; self.head[4], fma_sum!(x12507 * x13099; x12489, x13156));
+            self.invariants[9], fma_sum!(x13172; - 3.0, x13170); self.invariants[8],
+            fma_sum!(x13177; - 5.666666666666666, x13175); self.invariants[7],
+            fma_sum!(x13182; - 2.6666666666666665, x13180)
         );
-        let x13059 = 0.5 * fma_sum!(c3 * x13040; s3, x13056);
-        let x13065 = fma_sum!(
-            fma_sum!(3.956043956043956 * x3895; 3.296703296703296, x3893); - 0.4, x13049
+        let x13188 = 0.5 * fma_sum!(c3 * x13140; s3, x13185);
+        let x13194 = self.head[4] * x13156;
+        let x13196 = fma_sum!(
+            x2786 * fma_sum!(3.0 * x3838; 2.6666666666666665, x3836); - 2.0, x13194
         );
-        let x13069 = fma_sum!(- 2.0 * self.invariants[3]; - 0.4, x13035);
-        let x13072 = 0.5 * fma_sum!(- (s3 * x13065); c3, x13069);
-        let x13088 = fma_sum!(
-            x12784; 0.00084 * x12047, x13007; 0.00042 * x12065, x13011; 0.00114 * x1001,
-            x13014; 0.4, fma_sum!(x12164 * x13049; x12107, x13035); self.invariants[8],
-            fma_sum!(x12666; - 3.956043956043956, x331); self.invariants[7],
-            fma_sum!(x12670; - 7.252747252747252, x333); self.invariants[6],
-            fma_sum!(x12673; - 3.296703296703296, x328)
+        let x13198 = c3 * self.head[4];
+        let x13200 = fma_sum!(- 0.5 * (s3 * x13196); - x13107, x13198);
+        let x13204 = fma_sum!(
+            - 3.0 * (q[9] * self.invariants[9] * x13148); - 2.6666666666666665 * x4185,
+            x13150
         );
-        let x13090 = fma_sum!(- 0.6000000000000004 * x13072; - 0.5, x13088);
-        let x13098 = fma_sum!(
-            0.5 * fma_sum!(- (s3 * x13040); c3, x13056); - 0.12000000000000009, x13023
+        let x13216 = q[8] * x13148;
+        let x13217 = -3.0 * x13216;
+        let x13218 = q[9] * x13150;
+        let x13222 = fma_sum!(
+            x13204; 2.0, fma_sum!(fma_sum!(fma_sum!(x12570 * x13115; x12466, x13121);
+            x12567, x13128); self.head[4], fma_sum!(x12560 * x13156; x12507, x13107));
+            self.invariants[8], fma_sum!(x13217; - 2.6666666666666665, x13218)
         );
-        let x13122 = fma_sum!(- (c2 * x13090); - s2, x13098);
-        let x13239 = fma_sum!(
-            - 52.4972956236898 * self.invariants[17]; 5.43412631324719, self
-            .invariants[8]
+        let x13224 = fma_sum!(- 0.6000000000000004 * x13200; - 0.5, x13222);
+        let x13232 = fma_sum!(x3847; 2.0 * self.head[4], x13099);
+        let x13234 = fma_sum!(
+            0.5 * fma_sum!(- (s3 * x13140); c3, x13185); - 0.3000000000000002, x13232
         );
-        let x13265 = fma_sum!(
-            fma_sum!(6.52095157589663 * (x383 * self.invariants[9]); 4.830334500664169 *
-            x379, self.invariants[7]); - 78.74594343553471 * x383, self.invariants[18]
+        let x13241 = s3 * self.head[4];
+        let x13259 = fma_sum!(- (c2 * x13224); - s2, x13234);
+        let x13274 = fma_sum!(- 9.0 * x549; - 6.0, x535);
+        let x13277 = 3.0 * x1087;
+        let x13287 = fma_sum!(- 4.5 * x558; - 3.0, x541);
+        let x13288 = fma_sum!(2.25 * x12411; 1.5, x13091) + x13287;
+        let x13291 = fma_sum!(
+            1.0 + fma_sum!(x13277; self.head[1], fma_sum!(x13274; x316, fma_sum!(x406 *
+            fma_sum!(4.5 * q[7]; 3.0, q[6]); q[5], fma_sum!(- 4.5 * q[9]; - 3.0,
+            q[8])))); self.head[2], fma_sum!(9.0 * x13086; 6.0, x12420) + x13288
+        );
+        let x13298 = fma_sum!(
+            self.head[2] * fma_sum!(4.5 * x12549; 3.0, x13102); self.head[1], x13288
+        );
+        let x13305 = fma_sum!(3.0 * x13112; x12441, x13287);
+        let x13310 = fma_sum!(3.0 * x13118; x12481, x13287);
+        let x13316 = fma_sum!(3.0 * x13125; x12398, x13287);
+        let x13323 = fma_sum!(2.0 * self.invariants[8]; 18.0, x4317);
+        let x13326 = fma_sum!(
+            2.0 * fma_sum!(- (x12442 * x13305) - x12651 * x13310 - x12399 * x13316; self
+            .head[4], fma_sum!(- (x12489 * x13298); x12560, x13291)); q[9], x13323; q[8],
+            x13135
+        );
+        let x13330 = fma_sum!(
+            fma_sum!(x12657; - 0.39999999999999925, self.invariants[5]); - 6.0, self
+            .invariants[0] * self.invariants[15]
+        );
+        let x13333 = fma_sum!(- 3.0 * self.invariants[0]; 1.5, x1151);
+        let x13342 = fma_sum!(
+            fma_sum!(self.head[1] * x13333; self.head[0], x13274) + fma_sum!(- 1.8 *
+            x13148; - 1.5, x13150); 3.0, x13154
+        );
+        let x13348 = self.head[5] * x12531;
+        let x13365 = fma_sum!(
+            x13330; 2.0, fma_sum!(fma_sum!(- (x12992 * x13305); - x13310, x13348) -
+            x12998 * x13316; self.head[4], fma_sum!(x12507 * x13291; x12489, x13342));
+            self.invariants[10], fma_sum!(x13172; - 3.6, x13170); self.invariants[9],
+            fma_sum!(x13177; - 6.6, x13175); self.invariants[8], fma_sum!(x13182; - 3.0,
+            x13180)
+        );
+        let x13368 = 0.5 * fma_sum!(c3 * x13326; s3, x13365);
+        let x13374 = self.head[4] * x13342;
+        let x13376 = fma_sum!(x2786 * fma_sum!(3.6 * x4387; 3.0, x4385); - 2.0, x13374);
+        let x13379 = fma_sum!(- 0.5 * (s3 * x13376); - x13198, x13298);
+        let x13384 = fma_sum!(
+            - 3.6 * (x13148 * (q[9] * self.invariants[10])); - 3.0 * (q[8] * self
+            .invariants[8]), x13150
+        );
+        let x13396 = -3.0 * x13218;
+        let x13400 = fma_sum!(
+            x13384; 2.0, fma_sum!(fma_sum!(fma_sum!(x12570 * x13305; x12466, x13310);
+            x12567, x13316); self.head[4], fma_sum!(x12560 * x13342; x12507, x13298));
+            self.invariants[9], fma_sum!(x13396; - 3.6, x13216)
+        );
+        let x13402 = fma_sum!(- 0.6000000000000004 * x13379; - 0.5, x13400);
+        let x13411 = 2.0 * fma_sum!(self.invariants[5]; self.head[4], x13291);
+        let x13413 = fma_sum!(
+            0.5 * fma_sum!(- (s3 * x13326); c3, x13365); - 0.3000000000000002, x13411
+        );
+        let x13437 = fma_sum!(- (c2 * x13402); - s2, x13413);
+        let x13440 = x406 * x549;
+        let x13445 = fma_sum!(- 3.0 * x549; - 2.0, x535);
+        let x13446 = fma_sum!(x12415; 1.5, x13440) + x13445;
+        let x13450 = fma_sum!(self.head[2] * x13446; self.head[1], q[5] * x13445);
+        let x13454 = fma_sum!(- 4.0 * x541; - 6.0, x558);
+        let x13466 = fma_sum!(
+            1.0 + fma_sum!(x13084; self.head[1], fma_sum!(x13446; q[5], x13454)); self
+            .head[2], fma_sum!(x13454 + fma_sum!(3.0 * x13086; 2.0, x12420); x2760,
+            x12530)
+        );
+        let x13471 = self.invariants[0] * x12460;
+        let x13475 = fma_sum!(3.0 * x549; 2.0, x535);
+        let x13477 = fma_sum!(- 2.0 * x13471; x12441, x13475);
+        let x13480 = self.invariants[0] * x12465;
+        let x13483 = fma_sum!(- 2.0 * x13480; x12481, x13475);
+        let x13487 = self.invariants[0] * x12426;
+        let x13490 = fma_sum!(- 2.0 * x13487; x12398, x13475);
+        let x13498 = fma_sum!(- 12.0 * x4274; - 2.0, self.invariants[7]);
+        let x13504 = fma_sum!(
+            2.0 * fma_sum!(- (x12442 * x13477) - x12651 * x13483 - x12399 * x13490; self
+            .head[4], fma_sum!(- (x12489 * x13466); x12560, x13450)); q[7], x13498; q[6],
+            fma_sum!(- 8.0 * x4099; - 2.0, self.invariants[6])
+        );
+        let x13507 = self.head[1] * x1155;
+        let x13511 = q[9] * x2786;
+        let x13513 = q[8] * x2786;
+        let x13517 = fma_sum!(
+            fma_sum!(- 2.0 * x13507; self.head[0], x13454) + fma_sum!(- 1.5 * x13511; -
+            1.3333333333333333, x13513); self.head[2], x1152
+        );
+        let x13533 = fma_sum!(
+            x13204; 2.0, fma_sum!(fma_sum!(- (x12992 * x13477); - x13348, x13483) -
+            x12998 * x13490; self.head[4], fma_sum!(x12507 * x13450; x12489, x13517));
+            self.invariants[8], fma_sum!(x13396; - 2.6666666666666665, x13216)
+        );
+        let x13536 = 0.5 * fma_sum!(c3 * x13504; s3, x13533);
+        let x13542 = self.head[4] * x13517;
+        let x13544 = fma_sum!(
+            x2786 * fma_sum!(3.0 * x3844; 2.6666666666666665, x3842); - 2.0, x13542
+        );
+        let x13551 = 2.0 * (-(self.head[4] * x13466) - self.invariants[4]);
+        let x13554 = 0.5 * fma_sum!(- (s3 * x13544); c3, x13551);
+        let x13567 = x332 * x2786;
+        let x13571 = q[9] * x13513;
+        let x13575 = x329 * x2786;
+        let x13579 = fma_sum!(
+            x13144; 2.0, fma_sum!(fma_sum!(fma_sum!(x12570 * x13477; x12466, x13483);
+            x12567, x13490); self.head[4], fma_sum!(x12560 * x13517; x12507, x13466));
+            self.invariants[9], fma_sum!(x13172; - 3.0, x13567); self.invariants[8],
+            fma_sum!(x13177; - 5.666666666666666, x13571); self.invariants[7],
+            fma_sum!(x13182; - 2.6666666666666665, x13575)
+        );
+        let x13581 = fma_sum!(- 0.6000000000000004 * x13554; - 0.5, x13579);
+        let x13588 = self.head[4] * x13450;
+        let x13590 = fma_sum!(
+            0.5 * fma_sum!(- (s3 * x13504); c3, x13533); - 0.6000000000000004, x13588
+        );
+        let x13614 = fma_sum!(- (c2 * x13581); - s2, x13590);
+        let x13622 = fma_sum!(- 4.5 * x549; - 3.0, x535);
+        let x13623 = fma_sum!(2.25 * x13440; 1.5, x12415) + x13622;
+        let x13627 = fma_sum!(self.head[2] * x13623; self.head[1], q[5] * x13622);
+        let x13631 = fma_sum!(- 9.0 * x558; - 6.0, x541);
+        let x13646 = fma_sum!(
+            1.0 + fma_sum!(x13277; self.head[1], fma_sum!(x13623; q[5], x13631)); self
+            .head[2], fma_sum!(x13631 + fma_sum!(4.5 * x13086; 3.0, x12420); x2760,
+            fma_sum!(4.5 * q[9]; 3.0, q[8]))
+        );
+        let x13654 = fma_sum!(4.5 * x549; 3.0, x535);
+        let x13656 = fma_sum!(- 3.0 * x13471; x12441, x13654);
+        let x13661 = fma_sum!(- 3.0 * x13480; x12481, x13654);
+        let x13667 = fma_sum!(- 3.0 * x13487; x12398, x13654);
+        let x13678 = fma_sum!(
+            2.0 * fma_sum!(- (x12442 * x13656) - x12651 * x13661 - x12399 * x13667; self
+            .head[4], fma_sum!(- (x12489 * x13646); x12560, x13627)); q[7], fma_sum!(-
+            18.0 * x4317; - 2.0, self.invariants[8]); q[6], x13498
+        );
+        let x13689 = fma_sum!(
+            fma_sum!(- 3.0 * x13507; self.head[0], x13631) + fma_sum!(- 1.8 * x13511; -
+            1.5, x13513); self.head[2], x13333
+        );
+        let x13705 = fma_sum!(
+            x13384; 2.0, fma_sum!(fma_sum!(- (x12992 * x13656); - x13348, x13661) -
+            x12998 * x13667; self.head[4], fma_sum!(x12507 * x13627; x12489, x13689));
+            self.invariants[9], fma_sum!(x13217; - 3.6, x13218)
+        );
+        let x13708 = 0.5 * fma_sum!(c3 * x13678; s3, x13705);
+        let x13714 = self.head[4] * x13689;
+        let x13716 = fma_sum!(x2786 * fma_sum!(3.6 * x4007; 3.0, x4005); - 2.0, x13714);
+        let x13723 = 2.0 * (-(self.head[4] * x13646) - self.invariants[5]);
+        let x13726 = 0.5 * fma_sum!(- (s3 * x13716); c3, x13723);
+        let x13748 = fma_sum!(
+            x13330; 2.0, fma_sum!(fma_sum!(fma_sum!(x12570 * x13656; x12466, x13661);
+            x12567, x13667); self.head[4], fma_sum!(x12560 * x13689; x12507, x13646));
+            self.invariants[10], fma_sum!(x13172; - 3.6, x13567); self.invariants[9],
+            fma_sum!(x13177; - 6.6, x13571); self.invariants[8], fma_sum!(x13182; - 3.0,
+            x13575)
+        );
+        let x13750 = fma_sum!(- 0.6000000000000004 * x13726; - 0.5, x13748);
+        let x13757 = self.head[4] * x13627;
+        let x13759 = fma_sum!(
+            0.5 * fma_sum!(- (s3 * x13678); c3, x13705); - 0.6000000000000004, x13757
+        );
+        let x13783 = fma_sum!(- (c2 * x13750); - s2, x13759);
+        let x13851 = self.head[6] * x12964;
+        let x13855 = self.head[7] * x12973;
+        let x13924 = self.head[6] * x13115;
+        let x13928 = self.head[7] * x13128;
+        let x13955 = self.invariants[18] * x4082;
+        let x13965 = fma_sum!(- 36.0 * self.invariants[19]; 4.5, x12672);
+        let x13978 = x674 * x4082;
+        let x13984 = q[9] * self.invariants[20];
+        let x13992 = fma_sum!(
+            fma_sum!(5.4 * (q[9] * self.invariants[11] * (q[7] * x13978)); 4.0 * x3745,
+            self.invariants[9] * x13978); - 54.0 * x13984, q[7] * x4082
         )
             + fma_sum!(
-                52.4972956236898 * (self.invariants[17] * x12030); - 34.99819708245987 *
-                x379, self.invariants[16]
+                36.0 * (x12402 * (self.invariants[19] * x4082)); - 24.0 * x3745, x13955
             );
+        let x14005 = self.invariants[10] * x13978;
+        let x14045 = self.head[6] * x13305;
+        let x14047 = self.head[5] * x13310;
+        let x14050 = self.head[7] * x13316;
         m[0][0] = fma_sum!(
-            0.36550000000000016; 0.04000000000000001, 3.842 + x3456; 0.17364817766693036,
-            fma_sum!(c1 * fma_sum!(x12318; 0.9848077530122082, x12308;
-            0.17364817766693036 * s1, fma_sum!(- (s2 * x12176); c2, x12306)); s1,
-            fma_sum!(0.17364817766693036 * fma_sum!(c1 * x12334; s1, fma_sum!(- (s2 *
-            x12365); c2, x12375)); 0.9848077530122082, x12389)); 0.4, x12403;
-            0.9848077530122082, fma_sum!(x12418; 0.17364817766693036, fma_sum!(c1 *
-            x12407; s1, fma_sum!(- (c2 * x12365); - s2, x12375)))
+            0.36550000000000016; 0.04000000000000001, 3.842 + x3531; 0.17364817766693036,
+            fma_sum!(c1 * fma_sum!(x12744; 0.9848077530122082, x12734;
+            0.17364817766693036 * s1, fma_sum!(- (s2 * x12586); c2, x12732)); s1,
+            fma_sum!(0.17364817766693036 * fma_sum!(c1 * x12760; s1, fma_sum!(- (s2 *
+            x12795); c2, x12805)); 0.9848077530122082, x12819)); 0.4, x12833;
+            0.9848077530122082, fma_sum!(x12848; 0.17364817766693036, fma_sum!(c1 *
+            x12837; s1, fma_sum!(- (c2 * x12795); - s2, x12805)))
         );
         m[1][0] = fma_sum!(
-            x12418; 0.17364817766693036, fma_sum!(c1 * x12308; s1, x12389);
-            0.19696155060244167, x12403
+            x12848; 0.17364817766693036, fma_sum!(c1 * x12734; s1, x12819);
+            0.19696155060244167, x12833
         );
-        m[1][1] = x12417;
+        m[1][1] = x12847;
         m[2][0] = fma_sum!(
-            x12318; 0.2, fma_sum!(- 0.17364817766693036 * fma_sum!(- x12400; - 0.5,
-            x12398); 0.9848077530122082 * s1, fma_sum!(0.5 * (c2 * x12174); - s2,
-            x12199)); 0.9848077530122082, x12407; 0.17364817766693036 * s1, x12334
+            x12744; 0.2, fma_sum!(- 0.17364817766693036 * fma_sum!(- x12830; - 0.5,
+            x12828); 0.9848077530122082 * s1, fma_sum!(0.5 * (c2 * x12584); - s2,
+            x12611)); 0.9848077530122082, x12837; 0.17364817766693036 * s1, x12760
         );
-        m[2][1] = x12407;
-        m[2][2] = x12317;
+        m[2][1] = x12837;
+        m[2][2] = x12743;
         m[3][0] = fma_sum!(
-            0.17364817766693036 * fma_sum!(c1 * x12326; s1, fma_sum!(x12363; - s2,
-            x12448)); 0.2, fma_sum!(x12444 * fma_sum!(0.17364817766693036 * s2;
-            0.9848077530122082, x12455); 0.9848077530122082 * c1, x12199);
-            0.9848077530122082, x12464
+            0.17364817766693036 * fma_sum!(c1 * x12752; s1, fma_sum!(x12793; - s2,
+            x12878)); 0.2, fma_sum!(x12874 * fma_sum!(0.17364817766693036 * s2;
+            0.9848077530122082, x12885); 0.9848077530122082 * c1, x12611);
+            0.9848077530122082, x12894
         );
-        m[3][1] = x12464;
-        m[3][2] = x12326;
-        m[3][3] = x12446;
+        m[3][1] = x12894;
+        m[3][2] = x12752;
+        m[3][3] = x12876;
         m[4][0] = fma_sum!(
-            0.2 * (x3734 * fma_sum!(s3 * fma_sum!(- 0.08682408883346518 * s2; -
-            0.4924038765061041, x12455); 0.4924038765061041, c1 * c3));
-            0.9848077530122082, x12489; 0.08682408883346518 * c1, x12491;
-            0.17364817766693036 * s1, fma_sum!(- (s2 * x12482); 0.5 * c2, x12487)
+            0.2 * (x12900 * fma_sum!(s3 * fma_sum!(- 0.08682408883346518 * s2; -
+            0.4924038765061041, x12885); 0.4924038765061041, c1 * c3));
+            0.9848077530122082, x12922; 0.08682408883346518 * c1, x12924;
+            0.17364817766693036 * s1, fma_sum!(- (s2 * x12915); 0.5 * c2, x12920)
         );
-        m[4][1] = x12489;
-        m[4][2] = 0.5 * x12491;
-        m[4][3] = 0.5 * x12480;
-        m[4][4] = 0.5 * (0.4 + x3748);
+        m[4][1] = x12922;
+        m[4][2] = 0.5 * x12924;
+        m[4][3] = 0.5 * x12913;
+        m[4][4] = 0.5 * (x3529 + x3847);
         m[5][0] = fma_sum!(
-            0.17364817766693036 * fma_sum!(c1 * x12556; s1, fma_sum!(- (s2 * x12575); c2,
-            x12583)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(0.2 * (c1 * (- (c3 *
-            x12547) - s3 * x12530)); s1, fma_sum!(0.2 * (s2 * x12515); c2, x12562)); -
-            0.17364817766693036, fma_sum!(0.2 * (c2 * x12515); - s2, x12562));
-            0.9848077530122082, x12609
+            0.17364817766693036 * fma_sum!(c1 * x13011; s1, fma_sum!(- (s2 * x13035); c2,
+            x13044)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(c1 * (self.head[4] *
+            fma_sum!(- (c3 * x12988); - s3, x12957)); s1, fma_sum!(s2 * x13042; c2,
+            x13016)); - 0.17364817766693036, fma_sum!(c2 * x13042; - s2, x13016));
+            0.9848077530122082, x13069
         );
-        m[5][1] = x12609;
-        m[5][2] = x12556;
-        m[5][3] = 0.5 * x12573;
-        m[5][4] = 0.2 * x12547;
+        m[5][1] = x13069;
+        m[5][2] = x13011;
+        m[5][3] = 0.5 * x13033;
+        m[5][4] = self.head[4] * x12988;
         m[5][5] = 0.5
             * fma_sum!(
-                4.0 * self.invariants[13]; 0.00084, x12500 * x12500; 0.00042, x12504 *
-                x12504; 0.00114, x12506 * x12506; 0.4, x12515 * x12515 + x12547 * x12547
-                + x12530 * x12530; self.invariants[17], 21.736505252988767 * x12014;
-                28.98200700398502 * self.invariants[16], x12093; 9.66066900132834 * self
-                .invariants[15], x12021
+                4.0 * self.invariants[15]; 2.0, fma_sum!(fma_sum!(fma_sum!(self.head[6] *
+                (x12964 * x12964); self.head[5], x12967 * x12967); self.head[7], x12973 *
+                x12973); self.head[4], x12941 * x12941 + x12988 * x12988 + x12957 *
+                x12957); x316, fma_sum!(24.0 * (self.invariants[18] * x12367); 8.0 * self
+                .invariants[17], x12380); self.invariants[19], x316 * (18.0 * x12372)
             );
         m[6][0] = fma_sum!(
-            0.17364817766693036 * fma_sum!(c1 * x12679; s1, fma_sum!(- (s2 * x12706); c2,
-            x12716)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(c1 * fma_sum!(0.5 * (c3
-            * x12685); - 0.2 * s3, x12646); s1, fma_sum!(0.5 * (s2 * x12714); c2,
-            x12688)); - 0.17364817766693036, fma_sum!(0.5 * (c2 * x12714); - s2,
-            x12688)); 0.9848077530122082, x12740
+            0.17364817766693036 * fma_sum!(c1 * x13188; s1, fma_sum!(- (s2 * x13224); c2,
+            x13234)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(c1 * fma_sum!(0.5 * (c3
+            * x13196); - x13107, x13241); s1, fma_sum!(0.5 * (s2 * x13232); c2, x13200));
+            - 0.17364817766693036, fma_sum!(0.5 * (c2 * x13232); - s2, x13200));
+            0.9848077530122082, x13259
         );
-        m[6][1] = x12740;
-        m[6][2] = x12679;
-        m[6][3] = 0.5 * x12704;
+        m[6][1] = x13259;
+        m[6][2] = x13188;
+        m[6][3] = 0.5 * x13222;
         m[6][4] = 0.5
             * fma_sum!(
-                0.4 * x12662; - 3.296703296703296, x3942; - 2.93040293040293, x3939
+                x2786 * fma_sum!(- 3.0 * x4387; - 2.6666666666666665, x4385); 2.0, x13194
             );
-        m[6][5] = 0.5
-            * fma_sum!(
-                0.00084 * (x12500 * x12618); 0.00042 * x12504, x12622; 0.00114 * x12506,
-                x12625; 0.4, fma_sum!(x12515 * x12639; x12547, x12662; x12530, x12646)
-            );
+        m[6][5] = fma_sum!(
+            fma_sum!(fma_sum!(x13115 * x13851; x12995, x13121); x13128, x13855); self
+            .head[4], fma_sum!(x12941 * x13099; x12988, x13156; x12957, x13107)
+        );
         m[6][6] = 0.5
             * fma_sum!(
-                x12614; 4.29363066725704 * x317, self.invariants[6]; 5.43412631324719 *
-                x322, self.invariants[8]; 23.33213138830658 * x328, self.invariants[15];
-                52.4972956236898 * x331, self.invariants[17]; 0.00084, x12618 * x12618;
-                0.00042, x12622 * x12622; 0.00114, x12625 * x12625; 0.4, x12639 * x12639
-                + x12662 * x12662 + x12646 * x12646; 69.99639416491974 * x333, self
-                .invariants[16]; 9.660669001328339 * x325, self.invariants[7]
+                x13138; 2.0, fma_sum!(fma_sum!(fma_sum!(self.head[6] * (x13115 * x13115);
+                self.head[5], x13121 * x13121); self.head[7], x13128 * x13128); self
+                .head[4], x13099 * x13099 + x13156 * x13156 + x13107 * x13107); x4082,
+                fma_sum!(x674 * fma_sum!(4.5 * (x321 * self.invariants[10]); 8.0 * self
+                .invariants[9], x3586; 3.5555555555555554 * x315, self.invariants[8]);
+                36.0 * x332, self.invariants[19]; 48.0 * self.invariants[18], x3701; 16.0
+                * x329, self.invariants[17])
             );
         m[7][0] = fma_sum!(
-            0.17364817766693036 * fma_sum!(c1 * x12806; s1, fma_sum!(- (s2 * x12835); c2,
-            x12845)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(c1 * fma_sum!(0.5 * (c3
-            * x12812); - 0.2 * s3, x12776); s1, fma_sum!(0.5 * (s2 * x12843); c2,
-            x12815)); - 0.17364817766693036, fma_sum!(0.5 * (c2 * x12843); - s2,
-            x12815)); 0.9848077530122082, x12869
+            0.17364817766693036 * fma_sum!(c1 * x13368; s1, fma_sum!(- (s2 * x13402); c2,
+            x13413)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(c1 * fma_sum!(0.5 * (c3
+            * x13376); - x13241, x13298); s1, fma_sum!(0.5 * (s2 * x13411); c2, x13379));
+            - 0.17364817766693036, fma_sum!(0.5 * (c2 * x13411); - s2, x13379));
+            0.9848077530122082, x13437
         );
-        m[7][1] = x12869;
-        m[7][2] = x12806;
-        m[7][3] = 0.5 * x12833;
+        m[7][1] = x13437;
+        m[7][2] = x13368;
+        m[7][3] = 0.5 * x13400;
         m[7][4] = 0.5
             * fma_sum!(
-                0.4 * x12792; - 3.956043956043956, q[7] * self.invariants[6]; -
-                3.296703296703296, q[6] * self.invariants[5]
+                x2786 * fma_sum!(- 3.6 * (q[7] * self.invariants[8]); - 3.0, q[6] * self
+                .invariants[7]); 2.0, x13374
             );
-        m[7][5] = 0.5
-            * fma_sum!(
-                0.00084 * (x12500 * x12748); 0.00042 * x12504, x12752; 0.00114 * x12506,
-                x12755; 0.4, fma_sum!(x12515 * x12769; x12547, x12792; x12530, x12776)
-            );
+        m[7][5] = fma_sum!(
+            fma_sum!(fma_sum!(x13305 * x13851; x12995, x13310); x13316, x13855); self
+            .head[4], fma_sum!(x12941 * x13291; x12988, x13342; x12957, x13298)
+        );
         m[7][6] = 0.5
             * fma_sum!(
-                x12612; 4.830334500664169 * x317, self.invariants[7]; 6.52095157589663 *
-                x322, self.invariants[9]; 34.99819708245987 * x328, self.invariants[16];
-                78.74594343553471 * x331, self.invariants[18]; 0.00084 * x12618, x12748;
-                0.00042 * x12622, x12752; 0.00114 * x12625, x12755; 0.4, fma_sum!(x12639
-                * x12769; x12662, x12792; x12646, x12776); 104.9945912473796 * x333, self
-                .invariants[17]; 11.230527714044195 * x325, self.invariants[8]
+                x13135; 2.0, fma_sum!(fma_sum!(fma_sum!(x13305 * x13924; x13162, x13310);
+                x13316, x13928); self.head[4], fma_sum!(x13099 * x13291; x13156, x13342;
+                x13107, x13298)); x4082, fma_sum!(x674 * fma_sum!(5.4 * (x321 * self
+                .invariants[11]); 9.3 * self.invariants[10], x3586; 4.0 * x315, self
+                .invariants[9]); 54.0, x332 * self.invariants[20]; 72.0 * self
+                .invariants[19], x3701; 24.0 * x329, self.invariants[18])
             );
         m[7][7] = 0.5
             * fma_sum!(
-                x12743; 5.43412631324719 * x317, self.invariants[8]; 7.825141891075957 *
-                x322, self.invariants[10]; 52.4972956236898 * x328, self.invariants[17];
-                118.11891515330207 * x331, self.invariants[19]; 157.49188687106943 *
-                x333, self.invariants[18]; 0.00084, x12748 * x12748; 0.00042, x12752 *
-                x12752; 0.00114, x12755 * x12755; 0.4, x12769 * x12769 + x12792 * x12792
-                + x12776 * x12776; 13.04190315179326 * x325, self.invariants[9]
+                x13323; 2.0, fma_sum!(fma_sum!(fma_sum!(self.head[6] * (x13305 * x13305);
+                self.head[5], x13310 * x13310); self.head[7], x13316 * x13316); self
+                .head[4], x13291 * x13291 + x13342 * x13342 + x13298 * x13298); x4082,
+                fma_sum!(x674 * fma_sum!(6.48 * (x321 * self.invariants[12]); 10.8 * self
+                .invariants[11], x3586; 4.5 * x315, self.invariants[10]); 108.0 * self
+                .invariants[20], x3701; 81.0, x332 * self.invariants[21]; 36.0 * x329,
+                self.invariants[19])
             );
         m[8][0] = fma_sum!(
-            0.17364817766693036 * fma_sum!(c1 * x12934; s1, fma_sum!(- (s2 * x12965); c2,
-            x12973)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(0.5 * (c1 * fma_sum!(c3
-            * x12940; s3, x12944)); s1, fma_sum!(0.2 * (s2 * x12898); c2, x12947)); -
-            0.17364817766693036, fma_sum!(0.2 * (c2 * x12898); - s2, x12947));
-            0.9848077530122082, x12997
+            0.17364817766693036 * fma_sum!(c1 * x13536; s1, fma_sum!(- (s2 * x13581); c2,
+            x13590)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(0.5 * (c1 * fma_sum!(c3
+            * x13544; s3, x13551)); s1, fma_sum!(s2 * x13588; c2, x13554)); -
+            0.17364817766693036, fma_sum!(c2 * x13588; - s2, x13554));
+            0.9848077530122082, x13614
         );
-        m[8][1] = x12997;
-        m[8][2] = x12934;
-        m[8][3] = 0.5 * x12963;
+        m[8][1] = x13614;
+        m[8][2] = x13536;
+        m[8][3] = 0.5 * x13579;
         m[8][4] = 0.5
             * fma_sum!(
-                0.4 * x12924; - 3.296703296703296, x3895; - 2.93040293040293, x3893
+                x2786 * fma_sum!(- 3.0 * x4007; - 2.6666666666666665, x4005); 2.0, x13542
             );
-        m[8][5] = 0.5
-            * fma_sum!(
-                0.00084 * (x12500 * x12882); 0.00042 * x12504, x12886; 0.00114 * x12506,
-                x12889; 0.4, fma_sum!(x12515 * x12898; x12547, x12924; x12530, x12910)
-            );
+        m[8][5] = fma_sum!(
+            fma_sum!(fma_sum!(x13477 * x13851; x12995, x13483); x13490, x13855); self
+            .head[4], fma_sum!(x12941 * x13450; x12988, x13517; x12957, x13466)
+        );
         m[8][6] = 0.5
             * fma_sum!(
-                x383 * x13239; x379, fma_sum!(- 23.33213138830658 * self.invariants[15];
-                4.29363066725704, self.invariants[6]); 0.00084 * x12618, x12882; 0.00042
-                * x12622, x12886; 0.00114 * x12625, x12889; 0.4, fma_sum!(x12639 *
-                x12898; x12662, x12924; x12646, x12910); 34.99819708245987 * self
-                .invariants[16], x12030; 4.830334500664169 * self.invariants[7], x12132
+                2.0 * fma_sum!(fma_sum!(x13490 * x13928; x13477, x13924) +
+                fma_sum!(x13162 * x13483; 12.0 * x12402, x13955); self.head[4],
+                fma_sum!(x13099 * x13450; x13156, x13517; x13107, x13466)); x4082,
+                fma_sum!(fma_sum!(x3755 * x13965; x3745, fma_sum!(- 16.0 * self
+                .invariants[17]; 3.5555555555555554, x674 * self.invariants[8])); 4.0 *
+                x12528, x674 * self.invariants[9])
             );
         m[8][7] = 0.5
             * fma_sum!(
-                x13265; 0.00084 * x12748, x12882; 0.00042 * x12752, x12886; 0.00114 *
-                x12755, x12889; 0.4, fma_sum!(x12769 * x12898; x12792, x12924; x12776,
-                x12910); self.invariants[8], fma_sum!(5.796401400797005 * x381;
-                5.43412631324719, x380)
+                x13992; 2.0, fma_sum!(fma_sum!(fma_sum!(x13477 * x14045; x13483, x14047);
+                x13490, x14050); self.head[4], fma_sum!(x13291 * x13450; x13342, x13517;
+                x13298, x13466)); x14005, fma_sum!(4.8 * x3749; 4.5, x3751)
             );
         m[8][8] = 0.5
             * fma_sum!(
-                x12614; 4.29363066725704 * x328, self.invariants[6]; 5.43412631324719 *
-                x331, self.invariants[8]; 23.33213138830658 * x317, self.invariants[15];
-                52.4972956236898 * x322, self.invariants[17]; 0.00084, x12882 * x12882;
-                0.00042, x12886 * x12886; 0.00114, x12889 * x12889; 0.4, x12898 * x12898
-                + x12924 * x12924 + x12910 * x12910; 69.99639416491974 * x325, self
-                .invariants[16]; 9.660669001328339 * x333, self.invariants[7]
+                x13138; 2.0, fma_sum!(fma_sum!(fma_sum!(self.head[6] * (x13477 * x13477);
+                self.head[5], x13483 * x13483); self.head[7], x13490 * x13490); self
+                .head[4], x13450 * x13450 + x13517 * x13517 + x13466 * x13466); x4082,
+                fma_sum!(x674 * fma_sum!(4.5 * (x332 * self.invariants[10]); 8.0 * self
+                .invariants[9], x3701; 3.5555555555555554 * x329, self.invariants[8]);
+                36.0 * x321, self.invariants[19]; 48.0 * self.invariants[18], x3586; 16.0
+                * x315, self.invariants[17])
             );
         m[9][0] = fma_sum!(
-            0.17364817766693036 * fma_sum!(c1 * x13059; s1, fma_sum!(- (s2 * x13090); c2,
-            x13098)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(0.5 * (c1 * fma_sum!(c3
-            * x13065; s3, x13069)); s1, fma_sum!(0.2 * (s2 * x13023); c2, x13072)); -
-            0.17364817766693036, fma_sum!(0.2 * (c2 * x13023); - s2, x13072));
-            0.9848077530122082, x13122
+            0.17364817766693036 * fma_sum!(c1 * x13708; s1, fma_sum!(- (s2 * x13750); c2,
+            x13759)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(0.5 * (c1 * fma_sum!(c3
+            * x13716; s3, x13723)); s1, fma_sum!(s2 * x13757; c2, x13726)); -
+            0.17364817766693036, fma_sum!(c2 * x13757; - s2, x13726));
+            0.9848077530122082, x13783
         );
-        m[9][1] = x13122;
-        m[9][2] = x13059;
-        m[9][3] = 0.5 * x13088;
+        m[9][1] = x13783;
+        m[9][2] = x13708;
+        m[9][3] = 0.5 * x13748;
         m[9][4] = 0.5
             * fma_sum!(
-                0.4 * x13049; - 3.956043956043956, q[9] * self.invariants[6]; -
-                3.296703296703296, q[8] * self.invariants[5]
+                x2786 * fma_sum!(- 3.6 * (q[9] * self.invariants[8]); - 3.0, x4185); 2.0,
+                x13714
             );
-        m[9][5] = 0.5
-            * fma_sum!(
-                0.00084 * (x12500 * x13007); 0.00042 * x12504, x13011; 0.00114 * x12506,
-                x13014; 0.4, fma_sum!(x12515 * x13023; x12547, x13049; x12530, x13035)
-            );
+        m[9][5] = fma_sum!(
+            fma_sum!(fma_sum!(x13656 * x13851; x12995, x13661); x13667, x13855); self
+            .head[4], fma_sum!(x12941 * x13627; x12988, x13689; x12957, x13646)
+        );
         m[9][6] = 0.5
             * fma_sum!(
-                x13265; 0.00084 * x12618, x13007; 0.00042 * x12622, x13011; 0.00114 *
-                x12625, x13014; 0.4, fma_sum!(x12639 * x13023; x12662, x13049; x12646,
-                x13035); self.invariants[8], fma_sum!(5.796401400797005 * x380;
-                5.43412631324719, x381)
+                x13992; 2.0, fma_sum!(fma_sum!(fma_sum!(x13656 * x13924; x13162, x13661);
+                x13667, x13928); self.head[4], fma_sum!(x13099 * x13627; x13156, x13689;
+                x13107, x13646)); x14005, fma_sum!(4.8 * x3751; 4.5, x3749)
             );
         m[9][7] = 0.5
             * fma_sum!(
-                q[7] * fma_sum!(q[9] * fma_sum!(- 118.11891515330207 * self
-                .invariants[19]; 7.825141891075957, self.invariants[10]); -
-                78.74594343553471 * q[8], self.invariants[18]); q[6], fma_sum!(q[8] *
-                x13239; - 78.74594343553471 * q[9], self.invariants[18]); 0.00084 *
-                x12748, x13007; 0.00042 * x12752, x13011; 0.00114 * x12755, x13014; 0.4,
-                fma_sum!(x12769 * x13023; x12792, x13049; x12776, x13035);
-                6.52095157589663 * self.invariants[9], x12132
+                2.0 * fma_sum!(fma_sum!(fma_sum!(x13656 * x14045; x13661, x14047);
+                x13667, x14050); self.head[4], fma_sum!(x13291 * x13627; x13342, x13689;
+                x13298, x13646)); x4082, fma_sum!(fma_sum!(q[7] * fma_sum!(q[9] *
+                fma_sum!(- 81.0 * self.invariants[21]; 6.48, x12687); - 54.0, q[8] * self
+                .invariants[20]); q[6], fma_sum!(q[8] * x13965; - 54.0, x13984)); 5.4 *
+                x12528, x674 * self.invariants[11])
             );
         m[9][8] = 0.5
             * fma_sum!(
-                x12612; 4.830334500664169 * x328, self.invariants[7]; 6.52095157589663 *
-                x331, self.invariants[9]; 34.99819708245987 * x317, self.invariants[16];
-                78.74594343553471 * x322, self.invariants[18]; 0.00084 * x12882, x13007;
-                0.00042 * x12886, x13011; 0.00114 * x12889, x13014; 0.4, fma_sum!(x12898
-                * x13023; x12924, x13049; x12910, x13035); 104.9945912473796 * x325, self
-                .invariants[17]; 11.230527714044195 * x333, self.invariants[8]
+                x13135; 2.0, fma_sum!(fma_sum!(fma_sum!(x13656 * (self.head[6] * x13477);
+                x13661, self.head[5] * x13483); x13667, self.head[7] * x13490); self
+                .head[4], fma_sum!(x13450 * x13627; x13517, x13689; x13466, x13646));
+                x4082, fma_sum!(x674 * fma_sum!(5.4 * (x332 * self.invariants[11]); 9.3 *
+                self.invariants[10], x3701; 4.0 * x329, self.invariants[9]); 54.0, x321 *
+                self.invariants[20]; 72.0 * self.invariants[19], x3586; 24.0 * x315, self
+                .invariants[18])
             );
         m[9][9] = 0.5
             * fma_sum!(
-                x12743; 5.43412631324719 * x328, self.invariants[8]; 7.825141891075957 *
-                x331, self.invariants[10]; 52.4972956236898 * x317, self.invariants[17];
-                118.11891515330207 * x322, self.invariants[19]; 157.49188687106943 *
-                x325, self.invariants[18]; 0.00084, x13007 * x13007; 0.00042, x13011 *
-                x13011; 0.00114, x13014 * x13014; 0.4, x13023 * x13023 + x13049 * x13049
-                + x13035 * x13035; 13.04190315179326 * x333, self.invariants[9]
+                x13323; 2.0, fma_sum!(fma_sum!(fma_sum!(self.head[6] * (x13656 * x13656);
+                self.head[5], x13661 * x13661); self.head[7], x13667 * x13667); self
+                .head[4], x13627 * x13627 + x13689 * x13689 + x13646 * x13646); x4082,
+                fma_sum!(x674 * fma_sum!(6.48 * (x332 * self.invariants[12]); 10.8 * self
+                .invariants[11], x3701; 4.5 * x329, self.invariants[10]); 108.0 * self
+                .invariants[20], x3586; 81.0, x321 * self.invariants[21]; 36.0 * x315,
+                self.invariants[19])
             );
         m[0][1] = m[1][0];
         m[0][2] = m[2][0];
@@ -903,1741 +971,1854 @@ impl crate::Multibody<DOF> for Simulator {
         let x115 = fma_sum!(8.36664029845347; - 0.8517443114562933, c0);
         let (s2, c2) = q[2].sin_cos();
         let (s3, c3) = q[3].sin_cos();
-        let x317 = q[6] * q[6];
-        let x322 = q[7] * q[7];
-        let x325 = q[6] * q[7];
-        let x328 = q[8] * q[8];
-        let x331 = q[9] * q[9];
-        let x333 = q[8] * q[9];
-        let x352 = 0.91 + q[4];
-        let x359 = -q[5];
-        let x379 = q[6] * q[8];
-        let x380 = q[6] * q[9];
-        let x381 = q[7] * q[8];
-        let x383 = q[7] * q[9];
-        let x396 = q[5] * q[5];
-        let x399 = -0.5 * x396;
-        let x403 = q[6] * x396;
-        let x404 = q[7] * x396;
-        let x407 = q[5] * q[8];
-        let x408 = q[5] * q[9];
-        let x413 = q[5] * q[6];
-        let x414 = q[5] * q[7];
-        let x417 = q[8] * x396;
-        let x418 = q[9] * x396;
-        let x491 = u[6] * q[8];
-        let x492 = u[7] * q[8];
-        let x493 = u[6] * q[9];
-        let x495 = u[7] * q[9];
-        let x500 = q[6] * u[8];
-        let x501 = q[6] * u[9];
-        let x502 = q[7] * u[8];
-        let x504 = q[7] * u[9];
-        let x516 = u[5] * q[6];
-        let x517 = u[5] * q[7];
-        let x520 = u[5] * q[8];
-        let x521 = u[5] * q[9];
-        let x532 = q[6] * u[6];
-        let x533 = q[8] * u[8];
-        let x548 = u[6] * q[7];
-        let x549 = q[6] * u[7];
-        let x550 = u[8] * q[9];
-        let x551 = q[8] * u[9];
-        let x563 = q[7] * u[7];
-        let x564 = q[9] * u[9];
-        let x642 = x352 * x352;
-        let x865 = u[5] * u[5];
-        let x1001 = fma_sum!(2.1978021978021975 * q[6]; 3.2967032967032965, q[7]);
-        let x1004 = fma_sum!(2.1978021978021975 * q[8]; 3.2967032967032965, q[9]);
-        let x1136 = fma_sum!(- 7.245501750996255 * q[7]; - 4.83033450066417, q[6]);
-        let x1138 = 1.0989010989010988 * x396;
-        let x1139 = -2.1978021978021975 + x1138;
-        let x1143 = 0.058241758241758236 * q[5];
-        let x1151 = fma_sum!(- 7.245501750996255 * q[6]; - 10.868252626494384, q[7]);
-        let x1153 = 1.6483516483516483 * x396;
-        let x1154 = -3.2967032967032965 + x1153;
-        let x1158 = 0.08736263736263736 * q[5];
-        let x1164 = fma_sum!(- 7.245501750996255 * q[9]; - 4.83033450066417, q[8]);
-        let x1175 = fma_sum!(- 7.245501750996255 * q[8]; - 10.868252626494384, q[9]);
-        let x1825 = 2.0 * u[4];
-        let x1900 = x1001 * x1001;
-        let x1901 = x1004 * x1004;
-        let x2006 = fma_sum!(- 2.415167250332085 * q[8]; - 3.6227508754981277, q[9]);
-        let x2101 = fma_sum!(- 3.6227508754981277 * q[8]; - 5.434126313247192, q[9]);
-        let x2213 = fma_sum!(2.415167250332085 * q[6]; 3.6227508754981277, q[7]);
-        let x2310 = fma_sum!(3.6227508754981277 * q[6]; 5.434126313247192, q[7]);
-        let x2399 = fma_sum!(2.415167250332085 * q[8]; 3.6227508754981277, q[9]);
-        let x2407 = fma_sum!(3.6227508754981277 * q[8]; 5.434126313247192, q[9]);
-        let x2436 = fma_sum!(0.0635 * x1001; 0.0265, x1004);
-        let x2441 = fma_sum!(0.058241758241758236; 0.13956043956043954, q[5]);
-        let x2446 = fma_sum!(0.08736263736263736; 0.20934065934065935, q[5]);
-        let x2449 = -0.13956043956043954 + x1143;
-        let x2452 = -0.20934065934065935 + x1158;
-        let x2478 = fma_sum!(- 2.415167250332085 * q[6]; - 3.6227508754981277, q[7]);
-        let x2484 = fma_sum!(- 3.6227508754981277 * q[6]; - 5.434126313247192, q[7]);
-        let x2548 = u[4] * u[6];
-        let x2565 = u[4] * u[7];
-        let x2655 = u[5] * u[8];
-        let x2670 = u[5] * u[9];
-        let x2677 = q[7] * x865;
-        let x2700 = fma_sum!(- 2.415167250332085; 1.2075836251660426, x396);
-        let x2705 = fma_sum!(0.0635 * x2700; 0.06400193213380026, q[5]);
-        let x2709 = fma_sum!(- 3.6227508754981277; 1.8113754377490638, x396);
-        let x2714 = fma_sum!(0.0635 * x2709; 0.09600289820070038, q[5]);
-        let x2739 = fma_sum!(- 4.83033450066417; 2.415167250332085, x396);
-        let x2744 = fma_sum!(0.0635 * x2739; 0.12800386426760052, q[5]);
-        let x2747 = fma_sum!(- 7.245501750996255; 3.6227508754981277, x396);
-        let x2752 = fma_sum!(0.0635 * x2747; 0.19200579640140075, q[5]);
-        let x2758 = fma_sum!(- 0.1533631203960874 * q[5]; 0.0265, x2700);
-        let x2764 = fma_sum!(- 0.2300446805941311 * q[5]; 0.0265, x2709);
-        let x2779 = fma_sum!(2.415167250332085 * u[8]; 3.6227508754981277, u[9]);
-        let x2925 = fma_sum!(- 5.434126313247192; 2.717063156623596, x396);
-        let x2930 = fma_sum!(0.0635 * x2925; 0.14400434730105058, q[5]);
-        let x2953 = fma_sum!(- 10.868252626494384; 5.434126313247192, x396);
-        let x2958 = fma_sum!(0.0635 * x2953; 0.28800869460210116, q[5]);
-        let x2965 = fma_sum!(- 0.3450670208911967 * q[5]; 0.0265, x2925);
-        let x2980 = fma_sum!(3.6227508754981277 * u[8]; 5.434126313247192, u[9]);
-        let x3047 = u[4] * u[8];
-        let x3062 = u[4] * u[9];
-        let x3150 = u[5] * u[6];
-        let x3164 = u[5] * u[7];
-        let x3171 = q[9] * x865;
-        let x3201 = fma_sum!(- 0.3067262407921748 * q[5]; 0.0265, x2739);
-        let x3208 = fma_sum!(- 0.4600893611882622 * q[5]; 0.0265, x2747);
-        let x3241 = fma_sum!(- 2.415167250332085 * u[6]; - 3.6227508754981277, u[7]);
-        let x3388 = fma_sum!(- 0.6901340417823933 * q[5]; 0.0265, x2953);
-        let x3421 = fma_sum!(- 3.6227508754981277 * u[6]; - 5.434126313247192, u[7]);
-        let x3455 = fma_sum!(0.4; 2.0, self.invariants[0]);
-        let x3459 = q[6] * self.invariants[2];
-        let x3462 = q[7] * self.invariants[3];
-        let x3470 = x352 * self.invariants[1];
-        let x3498 = 2.0 * x317;
-        let x3517 = 2.0 * x322;
-        let x3563 = q[8] * self.invariants[2];
-        let x3565 = q[9] * self.invariants[3];
-        let x3574 = q[8] * x352;
-        let x3612 = 2.0 * x328;
-        let x3619 = 2.0 * x331;
-        let x3680 = q[6] * x352;
-        let x3734 = fma_sum!(- 0.4; - 2.0, self.invariants[1]);
-        let x3737 = q[6] * self.invariants[3];
-        let x3739 = q[7] * self.invariants[4];
-        let x3743 = q[8] * self.invariants[3];
-        let x3745 = q[9] * self.invariants[4];
-        let x3862 = -0.39999999999999925 * self.invariants[2];
-        let x3893 = q[8] * self.invariants[4];
-        let x3895 = q[9] * self.invariants[5];
-        let x3939 = q[6] * self.invariants[4];
-        let x3942 = q[7] * self.invariants[5];
-        let x4031 = x352 * self.invariants[4];
-        let x6853 = u[5] * self.invariants[13];
-        let x6953 = u[6] * self.invariants[4];
-        let x6955 = u[7] * self.invariants[5];
-        let x7106 = x1139 * x2006;
-        let x7115 = q[5] * x2006;
-        let x7222 = x1139 * x2101;
-        let x7231 = q[5] * x2101;
-        let x7345 = x1139 * x2213;
-        let x7357 = q[5] * x2213;
-        let x7471 = x1139 * x2310;
-        let x7483 = q[5] * x2310;
-        let x7859 = u[5] * self.invariants[14];
-        let x8077 = x1154 * x2006;
-        let x8180 = x1154 * x2101;
-        let x8264 = x1154 * x2213;
-        let x8375 = x1154 * x2310;
-        let x8917 = u[8] * self.invariants[4];
-        let x8919 = u[9] * self.invariants[5];
-        let x10367 = fma_sum!(q[6]; u[6], self.invariants[25]);
-        let x10369 = fma_sum!(q[7]; u[7], self.invariants[25]);
-        let x10371 = fma_sum!(q[8]; u[8], self.invariants[25]);
-        let x10373 = fma_sum!(q[9]; u[9], self.invariants[25]);
-        let x12015 = 10.868252626494384 * (x322 + x331);
-        let x12016 = self.invariants[8] * x12015;
-        let x12022 = 4.83033450066417 * (x317 + x328);
-        let x12023 = self.invariants[5] * x12022;
-        let x12031 = 7.245501750996255 * (-x381 - x380);
-        let x12036 = fma_sum!(
-            fma_sum!(0.5 * x12031; - 2.415167250332085, x379); - 5.434126313247192, x383
-        );
-        let x12042 = fma_sum!(x12036; 2.717063156623596 * x383, x396)
-            + fma_sum!(- 0.25 * (x396 * x12031); 1.2075836251660426 * x379, x396);
-        let x12046 = fma_sum!(
-            5.434126313247192 * (q[5] * x322); 7.245501750996255 * q[5], x325
-        ) + fma_sum!(x359; 2.415167250332085 * q[5], x317);
-        let x12047 = x12042 + x12046;
-        let x12055 = fma_sum!(3.2967032967032965 * x414; 2.1978021978021975, x413)
-            + fma_sum!(- 2.1978021978021975 * q[8]; - 3.2967032967032965, q[9]);
-        let x12056 = fma_sum!(1.6483516483516483 * x418; 1.0989010989010988, x417)
-            + x12055;
-        let x12065 = fma_sum!(
-            1.0 + x399; - 2.415167250332085, x317; - 5.434126313247192, x322; x396,
-            fma_sum!(2.717063156623596 * x322; 3.6227508754981277, x325;
-            1.2075836251660426, x317); q[5], x12036; - 7.245501750996255, x325
-        );
-        let x12074 = fma_sum!(1.6483516483516483 * x404; 1.0989010989010988, x403)
-            + fma_sum!(- 2.1978021978021975 * q[6]; - 3.2967032967032965, q[7])
-            + fma_sum!(- 3.2967032967032965 * x408; - 2.1978021978021975, x407);
-        let x12089 = fma_sum!(
-            fma_sum!(7.245501750996255 * (- x333 - x325); 2.415167250332085, - x328 -
-            x317); 5.434126313247192, - x331 - x322
-        );
-        let x12090 = 1.0 + x12089;
-        let x12094 = 14.49100350199251 * (x325 + x333);
-        let x12107 = -0.19999999999999962
-            - fma_sum!(
-                0.91 + (fma_sum!(- 0.09100000000000001 * x12015; - 0.11375, x12094) +
-                fma_sum!(q[4]; - 0.15166666666666667, x12022) + fma_sum!(0.0635 * x12074;
-                0.0375, x12090)); 0.0265, x12056
+        let x315 = q[6] * q[6];
+        let x316 = self.invariants[0] * self.invariants[0];
+        let x321 = q[7] * q[7];
+        let x329 = q[8] * q[8];
+        let x332 = q[9] * q[9];
+        let x359 = q[4] + self.invariants[1];
+        let x366 = -q[5];
+        let x394 = q[6] * self.invariants[0];
+        let x395 = q[7] * self.invariants[0];
+        let x406 = q[5] * q[5];
+        let x408 = -0.5 * x406;
+        let x535 = q[6] * x316;
+        let x541 = q[8] * x316;
+        let x549 = q[7] * x316;
+        let x558 = q[9] * x316;
+        let x659 = x359 * x359;
+        let x674 = self.invariants[1] * self.invariants[1];
+        let x878 = u[5] * u[5];
+        let x1087 = self.invariants[0] * self.head[0];
+        let x1151 = self.invariants[0] * x406;
+        let x1152 = fma_sum!(x1151; - 2.0, self.invariants[0]);
+        let x1155 = q[5] * self.invariants[0];
+        let x1834 = 2.0 * u[4];
+        let x2501 = self.invariants[0] * self.head[1];
+        let x2704 = u[5] * self.invariants[0];
+        let x2760 = x316 * x406;
+        let x2764 = q[5] * x316;
+        let x2786 = x316 * self.invariants[1];
+        let x2787 = -4.0 * x316;
+        let x2794 = -6.0 * x316;
+        let x3008 = -9.0 * x316;
+        let x3529 = 2.0 * self.head[4];
+        let x3530 = fma_sum!(x3529; 2.0, self.invariants[2]);
+        let x3534 = q[6] * self.invariants[4];
+        let x3537 = q[7] * self.invariants[5];
+        let x3546 = x359 * self.invariants[3];
+        let x3575 = 2.0 * x315;
+        let x3586 = q[6] * q[7];
+        let x3595 = 2.0 * x321;
+        let x3646 = q[8] * self.invariants[4];
+        let x3648 = q[9] * self.invariants[5];
+        let x3658 = q[8] * x359;
+        let x3697 = 2.0 * x329;
+        let x3701 = q[8] * q[9];
+        let x3705 = 2.0 * x332;
+        let x3749 = q[7] * q[8];
+        let x3751 = q[6] * q[9];
+        let x3755 = q[7] * q[9];
+        let x3774 = q[6] * x359;
+        let x3836 = q[6] * self.invariants[5];
+        let x3838 = q[7] * self.invariants[6];
+        let x3842 = q[8] * self.invariants[5];
+        let x3844 = q[9] * self.invariants[6];
+        let x3970 = -0.39999999999999925 * self.invariants[4];
+        let x4005 = q[8] * self.invariants[6];
+        let x4007 = q[9] * self.invariants[7];
+        let x4082 = self.invariants[0].powi(4);
+        let x4099 = x316 * self.invariants[15];
+        let x4156 = x359 * self.invariants[6];
+        let x4169 = self.invariants[0] * self.invariants[15];
+        let x4274 = x316 * self.invariants[16];
+        let x4317 = x316 * self.invariants[17];
+        let x4385 = q[6] * self.invariants[6];
+        let x4387 = q[7] * self.invariants[7];
+        let x10733 = fma_sum!(q[6]; u[6], self.invariants[27]);
+        let x10735 = fma_sum!(q[7]; u[7], self.invariants[27]);
+        let x10737 = fma_sum!(q[8]; u[8], self.invariants[27]);
+        let x10739 = fma_sum!(q[9]; u[9], self.invariants[27]);
+        let x12369 = x316 * (12.0 * (x3586 + x3701));
+        let x12370 = q[7] * x12369;
+        let x12373 = 9.0 * (x316 * (x321 + x332));
+        let x12374 = q[6] * x12373;
+        let x12376 = fma_sum!(- 0.25 * x12370; - 0.2, x12374);
+        let x12378 = q[6] * x12369;
+        let x12381 = 4.0 * (x316 * (x315 + x329));
+        let x12382 = q[7] * x12381;
+        let x12397 = fma_sum!(3.0 * (q[7] * x1155); 2.0 * q[6], x1155)
+            + fma_sum!(
+                - 3.0 * (q[9] * self.invariants[0]); - 2.0, q[8] * self.invariants[0]
             );
-        let x12112 = fma_sum!(
-            fma_sum!(fma_sum!(q[6] + q[7]; 0.0375, x1001); 0.0635, x12065); 0.0265,
-            x12047
+        let x12398 = fma_sum!(1.5 * (q[9] * x1151); q[8], x1151) + x12397;
+        let x12399 = self.head[7] * x12398;
+        let x12403 = 6.0 * (x316 * (-x3749 - x3751));
+        let x12405 = q[8] * x535;
+        let x12408 = q[7] * x558;
+        let x12410 = fma_sum!(fma_sum!(0.5 * x12403; - 2.0, x12405); - 4.5, x12408);
+        let x12411 = x406 * x558;
+        let x12415 = x406 * x535;
+        let x12418 = fma_sum!(x12410; 2.25 * q[7], x12411)
+            + fma_sum!(- 0.25 * (x406 * x12403); q[8], x12415);
+        let x12420 = q[5] * x535;
+        let x12425 = fma_sum!(4.5 * (x321 * x2764); 6.0 * q[7], x12420)
+            + fma_sum!(x366; 2.0 * x315, x2764);
+        let x12426 = x12418 + x12425;
+        let x12436 = q[9] * x1155;
+        let x12438 = q[8] * x1155;
+        let x12441 = fma_sum!(1.5 * (q[7] * x1151); q[6], x1151)
+            + fma_sum!(- 3.0 * x395; - 2.0, x394)
+            + fma_sum!(- 3.0 * x12436; - 2.0, x12438);
+        let x12442 = self.head[6] * x12441;
+        let x12444 = fma_sum!(- 4.5; 2.25, x406);
+        let x12446 = -2.0 + x406;
+        let x12458 = q[5] * x12403;
+        let x12460 = fma_sum!(
+            1.0 + x408; x316, fma_sum!(x321 * x12444; x315, x12446; q[6], fma_sum!(q[7] *
+            fma_sum!(- 6.0; 3.0, x406); - 2.0, q[5] * q[8]); - 4.5 * q[5], x3755); 0.5,
+            x12458
         );
-        let x12114 = q[7] * x12094;
-        let x12116 = q[6] * x12015;
-        let x12118 = fma_sum!(- 0.2275 * x12114; - 0.18200000000000002, x12116);
-        let x12120 = q[6] * x12094;
-        let x12122 = q[7] * x12022;
-        let x12129 = fma_sum!(
-            q[7] * fma_sum!(- 0.18200000000000002 * x12016; 2.0, x4031); q[6], fma_sum!(-
-            0.30333333333333334 * x12023; 0.39999999999999925, self.invariants[2]); -
-            0.00084 * x12047, x12056; - 0.00042 * x12065, x12074; - 0.00114 * x1001,
-            x12090; - 0.4 * x12107, x12112; self.invariants[7], x12118; self
-            .invariants[6], fma_sum!(- 0.2275 * x12120; - 0.30333333333333334, x12122);
-            self.invariants[3], fma_sum!(0.39999999999999925 * q[7]; 2.0, x3680)
+        let x12465 = fma_sum!(3.0 * x395; 2.0, x394);
+        let x12466 = self.head[5] * x12465;
+        let x12480 = fma_sum!(
+            fma_sum!(6.0 * (x316 * (- x3701 - x3586)); 2.0 * x316, - x329 - x315); 4.5 *
+            x316, - x332 - x321
         );
-        let x12145 = fma_sum!(
-            fma_sum!(- 0.5 * (q[5] * x12031); 2.415167250332085, q[5] * x379);
-            5.434126313247192, q[5] * x383
+        let x12481 = 1.0 + x12480;
+        let x12489 = fma_sum!(
+            fma_sum!(fma_sum!(q[6] + q[7]; self.head[0], x12465); self.head[1], x12460);
+            self.head[2], x12426
         );
-        let x12148 = fma_sum!(
-            fma_sum!(- 2.415167250332085 * x328; - 7.245501750996255, x333); -
-            5.434126313247192, x331
-        );
-        let x12149 = x12145 + x12148;
-        let x12155 = fma_sum!(
-            1.0 + x399 + x12149; x396, fma_sum!(2.717063156623596 * x331;
-            3.6227508754981277, x333; 1.2075836251660426, x328)
-        );
-        let x12158 = fma_sum!(q[5] + x12042; q[5], x12148);
-        let x12164 = fma_sum!(
-            fma_sum!(fma_sum!(q[8] + q[9]; 0.0375, x1004); 0.0635, x12158); 0.0265,
-            x12155
-        );
-        let x12166 = fma_sum!(
-            - 0.00114 * (x1001 * x1004); 2.0, fma_sum!(fma_sum!(x383 * self
-            .invariants[6]; x379, self.invariants[4]); self.invariants[5], x380 + x381);
-            - 0.00084 * x12047, x12155; - 0.00042 * x12065, x12158; 0.4 * x12112, x12164
-        );
-        let x12173 = 0.4 * x12112;
-        let x12174 = fma_sum!(x12173; 2.0, x3459 + x3462);
-        let x12178 = self.invariants[4] * x12094;
-        let x12182 = self.invariants[5] * x12015;
-        let x12184 = fma_sum!(
-            fma_sum!(0.2275 * x12178; - 2.0, x3470); 0.18200000000000002, x12182
-        );
-        let x12186 = self.invariants[3] * x12022;
-        let x12188 = fma_sum!(
-            x12184; - 0.39999999999999925, self.invariants[0]; 0.4, x12107;
-            0.30333333333333334, x12186
-        );
-        let x12197 = fma_sum!(2.0 * (- x3565 - x3563); - 0.4, x12164);
-        let x12208 = 2.0 * (x12164 * x12164);
-        let x12210 = 2.0 * (x12112 * x12112);
-        let x12213 = 4.0 * x333;
-        let x12214 = 4.0 * x325;
-        let x12222 = -2.0 * x4031;
-        let x12232 = q[9] * x12094;
-        let x12234 = q[8] * x12015;
-        let x12236 = fma_sum!(0.2275 * x12232; 0.18200000000000002, x12234);
-        let x12238 = q[8] * x12094;
-        let x12240 = q[9] * x12022;
-        let x12247 = fma_sum!(
-            q[9] * fma_sum!(x12222; 0.18200000000000002, x12016); q[8], fma_sum!(x3862;
-            0.30333333333333334, x12023); 0.00084 * x12056, x12155; 0.00042 * x12074,
-            x12158; 0.00114 * x1004, x12090; 0.4 * x12107, x12164; self.invariants[7],
-            x12236; self.invariants[6], fma_sum!(0.2275 * x12238; 0.30333333333333334,
-            x12240); self.invariants[3], fma_sum!(- 0.39999999999999925 * q[9]; - 2.0,
-            x3574)
-        );
-        let x12253 = x12015 * x12022;
-        let x12256 = 0.025878125000000002 * (x12094 * x12094);
-        let x12269 = self.invariants[9] * x12015;
-        let x12272 = fma_sum!(
-            fma_sum!(0.016562000000000004 * (self.invariants[10] * (x12015 * x12015));
-            0.041405000000000004 * x12094, x12269); 2.0, self.invariants[11]
-        );
-        let x12274 = fma_sum!(
-            self.invariants[8] * fma_sum!(x12256; 0.055206666666666675, x12253);
-            0.06900833333333334 * (self.invariants[7] * x12022), x12094
-        ) + fma_sum!(2.0 * (x642 * self.invariants[2]); - 0.12133333333333311, x12186)
-            + (fma_sum!(
-                0.0799999999999997 * self.invariants[0]; 0.7999999999999985, x3470
-            ) + x12272);
-        let x12280 = 2.0 * (x12107 * x12107);
-        let x12286 = fma_sum!(
-            - 0.36400000000000005 * (x352 * x12015); 0.046005555555555556, x12022 *
-            x12022
-        );
-        let x12290 = -0.455 * (x352 * x12094);
-        let x12291 = fma_sum!(x12290; - 0.07279999999999986, x12015);
-        let x12294 = x352 * x12022;
-        let x12297 = fma_sum!(
-            - 0.6066666666666667 * x12294; - 0.09099999999999983, x12094
-        );
-        let x12479 = 0.4 * x12164;
-        let x12500 = fma_sum!(x12056; x1004, x12155; x1001, x12047);
-        let x12504 = fma_sum!(x12074; x1004, x12158; x1001, x12065);
-        let x12506 = 1.0 + x1900 + x1901 + x12089;
-        let x12510 = fma_sum!(
-            fma_sum!(2.415167250332085 * x317; 7.245501750996255, x325);
-            5.434126313247192, x322
-        );
-        let x12511 = -1.0 + x12145 + x12510;
-        let x12513 = x12036 + x12046;
-        let x12515 = fma_sum!(0.0265 * x12511; 0.0635, x12513);
-        let x12519 = fma_sum!(
-            fma_sum!(2.415167250332085 * x328; 7.245501750996255, x333);
-            5.434126313247192, x331
-        );
+        let x12490 = self.head[4] * x12489;
+        let x12491 = self.invariants[1] * x12373;
+        let x12494 = self.invariants[1] * x12369;
+        let x12496 = self.invariants[1] * x12381;
+        let x12507 = -0.19999999999999962
+            - fma_sum!(
+                fma_sum!(x359; - 0.1, x12491) + fma_sum!(- 0.125 * x12494; -
+                0.16666666666666666, x12496) + fma_sum!(self.head[1] * x12441; self
+                .head[0], x12481); self.head[2], x12398
+            );
+        let x12512 = self.invariants[10] * x12491;
+        let x12517 = self.invariants[7] * x12496;
         let x12525 = fma_sum!(
-            fma_sum!(- 0.5 * x12031; 2.415167250332085, x379); 5.434126313247192, x383
+            self.invariants[1] * fma_sum!(self.invariants[9] * x12376; self
+            .invariants[8], fma_sum!(- 0.25 * x12378; - 0.3333333333333333, x12382));
+            2.0, - (x12399 * x12426) - x12442 * x12460 - x12466 * x12481 - x12490 *
+            x12507; q[7], fma_sum!(- 0.2 * x12512; 2.0, x4156); q[6], fma_sum!(-
+            0.3333333333333333 * x12517; 0.39999999999999925, self.invariants[4]); self
+            .invariants[5], fma_sum!(0.39999999999999925 * q[7]; 2.0, x3774)
         );
-        let x12526 = fma_sum!(x359 + x12525; q[5], x12519);
-        let x12528 = 1.0 + x12149;
-        let x12530 = fma_sum!(0.0265 * x12526; 0.0635, x12528);
-        let x12544 = fma_sum!(
-            fma_sum!(x1001; 2.1978021978021975, x407); 3.2967032967032965, x408
+        let x12530 = fma_sum!(2.0 * q[8]; 3.0, q[9]);
+        let x12531 = self.invariants[0] * x12530;
+        let x12540 = fma_sum!(
+            fma_sum!(- 2.0 * (x316 * x329); - 6.0, q[8] * x558); - 4.5, x316 * x332
         );
-        let x12547 = fma_sum!(0.0265 * x12544; 0.0635, x12055);
-        let x12612 = fma_sum!(
-            2.0 * self.invariants[5]; 14.49100350199251, self.invariants[14]
+        let x12542 = fma_sum!(q[5] + x12418; q[5], x12540);
+        let x12549 = q[5] * x558;
+        let x12552 = fma_sum!(
+            fma_sum!(- 0.5 * x12458; 2.0, q[8] * x12420); 4.5, q[7] * x12549
         );
-        let x12614 = fma_sum!(
-            2.0 * self.invariants[4]; 9.66066900132834, self.invariants[13]
+        let x12553 = x12540 + x12552;
+        let x12558 = fma_sum!(
+            1.0 + x408 + x12553; x2760, fma_sum!(x329; 2.25, x332; 3.0, x3701)
         );
-        let x12616 = 2.1978021978021975 * x12155;
-        let x12618 = fma_sum!(x12616; x2006, x12056);
-        let x12620 = 2.1978021978021975 * x12158;
-        let x12622 = fma_sum!(x12620; x2006, x12074);
-        let x12625 = fma_sum!(2.1978021978021975 * x1004; x2006, x12090);
-        let x12629 = fma_sum!(7.245501750996255 * x414; 4.83033450066417, x413);
-        let x12633 = x2006
-            + fma_sum!(1.8113754377490638 * x418; 1.2075836251660426, x417);
-        let x12634 = x12629 + x12633;
-        let x12637 = fma_sum!(x1136 + x7115; x396, x2213);
-        let x12639 = fma_sum!(1.0824175824175823; 0.0265, x12634; 0.0635, x12637);
-        let x12643 = fma_sum!(3.6227508754981277 * x408; 2.415167250332085, x407);
-        let x12646 = fma_sum!(0.0265 * x12643; 0.0635, x12633);
-        let x12654 = fma_sum!(
-            fma_sum!(x3862; - 2.0 * x352, self.invariants[3]); - 4.395604395604395, self
-            .invariants[12]
+        let x12560 = fma_sum!(
+            fma_sum!(fma_sum!(q[8] + q[9]; self.head[0], x12531); self.head[1], x12542);
+            self.head[2], x12558
         );
-        let x12662 = x1143
-            + (fma_sum!(0.0375 * x1136; 0.0635, x1139)
-                + fma_sum!(- 1.465201465201465 * q[6]; - 1.648351648351648, q[7]));
-        let x12666 = 0.18200000000000002 * x12015;
-        let x12670 = 0.2275 * x12094;
-        let x12673 = 0.30333333333333334 * x12022;
-        let x12683 = fma_sum!(3.296703296703296 * x3739; 2.93040293040293, x3737);
-        let x12692 = fma_sum!(
-            - 3.296703296703296 * (x383 * self.invariants[7]); - 2.93040293040293 * x379,
-            self.invariants[5]
+        let x12567 = self.head[7] * x12426;
+        let x12570 = self.head[6] * x12460;
+        let x12576 = 2.0
+            * fma_sum!(
+                fma_sum!(- (x12466 * x12531); x12490, x12560) + fma_sum!(self
+                .invariants[8] * x3755; self.invariants[6], q[6] * q[8]) + (- (x12558 *
+                x12567) - x12542 * x12570); self.invariants[7], x3749 + x3751
+            );
+        let x12583 = 2.0 * x12490;
+        let x12584 = fma_sum!(x12583; 2.0, x3534 + x3537);
+        let x12588 = self.invariants[7] * x12373;
+        let x12590 = self.invariants[6] * x12369;
+        let x12592 = fma_sum!(0.2 * x12588; 0.25, x12590);
+        let x12593 = self.invariants[5] * x12381;
+        let x12597 = self.head[4] * x12507;
+        let x12599 = -2.0 * x3546;
+        let x12600 = fma_sum!(
+            x12599; - 0.39999999999999925, self.invariants[2]; self.invariants[1],
+            fma_sum!(x12592; 0.3333333333333333, x12593); 2.0, x12597
         );
-        let x12700 = -3.296703296703296 * x381;
-        let x12743 = fma_sum!(
-            2.0 * self.invariants[6]; 21.736505252988767, self.invariants[15]
+        let x12604 = self.head[4] * x12560;
+        let x12609 = 2.0 * (-x12604 - x3648 - x3646);
+        let x12622 = 2.0 * (x12560 * x12560);
+        let x12624 = 2.0 * (x12489 * x12489);
+        let x12627 = 4.0 * x3701;
+        let x12628 = 4.0 * x3586;
+        let x12635 = q[9] * x12369;
+        let x12637 = q[8] * x12373;
+        let x12639 = fma_sum!(0.25 * x12635; 0.2, x12637);
+        let x12641 = q[8] * x12369;
+        let x12643 = q[9] * x12381;
+        let x12651 = self.head[5] * x12481;
+        let x12657 = -2.0 * x4156;
+        let x12666 = fma_sum!(
+            self.invariants[1] * fma_sum!(self.invariants[9] * x12639; self
+            .invariants[8], fma_sum!(0.25 * x12641; 0.3333333333333333, x12643)); 2.0,
+            fma_sum!(x12399 * x12558; x12442, x12542; x12531, x12651; x12507, x12604);
+            q[9], fma_sum!(x12657; 0.2, x12512); q[8], fma_sum!(x3970;
+            0.3333333333333333, x12517); self.invariants[5], fma_sum!(-
+            0.39999999999999925 * q[9]; - 2.0, x3658)
         );
-        let x12746 = 3.2967032967032965 * x12155;
-        let x12748 = fma_sum!(x12746; x2101, x12056);
-        let x12750 = 3.2967032967032965 * x12158;
-        let x12752 = fma_sum!(x12750; x2101, x12074);
-        let x12755 = fma_sum!(3.2967032967032965 * x1004; x2101, x12090);
-        let x12759 = fma_sum!(10.868252626494384 * x414; 7.245501750996255, x413);
-        let x12763 = x2101
-            + fma_sum!(2.717063156623596 * x418; 1.8113754377490638, x417);
-        let x12764 = x12759 + x12763;
-        let x12767 = fma_sum!(x1151 + x7231; x396, x2310);
-        let x12769 = fma_sum!(1.1236263736263736; 0.0265, x12764; 0.0635, x12767);
-        let x12773 = fma_sum!(5.434126313247192 * x408; 3.6227508754981277, x407);
-        let x12776 = fma_sum!(0.0265 * x12773; 0.0635, x12763);
-        let x12784 = fma_sum!(
-            fma_sum!(x12222; - 0.39999999999999925, self.invariants[3]); -
-            6.593406593406593, self.invariants[13]
+        let x12673 = x12373 * x12381;
+        let x12676 = 0.03125 * (x12369 * x12369);
+        let x12679 = x674 * x12381;
+        let x12687 = x674 * self.invariants[12];
+        let x12691 = x674 * x12369;
+        let x12692 = self.invariants[11] * x12373;
+        let x12695 = fma_sum!(
+            fma_sum!(0.020000000000000004 * (x12687 * (x12373 * x12373)); 0.05 * x12691,
+            x12692); 2.0, self.invariants[13]
         );
-        let x12792 = x1158
-            + (fma_sum!(0.0375 * x1151; 0.0635, x1154)
-                + fma_sum!(- 1.648351648351648 * q[6]; - 1.978021978021978, q[7]));
-        let x12810 = fma_sum!(3.956043956043956 * x3942; 3.296703296703296, x3939);
-        let x12821 = fma_sum!(
-            - 3.956043956043956 * (x383 * self.invariants[8]); - 3.296703296703296, x379
-            * self.invariants[6]
+        let x12697 = fma_sum!(
+            x674 * self.invariants[10] * fma_sum!(x12676; 0.06666666666666667, x12673);
+            0.08333333333333333 * (self.invariants[9] * x12369), x12679
+        )
+            + fma_sum!(
+                2.0 * (x659 * self.invariants[4]); - 0.13333333333333308 * self
+                .invariants[5], x12496
+            )
+            + (fma_sum!(
+                0.0799999999999997 * self.invariants[2]; 0.7999999999999985, x3546
+            ) + x12695);
+        let x12702 = x12531 * x12531;
+        let x12707 = 2.0 * (x12507 * x12507);
+        let x12713 = fma_sum!(
+            - 0.4 * (x359 * x12491); 0.05555555555555555 * x674, x12381 * x12381
         );
-        let x12829 = -3.296703296703296 * x380;
-        let x12874 = fma_sum!(
-            - 14.49100350199251 * self.invariants[14]; - 2.0, self.invariants[5]
+        let x12718 = fma_sum!(- 0.07999999999999985 * x12491; - 0.5 * x359, x12494);
+        let x12723 = fma_sum!(
+            - 0.6666666666666666 * (x359 * x12496); - 0.09999999999999981, x12494
         );
-        let x12878 = fma_sum!(
-            - 9.66066900132834 * self.invariants[13]; - 2.0, self.invariants[4]
+        let x12772 = x12465 * x12465;
+        let x12900 = 2.0 * (-self.head[4] - self.invariants[3]);
+        let x12912 = 2.0 * x12604;
+        let x12936 = fma_sum!(
+            fma_sum!(2.0 * (x315 * x316); 6.0, q[7] * x535); 4.5, x316 * x321
         );
-        let x12882 = fma_sum!(- 2.1978021978021975 * x12047; x2213, x12056);
-        let x12886 = fma_sum!(- 2.1978021978021975 * x12065; x2213, x12074);
-        let x12889 = fma_sum!(- 2.1978021978021975 * x1001; x2213, x12090);
-        let x12894 = x2478
-            + fma_sum!(1.8113754377490638 * x404; 1.2075836251660426, x403);
-        let x12896 = q[5] * x2478;
-        let x12898 = fma_sum!(0.0265 * x12894; 0.0635, x12896);
-        let x12903 = fma_sum!(3.6227508754981277 * x414; 2.415167250332085, x413);
-        let x12904 = x1164 + x12903;
-        let x12905 = fma_sum!(x12904; x396, x2399);
-        let x12908 = fma_sum!(x12894; q[5], x1164);
-        let x12910 = fma_sum!(1.0824175824175823; 0.0265, x12905; 0.0635, x12908);
-        let x12924 = fma_sum!(
-            fma_sum!(0.0375 * x1164; - 0.13956043956043954, q[5]) + fma_sum!(-
-            1.465201465201465 * q[8]; - 1.648351648351648, q[9]); 0.0265, x1139
+        let x12937 = -1.0 + x12552 + x12936;
+        let x12939 = x12410 + x12425;
+        let x12941 = fma_sum!(self.head[2] * x12937; self.head[1], x12939);
+        let x12946 = x316 * fma_sum!(x3697; 4.5, x332; 6.0, x3701);
+        let x12952 = fma_sum!(fma_sum!(- 0.5 * x12403; 2.0, x12405); 4.5, x12408);
+        let x12953 = fma_sum!(x366 + x12952; q[5], x12946);
+        let x12955 = 1.0 + x12553;
+        let x12957 = fma_sum!(self.head[2] * x12953; self.head[1], x12955);
+        let x12964 = fma_sum!(x12441; x12531, x12542; x12460, x12465);
+        let x12967 = 1.0 + x12480 + x12702 + x12772;
+        let x12973 = fma_sum!(x12398; x12531, x12558; x12426, x12465);
+        let x12985 = fma_sum!(fma_sum!(x12465; 2.0, x12438); 3.0, x12436);
+        let x12988 = fma_sum!(self.head[2] * x12985; self.head[1], x12397);
+        let x12992 = self.head[6] * x12542;
+        let x12998 = self.head[7] * x12558;
+        let x13081 = fma_sum!(- 4.0 * x535; - 6.0, x549);
+        let x13082 = fma_sum!(
+            x13081; x316, fma_sum!(x406 * fma_sum!(2.0 * q[6]; 3.0, q[7]); q[5],
+            fma_sum!(- 2.0 * q[8]; - 3.0, q[9]))
         );
-        let x12929 = fma_sum!(x12829; - 2.93040293040293, x381);
-        let x12938 = fma_sum!(3.296703296703296 * x3745; 2.93040293040293, x3743);
-        let x13002 = fma_sum!(
-            - 21.736505252988767 * self.invariants[15]; - 2.0, self.invariants[6]
+        let x13084 = 2.0 * x1087;
+        let x13086 = q[5] * x549;
+        let x13089 = fma_sum!(6.0 * x13086; 4.0, x12420);
+        let x13091 = x406 * x541;
+        let x13095 = fma_sum!(- 3.0 * x558; - 2.0, x541);
+        let x13096 = fma_sum!(x13091; 1.5, x12411) + x13095;
+        let x13097 = x13089 + x13096;
+        let x13099 = fma_sum!(
+            1.0 + fma_sum!(x13084; self.head[1], x13082); self.head[2], x13097
         );
-        let x13007 = fma_sum!(- 3.2967032967032965 * x12047; x2310, x12056);
-        let x13011 = fma_sum!(- 3.2967032967032965 * x12065; x2310, x12074);
-        let x13014 = fma_sum!(- 3.2967032967032965 * x1001; x2310, x12090);
-        let x13019 = x2484
-            + fma_sum!(2.717063156623596 * x404; 1.8113754377490638, x403);
-        let x13021 = q[5] * x2484;
-        let x13023 = fma_sum!(0.0265 * x13019; 0.0635, x13021);
-        let x13028 = fma_sum!(5.434126313247192 * x414; 3.6227508754981277, x413);
-        let x13029 = x1175 + x13028;
-        let x13030 = fma_sum!(x13029; x396, x2407);
-        let x13033 = fma_sum!(x13019; q[5], x1175);
-        let x13035 = fma_sum!(1.1236263736263736; 0.0265, x13030; 0.0635, x13033);
-        let x13049 = fma_sum!(
-            fma_sum!(0.0375 * x1175; - 0.20934065934065935, q[5]) + fma_sum!(-
-            1.648351648351648 * q[8]; - 1.978021978021978, q[9]); 0.0265, x1154
+        let x13102 = q[5] * x541;
+        let x13104 = fma_sum!(3.0 * x12549; 2.0, x13102);
+        let x13107 = fma_sum!(self.head[2] * x13104; self.head[1], x13096);
+        let x13112 = self.invariants[0] * x12542;
+        let x13113 = 2.0 * x13112;
+        let x13115 = fma_sum!(x13113; x12441, x13095);
+        let x13118 = self.invariants[0] * x12531;
+        let x13121 = fma_sum!(2.0 * x13118; x12481, x13095);
+        let x13125 = self.invariants[0] * x12558;
+        let x13126 = 2.0 * x13125;
+        let x13128 = fma_sum!(x13126; x12398, x13095);
+        let x13135 = fma_sum!(2.0 * self.invariants[7]; 12.0, x4274);
+        let x13138 = fma_sum!(2.0 * self.invariants[6]; 8.0, x4099);
+        let x13144 = fma_sum!(
+            fma_sum!(x3970; - 2.0 * x359, self.invariants[5]); - 4.0, self.invariants[0]
+            * self.invariants[14]
         );
-        let x13054 = fma_sum!(x12700; - 3.956043956043956, x380);
-        let x13063 = fma_sum!(3.956043956043956 * x3895; 3.296703296703296, x3893);
-        let x13374 = fma_sum!(u[2]; 0.17364817766693036, x50);
-        let x13376 = x48 * c2;
-        let x13378 = fma_sum!(- (x52 * s2); 0.17364817766693036, x13376);
-        let x13380 = fma_sum!(c3 * x13374; - s3, x13378);
-        let x13381 = q[9] * x13380;
-        let x13384 = fma_sum!(s3 * x13374; c3, x13378);
-        let x13385 = x12022 * x13384;
-        let x13387 = fma_sum!(u[7] + x13381; 0.15166666666666667, x13385);
-        let x13389 = q[8] * x13380;
-        let x13390 = u[6] + x13389;
-        let x13393 = x48 * s2;
-        let x13397 = fma_sum!(
-            fma_sum!(0.03472963553338607 * (u[0] * c2); - 0.19696155060244167, x13393);
-            0.6000000000000004, x13378
+        let x13148 = q[7] * x2786;
+        let x13150 = q[6] * x2786;
+        let x13154 = self.head[2] * x1155;
+        let x13155 = 2.0 * x13154;
+        let x13156 = fma_sum!(self.head[1] * x1152; self.head[0], x13081)
+            + fma_sum!(- 1.5 * x13148; - 1.3333333333333333, x13150) + x13155;
+        let x13170 = x321 * x2786;
+        let x13172 = 0.2 * x12491;
+        let x13175 = q[7] * x13150;
+        let x13177 = 0.25 * x12494;
+        let x13180 = x315 * x2786;
+        let x13182 = 0.3333333333333333 * x12496;
+        let x13193 = x2786 * fma_sum!(3.0 * x3838; 2.6666666666666665, x3836);
+        let x13204 = fma_sum!(
+            - 3.0 * (q[9] * self.invariants[9] * x13148); - 2.6666666666666665 * (q[8] *
+            self.invariants[7]), x13150
         );
-        let x13398 = -x13397;
-        let x13399 = fma_sum!(x13398; - 0.19999999999999962, x13384);
-        let x13400 = self.invariants[0] * x13399;
-        let x13405 = x12107 * x13384;
-        let x13411 = fma_sum!(
-            x13398 + x13405; x12164, x13380; u[9], x13023; u[8], x12898; u[7], x12769;
-            u[6], x12639; u[5], x12515
+        let x13216 = q[8] * x13148;
+        let x13217 = -3.0 * x13216;
+        let x13218 = q[9] * x13150;
+        let x13274 = fma_sum!(- 9.0 * x549; - 6.0, x535);
+        let x13275 = fma_sum!(
+            x13274; x316, fma_sum!(x406 * fma_sum!(4.5 * q[7]; 3.0, q[6]); q[5],
+            fma_sum!(- 4.5 * q[9]; - 3.0, q[8]))
         );
-        let x13413 = fma_sum!(
-            2.0 * fma_sum!(x13400; self.invariants[3], x13387; self.invariants[2],
-            x13390); x12184, x13384; 0.4, x13411
+        let x13277 = 3.0 * x1087;
+        let x13281 = fma_sum!(9.0 * x13086; 6.0, x12420);
+        let x13287 = fma_sum!(- 4.5 * x558; - 3.0, x541);
+        let x13288 = fma_sum!(2.25 * x12411; 1.5, x13091) + x13287;
+        let x13289 = x13281 + x13288;
+        let x13291 = fma_sum!(
+            1.0 + fma_sum!(x13277; self.head[1], x13275); self.head[2], x13289
         );
-        let x13418 = fma_sum!(- (x52 * c2); - 0.17364817766693036, x13393);
-        let x13420 = fma_sum!(
-            fma_sum!(0.03472963553338607 * (u[0] * s2); 0.19696155060244167, x13376); -
-            0.6000000000000004, x13418
+        let x13295 = fma_sum!(4.5 * x12549; 3.0, x13102);
+        let x13298 = fma_sum!(self.head[2] * x13295; self.head[1], x13288);
+        let x13303 = 3.0 * x13112;
+        let x13305 = fma_sum!(x13303; x12441, x13287);
+        let x13310 = fma_sum!(3.0 * x13118; x12481, x13287);
+        let x13314 = 3.0 * x13125;
+        let x13316 = fma_sum!(x13314; x12398, x13287);
+        let x13330 = fma_sum!(
+            fma_sum!(x12657; - 0.39999999999999925, self.invariants[5]); - 6.0, x4169
         );
-        let x13422 = fma_sum!(0.19696155060244167 * (x50 * s3); c3, x13420);
-        let x13426 = u[3] - x13418;
-        let x13427 = x12022 * x13426;
-        let x13429 = q[7] * x13380;
-        let x13430 = fma_sum!(- u[9] + x13429; - 0.15166666666666667, x13427);
-        let x13432 = q[6] * x13380;
-        let x13433 = -u[8] + x13432;
-        let x13436 = fma_sum!(x13422; 0.19999999999999962, x13426);
-        let x13437 = self.invariants[0] * x13436;
-        let x13444 = fma_sum!(
-            fma_sum!(- 0.2275 * x12178; 2.0, x3470); - 0.18200000000000002, x12182
+        let x13333 = fma_sum!(- 3.0 * self.invariants[0]; 1.5, x1151);
+        let x13341 = 3.0 * x13154;
+        let x13342 = fma_sum!(self.head[1] * x13333; self.head[0], x13274)
+            + fma_sum!(- 1.8 * x13148; - 1.5, x13150) + x13341;
+        let x13348 = self.head[5] * x12531;
+        let x13373 = x2786 * fma_sum!(3.6 * x4387; 3.0, x4385);
+        let x13384 = fma_sum!(
+            - 3.6 * (x13148 * (q[9] * self.invariants[10])); - 3.0 * (q[8] * self
+            .invariants[8]), x13150
         );
-        let x13447 = -(x12107 * x13426);
-        let x13454 = fma_sum!(
-            x13422 + x13447; x12112, x13380; - u[9], x13035; - u[8], x12910; - u[7],
-            x12776; - u[6], x12646; - u[5], x12530
+        let x13396 = -3.0 * x13218;
+        let x13440 = x406 * x549;
+        let x13445 = fma_sum!(- 3.0 * x549; - 2.0, x535);
+        let x13446 = fma_sum!(x12415; 1.5, x13440) + x13445;
+        let x13448 = q[5] * x13445;
+        let x13450 = fma_sum!(self.head[2] * x13446; self.head[1], x13448);
+        let x13454 = fma_sum!(- 4.0 * x541; - 6.0, x558);
+        let x13456 = fma_sum!(x13446; q[5], x13454);
+        let x13462 = fma_sum!(3.0 * x13086; 2.0, x12420);
+        let x13463 = x13454 + x13462;
+        let x13464 = fma_sum!(x13463; x2760, x12530);
+        let x13466 = fma_sum!(
+            1.0 + fma_sum!(x13084; self.head[1], x13456); self.head[2], x13464
         );
-        let x13456 = fma_sum!(
-            2.0 * fma_sum!(x13437; self.invariants[3], x13430; self.invariants[2],
-            x13433); x13426, x13444; 0.4, x13454
+        let x13471 = self.invariants[0] * x12460;
+        let x13475 = fma_sum!(3.0 * x549; 2.0, x535);
+        let x13477 = fma_sum!(- 2.0 * x13471; x12441, x13475);
+        let x13480 = self.invariants[0] * x12465;
+        let x13483 = fma_sum!(- 2.0 * x13480; x12481, x13475);
+        let x13487 = self.invariants[0] * x12426;
+        let x13490 = fma_sum!(- 2.0 * x13487; x12398, x13475);
+        let x13498 = fma_sum!(- 12.0 * x4274; - 2.0, self.invariants[7]);
+        let x13502 = fma_sum!(- 8.0 * x4099; - 2.0, self.invariants[6]);
+        let x13507 = self.head[1] * x1155;
+        let x13511 = q[9] * x2786;
+        let x13513 = q[8] * x2786;
+        let x13517 = fma_sum!(
+            fma_sum!(- 2.0 * x13507; self.head[0], x13454) + fma_sum!(- 1.5 * x13511; -
+            1.3333333333333333, x13513); self.head[2], x1152
         );
-        let x13464 = fma_sum!(3.2967032967032965 * u[7]; 2.1978021978021975, x520);
-        let x13466 = -x13384
-            + (fma_sum!(2.1978021978021975 * u[6]; 3.2967032967032965, x521) + x13464);
-        let x13469 = fma_sum!(- 3.2967032967032965 * u[9]; 2.1978021978021975, x516);
-        let x13471 = fma_sum!(
-            x13426 + x13469; - 2.1978021978021975, u[8]; 3.2967032967032965, x517
+        let x13541 = x2786 * fma_sum!(3.0 * x3844; 2.6666666666666665, x3842);
+        let x13567 = x332 * x2786;
+        let x13571 = q[9] * x13513;
+        let x13575 = x329 * x2786;
+        let x13622 = fma_sum!(- 4.5 * x549; - 3.0, x535);
+        let x13623 = fma_sum!(2.25 * x13440; 1.5, x12415) + x13622;
+        let x13625 = q[5] * x13622;
+        let x13627 = fma_sum!(self.head[2] * x13623; self.head[1], x13625);
+        let x13631 = fma_sum!(- 9.0 * x558; - 6.0, x541);
+        let x13633 = fma_sum!(x13623; q[5], x13631);
+        let x13638 = fma_sum!(4.5 * q[9]; 3.0, q[8]);
+        let x13642 = fma_sum!(4.5 * x13086; 3.0, x12420);
+        let x13643 = x13631 + x13642;
+        let x13644 = fma_sum!(x13643; x2760, x13638);
+        let x13646 = fma_sum!(
+            1.0 + fma_sum!(x13277; self.head[1], x13633); self.head[2], x13644
         );
-        let x13474 = -x495;
-        let x13476 = 10.868252626494384 * (x504 + x13474);
-        let x13486 = 7.245501750996255 * (-(-x502 - x501) + (-x493 - x492));
-        let x13489 = -x491;
-        let x13491 = 4.83033450066417 * (x500 + x13489);
-        let x13495 = -x13380
-            + (fma_sum!(0.5 * x13476; 0.5, x13486) + fma_sum!(u[5]; 0.5, x13491));
-        let x13497 = fma_sum!(x12155 * x13466; x12047, x13471; x12056, x13495);
-        let x13502 = fma_sum!(x12158 * x13466; x12065, x13471; x12074, x13495);
-        let x13507 = fma_sum!(x1004 * x13466; x1001, x13471; x12090, x13495);
-        let x13511 = fma_sum!(0.19696155060244167 * (x50 * c3); - s3, x13420);
-        let x13520 = fma_sum!(
-            - u[4] + x13511; - x12112, x13384; - x12164, x13426; - u[9], x13049; - u[8],
-            x12924; - u[7], x12792; - u[6], x12662; - u[5], x12547
+        let x13654 = fma_sum!(4.5 * x549; 3.0, x535);
+        let x13656 = fma_sum!(- 3.0 * x13471; x12441, x13654);
+        let x13661 = fma_sum!(- 3.0 * x13480; x12481, x13654);
+        let x13667 = fma_sum!(- 3.0 * x13487; x12398, x13654);
+        let x13689 = fma_sum!(
+            fma_sum!(- 3.0 * x13507; self.head[0], x13631) + fma_sum!(- 1.8 * x13511; -
+            1.5, x13513); self.head[2], x13333
         );
-        let x13528 = fma_sum!(x12256; 0.027603333333333337, x12253);
-        let x13535 = 1.978021978021978 * (-x564 - x563);
-        let x13542 = -x549 - x548;
-        let x13545 = -x551 - x550;
-        let x13548 = 1.648351648351648 * (x13542 + x13545);
-        let x13560 = q[7] * x13384;
-        let x13562 = q[9] * x13426;
-        let x13568 = fma_sum!(- x13560 - x13562; - 1.465201465201465, - x533 - x532);
-        let x13575 = x352 * x13426;
-        let x13580 = q[6] * x13384;
-        let x13582 = q[8] * x13426;
-        let x13584 = -x13580 - x13582;
-        let x13592 = fma_sum!(x12290; - 0.03639999999999993, x12015);
-        let x13605 = fma_sum!(
-            - 0.30333333333333334 * x12294; - 0.045499999999999916, x12094
+        let x13713 = x2786 * fma_sum!(3.6 * x4007; 3.0, x4005);
+        let x13955 = self.invariants[18] * x4082;
+        let x13978 = x674 * x4082;
+        let x13979 = q[7] * x13978;
+        let x13985 = q[7] * x4082;
+        let x13988 = self.invariants[19] * x4082;
+        let x14005 = self.invariants[10] * x13978;
+        let x14073 = x674 * self.invariants[11];
+        let x14176 = fma_sum!(u[2]; 0.17364817766693036, x50);
+        let x14178 = x48 * c2;
+        let x14180 = fma_sum!(- (x52 * s2); 0.17364817766693036, x14178);
+        let x14182 = fma_sum!(c3 * x14176; - s3, x14180);
+        let x14186 = fma_sum!(s3 * x14176; c3, x14180);
+        let x14187 = x12507 * x14186;
+        let x14193 = x48 * s2;
+        let x14197 = fma_sum!(
+            fma_sum!(0.03472963553338607 * (u[0] * c2); - 0.19696155060244167, x14193);
+            0.6000000000000004, x14180
         );
-        let x13629 = fma_sum!(0.39999999999999925 * x13426; 2.0, x13436);
-        let x13634 = fma_sum!(
-            - 4.395604395604395 * (u[8] * self.invariants[12]); x12272, x13426; 0.00084 *
-            x12047, x13497; 0.00042 * x12065, x13502; 0.00114 * x1001, x13507; 0.4, -
-            (x12164 * x13520) - x12107 * x13454; self.invariants[8], fma_sum!(x13426 *
-            x13528; - 0.18200000000000002 * x12015, x13430; 2.0, q[9] * x13535); self
-            .invariants[7], fma_sum!(2.0 * fma_sum!(q[9] * x13548; q[8], x13535); x12094,
-            fma_sum!(0.03450416666666667 * x13427; - 0.2275, x13430); -
-            0.18200000000000002 * x12015, x13433); self.invariants[6], fma_sum!(2.0 *
-            fma_sum!(- (q[9] * x13568); q[8], x13548); - 0.2275 * x12094, x13433; -
-            0.36400000000000005 * x12015, x13575; - 0.30333333333333334 * x12022,
-            x13430); self.invariants[5], fma_sum!(2.0 * (- (q[9] * x13584) - q[8] *
-            x13568); x13426, x13592; - 0.30333333333333334 * x12022, x13433; -
-            0.18200000000000002 * x12015, x13436); self.invariants[4], fma_sum!(2.0 *
-            fma_sum!(- (q[8] * x13584); u[4], q[9]; x352, x13430); x13426, x13605; -
-            0.2275 * x12094, x13436); self.invariants[3], fma_sum!(2.0 * fma_sum!(- (q[9]
-            * x13511); u[4], q[8]; x352, x13433); - 0.30333333333333334 * x12022, x13436;
-            0.39999999999999925, x13430); self.invariants[2], fma_sum!(2.0 * fma_sum!(-
-            (q[8] * x13511); x642, x13426); 0.39999999999999925, x13433); x3470, x13629;
-            0.39999999999999925, x13437; 6.593406593406593 * x517, self.invariants[14];
-            2.0 * self.invariants[13], x13469
+        let x14198 = -x14197;
+        let x14199 = fma_sum!(
+            x14187 + x14198; x12560, x14182; u[9], x13627; u[8], x13450; u[7], x13291;
+            u[6], x13099; u[5], x12941
         );
-        let x13669 = x352 * x13384;
-        let x13715 = fma_sum!(0.39999999999999925 * x13384; - 2.0, x13399);
-        let x13720 = fma_sum!(
-            - 4.395604395604395 * (u[6] * self.invariants[12]); x12272, x13384; - 0.00084
-            * x12155, x13497; - 0.00042 * x12158, x13502; - 0.00114 * x1004, x13507; 0.4,
-            fma_sum!(- (x12112 * x13520); x12107, x13411); self.invariants[8],
-            fma_sum!(x13384 * x13528; 0.18200000000000002 * x12015, x13387; 2.0, q[7] *
-            x13535); self.invariants[7], fma_sum!(2.0 * fma_sum!(q[7] * x13548; q[6],
-            x13535); x12094, fma_sum!(0.03450416666666667 * x13385; 0.2275, x13387);
-            0.18200000000000002 * x12015, x13390); self.invariants[6], fma_sum!(2.0 *
-            fma_sum!(- (q[7] * x13568); q[6], x13548); 0.2275 * x12094, x13390; -
-            0.36400000000000005 * x12015, x13669; 0.30333333333333334 * x12022, x13387);
-            self.invariants[5], fma_sum!(2.0 * (- (q[7] * x13584) - q[6] * x13568);
-            x13384, x13592; 0.30333333333333334 * x12022, x13390; 0.18200000000000002 *
-            x12015, x13399); self.invariants[4], fma_sum!(2.0 * fma_sum!(- (x352 *
-            x13387) - q[6] * x13584; u[4], q[7]); x13384, x13605; 0.2275 * x12094,
-            x13399); self.invariants[3], fma_sum!(2.0 * fma_sum!(- (x352 * x13390) - q[7]
-            * x13511; u[4], q[6]); 0.30333333333333334 * x12022, x13399; -
-            0.39999999999999925, x13387); self.invariants[2], fma_sum!(2.0 * fma_sum!(-
-            (q[6] * x13511); x642, x13384); - 0.39999999999999925, x13390); x3470,
-            x13715; - 0.39999999999999925, x13400; - 6.593406593406593 * x521, self
-            .invariants[14]; - 2.0 * self.invariants[13], x13464
+        let x14201 = q[9] * x14182;
+        let x14202 = self.invariants[1] * x14186;
+        let x14203 = x12381 * x14202;
+        let x14205 = fma_sum!(u[7] + x14201; 0.16666666666666666, x14203);
+        let x14207 = q[8] * x14182;
+        let x14208 = u[6] + x14207;
+        let x14211 = fma_sum!(x14198; - 0.19999999999999962, x14186);
+        let x14212 = self.invariants[2] * x14211;
+        let x14218 = fma_sum!(
+            2.0 * fma_sum!(x14212; self.head[4], x14199; self.invariants[5], x14205; self
+            .invariants[4], x14208); x14186, fma_sum!(x12599; self.invariants[1], x12592)
         );
-        let x13724 = x1154 * x13495;
-        let x13725 = u[5] * x12155;
-        let x13728 = fma_sum!(
-            x13724; x13030, x13466; x13019, x13471; 3.2967032967032965, x13725; x3421,
-            x12056
+        let x14223 = fma_sum!(- (x52 * c2); - 0.17364817766693036, x14193);
+        let x14225 = fma_sum!(
+            fma_sum!(0.03472963553338607 * (u[0] * s2); 0.19696155060244167, x14178); -
+            0.6000000000000004, x14223
         );
-        let x13735 = fma_sum!(x13466; u[5], x1004);
-        let x13739 = fma_sum!(3.2967032967032965 * x13735; x1175, x13495; x3421, x12090);
-        let x13742 = x1175 * x13507;
-        let x13746 = q[5] * x13495;
-        let x13749 = fma_sum!(- x13746; u[5], x12158);
-        let x13754 = fma_sum!(
-            3.2967032967032965 * x13749; x13033, x13466; x13021, x13471; x3421, x12074
+        let x14227 = fma_sum!(0.19696155060244167 * (x50 * s3); c3, x14225);
+        let x14231 = u[3] - x14223;
+        let x14233 = -(x12507 * x14231);
+        let x14240 = fma_sum!(
+            x14227 + x14233; x12489, x14182; - u[9], x13646; - u[8], x13466; - u[7],
+            x13298; - u[6], x13107; - u[5], x12957
         );
-        let x13756 = q[5] * x13502;
-        let x13761 = fma_sum!(0.0635 * x2484; 0.0265, x13028);
-        let x13763 = fma_sum!(
-            u[6] * x2764; u[7], x2965; x13035, x13380; - x13049, x13384; u[5], x13761
+        let x14242 = self.invariants[1] * x14231;
+        let x14243 = x12381 * x14242;
+        let x14245 = q[7] * x14182;
+        let x14246 = fma_sum!(- u[9] + x14245; - 0.16666666666666666, x14243);
+        let x14248 = q[6] * x14182;
+        let x14249 = -u[8] + x14248;
+        let x14252 = fma_sum!(x14227; 0.19999999999999962, x14231);
+        let x14253 = self.invariants[2] * x14252;
+        let x14258 = fma_sum!(- 0.2 * x12588; - 0.25, x12590);
+        let x14260 = 2.0 * x3546;
+        let x14263 = fma_sum!(
+            2.0 * fma_sum!(x14253; self.head[4], x14240; self.invariants[5], x14246; self
+            .invariants[4], x14249); x14231, fma_sum!(x14260; self.invariants[1], x14258)
         );
-        let x13774 = fma_sum!(
-            0.0265 * fma_sum!(x2310; q[5], fma_sum!(10.868252626494384 * q[9];
-            7.245501750996255, q[8])); 0.0635, x13029
+        let x14268 = fma_sum!(0.19696155060244167 * (x50 * c3); - s3, x14225);
+        let x14277 = fma_sum!(
+            - u[4] + x14268; - x12489, x14186; - x12560, x14231; - u[9], x13689; - u[8],
+            x13517; - u[7], x13342; - u[6], x13156; - u[5], x12988
         );
-        let x13776 = fma_sum!(
-            - (u[6] * x2714); - u[7], x2930; - u[8], x3208; - u[9], x3388; x13049,
-            x13426; x13023, x13380; - u[5], x13774
+        let x14288 = fma_sum!(3.0 * (u[7] * self.invariants[0]); 2.0 * q[8], x2704);
+        let x14290 = -x14186
+            + (fma_sum!(2.0 * (u[6] * self.invariants[0]); 3.0 * q[9], x2704) + x14288);
+        let x14292 = u[5] * q[7];
+        let x14298 = fma_sum!(- 3.0 * (u[9] * self.invariants[0]); 2.0 * q[6], x2704);
+        let x14299 = fma_sum!(
+            x14231 + x14298; self.invariants[0], fma_sum!(3.0 * x14292; - 2.0, u[8])
         );
-        let x13782 = q[7] * x13426;
-        let x13785 = fma_sum!(- (q[9] * x13782); x331, x13384);
-        let x13787 = 0.18200000000000002 * (x12015 * x13384);
-        let x13791 = q[8] * x13384;
-        let x13792 = q[9] * x13791;
-        let x13794 = 0.2275 * (x12094 * x13384);
-        let x13799 = fma_sum!(2.0 * x13381; 2.0, x13387);
-        let x13801 = q[6] * x13426;
-        let x13804 = fma_sum!(- (q[8] * x13801); x328, x13384);
-        let x13810 = fma_sum!(2.0 * x13389; 2.0, x13390);
-        let x13818 = x1139 * x13495;
-        let x13821 = fma_sum!(
-            x13818; x12905, x13466; x12894, x13471; 2.1978021978021975, x13725; x3241,
-            x12056
+        let x14302 = q[7] * u[9];
+        let x14303 = u[7] * q[9];
+        let x14304 = -x14303;
+        let x14306 = 9.0 * (x316 * (x14302 + x14304));
+        let x14308 = q[7] * u[8];
+        let x14310 = q[6] * u[9];
+        let x14314 = u[6] * q[9];
+        let x14316 = u[7] * q[8];
+        let x14320 = 6.0 * (x316 * (-(-x14308 - x14310) + (-x14314 - x14316)));
+        let x14323 = q[6] * u[8];
+        let x14324 = u[6] * q[8];
+        let x14325 = -x14324;
+        let x14327 = 4.0 * (x316 * (x14323 + x14325));
+        let x14331 = -x14182
+            + (fma_sum!(0.5 * x14306; 0.5, x14320) + fma_sum!(u[5]; 0.5, x14327));
+        let x14333 = fma_sum!(x12558 * x14290; x12426, x14299; x12398, x14331);
+        let x14334 = self.head[7] * x14333;
+        let x14339 = fma_sum!(x12542 * x14290; x12460, x14299; x12441, x14331);
+        let x14340 = self.head[6] * x14339;
+        let x14346 = fma_sum!(x12531 * x14290; x12465, x14299; x12481, x14331);
+        let x14347 = self.head[5] * x14346;
+        let x14361 = x674 * fma_sum!(x12676; 0.03333333333333333, x12673);
+        let x14364 = q[9] * u[9];
+        let x14366 = q[7] * u[7];
+        let x14370 = 1.8 * (x2786 * (-x14364 - x14366));
+        let x14374 = q[6] * u[7];
+        let x14376 = u[6] * q[7];
+        let x14378 = -x14374 - x14376;
+        let x14379 = q[8] * u[9];
+        let x14381 = u[8] * q[9];
+        let x14383 = -x14379 - x14381;
+        let x14385 = 1.5 * (x2786 * (x14378 + x14383));
+        let x14390 = x12679 * x14231;
+        let x14399 = q[7] * x14186;
+        let x14401 = q[9] * x14231;
+        let x14403 = q[8] * u[8];
+        let x14405 = q[6] * u[6];
+        let x14409 = fma_sum!(
+            - x14399 - x14401; - 1.3333333333333333 * x2786, - x14403 - x14405
         );
-        let x13831 = fma_sum!(2.1978021978021975 * x13735; x1164, x13495; x3241, x12090);
-        let x13834 = x1164 * x13507;
-        let x13842 = fma_sum!(
-            2.1978021978021975 * x13749; x12908, x13466; x12896, x13471; x3241, x12074
+        let x14416 = x359 * x14231;
+        let x14423 = q[6] * x14186;
+        let x14425 = q[8] * x14231;
+        let x14427 = -x14423 - x14425;
+        let x14436 = fma_sum!(- 0.5 * (x359 * x12369); - 0.039999999999999925, x12373);
+        let x14451 = fma_sum!(
+            - 0.3333333333333333 * (x359 * x12381); - 0.049999999999999906, x12369
         );
-        let x13848 = fma_sum!(0.0635 * x2478; 0.0265, x12903);
-        let x13850 = fma_sum!(
-            u[6] * x2758; u[7], x2764; x12910, x13380; - x12924, x13384; u[5], x13848
+        let x14477 = fma_sum!(0.39999999999999925 * x14231; 2.0, x14252);
+        let x14480 = fma_sum!(
+            2.0 * fma_sum!(fma_sum!(x12426 * x14334; x12460, x14340) + fma_sum!(x12465 *
+            x14347; self.invariants[15], x14298); self.head[4], - (x12560 * x14277) -
+            x12507 * x14240); self.invariants[0], fma_sum!(6.0 * (self.invariants[16] *
+            x14292); - 4.0 * u[8], self.invariants[14]); x12695, x14231; self
+            .invariants[10], fma_sum!(x14231 * x14361; - 0.2 * x12491, x14246; 2.0 *
+            q[9], x14370); self.invariants[9], fma_sum!(2.0 * fma_sum!(q[9] * x14385;
+            q[8], x14370); x12369, fma_sum!(0.041666666666666664 * x14390; - 0.25, self
+            .invariants[1] * x14246); - 0.2 * x12491, x14249); self.invariants[8],
+            fma_sum!(2.0 * fma_sum!(- (q[9] * x14409); q[8], x14385); self.invariants[1],
+            fma_sum!(- 0.25 * (x12369 * x14249); - 0.4 * x12373, x14416; -
+            0.3333333333333333 * x12381, x14246)); self.invariants[7], fma_sum!(2.0 * (-
+            (q[9] * x14427) - q[8] * x14409); self.invariants[1], fma_sum!(x14231 *
+            x14436; - 0.3333333333333333 * x12381, x14249; - 0.2 * x12373, x14252)); self
+            .invariants[6], fma_sum!(2.0 * fma_sum!(- (q[8] * x14427); u[4], q[9]; x359,
+            x14246); self.invariants[1], fma_sum!(x14231 * x14451; - 0.25 * x12369,
+            x14252)); self.invariants[5], fma_sum!(2.0 * fma_sum!(- (q[9] * x14268);
+            u[4], q[8]; x359, x14249); - 0.3333333333333333 * x12496, x14252;
+            0.39999999999999925, x14246); self.invariants[4], fma_sum!(2.0 * fma_sum!(-
+            (q[8] * x14268); x659, x14231); 0.39999999999999925, x14249); x3546, x14477;
+            0.39999999999999925, x14253
         );
-        let x13861 = fma_sum!(
-            0.0265 * fma_sum!(x2213; q[5], fma_sum!(7.245501750996255 * q[9];
-            4.83033450066417, q[8])); 0.0635, x12904
+        let x14515 = x12679 * x14186;
+        let x14530 = x359 * x14186;
+        let x14582 = fma_sum!(0.39999999999999925 * x14186; - 2.0, x14211);
+        let x14585 = fma_sum!(
+            2.0 * fma_sum!(- (x12558 * x14334) - x12542 * x14340 + fma_sum!(- (self
+            .invariants[15] * x14288); - x12531, x14347); self.head[4], fma_sum!(-
+            (x12489 * x14277); x12507, x14199)); self.invariants[0], fma_sum!(- 6.0 *
+            (self.invariants[16] * (u[5] * q[9])); - 4.0 * u[6], self.invariants[14]);
+            x12695, x14186; self.invariants[10], fma_sum!(x14186 * x14361; 0.2 * x12491,
+            x14205; 2.0 * q[7], x14370); self.invariants[9], fma_sum!(2.0 * fma_sum!(q[7]
+            * x14385; q[6], x14370); x12369, fma_sum!(0.041666666666666664 * x14515;
+            0.25, self.invariants[1] * x14205); 0.2 * x12491, x14208); self
+            .invariants[8], fma_sum!(2.0 * fma_sum!(- (q[7] * x14409); q[6], x14385);
+            self.invariants[1], fma_sum!(0.25 * (x12369 * x14208); - 0.4 * x12373,
+            x14530; 0.3333333333333333 * x12381, x14205)); self.invariants[7],
+            fma_sum!(2.0 * (- (q[7] * x14427) - q[6] * x14409); self.invariants[1],
+            fma_sum!(x14186 * x14436; 0.3333333333333333 * x12381, x14208; 0.2 * x12373,
+            x14211)); self.invariants[6], fma_sum!(2.0 * fma_sum!(- (x359 * x14205) -
+            q[6] * x14427; u[4], q[7]); self.invariants[1], fma_sum!(x14186 * x14451;
+            0.25 * x12369, x14211)); self.invariants[5], fma_sum!(2.0 * fma_sum!(- (x359
+            * x14208) - q[7] * x14268; u[4], q[6]); 0.3333333333333333 * x12496, x14211;
+            - 0.39999999999999925, x14205); self.invariants[4], fma_sum!(2.0 * fma_sum!(-
+            (q[6] * x14268); x659, x14186); - 0.39999999999999925, x14208); x3546,
+            x14582; - 0.39999999999999925, x14212
         );
-        let x13863 = fma_sum!(
-            - (u[6] * x2705); - u[7], x2714; - u[8], x3201; - u[9], x3208; x12924,
-            x13426; x12898, x13380; - u[5], x13861
+        let x14589 = x13333 * x14331;
+        let x14590 = x2704 * x12558;
+        let x14593 = -3.0 * u[6];
+        let x14595 = x316 * fma_sum!(x14593; - 4.5, u[7]);
+        let x14597 = fma_sum!(
+            x14589; x13644, x14290; x13623, x14299; 3.0, x14590; x12398, x14595
         );
-        let x13885 = u[5] * x12065;
-        let x13888 = fma_sum!(
-            x13724; x12763, x13466; x12767, x13471; 3.2967032967032965, x13885; x2980,
-            x12074
+        let x14606 = self.invariants[0] * fma_sum!(x14290; u[5], x12531);
+        let x14610 = fma_sum!(3.0 * x14606; x13631, x14331; x12481, x14595);
+        let x14613 = x13631 * x14346;
+        let x14619 = x316 * x12444;
+        let x14621 = self.head[1] * x2764;
+        let x14623 = fma_sum!(self.head[2] * x14619; - 4.5, x14621);
+        let x14627 = x316 * fma_sum!(- 3.0; 1.5, x406);
+        let x14630 = fma_sum!(self.head[2] * x14627; - 3.0, x14621);
+        let x14634 = fma_sum!(self.head[2] * x13642; self.head[1], x13622);
+        let x14636 = fma_sum!(
+            x13646 * x14182; - x13689, x14186; u[7], x14623; u[6], x14630; u[5], x14634
         );
-        let x13895 = fma_sum!(x13471; u[5], x1001);
-        let x13899 = fma_sum!(3.2967032967032965 * x13895; x1151, x13495; x2980, x12090);
-        let x13902 = x1151 * x13507;
-        let x13911 = fma_sum!(x13746; u[5], x12047);
-        let x13916 = fma_sum!(
-            3.2967032967032965 * x13911; x12773, x13466; x12764, x13471; x2980, x12056
+        let x14642 = fma_sum!(x3008; 4.5, x2760);
+        let x14645 = fma_sum!(self.head[2] * x14642; - 9.0, x14621);
+        let x14648 = fma_sum!(x2794; 3.0, x2760);
+        let x14651 = fma_sum!(self.head[2] * x14648; - 6.0, x14621);
+        let x14653 = self.head[2] * x2764;
+        let x14656 = fma_sum!(4.5 * x14653; self.head[1], x14619);
+        let x14660 = fma_sum!(3.0 * x14653; self.head[1], x14627);
+        let x14669 = fma_sum!(
+            self.head[2] * fma_sum!(x13654; x2764, fma_sum!(9.0 * q[9]; 6.0, q[8])); self
+            .head[1], x13643
         );
-        let x13918 = q[5] * x13497;
-        let x13926 = fma_sum!(
-            0.0265 * fma_sum!(x12773; 7.245501750996255, q[6]; 10.868252626494384, q[7]);
-            0.0635, x2101 + x12759
+        let x14671 = fma_sum!(
+            x13689 * x14231; x13627, x14182; - u[9], x14645; - u[8], x14651; - u[7],
+            x14656; - u[6], x14660; - u[5], x14669
         );
-        let x13928 = fma_sum!(
-            u[6] * x2752; u[7], x2958; u[8], x2764; u[9], x2965; x12776, x13380; -
-            x12792, x13384; u[5], x13926
+        let x14680 = q[5] * x14331;
+        let x14684 = self.invariants[0] * fma_sum!(- x14680; u[5], x12542);
+        let x14689 = fma_sum!(
+            3.0 * x14684; x13633, x14290; x13625, x14299; x12441, x14595
         );
-        let x13934 = fma_sum!(0.0265 * x2407; 0.0635, x12773);
-        let x13936 = fma_sum!(
-            - (u[8] * x2714); - u[9], x2930; x12792, x13426; x12769, x13380; - u[5],
-            x13934
+        let x14691 = x1155 * x14339;
+        let x14700 = q[7] * x14231;
+        let x14704 = x2786 * fma_sum!(- (q[9] * x14700); x332, x14186);
+        let x14706 = 0.2 * (x12373 * x14202);
+        let x14713 = q[8] * x14186;
+        let x14714 = q[9] * x14713;
+        let x14718 = 0.25 * (x12369 * x14202);
+        let x14723 = fma_sum!(2.0 * x14201; 2.0, x14205);
+        let x14725 = q[6] * x14231;
+        let x14729 = x2786 * fma_sum!(- (q[8] * x14725); x329, x14186);
+        let x14735 = fma_sum!(2.0 * x14207; 2.0, x14208);
+        let x14742 = x1152 * x14331;
+        let x14744 = -3.0 * u[7];
+        let x14747 = x316 * fma_sum!(x14744; - 2.0, u[6]);
+        let x14749 = fma_sum!(
+            x14742; x13464, x14290; x13446, x14299; 2.0, x14590; x12398, x14747
         );
-        let x13941 = q[9] * x13384;
-        let x13945 = fma_sum!(- (x322 * x13426); q[7], x13941);
-        let x13948 = -0.18200000000000002 * (x12015 * x13426);
-        let x13955 = q[7] * x13801;
-        let x13958 = -0.2275 * (x12094 * x13426);
-        let x13962 = 2.0 * x13430;
-        let x13963 = fma_sum!(x13962; 2.0, x13429);
-        let x13967 = fma_sum!(- (x317 * x13426); q[6], x13791);
-        let x13972 = 2.0 * (x13432 + x13433);
-        let x13980 = fma_sum!(
-            x13818; x12633, x13466; x12637, x13471; 2.1978021978021975, x13885; x2779,
-            x12074
+        let x14759 = fma_sum!(2.0 * x14606; x13454, x14331; x12481, x14747);
+        let x14762 = x13454 * x14346;
+        let x14769 = x316 * x12446;
+        let x14772 = fma_sum!(self.head[2] * x14769; - 2.0, x14621);
+        let x14776 = fma_sum!(self.head[2] * x13462; self.head[1], x13445);
+        let x14778 = fma_sum!(
+            x13466 * x14182; - x13517, x14186; u[7], x14630; u[6], x14772; u[5], x14776
         );
-        let x13990 = fma_sum!(2.1978021978021975 * x13895; x1136, x13495; x2779, x12090);
-        let x13993 = x1136 * x13507;
-        let x14005 = fma_sum!(
-            2.1978021978021975 * x13911; x12643, x13466; x12634, x13471; x2779, x12056
+        let x14785 = fma_sum!(x2787; 2.0, x2760);
+        let x14788 = fma_sum!(self.head[2] * x14785; - 4.0, x14621);
+        let x14793 = fma_sum!(2.0 * x14653; self.head[1], x14769);
+        let x14802 = fma_sum!(
+            self.head[2] * fma_sum!(x13475; x2764, fma_sum!(6.0 * q[9]; 4.0, q[8])); self
+            .head[1], x13463
         );
-        let x14014 = fma_sum!(
-            0.0265 * fma_sum!(x12643; 4.83033450066417, q[6]; 7.245501750996255, q[7]);
-            0.0635, x2006 + x12629
+        let x14804 = fma_sum!(
+            x13517 * x14231; x13450, x14182; - u[9], x14651; - u[8], x14788; - u[7],
+            x14660; - u[6], x14793; - u[5], x14802
         );
-        let x14016 = fma_sum!(
-            u[6] * x2744; u[7], x2752; u[8], x2758; u[9], x2764; x12646, x13380; -
-            x12662, x13384; u[5], x14014
+        let x14817 = fma_sum!(
+            2.0 * x14684; x13456, x14290; x13448, x14299; x12441, x14747
         );
-        let x14022 = fma_sum!(0.0265 * x2399; 0.0635, x12643);
-        let x14024 = fma_sum!(
-            - (u[8] * x2705); - u[9], x2714; x12662, x13426; x12639, x13380; - u[5],
-            x14022
+        let x14847 = x2704 * x12460;
+        let x14852 = x316 * fma_sum!(4.5 * u[9]; 3.0, u[8]);
+        let x14854 = fma_sum!(
+            x14589; x13288, x14290; x13275, x14299; 3.0, x14847; x12441, x14852
         );
-        let x14048 = fma_sum!(x12526 * x13466; x12511, x13471; x12544, x13495);
-        let x14058 = fma_sum!(x12528 * x13466; x12513, x13471; x12055, x13495);
-        let x14074 = fma_sum!(0.0265 * x12525; 0.0635, - 1.0 + x12510);
-        let x14076 = fma_sum!(
-            x12530 * x13380; - x12547, x13384; u[9], x13761; u[8], x13848; u[7], x13926;
-            u[6], x14014; u[5], x14074
+        let x14863 = self.invariants[0] * fma_sum!(x14299; u[5], x12465);
+        let x14867 = fma_sum!(3.0 * x14863; x13274, x14331; x12481, x14852);
+        let x14870 = x13274 * x14346;
+        let x14880 = fma_sum!(9.0 * x14653; self.head[1], x14642);
+        let x14884 = fma_sum!(6.0 * x14653; self.head[1], x14648);
+        let x14894 = fma_sum!(
+            self.head[2] * fma_sum!(x13295; x316, fma_sum!(9.0 * q[7]; 6.0, q[6])); self
+            .head[1], x13281 + x13287
         );
-        let x14088 = fma_sum!(0.0265 * (- 1.0 + x12519); 0.0635, x12525);
-        let x14090 = fma_sum!(
-            x12547 * x13426; x12515, x13380; - u[9], x13774; - u[8], x13861; - u[7],
-            x13934; - u[6], x14022; - u[5], x14088
+        let x14896 = fma_sum!(
+            x13298 * x14182; - x13342, x14186; u[9], x14623; u[8], x14630; u[7], x14880;
+            u[6], x14884; u[5], x14894
         );
-        let x14103 = 2.0 * x13782;
-        let x14104 = fma_sum!(x14103; - 2.0, x13941);
-        let x14107 = 2.0 * x13801;
-        let x14108 = fma_sum!(x14107; - 2.0, x13791);
-        let x14113 = u[1] * x50;
-        let x14115 = fma_sum!(- (u[2] * x13378); - 0.17364817766693036 * s2, x14113);
-        let x14119 = u[1] * x48;
-        let x14123 = fma_sum!(u[2] * x13418; 0.17364817766693036 * c2, x14113);
-        let x14125 = fma_sum!(
-            u[3] * x13380; - 0.17364817766693036 * s3, x14119; c3, x14123
+        let x14903 = x316 * self.head[2];
+        let x14906 = fma_sum!(x13638 * x14903; self.head[1], x13295);
+        let x14908 = fma_sum!(
+            x13342 * x14231; x13291, x14182; - u[9], x14656; - u[8], x14660; - u[5],
+            x14906
         );
-        let x14128 = x13384 * x13511;
-        let x14134 = fma_sum!(
+        let x14920 = self.invariants[0] * fma_sum!(x14680; u[5], x12426);
+        let x14925 = fma_sum!(
+            3.0 * x14920; x13295, x14290; x13289, x14299; x12398, x14852
+        );
+        let x14927 = x1155 * x14333;
+        let x14935 = q[9] * x14186;
+        let x14940 = x2786 * fma_sum!(- (x321 * x14231); q[7], x14935);
+        let x14942 = x12373 * x14242;
+        let x14943 = -0.2 * x14942;
+        let x14950 = q[7] * x14725;
+        let x14954 = x12369 * x14242;
+        let x14955 = -0.25 * x14954;
+        let x14959 = 2.0 * x14246;
+        let x14960 = fma_sum!(x14959; 2.0, x14245);
+        let x14965 = x2786 * fma_sum!(- (x315 * x14231); q[6], x14713);
+        let x14970 = 2.0 * (x14248 + x14249);
+        let x14979 = x316 * fma_sum!(2.0 * u[8]; 3.0, u[9]);
+        let x14981 = fma_sum!(
+            x14742; x13096, x14290; x13082, x14299; 2.0, x14847; x12441, x14979
+        );
+        let x14991 = fma_sum!(2.0 * x14863; x13081, x14331; x12481, x14979);
+        let x14994 = x13081 * x14346;
+        let x15005 = fma_sum!(4.0 * x14653; self.head[1], x14785);
+        let x15015 = fma_sum!(
+            self.head[2] * fma_sum!(x13104; x316, fma_sum!(6.0 * q[7]; 4.0, q[6])); self
+            .head[1], x13089 + x13095
+        );
+        let x15017 = fma_sum!(
+            x13107 * x14182; - x13156, x14186; u[9], x14630; u[8], x14772; u[7], x14884;
+            u[6], x15005; u[5], x15015
+        );
+        let x15026 = fma_sum!(x12530 * x14903; self.head[1], x13104);
+        let x15028 = fma_sum!(
+            x13156 * x14231; x13099, x14182; - u[9], x14660; - u[8], x14793; - u[5],
+            x15026
+        );
+        let x15042 = fma_sum!(
+            2.0 * x14920; x13104, x14290; x13097, x14299; x12398, x14979
+        );
+        let x15072 = fma_sum!(x12953 * x14290; x12937, x14299; x12985, x14331);
+        let x15082 = fma_sum!(x12955 * x14290; x12939, x14299; x12397, x14331);
+        let x15098 = fma_sum!(self.head[2] * x12952; self.head[1], - 1.0 + x12936);
+        let x15100 = fma_sum!(
+            x12957 * x14182; - x12988, x14186; u[9], x14634; u[8], x14776; u[7], x14894;
+            u[6], x15015; u[5], x15098
+        );
+        let x15112 = fma_sum!(self.head[2] * (- 1.0 + x12946); self.head[1], x12952);
+        let x15114 = fma_sum!(
+            x12988 * x14231; x12941, x14182; - u[9], x14669; - u[8], x14802; - u[7],
+            x14906; - u[6], x15026; - u[5], x15112
+        );
+        let x15127 = 2.0 * x14700;
+        let x15128 = fma_sum!(x15127; - 2.0, x14935);
+        let x15131 = 2.0 * x14725;
+        let x15132 = fma_sum!(x15131; - 2.0, x14713);
+        let x15137 = u[1] * x50;
+        let x15139 = fma_sum!(- (u[2] * x14180); - 0.17364817766693036 * s2, x15137);
+        let x15143 = u[1] * x48;
+        let x15147 = fma_sum!(u[2] * x14223; 0.17364817766693036 * c2, x15137);
+        let x15149 = fma_sum!(
+            u[3] * x14182; - 0.17364817766693036 * s3, x15143; c3, x15147
+        );
+        let x15152 = x14186 * x14268;
+        let x15158 = fma_sum!(
             c1 * x46; s1, fma_sum!(1.4752644225000706; 4.830482028524881, c0)
         );
-        let x14136 = fma_sum!(- (x115 * c2); - s2, x14134);
-        let x14137 = x13374 * x13418;
-        let x14139 = x14123 - x14137;
-        let x14142 = -fma_sum!(x14136; 0.6000000000000004, x14139);
-        let x14143 = -fma_sum!(x14128; - x13380, x13422) + x14142;
-        let x14146 = fma_sum!(x12479; 2.0, x3563 + x3565);
-        let x14150 = fma_sum!(
+        let x15160 = fma_sum!(- (x115 * c2); - s2, x15158);
+        let x15161 = x14176 * x14223;
+        let x15163 = x15147 - x15161;
+        let x15166 = -fma_sum!(x15160; 0.6000000000000004, x15163);
+        let x15167 = -fma_sum!(x15152; - x14182, x14227) + x15166;
+        let x15170 = fma_sum!(x12912; 2.0, x3646 + x3648);
+        let x15174 = fma_sum!(
             fma_sum!(- (s1 * x46); 4.830482028524881, c0 * c1); 1.4752644225000706, c1
         );
-        let x14153 = x13418 * x13418 + x13378 * x13378;
-        let x14155 = fma_sum!(x14150; 0.6000000000000004, x14153);
-        let x14158 = fma_sum!(- (x115 * s2); c2, x14134);
-        let x14159 = x13374 * x13378;
-        let x14161 = -x14115;
-        let x14162 = -x14159 + x14161;
-        let x14164 = fma_sum!(x14158; 0.6000000000000004, x14162);
-        let x14166 = fma_sum!(s3 * x14155; c3, x14164);
-        let x14168 = -(x13426 * x13511);
-        let x14172 = x14166 - fma_sum!(x14168; - x13380, x13397);
-        let x14179 = fma_sum!(
-            - (u[3] * x13384); - 0.17364817766693036 * c3, x14119; - s3, x14123
+        let x15177 = x14223 * x14223 + x14180 * x14180;
+        let x15179 = fma_sum!(x15174; 0.6000000000000004, x15177);
+        let x15182 = fma_sum!(- (x115 * s2); c2, x15158);
+        let x15183 = x14176 * x14180;
+        let x15185 = -x15139;
+        let x15186 = -x15183 + x15185;
+        let x15188 = fma_sum!(x15182; 0.6000000000000004, x15186);
+        let x15190 = fma_sum!(s3 * x15179; c3, x15188);
+        let x15192 = -(x14231 * x14268);
+        let x15196 = x15190 - fma_sum!(x15192; - x14182, x14197);
+        let x15203 = fma_sum!(
+            - (u[3] * x14186); - 0.17364817766693036 * c3, x15143; - s3, x15147
         );
-        let x14181 = fma_sum!(
-            0.5 * fma_sum!(- (x13413 * x13422) - x13397 * x13456 - x13384 * x13634 -
-            x12129 * x14115; x13426, x13720; u[9], fma_sum!(14.49100350199251 * (u[6] *
-            self.invariants[14]); 21.736505252988767 * u[7], self.invariants[15];
-            0.00084, - (x12056 * x13728) - x1154 * x13497; 0.00114, - (x12090 * x13739) -
-            x13742; - 0.00042 * x12074, x13754; 0.0013846153846153845, x13756; 0.4,
-            fma_sum!(x12164 * x13763; x13035, x13411; x12112, x13776; x13023, x13454);
-            self.invariants[8], fma_sum!(x13787; 3.956043956043956, x13785); self
-            .invariants[7], fma_sum!(x13794; x13054, x13426; 7.252747252747252, x13792);
-            self.invariants[6], fma_sum!(x13799; 3.296703296703296, x13804); self
-            .invariants[5], x13810; - 2.0 * self.invariants[4], x13669; 2.0 * self
-            .invariants[3], x13399); u[8], fma_sum!(9.66066900132834 * (u[6] * self
-            .invariants[13]); 14.49100350199251 * u[7], self.invariants[14]; 0.00084, -
-            (x12056 * x13821) - x1139 * x13497; 0.00114, - (x12090 * x13831) - x13834; -
-            0.00042 * x12074, x13842; 0.0009230769230769231, x13756; 0.4, fma_sum!(x12164
-            * x13850; x12910, x13411; x12112, x13863; x12898, x13454); self
-            .invariants[7], fma_sum!(x13787; 3.296703296703296, x13785); self
-            .invariants[6], fma_sum!(x13794; x12929, x13426; 6.227106227106226, x13792);
-            self.invariants[5], fma_sum!(x13799; 2.93040293040293, x13804); self
-            .invariants[4], x13810; - 2.0 * self.invariants[3], x13669; 2.0 * self
-            .invariants[2], x13399); u[7], fma_sum!(- 14.49100350199251 * (u[8] * self
-            .invariants[14]); - 21.736505252988767 * u[9], self.invariants[15]; 0.00042,
-            - (x12074 * x13888) - x1154 * x13502; 0.00114, - (x12090 * x13899) - x13902;
-            2.0, fma_sum!(self.invariants[4] * x13575; self.invariants[3], x13436); -
-            0.00084 * x12056, x13916; - 0.002769230769230769, x13918; 0.4,
-            fma_sum!(x12164 * x13928; x12776, x13411; x12112, x13936; x12769, x13454);
-            self.invariants[8], fma_sum!(x13948; 3.956043956043956, x13945); self
-            .invariants[7], fma_sum!(x13958; x13384, fma_sum!(3.296703296703296 * x380;
-            3.956043956043956, x381); - 7.252747252747252, x13955); self.invariants[6],
-            fma_sum!(x13963; 3.296703296703296, x13967); self.invariants[5], x13972);
-            u[6], fma_sum!(- 9.66066900132834 * (u[8] * self.invariants[13]); -
-            14.49100350199251 * u[9], self.invariants[14]; 0.00042, - (x12074 * x13980) -
-            x1139 * x13502; 0.00114, - (x12090 * x13990) - x13993; 2.0, fma_sum!(self
-            .invariants[3] * x13575; self.invariants[2], x13436); - 0.00084 * x12056,
-            x14005; - 0.0018461538461538461, x13918; 0.4, fma_sum!(x12164 * x14016;
-            x12646, x13411; x12112, x14024; x12639, x13454); self.invariants[7],
-            fma_sum!(x13948; 3.296703296703296, x13945); self.invariants[6],
-            fma_sum!(x13958; x13384, fma_sum!(3.296703296703296 * x381; 2.93040293040293,
-            x380); - 6.227106227106226, x13955); self.invariants[5], fma_sum!(x13963;
-            2.93040293040293, x13967); self.invariants[4], x13972); u[5],
-            fma_sum!(0.00084 * (- (x12056 * x14048) - x12544 * x13497); 0.00042, -
-            (x12074 * x14058) - x12055 * x13502; 0.4, fma_sum!(x12164 * x14076; x12530,
-            x13411; x12112, x14090; x12515, x13454)); u[4], fma_sum!(0.4 * fma_sum!(-
-            (x12164 * x13384); x12112, x13426); self.invariants[4], x14104; self
-            .invariants[3], x14108); x12247, x14125; x14143, x14146; x12174, x14172);
-            fma_sum!(0.0006039999999999999; 0.5, fma_sum!(self.invariants[4] * (x3498 +
-            x3612); self.invariants[6], x3517 + x3619; 4.0, self.invariants[11]; 0.00084,
-            x12056 * x12056; 0.00042, x12074 * x12074; 0.00114, x12090 * x12090; 0.2,
-            x12208 + x12210; self.invariants[5], x12213 + x12214)), x14179
+        let x15205 = fma_sum!(
+            0.5 * fma_sum!(- (x14218 * x14227) - x14197 * x14263 - x14186 * x14480 -
+            x12525 * x15139; x14231, x14585; u[9], fma_sum!(2.0 * fma_sum!(- (self
+            .invariants[6] * x14530); self.head[7], - (x12398 * x14597) - x13333 *
+            x14333; self.head[5], - (x12481 * x14610) - x14613; self.head[4],
+            fma_sum!(x12560 * x14636; x13646, x14199; x12489, x14671; x13627, x14240));
+            self.head[6], fma_sum!(- 2.0 * (x12441 * x14689); 6.0, x14691); x316,
+            fma_sum!(18.0 * (u[7] * self.invariants[17]); 12.0 * u[6], self
+            .invariants[16]); self.invariants[10], fma_sum!(x14706; 3.6, x14704); self
+            .invariants[9], fma_sum!(x14718; x2786, fma_sum!(x14231 * fma_sum!(- 3.0 *
+            x3749; - 3.6, x3751); 6.6, x14714)); self.invariants[8], fma_sum!(x14723;
+            3.0, x14729); self.invariants[7], x14735; 2.0 * self.invariants[5], x14211);
+            u[8], fma_sum!(2.0 * fma_sum!(- (self.invariants[5] * x14530); self.head[7],
+            - (x12398 * x14749) - x1152 * x14333; self.head[5], - (x12481 * x14759) -
+            x14762; self.head[4], fma_sum!(x12560 * x14778; x13466, x14199; x12489,
+            x14804; x13450, x14240)); self.head[6], fma_sum!(- 2.0 * (x12441 * x14817);
+            4.0, x14691); x316, fma_sum!(12.0 * (u[7] * self.invariants[16]); 8.0 * u[6],
+            self.invariants[15]); self.invariants[9], fma_sum!(x14706; 3.0, x14704); self
+            .invariants[8], fma_sum!(x14718; x2786, fma_sum!(x14231 * fma_sum!(- 3.0 *
+            x3751; - 2.6666666666666665, x3749); 5.666666666666666, x14714)); self
+            .invariants[7], fma_sum!(x14723; 2.6666666666666665, x14729); self
+            .invariants[6], x14735; 2.0 * self.invariants[4], x14211); u[7], fma_sum!(2.0
+            * fma_sum!(fma_sum!(self.invariants[6] * x14416; self.invariants[5], x14252);
+            self.head[6], - (x12441 * x14854) - x13333 * x14339; self.head[5], - (x12481
+            * x14867) - x14870; self.head[4], fma_sum!(x12560 * x14896; x13298, x14199;
+            x12489, x14908; x13291, x14240)); self.head[7], fma_sum!(- 2.0 * (x12398 *
+            x14925); - 6.0, x14927); x316, fma_sum!(- 18.0 * (u[9] * self
+            .invariants[17]); - 12.0 * u[8], self.invariants[16]); self.invariants[10],
+            fma_sum!(x14943; 3.6, x14940); self.invariants[9], fma_sum!(x14955; x2786,
+            fma_sum!(x14186 * fma_sum!(3.0 * x3751; 3.6, x3749); - 6.6, x14950)); self
+            .invariants[8], fma_sum!(x14960; 3.0, x14965); self.invariants[7], x14970);
+            u[6], fma_sum!(2.0 * fma_sum!(fma_sum!(self.invariants[5] * x14416; self
+            .invariants[4], x14252); self.head[6], - (x12441 * x14981) - x1152 * x14339;
+            self.head[5], - (x12481 * x14991) - x14994; self.head[4], fma_sum!(x12560 *
+            x15017; x13107, x14199; x12489, x15028; x13099, x14240)); self.head[7],
+            fma_sum!(- 2.0 * (x12398 * x15042); - 4.0, x14927); x316, fma_sum!(- 12.0 *
+            (u[9] * self.invariants[16]); - 8.0 * u[8], self.invariants[15]); self
+            .invariants[9], fma_sum!(x14943; 3.0, x14940); self.invariants[8],
+            fma_sum!(x14955; x2786, fma_sum!(x14186 * fma_sum!(3.0 * x3749;
+            2.6666666666666665, x3751); - 5.666666666666666, x14950)); self
+            .invariants[7], fma_sum!(x14960; 2.6666666666666665, x14965); self
+            .invariants[6], x14970); 2.0 * u[5], fma_sum!(self.head[7] * (- (x12398 *
+            x15072) - x12985 * x14333); self.head[6], - (x12441 * x15082) - x12397 *
+            x14339; self.head[4], fma_sum!(x12560 * x15100; x12957, x14199; x12489,
+            x15114; x12941, x14240)); u[4], fma_sum!(2.0 * (self.head[4] * fma_sum!(-
+            (x12560 * x14186); x12489, x14231)); self.invariants[6], x15128; self
+            .invariants[5], x15132); x12666, x15149; x15167, x15170; x12584, x15196);
+            fma_sum!(0.0006039999999999999; 0.5, fma_sum!(self.invariants[6] * (x3575 +
+            x3697); self.invariants[8], x3595 + x3705; 4.0, self.invariants[13]; 2.0,
+            fma_sum!(self.head[7] * (x12398 * x12398); self.head[6], x12441 * x12441;
+            self.head[5], x12481 * x12481); self.head[4], x12622 + x12624; self
+            .invariants[7], x12627 + x12628)), x15203
         );
-        let x14192 = fma_sum!(
-            2.0 * fma_sum!(- (u[4] * self.invariants[1]); self.invariants[3], x13568;
-            self.invariants[2], x13584; self.invariants[0], x13511; - self.invariants[5],
-            x13535; - self.invariants[4], x13548); 0.4, x13520
+        let x15215 = 2.0
+            * fma_sum!(
+                - (u[4] * self.invariants[3]); self.head[4], x14277; self.invariants[5],
+                x14409; self.invariants[4], x14427; self.invariants[2], x14268; - self
+                .invariants[7], x14370; - self.invariants[6], x14385
+            );
+        let x15222 = q[9] * x14208;
+        let x15223 = q[8] * x14205;
+        let x15224 = q[7] * x14249;
+        let x15225 = q[6] * x14246;
+        let x15261 = q[9] * x14205;
+        let x15262 = q[7] * x14246;
+        let x15270 = q[8] * x14208;
+        let x15271 = q[6] * x14249;
+        let x15277 = q[9] * x14211;
+        let x15278 = q[7] * x14252;
+        let x15284 = fma_sum!(
+            2.0 * fma_sum!(fma_sum!(- (x12481 * x14347); - self.invariants[17], x14306) +
+            fma_sum!(- (self.invariants[16] * x14320); - self.invariants[15], x14327) +
+            (- (x12398 * x14334) - x12441 * x14340); self.head[4], fma_sum!(x12560 *
+            x14199; x12489, x14240); self.invariants[7], x15222 + x15223 + x15224 +
+            x15225; self.invariants[4], fma_sum!(q[8] * x14211; q[6], x14252)); self
+            .invariants[1], fma_sum!(0.2 * (self.invariants[10] * x12373 * (x14935 -
+            x14700)); self.invariants[9], fma_sum!(x12376 * x14231; x12639, x14186));
+            4.0, fma_sum!(- (u[5] * self.invariants[14]); self.invariants[13], x14182);
+            self.invariants[8], fma_sum!(2.0 * (x15261 + x15262); 0.25 * x12494, x14713 -
+            x14725); self.invariants[6], fma_sum!(2.0 * (x15270 + x15271); x359, x15128);
+            self.invariants[5], fma_sum!(2.0 * (x15277 + x15278); x359, x15132)
         );
-        let x14195 = q[9] * x13390;
-        let x14196 = q[8] * x13387;
-        let x14197 = q[7] * x13433;
-        let x14198 = q[6] * x13430;
-        let x14230 = q[9] * x13387;
-        let x14231 = q[7] * x13430;
-        let x14239 = q[8] * x13390;
-        let x14240 = q[6] * x13433;
-        let x14246 = q[9] * x13399;
-        let x14247 = q[7] * x13436;
-        let x14253 = fma_sum!(
-            2.0 * fma_sum!(fma_sum!(fma_sum!(- (self.invariants[14] * x13486); - self
-            .invariants[13], x13491); - self.invariants[15], x13476); self.invariants[5],
-            x14195 + x14196 + x14197 + x14198; self.invariants[2], fma_sum!(q[8] *
-            x13399; q[6], x13436)); 4.0, fma_sum!(- (u[5] * self.invariants[12]); self
-            .invariants[11], x13380); - 0.00084 * x12056, x13497; - 0.00042 * x12074,
-            x13502; - 0.00114 * x12090, x13507; 0.4, fma_sum!(x12164 * x13411; x12112,
-            x13454); 0.18200000000000002 * x12016, x13941 - x13782; self.invariants[7],
-            fma_sum!(x12118 * x13426; x12236, x13384); self.invariants[6], fma_sum!(2.0 *
-            (x14230 + x14231); 0.2275 * x12094, x13791 - x13801); self.invariants[4],
-            fma_sum!(2.0 * (x14239 + x14240); x352, x14104); self.invariants[3],
-            fma_sum!(2.0 * (x14246 + x14247); x352, x14108)
+        let x15308 = -(x13627 * x14186) - x13646 * x14231;
+        let x15312 = x316 * fma_sum!(- 9.0 * self.head[0]; - 1.8, self.invariants[1]);
+        let x15317 = x316 * fma_sum!(- 6.0 * self.head[0]; - 1.5, self.invariants[1]);
+        let x15320 = fma_sum!(x13341; - 3.0, x2501);
+        let x15322 = fma_sum!(x15308; - u[9], x15312; - u[8], x15317; - u[5], x15320);
+        let x15331 = u[5] * self.invariants[16];
+        let x15333 = -x14347;
+        let x15336 = x316 * x674;
+        let x15339 = fma_sum!(
+            0.7200000000000002 * (self.invariants[12] * x12373); 0.9 * self
+            .invariants[11], x12369
         );
-        let x14270 = fma_sum!(
-            0.7200000000000001 * (self.invariants[10] * x12015); 0.9 * self
-            .invariants[9], x12094
+        let x15343 = x15336 * fma_sum!(q[9] * x15339; 0.6000000000000001 * q[8], x12692);
+        let x15347 = self.invariants[1] * (x15261 - x14302);
+        let x15349 = x674 * x14186;
+        let x15356 = x12491 * x14182;
+        let x15357 = 0.2 * x15356;
+        let x15362 = fma_sum!(3.0 * x15223; 3.6, x15222);
+        let x15367 = x12679 * x14713;
+        let x15371 = x12494 * x14182;
+        let x15372 = 0.25 * x15371;
+        let x15375 = x12496 * x14182;
+        let x15377 = fma_sum!(x15127; 0.3333333333333333, x15375);
+        let x15379 = x15270 - x14323;
+        let x15381 = x359 * x14935;
+        let x15389 = fma_sum!(- 6.0 * x3658; - 0.7199999999999986, q[9]);
+        let x15399 = x2786 * fma_sum!(- 0.5999999999999989 * x14186; 3.0, x14211);
+        let x15401 = x359 * x14182;
+        let x15402 = -2.0 * x15401;
+        let x15405 = self.invariants[5] * x14182;
+        let x15430 = -(x13450 * x14186) - x13466 * x14231;
+        let x15435 = x316
+            * fma_sum!(- 4.0 * self.head[0]; - 1.3333333333333333, self.invariants[1]);
+        let x15438 = fma_sum!(x13155; - 2.0, x2501);
+        let x15440 = fma_sum!(x15430; - u[9], x15317; - u[8], x15435; - u[5], x15438);
+        let x15449 = x12692 * x15336;
+        let x15451 = self.invariants[10] * x15336;
+        let x15456 = fma_sum!(
+            0.6000000000000001 * (q[9] * x15449); x15451, fma_sum!(0.5333333333333333 *
+            x12637; 0.75, x12635)
         );
-        let x14273 = fma_sum!(q[9] * x14270; 0.6 * q[8], x12269);
-        let x14284 = -(x13023 * x13384) - x13035 * x13426;
-        let x14285 = fma_sum!(
-            x14284; - u[5], x2452; 1.9200579640140076, u[8]; 2.3855814515155176, u[9]
+        let x15458 = u[5] * self.invariants[15];
+        let x15473 = fma_sum!(3.0 * x15222; 2.6666666666666665, x15223);
+        let x15491 = fma_sum!(- 5.333333333333333 * x3658; - 0.5999999999999989, q[9]);
+        let x15501 = x2786
+            * fma_sum!(2.6666666666666665 * x14211; - 0.5333333333333323, x14186);
+        let x15505 = self.invariants[4] * x14182;
+        let x15530 = -(x13291 * x14186) - x13298 * x14231;
+        let x15535 = self.invariants[0] * fma_sum!(self.head[2]; q[5], self.head[1]);
+        let x15536 = 3.0 * x15535;
+        let x15538 = fma_sum!(x15530; - u[7], x15312; - u[6], x15317; - u[5], x15536);
+        let x15550 = x15336 * fma_sum!(q[7] * x15339; 0.6000000000000001 * q[6], x12692);
+        let x15553 = -3.6 * u[7];
+        let x15559 = x12691 * x14423;
+        let x15563 = 2.0 * x14370;
+        let x15569 = 3.0 * x14205;
+        let x15574 = x12679 * x14423;
+        let x15578 = 2.0 * x14385;
+        let x15582 = -2.0 * x14409;
+        let x15583 = fma_sum!(x15582; 2.0, x14399);
+        let x15584 = 3.0 * x14208;
+        let x15587 = q[7] * x14530;
+        let x15594 = -2.0 * x14427;
+        let x15595 = fma_sum!(x15594; 2.0, x14423);
+        let x15598 = fma_sum!(- 6.0 * x3774; - 0.7199999999999986, q[7]);
+        let x15600 = q[7] * x14211;
+        let x15609 = -2.0 * (self.invariants[5] * x14268);
+        let x15633 = -(x13099 * x14186) - x13107 * x14231;
+        let x15636 = 2.0 * x15535;
+        let x15638 = fma_sum!(x15633; - u[7], x15317; - u[6], x15435; - u[5], x15636);
+        let x15652 = fma_sum!(
+            0.6000000000000001 * (q[7] * x15449); x15451, fma_sum!(0.5333333333333333 *
+            x12374; 0.75, x12370)
         );
-        let x14293 = x14230 - x504;
-        let x14299 = x12015 * x13380;
-        let x14300 = 0.18200000000000002 * x14299;
-        let x14305 = fma_sum!(0.49999999999999994 * x13385; 3.296703296703296, x13387);
-        let x14307 = 3.956043956043956 * x14195;
-        let x14310 = x12094 * x13380;
-        let x14311 = 0.2275 * x14310;
-        let x14314 = x12022 * x13380;
-        let x14316 = fma_sum!(x14103; 0.30333333333333334, x14314);
-        let x14318 = x14239 - x500;
-        let x14320 = x352 * x13941;
-        let x14326 = fma_sum!(- 6.593406593406592 * x3574; - 0.7912087912087896, q[9]);
-        let x14333 = fma_sum!(- 0.659340659340658 * x13384; 3.296703296703296, x13399);
-        let x14335 = x352 * x13380;
-        let x14336 = -2.0 * x14335;
-        let x14339 = self.invariants[3] * x13380;
-        let x14349 = fma_sum!(
-            0.6 * (q[9] * x12269); self.invariants[8], fma_sum!(0.5333333333333333 *
-            x12234; 0.7499999999999999, x12232)
+        let x15664 = -2.6666666666666665 * u[6];
+        let x15687 = fma_sum!(- 5.333333333333333 * x3774; - 0.5999999999999989, q[7]);
+        let x15697 = -2.0 * (self.invariants[4] * x14268);
+        let x15719 = -(x12941 * x14186) - x12957 * x14231;
+        let x15726 = fma_sum!(self.head[2] * x12531; self.head[1], x12465);
+        let x15728 = fma_sum!(
+            x15719; - u[9], x15320; - u[8], x15438; - u[7], x15536; - u[6], x15636; -
+            u[5], x15726
         );
-        let x14372 = -(x12898 * x13384) - x12910 * x13426;
-        let x14373 = fma_sum!(
-            x14372; - u[5], x2449; 1.6463390089763714, u[8]; 1.9200579640140076, u[9]
+        let x15745 = self.invariants[8] * x12373;
+        let x15747 = self.invariants[7] * x12369;
+        let x15751 = x359 * self.invariants[4];
+        let x15753 = fma_sum!(
+            self.invariants[1] * fma_sum!(- 0.4 * x15745; - 0.5, x15747); 4.0, x15751
         );
-        let x14389 = fma_sum!(0.4444444444444444 * x13385; 2.93040293040293, x13387);
-        let x14391 = 3.296703296703296 * x14195;
-        let x14402 = fma_sum!(- 5.86080586080586 * x3574; - 0.659340659340658, q[9]);
-        let x14409 = fma_sum!(2.93040293040293 * x13399; - 0.5860805860805849, x13384);
-        let x14413 = self.invariants[2] * x13380;
-        let x14432 = fma_sum!(q[7] * x14270; 0.6 * q[6], x12269);
-        let x14442 = -(x12769 * x13384) - x12776 * x13426;
-        let x14443 = fma_sum!(
-            x14442; - u[5], x2446; 1.9200579640140076, u[6]; 2.3855814515155176, u[7]
+        let x15769 = 2.0 * (-x12490 - x3537 - x3534);
+        let x15772 = fma_sum!(c3 * x15179; - s3, x15188);
+        let x15777 = x15772 - fma_sum!(x14186 * x14197; x14227, x14231);
+        let x15792 = fma_sum!(x15166; 0.08999999999999997, - (x14182 * x14231) - x15149);
+        let x15794 = fma_sum!(
+            0.5 * fma_sum!(- (x14231 * x15284); x14197, x15215; x14218, x14268; u[9],
+            fma_sum!(2.0 * fma_sum!(- (x13348 * x14610); self.head[7], - (x12558 *
+            x14597) - x13644 * x14333; self.head[6], - (x12542 * x14689) - x13633 *
+            x14339; self.head[4], fma_sum!(- (x13689 * x14199) - x12489 * x15322 - x13627
+            * x14277; x12507, x14636)); 6.0 * self.invariants[0], - x15331 + x15333;
+            x14186, x15343; self.invariants[10], fma_sum!(x15357; x316, fma_sum!(3.6 *
+            x15347; x15349, fma_sum!(0.6 * x12643; 0.75, x12641))); self.invariants[9],
+            fma_sum!(x15372; x316, fma_sum!(self.invariants[1] * fma_sum!(x15362; - 3.0,
+            x14308; - 3.6, x14310); 0.5, x15367)); self.invariants[8], fma_sum!(x15377;
+            x2786, fma_sum!(3.0 * x15379; - 7.2, x15381)); self.invariants[7],
+            fma_sum!(x15131; x2786, fma_sum!(x14186 * x15389; 3.6, x15277)); self
+            .invariants[6], fma_sum!(x15402; q[8], x15399); - 0.39999999999999925,
+            x15405); u[8], fma_sum!(2.0 * fma_sum!(- (x13348 * x14759); self.head[7], -
+            (x12558 * x14749) - x13464 * x14333; self.head[6], - (x12542 * x14817) -
+            x13456 * x14339; self.head[4], fma_sum!(- (x13517 * x14199) - x12489 * x15440
+            - x13450 * x14277; x12507, x14778)); x14186, x15456; 4.0 * self
+            .invariants[0], x15333 - x15458; self.invariants[9], fma_sum!(x15357; x316,
+            fma_sum!(3.0 * x15347; x15349, fma_sum!(0.6666666666666666 * x12641; 0.5,
+            x12643))); self.invariants[8], fma_sum!(x15372; x316, fma_sum!(self
+            .invariants[1] * fma_sum!(x15473; - 3.0, x14310; - 2.6666666666666665,
+            x14308); 0.4444444444444444, x15367)); self.invariants[7], fma_sum!(x15377;
+            x2786, fma_sum!(2.6666666666666665 * x15379; - 6.0, x15381)); self
+            .invariants[6], fma_sum!(x15131; x2786, fma_sum!(x14186 * x15491; 3.0,
+            x15277)); self.invariants[5], fma_sum!(x15402; q[8], x15501); -
+            0.39999999999999925, x15505); u[7], fma_sum!(x15609; 2.0, fma_sum!(- (x13348
+            * x14867); self.head[7], - (x12558 * x14925) - x13295 * x14333; self.head[6],
+            - (x12542 * x14854) - x13288 * x14339; self.head[4], fma_sum!(- (x13342 *
+            x14199) - x12489 * x15538 - x13291 * x14277; x12507, x14896)); x14186,
+            x15550; self.invariants[10], fma_sum!(x15563; x316, fma_sum!(q[7] *
+            fma_sum!(self.invariants[1] * fma_sum!(x15553; 3.6, x14205); 0.6, x14515);
+            0.75, x15559)); self.invariants[9], fma_sum!(x15578; x316, fma_sum!(self
+            .invariants[1] * fma_sum!(q[7] * fma_sum!(x14593; 3.6, x14208); q[6], x15553
+            + x15569); 0.5, x15574)); self.invariants[8], fma_sum!(x15583; x2786,
+            fma_sum!(q[6] * (x14593 + x15584); - 7.2, x15587)); self.invariants[7],
+            fma_sum!(x15595; x2786, fma_sum!(x14186 * x15598; 3.6, x15600)); self
+            .invariants[6], fma_sum!(x1834; q[6], x15399)); u[6], fma_sum!(x15697; 2.0,
+            fma_sum!(- (x13348 * x14991); self.head[7], - (x12558 * x15042) - x13104 *
+            x14333; self.head[6], - (x12542 * x14981) - x13096 * x14339; self.head[4],
+            fma_sum!(- (x13156 * x14199) - x12489 * x15638 - x13099 * x14277; x12507,
+            x15017)); x14186, x15652; self.invariants[9], fma_sum!(x15563; x316,
+            fma_sum!(q[7] * fma_sum!(self.invariants[1] * (x14744 + x15569); 0.5,
+            x14515); 0.6666666666666666, x15559)); self.invariants[8], fma_sum!(x15578;
+            x316, fma_sum!(self.invariants[1] * fma_sum!(q[7] * (x15584 + x15664); q[6],
+            fma_sum!(x14744; 2.6666666666666665, x14205)); 0.4444444444444444, x15574));
+            self.invariants[7], fma_sum!(x15583; x2786, fma_sum!(q[6] * fma_sum!(x15664;
+            2.6666666666666665, x14208); - 6.0, x15587)); self.invariants[6],
+            fma_sum!(x15595; x2786, fma_sum!(x14186 * x15687; 3.0, x15600)); self
+            .invariants[5], fma_sum!(x1834; q[6], x15501)); 2.0 * u[5], fma_sum!(self
+            .head[7] * (- (x12558 * x15072) - x12953 * x14333); self.head[6], - (x12542 *
+            x15082) - x12955 * x14339; self.head[4], fma_sum!(- (x12988 * x14199) -
+            x12489 * x15728 - x12941 * x14277; x12507, x15100)); u[4], fma_sum!(2.0 *
+            fma_sum!(- (self.invariants[5] * x14208); self.head[4], - x14187 - x14199);
+            x14186, x15753; self.invariants[6], fma_sum!(- 0.3333333333333333 * x14203; -
+            2.0, x14205); self.invariants[3], x14582); - x12576, x15139; x12666, x15203;
+            x12600, x15167; x15769, x15777); x15149, fma_sum!(0.001024; 0.5,
+            fma_sum!(x12697; 2.0, fma_sum!(self.head[7] * (x12558 * x12558); self
+            .head[6], x12542 * x12542; self.head[5], x12702); self.head[4], x12624 +
+            x12707; self.invariants[8], x3595 + x12713; self.invariants[7], x12628 +
+            x12718; self.invariants[6], x3575 + x12723)); x14182, fma_sum!(0.5 * x14480;
+            0.00042000000000000023, x14231); - 0.03698999999999999, x15792
         );
-        let x14452 = -3.956043956043956 * u[7];
-        let x14455 = x12094 * x13580;
-        let x14457 = 2.0 * x13535;
-        let x14461 = -3.296703296703296 * u[6];
-        let x14466 = 2.0 * x13548;
-        let x14470 = -2.0 * x13568;
-        let x14471 = fma_sum!(x14470; 2.0, x13560);
-        let x14472 = 3.296703296703296 * x13390;
-        let x14475 = x352 * x13560;
-        let x14480 = -2.0 * x13584;
-        let x14481 = fma_sum!(x14480; 2.0, x13580);
-        let x14484 = fma_sum!(- 6.593406593406592 * x3680; - 0.7912087912087896, q[7]);
-        let x14486 = q[7] * x13399;
-        let x14493 = self.invariants[3] * x13511;
-        let x14494 = -2.0 * x14493;
-        let x14502 = fma_sum!(
-            0.6 * (q[7] * x12269); self.invariants[8], fma_sum!(0.5333333333333333 *
-            x12116; 0.7499999999999999, x12114)
+        let x15798 = fma_sum!(
+            c3 * x15205; s3, x15794; - 0.0020000000000000018 * x14180, x14223; -
+            0.0010082013195341962, x15143
         );
-        let x14524 = -(x12639 * x13384) - x12646 * x13426;
-        let x14525 = fma_sum!(
-            x14524; - u[5], x2441; 1.6463390089763714, u[6]; 1.9200579640140076, u[7]
+        let x15803 = u[9] * self.invariants[7];
+        let x15805 = u[8] * self.invariants[6];
+        let x15809 = self.head[4] * x15322;
+        let x15811 = self.invariants[5] * x14231;
+        let x15812 = -2.0 * x15811;
+        let x15815 = self.head[4] * x15440;
+        let x15826 = u[7] * self.invariants[7];
+        let x15828 = u[6] * self.invariants[6];
+        let x15832 = self.head[4] * x15538;
+        let x15834 = self.invariants[5] * x14186;
+        let x15835 = -2.0 * x15834;
+        let x15838 = self.head[4] * x15638;
+        let x15854 = u[5] * self.head[4];
+        let x15855 = x15728 * x15854;
+        let x15856 = x14186 * x14186;
+        let x15857 = x14231 * x14231;
+        let x15858 = x15856 + x15857;
+        let x15862 = fma_sum!(
+            x15855; 0.5, fma_sum!(- (x14186 * x14218); x14231, x14263; u[9],
+            fma_sum!(x15812; x2786, fma_sum!(3.6 * x15803; 3.0, x15805); 2.0, x15809);
+            u[8], fma_sum!(2.0 * (x15815 - self.invariants[4] * x14231); x2786,
+            fma_sum!(3.0 * (u[9] * self.invariants[6]); 2.6666666666666665 * u[8], self
+            .invariants[5])); u[7], fma_sum!(x15835; x2786, fma_sum!(3.6 * x15826; 3.0,
+            x15828); 2.0, x15832); u[6], fma_sum!(2.0 * (x15838 - self.invariants[4] *
+            x14186); x2786, fma_sum!(3.0 * (u[7] * self.invariants[6]);
+            2.6666666666666665 * u[6], self.invariants[5])); - x12609, x15139; x15149,
+            x15769; x3530, x15777); 0.411, fma_sum!(x15772; 0.08999999999999997, x15858)
         );
-        let x14532 = -3.296703296703296 * u[7];
-        let x14538 = -2.93040293040293 * u[6];
-        let x14553 = fma_sum!(- 5.86080586080586 * x3680; - 0.659340659340658, q[7]);
-        let x14561 = -2.0 * (self.invariants[2] * x13511);
-        let x14583 = -(x12515 * x13384) - x12530 * x13426;
-        let x14584 = fma_sum!(
-            x14583; - u[5], x2436; - u[6], x2441; - u[7], x2446; - u[8], x2449; - u[9],
-            x2452
+        let x15871 = x2786 * x14231;
+        let x15891 = 2.0 * x15405;
+        let x15899 = 2.0 * x15505;
+        let x15906 = fma_sum!(
+            x14260; 0.39999999999999925, self.invariants[2]; self.invariants[1],
+            fma_sum!(x14258; - 0.3333333333333333, x12593); - 2.0, x12597
         );
-        let x14593 = self.invariants[6] * x12015;
-        let x14595 = self.invariants[5] * x12094;
-        let x14597 = x352 * self.invariants[2];
-        let x14599 = fma_sum!(
-            - 0.36400000000000005 * x14593; - 0.455, x14595; 4.0, x14597
+        let x15918 = fma_sum!(x15190; 0.08999999999999997, x15185 - x14182 * x14186);
+        let x15920 = fma_sum!(
+            0.5 * fma_sum!(- (x15139 * x15906); x14231, fma_sum!(- x15215; u[4],
+            fma_sum!(x3529; 2.0, self.invariants[3])); x14182, x14218; u[9],
+            fma_sum!(x15871 * fma_sum!(- 3.6 * x4007; - 3.0, x4005); 2.0 * self.head[4],
+            x14671); u[8], fma_sum!(x15871 * fma_sum!(- 3.0 * x3844; -
+            2.6666666666666665, x3842); 2.0 * self.head[4], x14804); u[7],
+            fma_sum!(x15891; x15871, fma_sum!(- 3.6 * x4387; - 3.0, x4385); 2.0 * self
+            .head[4], x14908); u[6], fma_sum!(x15899; x15871, fma_sum!(- 3.0 * x3838; -
+            2.6666666666666665, x3836); 2.0 * self.head[4], x15028); x12584, x15203;
+            x3530, x15196); x15114, x15854; 0.411, x15918
         );
-        let x14619 = fma_sum!(c3 * x14155; - s3, x14164);
-        let x14624 = x14619 - fma_sum!(x13384 * x13397; x13422, x13426);
-        let x14630 = fma_sum!(2.0 * (- x3462 - x3459); - 0.4, x12112);
-        let x14640 = x13380 * x13426;
-        let x14645 = fma_sum!(x14142; 0.08999999999999997, - x14640 - x14125);
-        let x14647 = fma_sum!(
-            0.5 * fma_sum!(- (x13426 * x14253) - x12166 * x14115; x13397, x14192; x13413,
-            x13511; u[9], fma_sum!(0.00084 * (- (x12155 * x13728) - x13030 * x13497);
-            0.00042, - (x12158 * x13754) - x13033 * x13502; x13384, x14273; - 0.00114 *
-            x1004, x13739; - 0.003758241758241758, x13507; 0.4, fma_sum!(- (x13049 *
-            x13411) - x12112 * x14285 - x13023 * x13520; x12107, x13763); self
-            .invariants[8], fma_sum!(x14300; 3.956043956043956, x14293; x13384,
-            fma_sum!(0.6 * x12240; 0.7499999999999999, x12238)); self.invariants[7],
-            fma_sum!(x14307 + x14311; q[8], x14305; - 3.296703296703296, x502; -
-            3.956043956043956, x501); self.invariants[6], fma_sum!(x14316;
-            3.296703296703296, x14318; - 7.912087912087912, x14320); self.invariants[5],
-            fma_sum!(x14107; x13384, x14326; 3.956043956043956, x14246); self
-            .invariants[4], fma_sum!(x14336; q[8], x14333); - 0.39999999999999925,
-            x14339; - 6.593406593406593, x7859); u[8], fma_sum!(x13384 * x14349; 0.00084,
-            - (x12155 * x13821) - x12905 * x13497; 0.00042, - (x12158 * x13842) - x12908
-            * x13502; - 0.00114 * x1004, x13831; - 0.0025054945054945052, x13507; 0.4,
-            fma_sum!(- (x12924 * x13411) - x12112 * x14373 - x12898 * x13520; x12107,
-            x13850); self.invariants[7], fma_sum!(x14300; 3.296703296703296, x14293;
-            x13384, fma_sum!(0.6666666666666666 * x12238; 0.49999999999999994, x12240));
-            self.invariants[6], fma_sum!(x14311 + x14391; q[8], x14389; -
-            3.296703296703296, x501; - 2.93040293040293, x502); self.invariants[5],
-            fma_sum!(x14316; 2.93040293040293, x14318; - 6.593406593406592, x14320); self
-            .invariants[4], fma_sum!(x14107; x13384, x14402; 3.296703296703296, x14246);
-            self.invariants[3], fma_sum!(x14336; q[8], x14409); - 0.39999999999999925,
-            x14413; - 4.395604395604395, x6853); u[7], fma_sum!(x14494; 0.00084, -
-            (x12155 * x13916) - x12773 * x13497; 0.00042, - (x12158 * x13888) - x12763 *
-            x13502; x13384, x14432; - 0.00114 * x1004, x13899; 0.4, fma_sum!(- (x12792 *
-            x13411) - x12112 * x14443 - x12769 * x13520; x12107, x13928); self
-            .invariants[8], fma_sum!(x14457; q[7], fma_sum!(x14452; 0.6, x13385;
-            3.956043956043956, x13387); 0.7499999999999999, x14455); self.invariants[7],
-            fma_sum!(x14466; q[7], fma_sum!(x14461; 3.956043956043956, x13390); q[6],
-            x14305 + x14452); self.invariants[6], fma_sum!(x14471; q[6], x14461 + x14472;
-            - 7.912087912087912, x14475); self.invariants[5], fma_sum!(x14481; x13384,
-            x14484; 3.956043956043956, x14486); self.invariants[4], fma_sum!(x1825; q[6],
-            x14333)); u[6], fma_sum!(x14561; x13384, x14502; 0.00084, - (x12155 * x14005)
-            - x12643 * x13497; 0.00042, - (x12158 * x13980) - x12633 * x13502; - 0.00114
-            * x1004, x13990; 0.4, fma_sum!(- (x12662 * x13411) - x12112 * x14525 - x12639
-            * x13520; x12107, x14016); self.invariants[7], fma_sum!(x14457; q[7], x14305
-            + x14532; 0.6666666666666666, x14455); self.invariants[6], fma_sum!(x14466;
-            q[7], x14472 + x14538; q[6], x14389 + x14532); self.invariants[5],
-            fma_sum!(x14471; q[6], fma_sum!(x14538; 2.93040293040293, x13390); -
-            6.593406593406592, x14475); self.invariants[4], fma_sum!(x14481; x13384,
-            x14553; 3.296703296703296, x14486); self.invariants[3], fma_sum!(x1825; q[6],
-            x14409)); u[5], fma_sum!(0.00084 * (- (x12155 * x14048) - x12526 * x13497);
-            0.00042, - (x12158 * x14058) - x12528 * x13502; 0.4, fma_sum!(- (x12547 *
-            x13411) - x12112 * x14584 - x12515 * x13520; x12107, x14076)); u[4],
-            fma_sum!(x13384 * x14599; 0.4, - x13405 - x13411; self.invariants[4],
-            fma_sum!(- 0.30333333333333334 * x13385; - 2.0, x13387); - 2.0 * self
-            .invariants[3], x13390; self.invariants[1], x13715); x12247, x14179; x12188,
-            x14143; x14624, x14630); x14125, fma_sum!(0.001024; 0.5, fma_sum!(x12274;
-            0.00114, x1901; 0.00084, x12155 * x12155; 0.00042, x12158 * x12158; 0.2,
-            x12210 + x12280; self.invariants[6], x3517 + x12286; self.invariants[5],
-            x12214 + x12291; self.invariants[4], x3498 + x12297)); x13380, fma_sum!(0.5 *
-            x13634; 0.00042000000000000023, x13426); - 0.03698999999999999, x14645
+        let x15922 = fma_sum!(- (s3 * x15862); c3, x15920);
+        let x15951 = -3.6 * u[9];
+        let x15957 = x12691 * x14425;
+        let x15964 = -3.0 * u[8];
+        let x15967 = -3.0 * x14246;
+        let x15972 = x12679 * x14425;
+        let x15979 = fma_sum!(x15582; 2.0, x14401);
+        let x15980 = -3.0 * x14249;
+        let x15983 = q[9] * x14416;
+        let x15990 = fma_sum!(x15594; 2.0, x14425);
+        let x15992 = q[9] * x14252;
+        let x16001 = x2786 * fma_sum!(- 0.5999999999999989 * x14231; - 3.0, x14252);
+        let x16028 = -3.0 * u[9];
+        let x16039 = -2.6666666666666665 * u[8];
+        let x16069 = x2786
+            * fma_sum!(- 2.6666666666666665 * x14252; - 0.5333333333333323, x14231);
+        let x16100 = self.invariants[1] * (x14304 - x15262);
+        let x16102 = x674 * x14231;
+        let x16109 = -0.2 * x15356;
+        let x16114 = fma_sum!(- 3.0 * x15225; - 3.6, x15224);
+        let x16119 = x12679 * x14725;
+        let x16123 = -0.25 * x15371;
+        let x16128 = fma_sum!(2.0 * x14935; - 0.3333333333333333, x15375);
+        let x16130 = x14325 - x15271;
+        let x16132 = q[7] * x14416;
+        let x16142 = 2.0 * x14713;
+        let x16146 = 2.0 * x15401;
+        let x16186 = fma_sum!(- 3.0 * x15224; - 2.6666666666666665, x15225);
+        let x16260 = -fma_sum!(
+            0.5 * fma_sum!(- (x14263 * x14268) - x14182 * x14585; x14227, x15215; u[9],
+            fma_sum!(x15609; 2.0, fma_sum!(self.head[7] * fma_sum!(x12426 * x14597;
+            x13623, x14333); self.head[6], fma_sum!(x12460 * x14689; x13625, x14339);
+            x12466, x14610; self.head[4], fma_sum!(- (x12560 * x15322) - x13646 * x14277
+            - x12507 * x14671; x13689, x14240)); x14231, x15343; self.invariants[10],
+            fma_sum!(x15563; x316, fma_sum!(q[9] * fma_sum!(self.invariants[1] *
+            fma_sum!(x15951; - 3.6, x14246); 0.6, x14390); 0.75, x15957)); self
+            .invariants[9], fma_sum!(x15578; x316, fma_sum!(self.invariants[1] *
+            fma_sum!(q[9] * fma_sum!(x15964; - 3.6, x14249); q[8], x15951 + x15967); 0.5,
+            x15972)); self.invariants[8], fma_sum!(x15979; x2786, fma_sum!(q[8] * (x15964
+            + x15980); - 7.2, x15983)); self.invariants[7], fma_sum!(x15990; x2786,
+            fma_sum!(x14231 * x15389; - 3.6, x15992)); self.invariants[6],
+            fma_sum!(x1834; q[8], x16001)); u[8], fma_sum!(x15697; 2.0, fma_sum!(self
+            .head[7] * fma_sum!(x12426 * x14749; x13446, x14333); self.head[6],
+            fma_sum!(x12460 * x14817; x13448, x14339); x12466, x14759; self.head[4],
+            fma_sum!(- (x12560 * x15440) - x13466 * x14277 - x12507 * x14804; x13517,
+            x14240)); x14231, x15456; self.invariants[9], fma_sum!(x15563; x316,
+            fma_sum!(q[9] * fma_sum!(self.invariants[1] * (x15967 + x16028); 0.5,
+            x14390); 0.6666666666666666, x15957)); self.invariants[8], fma_sum!(x15578;
+            x316, fma_sum!(self.invariants[1] * fma_sum!(q[9] * (x15980 + x16039); q[8],
+            fma_sum!(x16028; - 2.6666666666666665, x14246)); 0.4444444444444444,
+            x15972)); self.invariants[7], fma_sum!(x15979; x2786, fma_sum!(q[8] *
+            fma_sum!(x16039; - 2.6666666666666665, x14249); - 6.0, x15983)); self
+            .invariants[6], fma_sum!(x15990; x2786, fma_sum!(x14231 * x15491; - 3.0,
+            x15992)); self.invariants[5], fma_sum!(x1834; q[8], x16069)); u[7],
+            fma_sum!(2.0 * fma_sum!(self.head[7] * fma_sum!(x12426 * x14925; x13289,
+            x14333); self.head[6], fma_sum!(x12460 * x14854; x13275, x14339); x12466,
+            x14867; self.head[4], fma_sum!(- (x12560 * x15538) - x13298 * x14277 - x12507
+            * x14908; x13342, x14240)); 6.0 * self.invariants[0], x14347 + x15331;
+            x14231, x15550; self.invariants[10], fma_sum!(x16109; x316, fma_sum!(3.6 *
+            x16100; x16102, fma_sum!(0.6 * x12382; 0.75, x12378))); self.invariants[9],
+            fma_sum!(x16123; x316, fma_sum!(self.invariants[1] * fma_sum!(x16114; - 3.0,
+            x14314; - 3.6, x14316); 0.5, x16119)); self.invariants[8], fma_sum!(x16128;
+            x2786, fma_sum!(3.0 * x16130; - 7.2, x16132)); self.invariants[7],
+            fma_sum!(x16142; x2786, fma_sum!(x14231 * x15598; - 3.6, x15278)); self
+            .invariants[6], fma_sum!(x16146; q[6], x16001); 0.39999999999999925, x15405);
+            u[6], fma_sum!(2.0 * fma_sum!(self.head[7] * fma_sum!(x12426 * x15042;
+            x13097, x14333); self.head[6], fma_sum!(x12460 * x14981; x13082, x14339);
+            x12466, x14991; self.head[4], fma_sum!(- (x12560 * x15638) - x13107 * x14277
+            - x12507 * x15028; x13156, x14240)); x14231, x15652; 4.0 * self
+            .invariants[0], x14347 + x15458; self.invariants[9], fma_sum!(x16109; x316,
+            fma_sum!(3.0 * x16100; x16102, fma_sum!(0.6666666666666666 * x12378; 0.5,
+            x12382))); self.invariants[8], fma_sum!(x16123; x316, fma_sum!(self
+            .invariants[1] * fma_sum!(x16186; - 3.0, x14316; - 2.6666666666666665,
+            x14314); 0.4444444444444444, x16119)); self.invariants[7], fma_sum!(x16128;
+            x2786, fma_sum!(2.6666666666666665 * x16130; - 6.0, x16132)); self
+            .invariants[6], fma_sum!(x16142; x2786, fma_sum!(x14231 * x15687; - 3.0,
+            x15278)); self.invariants[5], fma_sum!(x16146; q[6], x16069);
+            0.39999999999999925, x15505); 2.0 * u[5], fma_sum!(self.head[7] *
+            fma_sum!(x12426 * x15072; x12937, x14333); self.head[6], fma_sum!(x12460 *
+            x15082; x12939, x14339); self.head[4], fma_sum!(- (x12560 * x15728) - x12957
+            * x14277 - x12507 * x15114; x12988, x14240)); u[4], fma_sum!(2.0 *
+            fma_sum!(self.head[4] * (x14233 + x14240); self.invariants[5], x14249);
+            x14231, x15753; self.invariants[6], fma_sum!(x14959; - 0.3333333333333333,
+            x14243); self.invariants[3], x14477); x12525, x15203; x12576, x15149; x12609,
+            x15777; x15196, x15906); x14186, fma_sum!(0.5 * x15284; - 0.00042, x14182);
+            x15139, fma_sum!(- 0.0010240000000000002; - 0.5, fma_sum!(x12697; 2.0,
+            fma_sum!(self.head[7] * (x12426 * x12426); self.head[6], x12460 * x12460;
+            self.head[5], x12772); self.head[4], x12622 + x12707; self.invariants[8],
+            x3705 + x12713; self.invariants[7], x12627 + x12718; self.invariants[6],
+            x3697 + x12723)); 0.03698999999999999, x15918
         );
-        let x14651 = fma_sum!(
-            c3 * x14181; s3, x14647; - 0.0020000000000000018 * x13378, x13418; -
-            0.0010082013195341962, x14119
+        let x16262 = fma_sum!(x15182; 0.261, x15186);
+        let x16266 = fma_sum!(
+            x16260; - 0.6000000000000004, x15922; - 0.895491, x16262;
+            0.10379400000000001, x15183; 0.1076, x15139
         );
-        let x14659 = self.invariants[3] * x13426;
-        let x14660 = -2.0 * x14659;
-        let x14670 = self.invariants[3] * x13384;
-        let x14671 = -2.0 * x14670;
-        let x14684 = u[5] * x14584;
-        let x14686 = x13384 * x13384;
-        let x14687 = x13426 * x13426;
-        let x14688 = x14686 + x14687;
-        let x14692 = fma_sum!(
-            0.5 * fma_sum!(- (x13384 * x13413) - x12197 * x14115; x13426, x13456; u[9],
-            fma_sum!(x14660; 0.4, x14285; 3.956043956043956, x8919; 3.296703296703296,
-            x8917); u[8], fma_sum!(2.93040293040293 * (u[8] * self.invariants[3]);
-            3.296703296703296 * u[9], self.invariants[4]; 0.4, x14373; - 2.0 * self
-            .invariants[2], x13426); u[7], fma_sum!(x14671; 0.4, x14443;
-            3.956043956043956, x6955; 3.296703296703296, x6953); u[6],
-            fma_sum!(2.93040293040293 * (u[6] * self.invariants[3]); 3.296703296703296 *
-            u[7], self.invariants[4]; 0.4, x14525; - 2.0 * self.invariants[2], x13384);
-            x14125, x14630; x3455, x14624); 0.2, x14684; 0.411, fma_sum!(x14619;
-            0.08999999999999997, x14688)
+        let x16296 = fma_sum!(
+            0.5 * fma_sum!(- (x14182 * x14263); x14186, fma_sum!(x15215; u[4], x12900);
+            u[9], fma_sum!(x15891; x13713, x14186; 2.0 * self.head[4], x14636); u[8],
+            fma_sum!(x15899; x13541, x14186; 2.0 * self.head[4], x14778); u[7],
+            fma_sum!(x13373 * x14186; 2.0 * self.head[4], x14896); u[6], fma_sum!(x13193
+            * x14186; 2.0 * self.head[4], x15017); x15170, x15203; x12600, x15149; x3530,
+            x15167); x15100, x15854; 0.411, x15792
         );
-        let x14720 = 2.0 * x14339;
-        let x14728 = 2.0 * x14413;
-        let x14733 = fma_sum!(
-            x13444; 0.39999999999999925, self.invariants[0]; - 0.4, x12107; -
-            0.30333333333333334, x12186
+        let x16301 = fma_sum!(x15160; 0.261, x15163);
+        let x16305 = fma_sum!(
+            - 0.6000000000000004 * x16296; - s3, x15205; c3, x15794; 0.895491, x16301; -
+            0.10179400000000001, x15161; 0.1096, x15147
         );
-        let x14741 = x13380 * x13384;
-        let x14745 = fma_sum!(x14166; 0.08999999999999997, x14161 - x14741);
-        let x14747 = fma_sum!(
-            0.5 * fma_sum!(- (x14115 * x14733); x13426, fma_sum!(- x14192; u[4],
-            fma_sum!(0.4; 2.0, self.invariants[1])); x13380, x13413; u[9],
-            fma_sum!(x13426 * fma_sum!(- 3.956043956043956 * x3895; - 3.296703296703296,
-            x3893); 0.4, x13776); u[8], fma_sum!(x13426 * fma_sum!(- 3.296703296703296 *
-            x3745; - 2.93040293040293, x3743); 0.4, x13863); u[7], fma_sum!(x14720;
-            x13426, fma_sum!(- 3.956043956043956 * x3942; - 3.296703296703296, x3939);
-            0.4, x13936); u[6], fma_sum!(x14728; x13426, fma_sum!(- 3.296703296703296 *
-            x3739; - 2.93040293040293, x3737); 0.4, x14024); x12174, x14179; x3455,
-            x14172); 0.2 * u[5], x14090; 0.411, x14745
+        let x16320 = fma_sum!(- x16296; 3.431, x16301);
+        let x16323 = fma_sum!(x15922; 3.431, x16262);
+        let x16337 = fma_sum!(- (c2 * x16266); - s2, x16305);
+        let x16352 = x14186 * x14205;
+        let x16354 = x14231 * x14246;
+        let x16357 = x14186 * x14208;
+        let x16359 = x14231 * x14249;
+        let x16363 = x14186 * x14211;
+        let x16365 = x14231 * x14252;
+        let x16375 = -x15856 - x15857;
+        let x16381 = self.invariants[6] * x14231;
+        let x16400 = self.invariants[6] * x14186;
+        let x16465 = fma_sum!(
+            fma_sum!(- 2.0 * (x14277 * x15320); - 2.0 * x14240, x14669); 2.0 * x14199,
+            x14634
         );
-        let x14749 = fma_sum!(- (s3 * x14692); c3, x14747);
-        let x14777 = -3.956043956043956 * u[9];
-        let x14780 = x12094 * x13582;
-        let x14785 = -3.296703296703296 * u[8];
-        let x14790 = fma_sum!(0.49999999999999994 * x13427; - 3.296703296703296, x13430);
-        let x14796 = fma_sum!(x14470; 2.0, x13562);
-        let x14797 = -3.296703296703296 * x13433;
-        let x14800 = x352 * x13562;
-        let x14805 = fma_sum!(x14480; 2.0, x13582);
-        let x14807 = q[9] * x13436;
-        let x14813 = fma_sum!(- 0.659340659340658 * x13426; - 3.296703296703296, x13436);
-        let x14838 = -3.296703296703296 * u[9];
-        let x14844 = -2.93040293040293 * u[8];
-        let x14849 = fma_sum!(0.4444444444444444 * x13427; - 2.93040293040293, x13430);
-        let x14866 = fma_sum!(- 2.93040293040293 * x13436; - 0.5860805860805849, x13426);
-        let x14893 = x13474 - x14231;
-        let x14899 = -0.18200000000000002 * x14299;
-        let x14903 = -3.956043956043956 * x14197;
-        let x14906 = -0.2275 * x14310;
-        let x14911 = fma_sum!(2.0 * x13941; - 0.30333333333333334, x14314);
-        let x14913 = x13489 - x14240;
-        let x14915 = x352 * x13782;
-        let x14921 = 2.0 * x13791;
-        let x14925 = 2.0 * x14335;
-        let x14960 = -3.296703296703296 * x14197;
-        let x15024 = -fma_sum!(
-            0.5 * fma_sum!(- (x13456 * x13511) - x13380 * x13720; x13422, x14192; u[9],
-            fma_sum!(x14494; 0.00084, fma_sum!(x12047 * x13728; x13019, x13497); 0.00042,
-            fma_sum!(x12065 * x13754; x13021, x13502); x13426, x14273; 0.00114 * x1001,
-            x13739; 0.4, fma_sum!(- (x12164 * x14285) - x13035 * x13520 - x12107 *
-            x13776; x13049, x13454); self.invariants[8], fma_sum!(x14457; q[9],
-            fma_sum!(x14777; 0.6, x13427; - 3.956043956043956, x13430);
-            0.7499999999999999, x14780); self.invariants[7], fma_sum!(x14466; q[9],
-            fma_sum!(x14785; - 3.956043956043956, x13433); q[8], x14777 + x14790); self
-            .invariants[6], fma_sum!(x14796; q[8], x14785 + x14797; - 7.912087912087912,
-            x14800); self.invariants[5], fma_sum!(x14805; x13426, x14326; -
-            3.956043956043956, x14807); self.invariants[4], fma_sum!(x1825; q[8],
-            x14813)); u[8], fma_sum!(x14561; x13426, x14349; 0.00084, fma_sum!(x12047 *
-            x13821; x12894, x13497); 0.00042, fma_sum!(x12065 * x13842; x12896, x13502);
-            0.00114 * x1001, x13831; 0.4, fma_sum!(- (x12164 * x14373) - x12910 * x13520
-            - x12107 * x13863; x12924, x13454); self.invariants[7], fma_sum!(x14457;
-            q[9], x14790 + x14838; 0.6666666666666666, x14780); self.invariants[6],
-            fma_sum!(x14466; q[9], x14797 + x14844; q[8], x14838 + x14849); self
-            .invariants[5], fma_sum!(x14796; q[8], fma_sum!(x14844; - 2.93040293040293,
-            x13433); - 6.593406593406592, x14800); self.invariants[4], fma_sum!(x14805;
-            x13426, x14402; - 3.296703296703296, x14807); self.invariants[3],
-            fma_sum!(x1825; q[8], x14866)); u[7], fma_sum!(0.00084 * fma_sum!(x12047 *
-            x13916; x12764, x13497); 0.00042, fma_sum!(x12065 * x13888; x12767, x13502);
-            x13426, x14432; 0.00114 * x1001, x13899; 0.003758241758241758, x13507; 0.4,
-            fma_sum!(- (x12164 * x14443) - x12776 * x13520 - x12107 * x13936; x12792,
-            x13454); self.invariants[8], fma_sum!(x14899; 3.956043956043956, x14893;
-            x13426, fma_sum!(0.6 * x12122; 0.7499999999999999, x12120)); self
-            .invariants[7], fma_sum!(x14903 + x14906; q[6], x14790; - 3.296703296703296,
-            x493; - 3.956043956043956, x492); self.invariants[6], fma_sum!(x14911;
-            3.296703296703296, x14913; - 7.912087912087912, x14915); self.invariants[5],
-            fma_sum!(x14921; x13426, x14484; - 3.956043956043956, x14247); self
-            .invariants[4], fma_sum!(x14925; q[6], x14813); 0.39999999999999925, x14339;
-            6.593406593406593, x7859); u[6], fma_sum!(x13426 * x14502; 0.00084,
-            fma_sum!(x12047 * x14005; x12634, x13497); 0.00042, fma_sum!(x12065 * x13980;
-            x12637, x13502); 0.00114 * x1001, x13990; 0.0025054945054945052, x13507; 0.4,
-            fma_sum!(- (x12164 * x14525) - x12646 * x13520 - x12107 * x14024; x12662,
-            x13454); self.invariants[7], fma_sum!(x14899; 3.296703296703296, x14893;
-            x13426, fma_sum!(0.6666666666666666 * x12120; 0.49999999999999994, x12122));
-            self.invariants[6], fma_sum!(x14906 + x14960; q[6], x14849; -
-            3.296703296703296, x492; - 2.93040293040293, x493); self.invariants[5],
-            fma_sum!(x14911; 2.93040293040293, x14913; - 6.593406593406592, x14915); self
-            .invariants[4], fma_sum!(x14921; x13426, x14553; - 3.296703296703296,
-            x14247); self.invariants[3], fma_sum!(x14925; q[6], x14866);
-            0.39999999999999925, x14413; 4.395604395604395, x6853); u[5],
-            fma_sum!(0.00084 * fma_sum!(x12047 * x14048; x12511, x13497); 0.00042,
-            fma_sum!(x12065 * x14058; x12513, x13502); 0.4, fma_sum!(- (x12164 * x14584)
-            - x12530 * x13520 - x12107 * x14090; x12547, x13454)); u[4], fma_sum!(x13426
-            * x14599; 0.4, x13447 + x13454; self.invariants[4], fma_sum!(x13962; -
-            0.30333333333333334, x13427); 2.0 * self.invariants[3], x13433; self
-            .invariants[1], x13629); x12129, x14179; x12166, x14125; x12197, x14624;
-            x14172, x14733); x13384, fma_sum!(0.5 * x14253; - 0.00042, x13380); x14115,
-            fma_sum!(- 0.0010240000000000002; - 0.5, fma_sum!(x12274; 0.00114, x1900;
-            0.00084, x12047 * x12047; 0.00042, x12065 * x12065; 0.2, x12208 + x12280;
-            self.invariants[6], x3619 + x12286; self.invariants[5], x12213 + x12291; self
-            .invariants[4], x3612 + x12297)); 0.03698999999999999, x14745
+        let x16475 = self.invariants[0] * self.invariants[16];
+        let x16477 = u[5] * x558;
+        let x16480 = u[5] * q[8];
+        let x16484 = self.invariants[0] * x14288;
+        let x16517 = fma_sum!(
+            fma_sum!(- 2.0 * (x14277 * x15438); - 2.0 * x14240, x14802); 2.0 * x14199,
+            x14776
         );
-        let x15026 = fma_sum!(x14158; 0.261, x14162);
-        let x15030 = fma_sum!(
-            x15024; - 0.6000000000000004, x14749; - 0.895491, x15026;
-            0.10379400000000001, x14159; 0.1076, x14115
+        let x16540 = self.invariants[0] * (q[5] + x12426);
+        let x16569 = fma_sum!(
+            fma_sum!(- 2.0 * (x14277 * x15536); - 2.0 * x14240, x14906); 2.0 * x14199,
+            x14894
         );
-        let x15060 = fma_sum!(
-            0.5 * fma_sum!(- (x13380 * x13456); x13384, fma_sum!(x14192; u[4], x3734);
-            u[9], fma_sum!(x14720; x13063, x13384; 0.4, x13763); u[8], fma_sum!(x14728;
-            x12938, x13384; 0.4, x13850); u[7], fma_sum!(x12810 * x13384; 0.4, x13928);
-            u[6], fma_sum!(x12683 * x13384; 0.4, x14016); x14146, x14179; x12188, x14125;
-            x3455, x14143); 0.2 * u[5], x14076; 0.411, x14645
+        let x16580 = u[5] * x549;
+        let x16583 = u[5] * q[6];
+        let x16587 = self.invariants[0] * x14298;
+        let x16621 = fma_sum!(
+            fma_sum!(- 2.0 * (x14277 * x15636); - 2.0 * x14240, x15026); 2.0 * x14199,
+            x15015
         );
-        let x15065 = fma_sum!(x14136; 0.261, x14139);
-        let x15069 = fma_sum!(
-            - 0.6000000000000004 * x15060; - s3, x14181; c3, x14647; 0.895491, x15065; -
-            0.10179400000000001, x14137; 0.1096, x14123
-        );
-        let x15084 = fma_sum!(- x15060; 3.431, x15065);
-        let x15087 = fma_sum!(x14749; 3.431, x15026);
-        let x15101 = fma_sum!(- (c2 * x15030); - s2, x15069);
-        let x15111 = x13384 * x13387;
-        let x15113 = x13426 * x13430;
-        let x15116 = x13384 * x13390;
-        let x15118 = x13426 * x13433;
-        let x15122 = x13384 * x13399;
-        let x15124 = x13426 * x13436;
-        let x15134 = -x14686 - x14687;
-        let x15144 = self.invariants[4] * x13426;
-        let x15155 = self.invariants[4] * x13384;
-        let x15217 = fma_sum!(
-            fma_sum!(- 2.0 * (x2452 * x13520); - 2.0 * x13454, x13774); 2.0 * x13411,
-            x13761
-        );
-        let x15258 = fma_sum!(
-            fma_sum!(- 2.0 * (x2449 * x13520); - 2.0 * x13454, x13861); 2.0 * x13411,
-            x13848
-        );
-        let x15277 = q[5] + x12047;
-        let x15303 = fma_sum!(
-            fma_sum!(- 2.0 * (x2446 * x13520); - 2.0 * x13454, x13934); 2.0 * x13411,
-            x13926
-        );
-        let x15346 = fma_sum!(
-            fma_sum!(- 2.0 * (x2441 * x13520); - 2.0 * x13454, x14022); 2.0 * x13411,
-            x14014
-        );
-        let x15410 = u[9] * x13380;
-        let x15418 = u[8] * x13380;
-        let x15420 = u[5] * x13426;
-        let x15424 = x12015 * x14688;
-        let x15425 = 0.3 * x15424;
-        let x15427 = u[7] * x13535;
-        let x15431 = x12094 * x14688;
-        let x15432 = 0.37499999999999994 * x15431;
-        let x15434 = 0.26666666666666666 * x15424;
-        let x15436 = u[6] * x13535;
-        let x15438 = u[7] * x13548;
-        let x15444 = fma_sum!(
-            2.0 * (x13384 * x13535); - 0.18200000000000002 * x12015, x14640
-        );
-        let x15446 = x15111 - x15113;
-        let x15447 = 3.296703296703296 * x15446;
-        let x15449 = 0.3333333333333333 * x15431;
-        let x15451 = u[7] * x13568;
-        let x15453 = u[6] * x13548;
-        let x15459 = fma_sum!(2.0 * (x13384 * x13548); - 0.2275 * x12094, x14640);
-        let x15463 = q[7] * x13390;
-        let x15465 = q[6] * x13387;
-        let x15469 = u[7] * x13584;
-        let x15471 = u[6] * x13568;
-        let x15477 = fma_sum!(- 2.0 * (x13384 * x13568); 2.0 * x13380, x13430);
-        let x15478 = x352 * x15134;
-        let x15479 = 3.296703296703296 * x15478;
-        let x15482 = x15116 - x15118;
-        let x15483 = 2.93040293040293 * x15482;
-        let x15485 = u[6] * x13584;
-        let x15492 = fma_sum!(- 2.0 * (x13384 * x13584); 2.0 * x13380, x13433);
-        let x15494 = x15122 - x15124;
-        let x15495 = 3.296703296703296 * x15494;
-        let x15497 = 2.93040293040293 * x15478;
-        let x15499 = u[7] * x13511;
-        let x15507 = fma_sum!(2.0 * (u[4] * x13384); 2.0 * x13380, x13575);
-        let x15508 = 2.93040293040293 * x15494;
-        let x15510 = u[6] * x13511;
-        let x15517 = 2.0 * fma_sum!(- x14128; x13380, x13436);
-        let x15519 = self.invariants[18] * x13476;
-        let x15525 = u[9] * x13491;
-        let x15527 = u[8] * x13486;
-        let x15535 = u[8] * x13491;
-        let x15539 = u[5] * x13469;
-        let x15545 = self.invariants[5] * x13380;
-        let x15550 = x492 + x493;
-        let x15563 = self.invariants[14] * x13380;
-        let x15566 = fma_sum!(
-            2.0 * x15545; 78.74594343553471 * x495, self.invariants[18]
-        )
+        let x16695 = x316 * self.invariants[19];
+        let x16704 = 0.30000000000000004 * x15858;
+        let x16706 = x12373 * (x674 * x16704);
+        let x16709 = x14370 * (u[7] * self.invariants[1]);
+        let x16713 = u[6] * x14370;
+        let x16715 = u[7] * x14385;
+        let x16719 = 0.375 * x15858;
+        let x16720 = x12369 * x16719;
+        let x16722 = 0.26666666666666666 * (x12373 * x15858);
+        let x16728 = self.invariants[20] * x14306;
+        let x16732 = u[9] * x14182;
+        let x16734 = u[5] * u[8];
+        let x16741 = u[8] * x316 * x14182;
+        let x16743 = x2704 * x14231;
+        let x16749 = fma_sum!(2.0 * (x14186 * x14370); - 0.2 * x14182, x14942);
+        let x16750 = 0.3333333333333333 * (x12691 * x15858);
+        let x16753 = x16352 - x16354;
+        let x16754 = 3.0 * x16753;
+        let x16756 = u[7] * x14409;
+        let x16758 = u[6] * x14385;
+        let x16768 = fma_sum!(2.0 * (x14186 * x14385); - 0.25 * x14182, x14954);
+        let x16770 = q[7] * x14208;
+        let x16772 = q[6] * x14205;
+        let x16776 = u[7] * x14427;
+        let x16778 = u[6] * x14409;
+        let x16786 = fma_sum!(- 2.0 * (x14186 * x14409); 2.0 * x14182, x14246);
+        let x16787 = x359 * x16375;
+        let x16788 = 3.0 * x16787;
+        let x16791 = x16357 - x16359;
+        let x16792 = 2.6666666666666665 * x16791;
+        let x16794 = u[6] * x14427;
+        let x16796 = u[4] * u[7];
+        let x16804 = fma_sum!(- 2.0 * (x14186 * x14427); 2.0 * x14182, x14249);
+        let x16806 = x16363 - x16365;
+        let x16807 = 3.0 * x16806;
+        let x16809 = 2.6666666666666665 * x16787;
+        let x16811 = u[7] * x14268;
+        let x16813 = u[4] * u[6];
+        let x16822 = fma_sum!(2.0 * (u[4] * x14186); 2.0 * x14182, x14416);
+        let x16823 = 2.6666666666666665 * x16806;
+        let x16825 = u[6] * x14268;
+        let x16834 = 2.0 * fma_sum!(- x15152; x14182, x14252);
+        let x16836 = x316 * self.invariants[18];
+        let x16837 = u[9] * x14327;
+        let x16839 = u[8] * x14320;
+        let x16843 = q[7] * x878;
+        let x16847 = u[5] * u[9];
+        let x16849 = u[8] * x14327;
+        let x16854 = x2704 * x14298;
+        let x16860 = self.invariants[7] * x14182;
+        let x16862 = q[9] * x4082;
+        let x16863 = u[7] * x16862;
+        let x16866 = x316 * x16728;
+        let x16868 = x14314 + x14316;
+        let x16870 = x316 * x14320;
+        let x16876 = x4082 * x14324;
+        let x16878 = x316 * x14327;
+        let x16885 = x4274 * x14182;
+        let x16888 = fma_sum!(2.0 * x16860; 54.0 * self.invariants[20], x16863)
             + fma_sum!(
-                - 7.245501750996255 * x15519; 2.0 * self.invariants[17],
-                fma_sum!(26.2486478118449 * x15550; - 3.6227508754981277, x13486)
+                - 6.0 * x16866; 2.0 * self.invariants[19], fma_sum!(18.0 * (x4082 *
+                x16868); - 3.0, x16870)
             )
             + fma_sum!(
-                fma_sum!(2.0 * (self.invariants[16] * fma_sum!(17.499098541229934 * x491;
-                - 3.6227508754981277, x13491)); 6.52095157589663 * x504, self
-                .invariants[9]); 14.49100350199251, x15563
+                fma_sum!(2.0 * (self.invariants[18] * fma_sum!(12.0 * x16876; - 3.0,
+                x16878)); 5.4 * self.invariants[11], u[9] * x13979); 12.0, x16885
             );
-        let x15568 = -3.6227508754981277 * x12056;
-        let x15576 = -3.6227508754981277 * x12074;
-        let x15582 = -3.6227508754981277 * x12090;
-        let x15590 = fma_sum!(2.0 * (x2764 * x13411); - 2.0 * x2714, x13454);
-        let x15600 = 3.956043956043956 * x13941;
-        let x15601 = 4.830334500664169 * x500;
-        let x15602 = -3.296703296703296 * x13782;
-        let x15605 = 3.296703296703296 * x13791;
-        let x15606 = -2.93040293040293 * x13801;
-        let x15654 = fma_sum!(2.0 * (x2758 * x13411); - 2.0 * x2705, x13454);
-        let x15664 = 3.296703296703296 * x13941;
-        let x15668 = 2.93040293040293 * x13791;
-        let x15672 = x501 + x502;
-        let x15677 = fma_sum!(
-            - 3.296703296703296 * (u[4] * self.invariants[5]); 3.296703296703296 * self
-            .invariants[4], x13511
+        let x16889 = self.invariants[0] * x13644;
+        let x16891 = x316 * x12398;
+        let x16892 = -3.0 * x16891;
+        let x16893 = x13095 * x13333;
+        let x16900 = q[5] * x13095;
+        let x16904 = x316 * x12441;
+        let x16905 = -3.0 * x16904;
+        let x16911 = x316 * x12481;
+        let x16913 = fma_sum!(6.0 * x316; - 3.0, x16911);
+        let x16924 = fma_sum!(2.0 * (x14199 * x14630); - 2.0 * x14240, x14660);
+        let x16934 = x13511 * x14186;
+        let x16935 = 3.6 * x16934;
+        let x16936 = x13978 * x14323;
+        let x16937 = 4.0 * x16936;
+        let x16938 = x13148 * x14231;
+        let x16939 = -3.0 * x16938;
+        let x16942 = x13513 * x14186;
+        let x16943 = 3.0 * x16942;
+        let x16944 = x13150 * x14231;
+        let x16945 = -2.6666666666666665 * x16944;
+        let x16954 = self.invariants[0] * x13464;
+        let x16958 = x1152 * x13095;
+        let x16994 = x316 * x14306;
+        let x17003 = x14308 + x14310;
+        let x17010 = fma_sum!(2.0 * (x14199 * x14772); - 2.0 * x14240, x14793);
+        let x17020 = 3.0 * x16934;
+        let x17024 = 2.6666666666666665 * x16942;
+        let x17029 = x2786 * x14268;
+        let x17031 = u[4] * x2786;
+        let x17033 = fma_sum!(
+            3.0 * (self.invariants[6] * x17029); - 3.0 * self.invariants[7], x17031
         );
-        let x15683 = fma_sum!(x15677; - 78.74594343553471 * x564, self.invariants[18])
-            + fma_sum!(
-                52.4972956236898 * (self.invariants[17] * x13545); - 34.99819708245987 *
-                x533, self.invariants[16]
-            );
-        let x15702 = 3.8401159280280153 * x13520;
-        let x15703 = fma_sum!(x15702; 2.0 * x2752, x13411);
-        let x15713 = 3.296703296703296 * x13568;
-        let x15715 = fma_sum!(x15713; 4.830334500664169, x532);
-        let x15720 = 3.296703296703296 * x13584;
-        let x15724 = -3.296703296703296 * (self.invariants[9] * x13535);
-        let x15727 = -3.296703296703296 * x13548;
-        let x15735 = fma_sum!(
-            fma_sum!(- 2.93040293040293 * (u[4] * self.invariants[4]); 2.93040293040293,
-            x14493); 2.93040293040293 * self.invariants[5], x13584
+        let x17034 = u[9] * self.invariants[20];
+        let x17040 = fma_sum!(x17033; - 54.0 * x16862, x17034)
+            + fma_sum!(36.0 * (x13988 * x14383); - 24.0 * x13955, x14403);
+        let x17041 = self.invariants[0] * x14333;
+        let x17049 = self.invariants[0] * x13288;
+        let x17063 = -2.0 * (x14277 * x15317);
+        let x17064 = fma_sum!(x17063; 2.0 * x14199, x14884);
+        let x17074 = x2786 * x14409;
+        let x17075 = 3.0 * x17074;
+        let x17076 = x13978 * x14405;
+        let x17078 = fma_sum!(x17075; 4.0, x17076);
+        let x17079 = x13148 * x14186;
+        let x17083 = x13150 * x14186;
+        let x17085 = x2786 * x14427;
+        let x17086 = 3.0 * x17085;
+        let x17089 = u[7] * x13979;
+        let x17091 = x2786 * x14370;
+        let x17092 = -3.0 * (self.invariants[11] * x17091);
+        let x17097 = x2786 * x14385;
+        let x17098 = -3.0 * x17097;
+        let x17107 = fma_sum!(
+            fma_sum!(2.6666666666666665 * (self.invariants[5] * x17029); -
+            2.6666666666666665 * self.invariants[6], x17031); 2.6666666666666665 * self
+            .invariants[7], x17085
         );
-        let x15759 = 3.292678017952743 * x13520;
-        let x15762 = 2.93040293040293 * x13568;
-        let x15769 = -2.93040293040293 * x13535;
-        let x15773 = x548 + x549;
-        let x15775 = -2.93040293040293 * x13548;
-        let x15820 = self.invariants[19] * x13476;
-        let x15821 = self.invariants[18] * x13486;
-        let x15844 = 0.36000000000000004 * x15424;
-        let x15849 = 0.45 * x15431;
-        let x15856 = 3.956043956043956 * x15446;
-        let x15874 = 3.956043956043956 * x15478;
-        let x15876 = 3.296703296703296 * x15482;
-        let x15882 = 3.956043956043956 * x15494;
-        let x15944 = fma_sum!(2.0 * (x2965 * x13411); - 2.0 * x2930, x13454);
-        let x15955 = -3.956043956043956 * x13782;
-        let x15958 = -3.296703296703296 * x13801;
-        let x16011 = fma_sum!(
-            3.956043956043956 * (self.invariants[7] * x13584); 3.956043956043956 * self
-            .invariants[5], x13511
+        let x17113 = self.invariants[0] * x13096;
+        let x17140 = -2.0 * (x14277 * x15435);
+        let x17143 = 2.6666666666666665 * x17074;
+        let x17147 = -2.6666666666666665 * x17091;
+        let x17152 = x13978 * (x14374 + x14376);
+        let x17154 = -2.6666666666666665 * x17097;
+        let x17159 = self.invariants[0] * x12953;
+        let x17167 = self.invariants[0] * x12955;
+        let x17203 = self.head[4] * x15196;
+        let x17221 = 0.3600000000000001 * (x12373 * (x674 * x15858));
+        let x17230 = 0.45 * (x12369 * x15858);
+        let x17232 = x12373 * x16704;
+        let x17238 = self.invariants[21] * x14306;
+        let x17240 = self.invariants[20] * x14320;
+        let x17242 = fma_sum!(9.0 * x17238; 9.0, x17240);
+        let x17259 = x12691 * x16719;
+        let x17261 = 3.6 * x16753;
+        let x17282 = 3.6 * x16787;
+        let x17284 = 3.0 * x16791;
+        let x17292 = 3.6 * x16806;
+        let x17327 = x13287 * x13333;
+        let x17333 = q[5] * x13287;
+        let x17352 = self.invariants[8] * x14182;
+        let x17372 = self.invariants[17] * x14182;
+        let x17376 = fma_sum!(- 9.0 * x17238; - 9.0, x17240);
+        let x17381 = fma_sum!(2.0 * (x14199 * x14623); - 2.0 * x14240, x14656);
+        let x17392 = -3.6 * x16938;
+        let x17395 = -3.0 * x16944;
+        let x17401 = x1152 * x13287;
+        let x17449 = fma_sum!(
+            3.6 * (self.invariants[9] * x17085); 3.6 * self.invariants[7], x17029
         )
             + fma_sum!(
-                - 3.956043956043956 * (u[4] * self.invariants[6]); - 3.956043956043956 *
-                self.invariants[10], x13535
+                - 3.6 * (self.invariants[12] * x17091); - 3.6 * self.invariants[8],
+                x17031
             );
-        let x16043 = 4.771162903031035 * x13520;
-        let x16046 = 3.956043956043956 * x13568;
-        let x16052 = -3.956043956043956 * x13548;
-        let x16090 = -3.296703296703296 * x13535;
-        let x16148 = u[7] * x13380;
-        let x16156 = u[6] * x13380;
-        let x16158 = u[5] * x13384;
-        let x16163 = u[9] * x13535;
-        let x16169 = u[8] * x13535;
-        let x16171 = u[9] * x13548;
-        let x16177 = fma_sum!(
-            0.18200000000000002 * (x12015 * x14741); 2.0 * x13426, x13535
-        );
-        let x16180 = u[9] * x13568;
-        let x16182 = u[8] * x13548;
-        let x16188 = fma_sum!(0.2275 * (x12094 * x14741); 2.0 * x13426, x13548);
-        let x16189 = q[9] * x13433;
-        let x16191 = q[8] * x13430;
-        let x16198 = u[9] * x13584;
-        let x16200 = u[8] * x13568;
-        let x16206 = fma_sum!(2.0 * (x13380 * x13387); - 2.0 * x13426, x13568);
-        let x16209 = u[8] * x13584;
-        let x16216 = fma_sum!(2.0 * (x13380 * x13390); - 2.0 * x13426, x13584);
-        let x16219 = u[9] * x13511;
-        let x16227 = fma_sum!(- 2.0 * (x13380 * x13669); 2.0, u[4] * x13426);
-        let x16229 = u[8] * x13511;
-        let x16235 = 2.0 * fma_sum!(x14168; x13380, x13399);
-        let x16242 = u[7] * x13491;
-        let x16244 = u[6] * x13486;
-        let x16252 = u[6] * x13491;
-        let x16256 = u[5] * x13464;
-        let x16267 = fma_sum!(x15677; - 78.74594343553471 * x563, self.invariants[18])
+        let x17467 = u[9] * self.invariants[21];
+        let x17469 = u[8] * self.invariants[20];
+        let x17488 = -2.0 * (x14277 * x15312);
+        let x17491 = 3.6 * x17074;
+        let x17496 = -3.6 * x17097;
+        let x17536 = -3.0 * x17091;
+        let x17613 = x14370 * (u[9] * self.invariants[1]);
+        let x17617 = u[8] * x14370;
+        let x17619 = u[9] * x14385;
+        let x17632 = u[7] * x14182;
+        let x17634 = u[5] * u[6];
+        let x17641 = u[6] * x316 * x14182;
+        let x17643 = x2704 * x14186;
+        let x17647 = x14182 * x14202;
+        let x17650 = fma_sum!(0.2 * (x12373 * x17647); 2.0 * x14231, x14370);
+        let x17653 = u[9] * x14409;
+        let x17655 = u[8] * x14385;
+        let x17665 = fma_sum!(0.25 * (x12369 * x17647); 2.0 * x14231, x14385);
+        let x17666 = q[9] * x14249;
+        let x17668 = q[8] * x14246;
+        let x17673 = u[9] * x14427;
+        let x17675 = u[8] * x14409;
+        let x17683 = fma_sum!(2.0 * (x14182 * x14205); - 2.0 * x14231, x14409);
+        let x17686 = u[8] * x14427;
+        let x17688 = u[4] * u[9];
+        let x17696 = fma_sum!(2.0 * (x14182 * x14208); - 2.0 * x14231, x14427);
+        let x17699 = u[9] * x14268;
+        let x17701 = u[4] * u[8];
+        let x17710 = fma_sum!(- 2.0 * (x14182 * x14530); 2.0, u[4] * x14231);
+        let x17712 = u[8] * x14268;
+        let x17720 = 2.0 * fma_sum!(x15192; x14182, x14211);
+        let x17722 = u[7] * x14327;
+        let x17724 = u[6] * x14320;
+        let x17728 = q[9] * x878;
+        let x17732 = u[5] * u[7];
+        let x17734 = u[6] * x14327;
+        let x17739 = x2704 * x14288;
+        let x17751 = fma_sum!(x17033; - 54.0 * self.invariants[20], u[7] * x13985)
+            + fma_sum!(36.0 * (x13988 * x14378); - 24.0 * x13955, x14405);
+        let x17752 = self.invariants[0] * x13623;
+        let x17754 = x13333 * x13475;
+        let x17760 = self.invariants[0] * x14339;
+        let x17762 = q[5] * x13475;
+        let x17776 = fma_sum!(x17063; - 2.0 * x14240, x14651);
+        let x17786 = x13978 * x14403;
+        let x17788 = fma_sum!(x17075; 4.0, x17786);
+        let x17789 = x13511 * x14231;
+        let x17793 = x13513 * x14231;
+        let x17797 = self.invariants[11] * x13978;
+        let x17807 = self.invariants[0] * x13446;
+        let x17809 = x1152 * x13475;
+        let x17848 = x13978 * x14364;
+        let x17853 = x13978 * (x14379 + x14381);
+        let x17863 = x4082 * x17003;
+        let x17870 = x4082 * x14323;
+        let x17879 = fma_sum!(- 2.0 * x16860; 54.0 * x13985, x17034)
             + fma_sum!(
-                52.4972956236898 * (self.invariants[17] * x13542); - 34.99819708245987 *
-                x532, self.invariants[16]
-            );
-        let x16286 = fma_sum!(x15702; - 2.0 * x3208, x13454);
-        let x16297 = fma_sum!(x15713; 4.830334500664169, x533);
-        let x16348 = x550 + x551;
-        let x16372 = fma_sum!(
-            - 2.0 * x15545; 78.74594343553471 * x504, self.invariants[18]
-        )
-            + fma_sum!(
-                7.245501750996255 * x15519; 2.0 * self.invariants[17],
-                fma_sum!(26.2486478118449 * x15672; 3.6227508754981277, x13486)
+                6.0 * x16866; 2.0 * self.invariants[19], fma_sum!(18.0 * x17863; 3.0,
+                x16870)
             )
             + fma_sum!(
-                fma_sum!(2.0 * (self.invariants[16] * fma_sum!(17.499098541229934 * x500;
-                3.6227508754981277, x13491)); 6.52095157589663 * x495, self
-                .invariants[9]); - 14.49100350199251, x15563
+                fma_sum!(2.0 * (self.invariants[18] * fma_sum!(12.0 * x17870; 3.0,
+                x16878)); 5.4 * x14303, x17797); - 12.0, x16885
             );
-        let x16375 = 3.6227508754981277 * x12056;
-        let x16382 = 3.6227508754981277 * x12074;
-        let x16388 = 3.6227508754981277 * x12090;
-        let x16403 = 3.956043956043956 * x13782;
-        let x16404 = 4.830334500664169 * x491;
-        let x16405 = -3.296703296703296 * x13941;
-        let x16408 = 3.296703296703296 * x13801;
-        let x16409 = -2.93040293040293 * x13791;
-        let x16464 = 3.296703296703296 * x13782;
-        let x16468 = 2.93040293040293 * x13801;
-        let x16727 = -3.956043956043956 * x13941;
-        let x16730 = -3.296703296703296 * x13791;
+        let x17884 = 3.0 * x16891;
+        let x17890 = self.invariants[0] * x13275;
+        let x17892 = 3.0 * x16904;
+        let x17899 = fma_sum!(x2794; 3.0, x16911);
+        let x17917 = 3.6 * x16938;
+        let x17918 = x13978 * x14324;
+        let x17919 = 4.0 * x17918;
+        let x17920 = -3.0 * x16934;
+        let x17923 = 3.0 * x16944;
+        let x17924 = -2.6666666666666665 * x16942;
+        let x17941 = self.invariants[0] * x13082;
+        let x17989 = 3.0 * x16938;
+        let x17993 = 2.6666666666666665 * x16944;
+        let x17998 = self.invariants[0] * x12937;
+        let x18006 = self.invariants[0] * x12939;
+        let x18150 = x13333 * x13654;
+        let x18157 = q[5] * x13654;
+        let x18201 = x1152 * x13654;
+        let x18301 = -3.6 * x16934;
+        let x18304 = -3.0 * x16942;
         f[0] = tau[0]
             - fma_sum!(
-                0.17364817766693036 * fma_sum!(c1 * x14651; s1, fma_sum!(- (s2 * x15030);
-                c2, x15069)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(c1 *
-                fma_sum!(c3 * x14692; s3, x14747; 3.431, fma_sum!(x14150; 0.261,
-                x14153)); s1, fma_sum!(- (s2 * x15084); c2, x15087)); -
-                0.17364817766693036, fma_sum!(- (c2 * x15084); - s2, x15087));
-                0.9848077530122082, x15101
+                0.17364817766693036 * fma_sum!(c1 * x15798; s1, fma_sum!(- (s2 * x16266);
+                c2, x16305)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(c1 *
+                fma_sum!(c3 * x15862; s3, x15920; 3.431, fma_sum!(x15174; 0.261,
+                x15177)); s1, fma_sum!(- (s2 * x16320); c2, x16323)); -
+                0.17364817766693036, fma_sum!(- (c2 * x16320); - s2, x16323));
+                0.9848077530122082, x16337
             );
-        f[1] = tau[1] - x15101;
-        f[2] = tau[2] - x14651;
-        f[3] = tau[3] + x15024;
+        f[1] = tau[1] - x16337;
+        f[2] = tau[2] - x15798;
+        f[3] = tau[3] + x16260;
         f[4] = tau[4]
             - fma_sum!(
-                1.2075836251660426 * (self.invariants[20] * fma_sum!(q[4]; u[4], self
-                .invariants[25])); 0.5, fma_sum!(- fma_sum!(2.0 * fma_sum!(self
-                .invariants[4] * (- x15111 + x15113); self.invariants[3], - x15116 +
-                x15118; x14597, x14688; self.invariants[1], - x15122 + x15124);
-                fma_sum!(0.18200000000000002 * x14593; 0.2275, x14595), x15134; 0.4,
-                fma_sum!(- (x13384 * x13411); x13426, x13454)) - fma_sum!(x12479; 2.0,
-                x3743 + x3745) * x14115; u[9], fma_sum!(- 3.296703296703296 * (u[8] *
-                self.invariants[5]); - 3.956043956043956 * u[9], self.invariants[6]; -
-                0.4, x14285; 2.0, x15144); u[8], fma_sum!(- 0.4 * x14373; 2.0, x14659; -
-                3.296703296703296, x8919; - 2.93040293040293, x8917); u[7], fma_sum!(-
-                3.296703296703296 * (u[6] * self.invariants[5]); - 3.956043956043956 *
-                u[7], self.invariants[6]; - 0.4, x14443; 2.0, x15155); u[6], fma_sum!(-
-                0.4 * x14525; 2.0, x14670; - 3.296703296703296, x6955; -
-                2.93040293040293, x6953); fma_sum!(x12173; 2.0, x3737 + x3739), x14125;
-                x3734, x14624); - 0.2, x14684
+                - x15855; x316 * self.invariants[22], fma_sum!(q[4]; u[4], self
+                .invariants[27]); 0.5, fma_sum!(- fma_sum!(2.0 * fma_sum!(self.head[4] *
+                fma_sum!(- (x14186 * x14199); x14231, x14240); self.invariants[6], -
+                x16352 + x16354; self.invariants[5], - x16357 + x16359; x15751, x15858;
+                self.invariants[3], - x16363 + x16365); self.invariants[1], fma_sum!(0.2
+                * x15745; 0.25, x15747) * x16375) - fma_sum!(x12912; 2.0, x3842 + x3844)
+                * x15139; u[9], fma_sum!(2.0 * (- x15809 + x16381); x2786, fma_sum!(- 3.6
+                * (u[9] * self.invariants[8]); - 3.0 * u[8], self.invariants[7])); u[8],
+                fma_sum!(2.0 * (x15811 - x15815); x2786, fma_sum!(- 3.0 * x15803; -
+                2.6666666666666665, x15805)); u[7], fma_sum!(2.0 * (- x15832 + x16400);
+                x2786, fma_sum!(- 3.6 * (u[7] * self.invariants[8]); - 3.0 * u[6], self
+                .invariants[7])); u[6], fma_sum!(2.0 * (x15834 - x15838); x2786,
+                fma_sum!(- 3.0 * x15826; - 2.6666666666666665, x15828)); fma_sum!(x12583;
+                2.0, x3836 + x3838), x15149; x12900, x15777)
             );
         f[5] = tau[5]
             - fma_sum!(
-                1.2075836251660426 * (self.invariants[24] * fma_sum!(q[5]; u[5], self
-                .invariants[25])); 0.2, fma_sum!(fma_sum!(- (x12547 * x14624) - x12530 *
-                x14172; x12515, x14143); u[4], x14583); 0.5, fma_sum!(- fma_sum!(0.00084
-                * (x13497 * x14048); 0.00042 * x13502, x14058; 0.4, fma_sum!(x13411 *
-                x14076; x13520, x14584; x13454, x14090)) - fma_sum!(0.00084 * (x12047 *
-                x12500); 0.00042 * x12065, x12504; 0.00114 * x1001, x12506; 0.4,
-                fma_sum!(x12164 * x12547; x12107, x12530); 6.593406593406593, q[7] * self
-                .invariants[14]; 4.395604395604395, q[6] * self.invariants[13]) * x14115;
-                u[9], fma_sum!(0.00084 * fma_sum!(x13497 * fma_sum!(- 3.2967032967032965
-                + x1153 + x12746; x1004, x13030; x1001, x13019); x12500, x13728);
-                0.00042, fma_sum!(x13502 * fma_sum!(x12750; - 3.2967032967032965, q[5];
-                x1004, x13033; x1001, x13021); x12504, x13754); 0.00114, fma_sum!(x13507
-                * fma_sum!(x1175; 6.593406593406593, x1004); x12506, x13739); 0.2,
-                fma_sum!(x15217; 2.0, fma_sum!(- (x12547 * x14285) - x12530 * x13776;
-                x12515, x13763)); - 6.593406593406593 * self.invariants[14], x13384;
-                43.473010505977534 * x521, self.invariants[17]; self.invariants[16],
-                fma_sum!(- 21.736505252988767 * u[7]; 14.49100350199251, x520;
-                6.593406593406593, x13464)); u[8], fma_sum!(0.00084 * fma_sum!(x13497 *
-                fma_sum!(- 2.1978021978021975 + x1138 + x12616; x1004, x12905; x1001,
-                x12894); x12500, x13821); 0.00042, fma_sum!(x13502 * fma_sum!(x12620; -
-                2.1978021978021975, q[5]; x1004, x12908; x1001, x12896); x12504, x13842);
-                0.00114, fma_sum!(x13507 * fma_sum!(x1164; 4.395604395604395, x1004);
-                x12506, x13831); 0.2, fma_sum!(x15258; 2.0, fma_sum!(- (x12547 * x14373)
-                - x12530 * x13863; x12515, x13850)); - 4.395604395604395, self
-                .invariants[13] * x13384; 28.98200700398502 * x521, self.invariants[16];
-                self.invariants[15], fma_sum!(- 14.49100350199251 * u[7];
-                9.66066900132834, x520; 4.395604395604395, x13464)); u[7],
-                fma_sum!(0.00084 * fma_sum!(x13497 * fma_sum!(3.2967032967032965 *
-                x15277; x1004, x12773; x1001, x12764); x12500, x13916); 0.00042,
-                fma_sum!(x13502 * fma_sum!(- 3.2967032967032965 + x1153; x1004, x12763;
-                x1001, x12767; 3.2967032967032965, x12065); x12504, x13888); 0.00114,
-                fma_sum!(x13507 * fma_sum!(x1151; 6.593406593406593, x1001); x12506,
-                x13899); 0.2, fma_sum!(x15303; 2.0, fma_sum!(- (x12547 * x14443) - x12530
-                * x13936; x12515, x13928)); 6.593406593406593 * self.invariants[14],
-                x13426; 43.473010505977534 * x517, self.invariants[17]; self
-                .invariants[16], fma_sum!(21.736505252988767 * u[9]; 14.49100350199251,
-                x516; 6.593406593406593, x13469)); u[6], fma_sum!(0.00084 *
-                fma_sum!(x13497 * fma_sum!(2.1978021978021975 * x15277; x1004, x12643;
-                x1001, x12634); x12500, x14005); 0.00042, fma_sum!(x13502 * fma_sum!(-
-                2.1978021978021975 + x1138; x1004, x12633; x1001, x12637;
-                2.1978021978021975, x12065); x12504, x13980); 0.00114, fma_sum!(x13507 *
-                fma_sum!(x1136; 4.395604395604395, x1001); x12506, x13990); 0.2,
-                fma_sum!(x15346; 2.0, fma_sum!(- (x12547 * x14525) - x12530 * x14024;
-                x12515, x14016)); 4.395604395604395, self.invariants[13] * x13426;
-                28.98200700398502 * x517, self.invariants[16]; self.invariants[15],
-                fma_sum!(14.49100350199251 * u[9]; 9.66066900132834, x516;
-                4.395604395604395, x13469)); u[5], fma_sum!(0.00084 * fma_sum!(x13497 *
-                fma_sum!(x12544; x1004, x12526; x1001, x12511); x12500, x14048); 0.00042,
-                fma_sum!(x13502 * fma_sum!(x12055; x1004, x12528; x1001, x12513); x12504,
-                x14058); 0.4, fma_sum!(- (x12547 * x14584) - x2436 * x13520 - x12530 *
-                x14090 - x13454 * x14088; x12515, x14076; x13411, x14074)); fma_sum!(-
-                4.0 * self.invariants[12]; - 0.00084 * x12056, x12500; - 0.00042 *
-                x12074, x12504; - 0.00114 * x12090, x12506; 0.4, fma_sum!(- (x12112 *
-                x12530); x12164, x12515)), x14179; fma_sum!(- 0.00084 * (x12155 *
-                x12500); - 0.00042 * x12158, x12504; - 0.00114 * x1004, x12506; 0.4,
-                fma_sum!(x12107 * x12515; x12112, x12547); - 6.593406593406593, q[9] *
-                self.invariants[14]; - 4.395604395604395, q[8] * self.invariants[13]),
-                x14125)
+                x316 * self.invariants[26] * fma_sum!(q[5]; u[5], self.invariants[27]);
+                0.5, fma_sum!(- (fma_sum!(2.0 * fma_sum!(fma_sum!(fma_sum!(x12570 *
+                x12964; x12466, x12967); x12567, x12973); self.head[4], fma_sum!(x12560 *
+                x12988; x12507, x12957)); self.invariants[0], fma_sum!(6.0 * (q[7] * self
+                .invariants[16]); 4.0 * q[6], self.invariants[15])) * x15139); - 2.0,
+                fma_sum!(fma_sum!(x14334 * x15072; x14340, x15082); self.head[4],
+                fma_sum!(x14199 * x15100; x14277, x15728; x14240, x15114)); u[9],
+                fma_sum!(2.0 * fma_sum!(self.head[7] * fma_sum!(x14333 * fma_sum!(x13314
+                + x13333; x12531, x13644; x12465, x13623); x12973, x14597); self.head[6],
+                fma_sum!(x14339 * fma_sum!(x13303; x12531, x13633; x12465, x13625; - 3.0,
+                x1155); x12964, x14689); self.head[5], fma_sum!(x14346 * fma_sum!(x13631;
+                6.0, x13118); x12967, x14610)); self.head[4], fma_sum!(x16465; 2.0,
+                fma_sum!(- (x12988 * x15322) - x12957 * x14671; x12941, x14636)); - 6.0 *
+                x14186, x16475; 36.0 * self.invariants[19], x16477; self.invariants[18],
+                fma_sum!(x316 * fma_sum!(- 18.0 * u[7]; 12.0, x16480); 6.0, x16484));
+                u[8], fma_sum!(2.0 * fma_sum!(self.head[7] * fma_sum!(x14333 *
+                fma_sum!(x1152 + x13126; x12531, x13464; x12465, x13446); x12973,
+                x14749); self.head[6], fma_sum!(x14339 * fma_sum!(x13113; x12531, x13456;
+                x12465, x13448; - 2.0, x1155); x12964, x14817); self.head[5],
+                fma_sum!(x14346 * fma_sum!(x13454; 4.0, x13118); x12967, x14759)); self
+                .head[4], fma_sum!(x16517; 2.0, fma_sum!(- (x12988 * x15440) - x12957 *
+                x14804; x12941, x14778)); - 4.0, x4169 * x14186; 24.0 * self
+                .invariants[18], x16477; self.invariants[17], fma_sum!(x316 * fma_sum!(-
+                12.0 * u[7]; 8.0, x16480); 4.0, x16484)); u[7], fma_sum!(2.0 *
+                fma_sum!(self.head[7] * fma_sum!(x14333 * fma_sum!(3.0 * x16540; x12531,
+                x13295; x12465, x13289); x12973, x14925); self.head[6], fma_sum!(x14339 *
+                fma_sum!(x13333; x12531, x13288; x12465, x13275; 3.0, x13471); x12964,
+                x14854); self.head[5], fma_sum!(x14346 * fma_sum!(x13274; 6.0, x13480);
+                x12967, x14867)); self.head[4], fma_sum!(x16569; 2.0, fma_sum!(- (x12988
+                * x15538) - x12957 * x14908; x12941, x14896)); 6.0 * x14231, x16475; 36.0
+                * self.invariants[19], x16580; self.invariants[18], fma_sum!(x316 *
+                fma_sum!(18.0 * u[9]; 12.0, x16583); 6.0, x16587)); u[6], fma_sum!(2.0 *
+                fma_sum!(self.head[7] * fma_sum!(x14333 * fma_sum!(2.0 * x16540; x12531,
+                x13104; x12465, x13097); x12973, x15042); self.head[6], fma_sum!(x14339 *
+                fma_sum!(x1152; x12531, x13096; x12465, x13082; 2.0, x13471); x12964,
+                x14981); self.head[5], fma_sum!(x14346 * fma_sum!(x13081; 4.0, x13480);
+                x12967, x14991)); self.head[4], fma_sum!(x16621; 2.0, fma_sum!(- (x12988
+                * x15638) - x12957 * x15028; x12941, x15017)); 4.0, x4169 * x14231; 24.0
+                * self.invariants[18], x16580; self.invariants[17], fma_sum!(x316 *
+                fma_sum!(12.0 * u[9]; 8.0, x16583); 4.0, x16587)); 2.0 * u[5],
+                fma_sum!(self.head[7] * fma_sum!(x14333 * fma_sum!(x12985; x12531,
+                x12953; x12465, x12937); x12973, x15072); self.head[6], fma_sum!(x14339 *
+                fma_sum!(x12397; x12531, x12955; x12465, x12939); x12964, x15082); self
+                .head[4], fma_sum!(- (x12988 * x15728) - x14277 * x15726 - x12957 *
+                x15114 - x14240 * x15112; x12941, x15100; x14199, x15098)); fma_sum!(-
+                4.0 * self.invariants[14]; 2.0, fma_sum!(- (x12442 * x12964) - x12651 *
+                x12967 - x12399 * x12973; self.head[4], fma_sum!(- (x12489 * x12957);
+                x12560, x12941))), x15203; fma_sum!(2.0 * fma_sum!(fma_sum!(- (x12964 *
+                x12992); - x12531, self.head[5] * x12967) - x12973 * x12998; self
+                .head[4], fma_sum!(x12507 * x12941; x12489, x12988)); self.invariants[0],
+                fma_sum!(- 6.0 * (q[9] * self.invariants[16]); - 4.0 * q[8], self
+                .invariants[15])), x15149); self.head[4], fma_sum!(u[4] * x15719; x12941,
+                x15167; - x12988, x15777; - x12957, x15196)
             );
         f[6] = tau[6]
             - fma_sum!(
-                5.833032847076645 * (self.invariants[21] * x10367); 17.499098541229934 *
-                self.invariants[22], x10369; 0.5, fma_sum!(- fma_sum!(0.00084 * (x13497 *
-                x14005); 0.00042 * x13502, x13980; 0.00114 * x13507, x13990; 0.4,
-                fma_sum!(x13411 * x14016; x13520, x14525; x13454, x14024); self
-                .invariants[14], fma_sum!(2.0 * fma_sum!(- 7.245501750996255 * x15410;
-                4.83033450066417, x2655); - 9.66066900132834, x2655); self
-                .invariants[13], fma_sum!(- 9.66066900132834 * x15418; 4.395604395604395,
-                x15420); self.invariants[9], fma_sum!(q[7] * x15425; - 3.296703296703296,
-                x15427); self.invariants[8], fma_sum!(q[7] * x15432; q[6], x15434; -
-                2.93040293040293, x15436; - 3.296703296703296, x15438); self
-                .invariants[7], fma_sum!(x15444; q[7], x15447; q[6], x15449;
-                3.296703296703296, x15451; - 2.93040293040293, x15453); self
-                .invariants[6], fma_sum!(x15459; x13426, fma_sum!(x14960; -
-                2.93040293040293, x14198); x13384, fma_sum!(3.296703296703296 * x15463;
-                2.93040293040293, x15465); 3.296703296703296, x15469; 2.93040293040293,
-                x15471); self.invariants[5], fma_sum!(x15477; q[7], x15479; q[6], x15483;
-                2.93040293040293, x15485; - 3.296703296703296, x2565); self
-                .invariants[4], fma_sum!(x15492; q[7], x15495; q[6], x15497;
-                3.296703296703296, x15499; - 2.93040293040293, x2548); self
-                .invariants[3], fma_sum!(x15507; q[6], x15508; 2.93040293040293, x15510);
-                self.invariants[2], x15517; 7.245501750996255 * u[9], x15519; 2.0 * self
-                .invariants[17], fma_sum!(2.415167250332085 * (u[8] * x13476);
-                3.6227508754981277 * u[9], x13486); self.invariants[16], fma_sum!(2.0 *
-                fma_sum!(3.6227508754981277 * x15525; 2.415167250332085, x15527);
-                14.49100350199251, x2677); self.invariants[15], fma_sum!(2.0 *
-                fma_sum!(7.245501750996255 * x2670; 2.415167250332085, x15535);
-                4.395604395604395, x15539)) - fma_sum!(x12692; 0.00084 * x12047, x12618;
-                0.00042 * x12065, x12622; 0.00114 * x1001, x12625; 0.4, fma_sum!(x12164 *
-                x12662; x12107, x12646); self.invariants[6], fma_sum!(x12700; -
-                2.93040293040293, x380)) * x14115; u[9], fma_sum!(x15566; 0.00084,
-                fma_sum!(x13497 * fma_sum!(x8077 + x15568; 2.1978021978021975, x13030);
-                x12618, x13728); 0.00042, fma_sum!(x13502 * fma_sum!(x15576;
-                2.1978021978021975, x13033; - 3.2967032967032965, x7115); x12622,
-                x13754); 0.00114, fma_sum!(x13507 * fma_sum!(7.245501750996255 + x15582;
-                x1175, x2006); x12625, x13739); 0.2, fma_sum!(x15590; 2.0, fma_sum!(-
-                (x12662 * x14285) - x12646 * x13776; x12639, x13763)); self
-                .invariants[7], x15600 + x15601 + x15602; self.invariants[6], x15605 +
-                x15606; self.invariants[8], fma_sum!(5.796401400797005 * x501;
-                5.43412631324719, x502)); u[8], fma_sum!(0.00084 * fma_sum!(x13497 *
-                fma_sum!(x7106; 2.1978021978021975, x12905; - 2.415167250332085, x12056);
-                x12618, x13821); 0.00042, fma_sum!(x13502 * fma_sum!(2.1978021978021975 *
-                (x12908 - x7115); - 2.415167250332085, x12074); x12622, x13842); 0.00114,
-                fma_sum!(x13507 * fma_sum!(4.83033450066417; x1164, x2006; -
-                2.415167250332085, x12090); x12625, x13831); 2.0, fma_sum!(self
-                .invariants[17] * fma_sum!(- 2.415167250332085 * x13476;
-                26.2486478118449, x495); self.invariants[16], fma_sum!(17.499098541229934
-                * x15550; - 2.415167250332085, x13486); self.invariants[15],
-                fma_sum!(11.66606569415329 * x491; - 2.415167250332085, x13491)); x12614,
-                x13380; 0.2, fma_sum!(x15654; 2.0, fma_sum!(- (x12662 * x14373) - x12646
-                * x13863; x12639, x13850)); self.invariants[6], fma_sum!(x15602 + x15664;
-                4.29363066725704, x500); self.invariants[5], x15606 + x15668;
-                5.43412631324719 * x504, self.invariants[8]; 4.830334500664169 * self
-                .invariants[7], x15672); u[7], fma_sum!(x15683 + x15724; 0.00084,
-                fma_sum!(x13497 * fma_sum!(2.1978021978021975 * x12773;
-                3.2967032967032965, x7115); x12618, x13916); 0.00042, fma_sum!(x13502 *
-                fma_sum!(x8077; 2.1978021978021975, x12763); x12622, x13888); 0.00114,
-                fma_sum!(x2006 * x13902; x12625, x13899); 0.2, fma_sum!(x15703; 2.0,
-                fma_sum!(- (x12662 * x14443) - x12646 * x13936; x12639, x13928)); self
-                .invariants[7], fma_sum!(x15715; 0.6593406593406601, x13560); self
-                .invariants[6], fma_sum!(x15720; 0.3663003663003659, x13580);
-                6.52095157589663 * x563, self.invariants[9]; self.invariants[8],
-                fma_sum!(x15727; 5.796401400797005, x549; 5.43412631324719, x548)); u[6],
-                fma_sum!(x15735; 0.00084, fma_sum!(2.1978021978021975 * (x13497 * (x7115
-                + x12643)); x12618, x14005); 0.00042, fma_sum!(x13502 * fma_sum!(x7106;
-                2.1978021978021975, x12633); x12622, x13980); 0.00114, fma_sum!(x2006 *
-                x13993; x12625, x13990); 0.2, fma_sum!(x15759; 2.0, fma_sum!(- (x12662 *
-                x14525) - x12646 * x14024; x12639, x14016; x2744, x13411)); self
-                .invariants[6], fma_sum!(x15762; 4.29363066725704, x532); -
-                52.4972956236898 * x564, self.invariants[17]; 34.99819708245987 * self
-                .invariants[16], x13545; - 23.33213138830658 * x533, self.invariants[15];
-                self.invariants[8], fma_sum!(x15769; 5.43412631324719, x563); self
-                .invariants[7], fma_sum!(x15775; 4.830334500664169, x15773)); u[5],
-                fma_sum!(0.00084 * fma_sum!(x13497 * fma_sum!(2.1978021978021975 *
-                x12526; x2006, x12544); x12618, x14048); 0.00042, fma_sum!(x13502 *
-                fma_sum!(2.1978021978021975 * x12528; x2006, x12055); x12622, x14058);
-                0.2, fma_sum!(x15346; 2.0, fma_sum!(- (x12662 * x14584) - x12646 *
-                x14090; x12639, x14076))); u[4], fma_sum!(x14671; 0.4, x14524);
-                fma_sum!(q[9] * x12612; q[8], x12614; - 0.00084 * x12056, x12618; -
-                0.00042 * x12074, x12622; - 0.00114 * x12090, x12625; 0.4, fma_sum!(-
-                (x12112 * x12646); x12164, x12639)), x14179; fma_sum!(x12654; - 0.00084 *
-                x12155, x12618; - 0.00042 * x12158, x12622; - 0.00114 * x1004, x12625;
-                0.4, fma_sum!(x12107 * x12639; x12112, x12662); self.invariants[7],
-                fma_sum!(x12666; - 3.296703296703296, x322); self.invariants[6],
-                fma_sum!(x12670; - 6.227106227106226, x325); self.invariants[5],
-                fma_sum!(x12673; - 2.93040293040293, x317)), x14125; fma_sum!(2.0 * self
-                .invariants[2]; 0.4, x12639), x14143; fma_sum!(x12683; - 0.4, x12662),
-                x14624); - 0.2 * x12646, x14172
+                0.5 * fma_sum!(- fma_sum!(2.0 * fma_sum!(fma_sum!(x14334 * x15042;
+                x14340, x14981) + fma_sum!(x14347 * x14991; x16695, fma_sum!(2.0 * (u[8]
+                * x14306); 3.0 * u[9], x14320)); self.head[4], fma_sum!(x14199 * x15017;
+                x14277, x15638; x14240, x15028)); x316, fma_sum!(self.invariants[11] *
+                fma_sum!(q[7] * x16706; - 3.0, x16709); self.invariants[10],
+                fma_sum!(self.invariants[1] * fma_sum!(- 2.6666666666666665 * x16713; -
+                3.0, x16715); x674, fma_sum!(q[7] * x16720; q[6], x16722)); 6.0 * u[9],
+                x16728); x4274, fma_sum!(2.0 * fma_sum!(- 6.0 * x16732; 4.0, x16734); -
+                8.0, x16734); self.invariants[15], fma_sum!(- 8.0 * x16741; 4.0, x16743);
+                self.invariants[9], fma_sum!(x16749; x316, fma_sum!(q[6] * x16750; self
+                .invariants[1], fma_sum!(q[7] * x16754; 3.0, x16756; -
+                2.6666666666666665, x16758))); self.invariants[8], fma_sum!(x16768;
+                x2786, fma_sum!(x14231 * x16186; x14186, fma_sum!(3.0 * x16770;
+                2.6666666666666665, x16772); 3.0, x16776; 2.6666666666666665, x16778));
+                self.invariants[7], fma_sum!(x16786; x2786, fma_sum!(q[7] * x16788; q[6],
+                x16792; 2.6666666666666665, x16794; - 3.0, x16796)); self.invariants[6],
+                fma_sum!(x16804; x2786, fma_sum!(q[7] * x16807; q[6], x16809; 3.0,
+                x16811; - 2.6666666666666665, x16813)); self.invariants[5],
+                fma_sum!(x16822; x2786, fma_sum!(q[6] * x16823; 2.6666666666666665,
+                x16825)); self.invariants[4], x16834; x16836, fma_sum!(2.0 * fma_sum!(3.0
+                * x16837; 2.0, x16839); 12.0, x16843); self.invariants[17], fma_sum!(2.0
+                * (x316 * fma_sum!(6.0 * x16847; 2.0, x16849)); 4.0, x16854)) -
+                fma_sum!(x13204; 2.0, fma_sum!(fma_sum!(fma_sum!(x12570 * x13115; x12466,
+                x13121); x12567, x13128); self.head[4], fma_sum!(x12560 * x13156; x12507,
+                x13107)); self.invariants[8], fma_sum!(x13217; - 2.6666666666666665,
+                x13218)) * x15139; u[9], fma_sum!(x16888; 2.0, fma_sum!(self.head[7] *
+                fma_sum!(x14333 * fma_sum!(x16892 + x16893; 2.0, x16889); x13128,
+                x14597); self.head[6], fma_sum!(x14339 * fma_sum!(x16905; self
+                .invariants[0], fma_sum!(2.0 * x13633; - 3.0, x16900)); x13115, x14689);
+                self.head[5], fma_sum!(x14346 * fma_sum!(x16913; x13095, x13631); x13121,
+                x14610)); self.head[4], fma_sum!(x16924; 2.0, fma_sum!(- (x13156 *
+                x15322) - x13107 * x14671; x13099, x14636)); self.invariants[9], x16935 +
+                x16937 + x16939; self.invariants[8], x16943 + x16945; x14005,
+                fma_sum!(4.8 * x14310; 4.5, x14308)); u[8], fma_sum!(2.0 *
+                fma_sum!(fma_sum!(fma_sum!(self.invariants[18] * fma_sum!(x4082 *
+                fma_sum!(12.0 * x14316; 12.0, x14314); - 2.0, x16870); self
+                .invariants[17], fma_sum!(8.0 * x16876; - 2.0, x16878)); self
+                .invariants[19], fma_sum!(- 2.0 * x16994; 18.0, x16863)); self.head[7],
+                fma_sum!(x14333 * fma_sum!(x16958; 2.0, x16954 - x16891); x13128,
+                x14749); self.head[6], fma_sum!(2.0 * (x14339 * fma_sum!(- x16904; self
+                .invariants[0], x13456 - x16900)); x13115, x14817); self.head[5],
+                fma_sum!(x14346 * fma_sum!(x316 * fma_sum!(4.0; - 2.0, x12481); x13095,
+                x13454); x13121, x14759)); x13978, fma_sum!(4.5 * (self.invariants[10] *
+                x14302); 4.0 * self.invariants[9], x17003); x13138, x14182; self.head[4],
+                fma_sum!(x17010; 2.0, fma_sum!(- (x13156 * x15440) - x13107 * x14804;
+                x13099, x14778)); self.invariants[8], fma_sum!(x16939 + x17020;
+                3.5555555555555554, x16936); self.invariants[7], x16945 + x17024); u[7],
+                fma_sum!(x17040 + x17092; 2.0, fma_sum!(self.head[7] * fma_sum!(x17041 *
+                fma_sum!(2.0 * x13295; 3.0, x16900); x13128, x14925); self.head[6],
+                fma_sum!(x14339 * fma_sum!(x16893; 2.0, x17049); x13115, x14854); self
+                .head[5], fma_sum!(x13095 * x14870; x13121, x14867)); self.head[4],
+                fma_sum!(x17064; 2.0, fma_sum!(- (x13156 * x15538) - x13107 * x14908;
+                x13099, x14896)); self.invariants[9], fma_sum!(x17078;
+                0.6000000000000001, x17079); self.invariants[8], fma_sum!(x17086;
+                0.3333333333333335, x17083); 5.4 * self.invariants[11], x17089; self
+                .invariants[10], fma_sum!(x17098; x13978, fma_sum!(4.8 * x14374; 4.5,
+                x14376))); u[6], fma_sum!(x17107; 2.0, fma_sum!(self.head[7] *
+                fma_sum!(2.0 * (x17041 * (x13104 + x16900)); x13128, x15042); self
+                .head[6], fma_sum!(x14339 * fma_sum!(x16958; 2.0, x17113); x13115,
+                x14981); self.head[5], fma_sum!(x13095 * x14994; x13121, x14991)); x4082,
+                fma_sum!(fma_sum!(- 36.0 * (self.invariants[19] * x14364); - 16.0 * self
+                .invariants[17], x14403); 24.0 * self.invariants[18], x14383); self
+                .head[4], fma_sum!(x17140; 2.0, fma_sum!(- (x13156 * x15638) - x13107 *
+                x15028; x13099, x15017; x14199, x15005)); self.invariants[8],
+                fma_sum!(x17143; 3.5555555555555554, x17076); self.invariants[10],
+                fma_sum!(x17147; 4.5, x17089); self.invariants[9], fma_sum!(x17154; 4.0,
+                x17152)); u[5], fma_sum!(2.0 * fma_sum!(self.head[7] * fma_sum!(x14333 *
+                fma_sum!(2.0 * x17159; x12985, x13095); x13128, x15072); self.head[6],
+                fma_sum!(x14339 * fma_sum!(2.0 * x17167; x12397, x13095); x13115,
+                x15082)); self.head[4], fma_sum!(x16621; 2.0, fma_sum!(- (x13156 *
+                x15728) - x13107 * x15114; x13099, x15100))); u[4], fma_sum!(x15835; 2.0
+                * self.head[4], x15633); fma_sum!(2.0 * fma_sum!(- (x12442 * x13115) -
+                x12651 * x13121 - x12399 * x13128; self.head[4], fma_sum!(- (x12489 *
+                x13107); x12560, x13099)); q[9], x13135; q[8], x13138), x15203;
+                fma_sum!(x13144; 2.0, fma_sum!(fma_sum!(- (x12992 * x13115); - x12531,
+                self.head[5] * x13121) - x12998 * x13128; self.head[4], fma_sum!(x12507 *
+                x13099; x12489, x13156)); self.invariants[9], fma_sum!(x13172; - 3.0,
+                x13170); self.invariants[8], fma_sum!(x13177; - 5.666666666666666,
+                x13175); self.invariants[7], fma_sum!(x13182; - 2.6666666666666665,
+                x13180)), x15149; fma_sum!(2.0 * self.invariants[4]; 2.0 * self.head[4],
+                x13099), x15167; fma_sum!(x13193; - 2.0, self.head[4] * x13156), x15777);
+                x4082, fma_sum!(12.0 * (self.invariants[24] * x10735); 4.0 * self
+                .invariants[23], x10733); - x13107, x17203
             );
         f[7] = tau[7]
             - fma_sum!(
-                17.499098541229934 * (self.invariants[22] * x10367); 52.4972956236898 *
-                self.invariants[23], x10369; 0.5, fma_sum!(- fma_sum!(u[9] *
-                (10.868252626494384 * (x15820 + x15821)); 0.00084 * x13497, x13916;
-                0.00042 * x13502, x13888; 0.00114 * x13507, x13899; 0.4, fma_sum!(x13411
-                * x13928; x13520, x14443; x13454, x13936); self.invariants[15],
-                fma_sum!(2.0 * fma_sum!(- 10.868252626494384 * x15410; 7.245501750996255,
-                x2655); - 14.49100350199251, x2655); self.invariants[14], fma_sum!(-
-                14.49100350199251 * x15418; 6.593406593406593, x15420); self
-                .invariants[10], fma_sum!(q[7] * x15844; - 3.956043956043956, x15427);
-                self.invariants[9], fma_sum!(q[7] * x15849; q[6], x15425; -
-                3.956043956043956, x15438; - 3.296703296703296, x15436); self
-                .invariants[8], fma_sum!(x15444; q[7], x15856; q[6], x15432;
-                3.956043956043956, x15451; - 3.296703296703296, x15453); self
-                .invariants[7], fma_sum!(x15459; x13426, fma_sum!(x14903; -
-                3.296703296703296, x14198); x13384, fma_sum!(3.296703296703296 * x15465;
-                3.956043956043956, x15463); 3.296703296703296, x15471; 3.956043956043956,
-                x15469); self.invariants[6], fma_sum!(x15477; q[7], x15874; q[6], x15876;
-                3.296703296703296, x15485; - 3.956043956043956, x2565); self
-                .invariants[5], fma_sum!(x15492; q[7], x15882; q[6], x15479;
-                3.956043956043956, x15499; - 3.296703296703296, x2548); self
-                .invariants[4], fma_sum!(x15507; q[6], x15495; 3.296703296703296,
-                x15510); self.invariants[3], x15517; 7.245501750996255 * u[8], x15519;
-                self.invariants[17], fma_sum!(2.0 * fma_sum!(5.434126313247192 * x15525;
-                3.6227508754981277, x15527); 21.736505252988767, x2677); self
-                .invariants[16], fma_sum!(2.0 * fma_sum!(3.6227508754981277 * x15535;
-                10.868252626494384, x2670); 6.593406593406593, x15539)) -
-                fma_sum!(x12821; 0.00084 * x12047, x12748; 0.00042 * x12065, x12752;
-                0.00114 * x1001, x12755; 0.4, fma_sum!(x12164 * x12792; x12107, x12776);
-                self.invariants[7], fma_sum!(x12829; - 3.956043956043956, x381)) *
-                x14115; u[9], fma_sum!(0.00084 * fma_sum!(x13497 * fma_sum!(x8180;
-                3.2967032967032965, x13030; - 5.434126313247192, x12056); x12748,
-                x13728); 0.00042, fma_sum!(x13502 * fma_sum!(3.2967032967032965 * (x13033
-                - x7231); - 5.434126313247192, x12074); x12752, x13754); 0.00114,
-                fma_sum!(x13507 * fma_sum!(10.868252626494384; x1175, x2101; -
-                5.434126313247192, x12090); x12755, x13739); self.invariants[19],
-                fma_sum!(118.11891515330207 * x495; - 10.868252626494384, x13476);
-                x12743, x13380; self.invariants[18], fma_sum!(78.74594343553471 * x15550;
-                - 10.868252626494384, x13486); 0.2, fma_sum!(x15944; 2.0, fma_sum!(-
-                (x12792 * x14285) - x12776 * x13776; x12769, x13763)); self
-                .invariants[8], fma_sum!(x15600 + x15955; 5.43412631324719, x500); self
-                .invariants[7], x15605 + x15958; 2.0 * self.invariants[17], fma_sum!(-
-                5.434126313247192 * x13491; 26.2486478118449, x491); 7.825141891075957 *
-                x504, self.invariants[10]; 6.52095157589663 * self.invariants[9],
-                x15672); u[8], fma_sum!(x15566; 0.00084, fma_sum!(x13497 * fma_sum!(x7222
-                + x15568; 3.2967032967032965, x12905); x12748, x13821); 0.00042,
-                fma_sum!(x13502 * fma_sum!(x15576; 3.2967032967032965, x12908; -
-                2.1978021978021975, x7231); x12752, x13842); 0.00114, fma_sum!(x13507 *
-                fma_sum!(7.245501750996255 + x15582; x1164, x2101); x12755, x13831); 0.2,
-                fma_sum!(x15590; 2.0, fma_sum!(- (x12792 * x14373) - x12776 * x13863;
-                x12769, x13850)); self.invariants[7], x15601 + x15664 + x15955; self
-                .invariants[6], x15668 + x15958; self.invariants[8],
-                fma_sum!(5.796401400797005 * x502; 5.43412631324719, x501)); u[7],
-                fma_sum!(x16011; 0.00084, fma_sum!(3.2967032967032965 * (x13497 * (x7231
-                + x12773)); x12748, x13916); 0.00042, fma_sum!(x13502 * fma_sum!(x8180;
-                3.2967032967032965, x12763); x12752, x13888); 0.00114, fma_sum!(x2101 *
-                x13902; x12755, x13899); q[9], fma_sum!(- 118.11891515330207 * (u[9] *
-                self.invariants[19]); - 78.74594343553471 * u[8], self.invariants[18]);
-                q[8], fma_sum!(- 78.74594343553471 * (u[9] * self.invariants[18]); -
-                52.4972956236898 * u[8], self.invariants[17]); 0.2, fma_sum!(x16043; 2.0,
-                fma_sum!(- (x12792 * x14443) - x12776 * x13936; x12769, x13928; x2958,
-                x13411)); self.invariants[8], fma_sum!(x16046; 5.43412631324719, x532);
-                7.825141891075957 * x563, self.invariants[10]; self.invariants[9],
-                fma_sum!(x16052; 6.52095157589663, x15773)); u[6], fma_sum!(x15683;
-                0.00084, fma_sum!(x13497 * fma_sum!(3.2967032967032965 * x12643;
-                2.1978021978021975, x7231); x12748, x14005); 0.00042, fma_sum!(x13502 *
-                fma_sum!(x7222; 3.2967032967032965, x12633); x12752, x13980); 0.00114,
-                fma_sum!(x2101 * x13993; x12755, x13990); 0.2, fma_sum!(x15703; 2.0,
-                fma_sum!(- (x12792 * x14525) - x12776 * x14024; x12769, x14016)); self
-                .invariants[7], fma_sum!(x15715; - 0.6593406593406601, x13560); self
-                .invariants[6], fma_sum!(x15720; - 0.3663003663003659, x13580); self
-                .invariants[9], fma_sum!(x16090; 6.52095157589663, x563); self
-                .invariants[8], fma_sum!(x15727; 5.796401400797005, x548;
-                5.43412631324719, x549)); u[5], fma_sum!(0.00084 * fma_sum!(x13497 *
-                fma_sum!(3.2967032967032965 * x12526; x2101, x12544); x12748, x14048);
-                0.00042, fma_sum!(x13502 * fma_sum!(3.2967032967032965 * x12528; x2101,
-                x12055); x12752, x14058); 0.2, fma_sum!(x15303; 2.0, fma_sum!(- (x12792 *
-                x14584) - x12776 * x14090; x12769, x14076))); u[4], fma_sum!(0.4 *
-                x14442; - 2.0, x15155); fma_sum!(q[9] * x12743; q[8], x12612; - 0.00084 *
-                x12056, x12748; - 0.00042 * x12074, x12752; - 0.00114 * x12090, x12755;
-                0.4, fma_sum!(- (x12112 * x12776); x12164, x12769)), x14179;
-                fma_sum!(x12784; - 0.00084 * x12155, x12748; - 0.00042 * x12158, x12752;
-                - 0.00114 * x1004, x12755; 0.4, fma_sum!(x12107 * x12769; x12112,
-                x12792); self.invariants[8], fma_sum!(x12666; - 3.956043956043956, x322);
-                self.invariants[7], fma_sum!(x12670; - 7.252747252747252, x325); self
-                .invariants[6], fma_sum!(x12673; - 3.296703296703296, x317)), x14125;
-                fma_sum!(2.0 * self.invariants[3]; 0.4, x12769), x14143; fma_sum!(x12810;
-                - 0.4, x12792), x14624); - 0.2 * x12776, x14172
+                0.5 * fma_sum!(- fma_sum!(2.0 * fma_sum!(fma_sum!(fma_sum!(x14340 *
+                x14854; x14347, x14867); x14334, x14925); self.head[4], fma_sum!(x14199 *
+                x14896; x14277, x15538; x14240, x14908)); x316, fma_sum!(fma_sum!(u[9] *
+                x17242; 6.0 * u[8], x16728); self.invariants[12], fma_sum!(q[7] * x17221;
+                - 3.6, x16709); self.invariants[11], fma_sum!(self.invariants[1] *
+                fma_sum!(- 3.6 * x16715; - 3.0, x16713); x674, fma_sum!(q[7] * x17230;
+                q[6], x17232))); x4317, fma_sum!(2.0 * fma_sum!(- 9.0 * x16732; 6.0,
+                x16734); - 12.0, x16734); self.invariants[16], fma_sum!(- 12.0 * x16741;
+                6.0, x16743); self.invariants[10], fma_sum!(x16749; x316, fma_sum!(q[6] *
+                x17259; self.invariants[1], fma_sum!(q[7] * x17261; 3.6, x16756; - 3.0,
+                x16758))); self.invariants[9], fma_sum!(x16768; x2786, fma_sum!(x14231 *
+                x16114; x14186, fma_sum!(3.0 * x16772; 3.6, x16770); 3.0, x16778; 3.6,
+                x16776)); self.invariants[8], fma_sum!(x16786; x2786, fma_sum!(q[7] *
+                x17282; q[6], x17284; 3.0, x16794; - 3.6, x16796)); self.invariants[7],
+                fma_sum!(x16804; x2786, fma_sum!(q[7] * x17292; q[6], x16788; 3.6,
+                x16811; - 3.0, x16813)); self.invariants[6], fma_sum!(x16822; x2786,
+                fma_sum!(q[6] * x16807; 3.0, x16825)); self.invariants[5], x16834;
+                x16695, fma_sum!(2.0 * fma_sum!(4.5 * x16837; 3.0, x16839); 18.0,
+                x16843); self.invariants[18], fma_sum!(2.0 * (x316 * fma_sum!(3.0 *
+                x16849; 9.0, x16847)); 6.0, x16854)) - fma_sum!(x13384; 2.0,
+                fma_sum!(fma_sum!(fma_sum!(x12570 * x13305; x12466, x13310); x12567,
+                x13316); self.head[4], fma_sum!(x12560 * x13342; x12507, x13298)); self
+                .invariants[9], fma_sum!(x13396; - 3.6, x13216)) * x15139; u[9],
+                fma_sum!(2.0 * fma_sum!(fma_sum!(x17352; self.invariants[19], fma_sum!(-
+                4.5 * x16878; 18.0, x16876)); self.head[7], fma_sum!(x14333 *
+                fma_sum!(x17327; 3.0, x16889; - 4.5, x16891); x13316, x14597); self
+                .head[6], fma_sum!(x14339 * fma_sum!(3.0 * (self.invariants[0] * (x13633
+                - x17333)); - 4.5, x16904); x13305, x14689); self.head[5],
+                fma_sum!(x14346 * fma_sum!(x316 * fma_sum!(9.0; - 4.5, x12481); x13287,
+                x13631); x13310, x14610)); x4082, fma_sum!(fma_sum!(fma_sum!(54.0 * (self
+                .invariants[20] * x14314); 6.48 * x12687, x14302); u[7], fma_sum!(81.0 *
+                (q[9] * self.invariants[21]); 54.0, q[8] * self.invariants[20])); 5.4 *
+                x14073, x17003); x316, fma_sum!(x17376; 18.0, x17372); self.head[4],
+                fma_sum!(x17381; 2.0, fma_sum!(- (x13342 * x15322) - x13298 * x14671;
+                x13291, x14636)); self.invariants[10], fma_sum!(x16935 + x17392; 4.5,
+                x16936); self.invariants[9], x16943 + x17395); u[8], fma_sum!(x16888;
+                2.0, fma_sum!(self.head[7] * fma_sum!(x14333 * fma_sum!(x16892 + x17401;
+                3.0, x16954); x13316, x14749); self.head[6], fma_sum!(x14339 *
+                fma_sum!(x16905; self.invariants[0], fma_sum!(3.0 * x13456; - 2.0,
+                x17333)); x13305, x14817); self.head[5], fma_sum!(x14346 *
+                fma_sum!(x16913; x13287, x13454); x13310, x14759)); self.head[4],
+                fma_sum!(x16924; 2.0, fma_sum!(- (x13342 * x15440) - x13298 * x14804;
+                x13291, x14778)); self.invariants[9], x16937 + x17020 + x17392; self
+                .invariants[8], x17024 + x17395; x14005, fma_sum!(4.8 * x14308; 4.5,
+                x14310)); u[7], fma_sum!(x17449; 2.0, fma_sum!(self.head[7] *
+                fma_sum!(3.0 * (x17041 * (x13295 + x17333)); x13316, x14925); self
+                .head[6], fma_sum!(x14339 * fma_sum!(x17327; 3.0, x17049); x13305,
+                x14854); self.head[5], fma_sum!(x13287 * x14870; x13310, x14867)); x4082,
+                fma_sum!(q[9] * fma_sum!(- 81.0 * x17467; - 54.0, x17469); q[8],
+                fma_sum!(- 54.0 * x17034; - 36.0 * u[8], self.invariants[19]); 6.48 *
+                x12687, x14366); self.head[4], fma_sum!(x17488; 2.0, fma_sum!(- (x13342 *
+                x15538) - x13298 * x14908; x13291, x14896; x14199, x14880)); self
+                .invariants[10], fma_sum!(x17491; 4.5, x17076); self.invariants[11],
+                fma_sum!(x17496; 5.4, x17152)); u[6], fma_sum!(x17040; 2.0, fma_sum!(self
+                .head[7] * fma_sum!(x17041 * fma_sum!(3.0 * x13104; 2.0, x17333); x13316,
+                x15042); self.head[6], fma_sum!(x14339 * fma_sum!(x17401; 3.0, x17113);
+                x13305, x14981); self.head[5], fma_sum!(x13287 * x14994; x13310,
+                x14991)); self.head[4], fma_sum!(x17064; 2.0, fma_sum!(- (x13342 *
+                x15638) - x13298 * x15028; x13291, x15017)); self.invariants[9],
+                fma_sum!(x17078; - 0.6000000000000001, x17079); self.invariants[8],
+                fma_sum!(x17086; - 0.3333333333333335, x17083); self.invariants[11],
+                fma_sum!(x17536; 5.4, x17089); self.invariants[10], fma_sum!(x17098;
+                x13978, fma_sum!(4.8 * x14376; 4.5, x14374))); u[5], fma_sum!(2.0 *
+                fma_sum!(self.head[7] * fma_sum!(x14333 * fma_sum!(3.0 * x17159; x12985,
+                x13287); x13316, x15072); self.head[6], fma_sum!(x14339 * fma_sum!(3.0 *
+                x17167; x12397, x13287); x13305, x15082)); self.head[4], fma_sum!(x16569;
+                2.0, fma_sum!(- (x13342 * x15728) - x13298 * x15114; x13291, x15100)));
+                2.0 * u[4], fma_sum!(- x16400; self.head[4], x15530); fma_sum!(2.0 *
+                fma_sum!(- (x12442 * x13305) - x12651 * x13310 - x12399 * x13316; self
+                .head[4], fma_sum!(- (x12489 * x13298); x12560, x13291)); q[9],
+                fma_sum!(2.0 * self.invariants[8]; 18.0, x4317); q[8], x13135), x15203;
+                fma_sum!(x13330; 2.0, fma_sum!(fma_sum!(- (x12992 * x13305); - x13310,
+                x13348) - x12998 * x13316; self.head[4], fma_sum!(x12507 * x13291;
+                x12489, x13342)); self.invariants[10], fma_sum!(x13172; - 3.6, x13170);
+                self.invariants[9], fma_sum!(x13177; - 6.6, x13175); self.invariants[8],
+                fma_sum!(x13182; - 3.0, x13180)), x15149; 2.0 * fma_sum!(self
+                .invariants[5]; self.head[4], x13291), x15167; fma_sum!(x13373; - 2.0,
+                self.head[4] * x13342), x15777); x4082, fma_sum!(36.0 * (self
+                .invariants[25] * x10735); 12.0 * self.invariants[24], x10733); - x13298,
+                x17203
             );
         f[8] = tau[8]
             - fma_sum!(
-                5.833032847076645 * (self.invariants[21] * x10371); 17.499098541229934 *
-                self.invariants[22], x10373; 0.5, fma_sum!(- fma_sum!(0.00084 * (x13497 *
-                x13821); 0.00042 * x13502, x13842; 0.00114 * x13507, x13831; 0.4,
-                fma_sum!(x13411 * x13850; x13520, x14373; x13454, x13863); self
-                .invariants[14], fma_sum!(2.0 * fma_sum!(7.245501750996255 * x16148; -
-                4.83033450066417, x3150); 9.66066900132834, x3150); self.invariants[13],
-                fma_sum!(9.66066900132834 * x16156; - 4.395604395604395, x16158); self
-                .invariants[9], fma_sum!(q[9] * x15425; - 3.296703296703296, x16163);
-                self.invariants[8], fma_sum!(q[9] * x15432; q[8], x15434; -
-                2.93040293040293, x16169; - 3.296703296703296, x16171); self
-                .invariants[7], fma_sum!(x16177; q[9], x15447; q[8], x15449;
-                3.296703296703296, x16180; - 2.93040293040293, x16182); self
-                .invariants[6], fma_sum!(x16188; x13426, fma_sum!(- 3.296703296703296 *
-                x16189; - 2.93040293040293, x16191); x13384, fma_sum!(x14391;
-                2.93040293040293, x14196); 3.296703296703296, x16198; 2.93040293040293,
-                x16200); self.invariants[5], fma_sum!(x16206; q[9], x15479; q[8], x15483;
-                2.93040293040293, x16209; - 3.296703296703296, x3062); self
-                .invariants[4], fma_sum!(x16216; q[9], x15495; q[8], x15497;
-                3.296703296703296, x16219; - 2.93040293040293, x3047); self
-                .invariants[3], fma_sum!(x16227; q[8], x15508; 2.93040293040293, x16229);
-                self.invariants[2], x16235; - 7.245501750996255 * u[7], x15519; 2.0 *
-                self.invariants[17], fma_sum!(- 2.415167250332085 * (u[6] * x13476); -
-                3.6227508754981277 * u[7], x13486); self.invariants[16], fma_sum!(2.0 *
-                fma_sum!(- 3.6227508754981277 * x16242; - 2.415167250332085, x16244);
-                14.49100350199251, x3171); self.invariants[15], fma_sum!(2.0 * fma_sum!(-
-                7.245501750996255 * x3164; - 2.415167250332085, x16252);
-                4.395604395604395, x16256)) - fma_sum!(x12654; 0.00084 * x12047, x12882;
-                0.00042 * x12065, x12886; 0.00114 * x1001, x12889; 0.4, fma_sum!(x12164 *
-                x12924; x12107, x12910); self.invariants[7], fma_sum!(x12666; -
-                3.296703296703296, x331); self.invariants[6], fma_sum!(x12670; -
-                6.227106227106226, x333); self.invariants[5], fma_sum!(x12673; -
-                2.93040293040293, x328)) * x14115; u[9], fma_sum!(x15724 + x16267;
-                0.00084, fma_sum!(x13497 * fma_sum!(x8264; - 2.1978021978021975, x13019);
-                x12882, x13728); 0.00042, fma_sum!(x13502 * fma_sum!(- 2.1978021978021975
-                * x13021; - 3.2967032967032965, x7357); x12886, x13754); 0.00114,
-                fma_sum!(x2213 * x13742; x12889, x13739); 0.2, fma_sum!(x16286; 2.0,
-                fma_sum!(- (x12924 * x14285) - x12910 * x13776; x12898, x13763)); self
-                .invariants[7], fma_sum!(x16297; 0.6593406593406601, x13562); self
-                .invariants[6], fma_sum!(x15720; 0.3663003663003659, x13582);
-                6.52095157589663 * x564, self.invariants[9]; self.invariants[8],
-                fma_sum!(x15727; 5.796401400797005, x551; 5.43412631324719, x550)); u[8],
-                fma_sum!(x15735; 0.00084, fma_sum!(x13497 * fma_sum!(x7345; -
-                2.1978021978021975, x12894); x12882, x13821); 0.00042,
-                fma_sum!(2.1978021978021975 * (x13502 * (- x12896 - x7357)); x12886,
-                x13842); 0.00114, fma_sum!(x2213 * x13834; x12889, x13831); 0.2,
-                fma_sum!(x15759; 2.0, fma_sum!(- (x12924 * x14373) - x12910 * x13863 -
-                x3201 * x13454; x12898, x13850)); self.invariants[6], fma_sum!(x15762;
-                4.29363066725704, x533); - 52.4972956236898 * x563, self.invariants[17];
-                34.99819708245987 * self.invariants[16], x13542; - 23.33213138830658 *
-                x532, self.invariants[15]; self.invariants[8], fma_sum!(x15769;
-                5.43412631324719, x564); self.invariants[7], fma_sum!(x15775;
-                4.830334500664169, x16348)); u[7], fma_sum!(x16372; 0.00084,
-                fma_sum!(x13497 * fma_sum!(x16375; - 2.1978021978021975, x12764;
-                3.2967032967032965, x7357); x12882, x13916); 0.00042, fma_sum!(x13502 *
-                fma_sum!(x8264 + x16382; - 2.1978021978021975, x12767); x12886, x13888);
-                0.00114, fma_sum!(x13507 * fma_sum!(- 7.245501750996255 + x16388; x1151,
-                x2213); x12889, x13899); 0.2, fma_sum!(x15590; 2.0, fma_sum!(- (x12924 *
-                x14443) - x12910 * x13936; x12898, x13928)); self.invariants[7], x16403 +
-                x16404 + x16405; self.invariants[6], x16408 + x16409; self.invariants[8],
-                fma_sum!(5.796401400797005 * x492; 5.43412631324719, x493)); u[6],
-                fma_sum!(0.00084 * fma_sum!(x13497 * fma_sum!(2.1978021978021975 * (x7357
-                - x12634); 2.415167250332085, x12056); x12882, x14005); 0.00042,
-                fma_sum!(x13502 * fma_sum!(x7345; - 2.1978021978021975, x12637;
-                2.415167250332085, x12074); x12886, x13980); 0.00114, fma_sum!(x13507 *
-                fma_sum!(- 4.83033450066417; x1136, x2213; 2.415167250332085, x12090);
-                x12889, x13990); 2.0, fma_sum!(self.invariants[17] *
-                fma_sum!(2.415167250332085 * x13476; 26.2486478118449, x504); self
-                .invariants[16], fma_sum!(17.499098541229934 * x15672; 2.415167250332085,
-                x13486); self.invariants[15], fma_sum!(11.66606569415329 * x500;
-                2.415167250332085, x13491)); x12878, x13380; 0.2, fma_sum!(x15654; 2.0,
-                fma_sum!(- (x12924 * x14525) - x12910 * x14024; x12898, x14016)); self
-                .invariants[6], fma_sum!(x16405 + x16464; 4.29363066725704, x491); self
-                .invariants[5], x16409 + x16468; 5.43412631324719 * x495, self
-                .invariants[8]; 4.830334500664169 * self.invariants[7], x15550); u[5],
-                fma_sum!(0.00084 * fma_sum!(x13497 * fma_sum!(- 2.1978021978021975 *
-                x12511; x2213, x12544); x12882, x14048); 0.00042, fma_sum!(x13502 *
-                fma_sum!(- 2.1978021978021975 * x12513; x2213, x12055); x12886, x14058);
-                0.2, fma_sum!(x15258; 2.0, fma_sum!(- (x12924 * x14584) - x12910 *
-                x14090; x12898, x14076))); u[4], fma_sum!(x14660; 0.4, x14372);
-                fma_sum!(q[7] * x12874; q[6], x12878; - 0.00084 * x12056, x12882; -
-                0.00042 * x12074, x12886; - 0.00114 * x12090, x12889; 0.4, fma_sum!(-
-                (x12112 * x12910); x12164, x12898)), x14179; fma_sum!(x12692; - 0.00084 *
-                x12155, x12882; - 0.00042 * x12158, x12886; - 0.00114 * x1004, x12889;
-                0.4, fma_sum!(x12107 * x12898; x12112, x12924); self.invariants[6],
-                x12929), x14125; fma_sum!(x12938; - 0.4, x12924), x14624; fma_sum!(- 2.0
-                * self.invariants[2]; - 0.4, x12910), x14172); 0.2 * x12898, x14143
+                0.5 * fma_sum!(- fma_sum!(2.0 * fma_sum!(fma_sum!(x14334 * x14749;
+                x14340, x14817) + fma_sum!(x14347 * x14759; x16695, fma_sum!(- 2.0 *
+                (u[6] * x14306); - 3.0 * u[7], x14320)); self.head[4], fma_sum!(x14199 *
+                x14778; x14277, x15440; x14240, x14804)); x316, fma_sum!(self
+                .invariants[11] * fma_sum!(q[9] * x16706; - 3.0, x17613); self
+                .invariants[10], fma_sum!(self.invariants[1] * fma_sum!(-
+                2.6666666666666665 * x17617; - 3.0, x17619); x674, fma_sum!(q[9] *
+                x16720; q[8], x16722)); - 6.0 * u[7], x16728); x4274, fma_sum!(2.0 *
+                fma_sum!(6.0 * x17632; - 4.0, x17634); 8.0, x17634); self.invariants[15],
+                fma_sum!(8.0 * x17641; - 4.0, x17643); self.invariants[9],
+                fma_sum!(x17650; x316, fma_sum!(q[8] * x16750; self.invariants[1],
+                fma_sum!(q[9] * x16754; 3.0, x17653; - 2.6666666666666665, x17655)));
+                self.invariants[8], fma_sum!(x17665; x2786, fma_sum!(x14231 * fma_sum!(-
+                3.0 * x17666; - 2.6666666666666665, x17668); x14186, x15473; 3.0, x17673;
+                2.6666666666666665, x17675)); self.invariants[7], fma_sum!(x17683; x2786,
+                fma_sum!(q[9] * x16788; q[8], x16792; 2.6666666666666665, x17686; - 3.0,
+                x17688)); self.invariants[6], fma_sum!(x17696; x2786, fma_sum!(q[9] *
+                x16807; q[8], x16809; 3.0, x17699; - 2.6666666666666665, x17701)); self
+                .invariants[5], fma_sum!(x17710; x2786, fma_sum!(q[8] * x16823;
+                2.6666666666666665, x17712)); self.invariants[4], x17720; x16836,
+                fma_sum!(2.0 * fma_sum!(- 3.0 * x17722; - 2.0, x17724); 12.0, x17728);
+                self.invariants[17], fma_sum!(2.0 * (x316 * fma_sum!(- 6.0 * x17732; -
+                2.0, x17734)); 4.0, x17739)) - fma_sum!(x13144; 2.0,
+                fma_sum!(fma_sum!(fma_sum!(x12570 * x13477; x12466, x13483); x12567,
+                x13490); self.head[4], fma_sum!(x12560 * x13517; x12507, x13466)); self
+                .invariants[9], fma_sum!(x13172; - 3.0, x13567); self.invariants[8],
+                fma_sum!(x13177; - 5.666666666666666, x13571); self.invariants[7],
+                fma_sum!(x13182; - 2.6666666666666665, x13575)) * x15139; u[9],
+                fma_sum!(x17092 + x17751; 2.0, fma_sum!(self.head[7] * fma_sum!(x14333 *
+                fma_sum!(x17754; - 2.0, x17752); x13490, x14597); self.head[6],
+                fma_sum!(x17760 * fma_sum!(- 2.0 * x13625; - 3.0, x17762); x13477,
+                x14689); self.head[5], fma_sum!(x13475 * x14613; x13483, x14610)); self
+                .head[4], fma_sum!(x17776; 2.0, fma_sum!(- (x13517 * x15322) - x13466 *
+                x14671; x13450, x14636)); self.invariants[9], fma_sum!(x17788;
+                0.6000000000000001, x17789); self.invariants[8], fma_sum!(x17086;
+                0.3333333333333335, x17793); 5.4 * x14364, x17797; self.invariants[10],
+                fma_sum!(x17098; x13978, fma_sum!(4.8 * x14379; 4.5, x14381))); u[8],
+                fma_sum!(x17107; 2.0, fma_sum!(self.head[7] * fma_sum!(x14333 *
+                fma_sum!(x17809; - 2.0, x17807); x13490, x14749); self.head[6],
+                fma_sum!(2.0 * (x17760 * (- x13448 - x17762)); x13477, x14817); self
+                .head[5], fma_sum!(x13475 * x14762; x13483, x14759)); x4082,
+                fma_sum!(fma_sum!(- 36.0 * (self.invariants[19] * x14366); - 16.0 * self
+                .invariants[17], x14405); 24.0 * self.invariants[18], x14378); self
+                .head[4], fma_sum!(x17140; 2.0, fma_sum!(- (x13517 * x15440) - x13466 *
+                x14804 - x14240 * x14788; x13450, x14778)); self.invariants[8],
+                fma_sum!(x17143; 3.5555555555555554, x17786); self.invariants[10],
+                fma_sum!(x17147; 4.5, x17848); self.invariants[9], fma_sum!(x17154; 4.0,
+                x17853)); u[7], fma_sum!(x17879; 2.0, fma_sum!(self.head[7] *
+                fma_sum!(x14333 * fma_sum!(x17884; self.invariants[0], fma_sum!(- 2.0 *
+                x13289; 3.0, x17762)); x13490, x14925); self.head[6], fma_sum!(x14339 *
+                fma_sum!(x17754 + x17892; - 2.0, x17890); x13477, x14854); self.head[5],
+                fma_sum!(x14346 * fma_sum!(x17899; x13274, x13475); x13483, x14867));
+                self.head[4], fma_sum!(x16924; 2.0, fma_sum!(- (x13517 * x15538) - x13466
+                * x14908; x13450, x14896)); self.invariants[9], x17917 + x17919 + x17920;
+                self.invariants[8], x17923 + x17924; x14005, fma_sum!(4.8 * x14316; 4.5,
+                x14314)); u[6], fma_sum!(2.0 * fma_sum!(fma_sum!(fma_sum!(self
+                .invariants[18] * fma_sum!(12.0 * x17863; 2.0, x16870); self
+                .invariants[17], fma_sum!(8.0 * x17870; 2.0, x16878)); self
+                .invariants[19], fma_sum!(2.0 * x16994; 18.0, u[9] * x13985)); self
+                .head[7], fma_sum!(2.0 * (x14333 * fma_sum!(x16891; self.invariants[0],
+                x17762 - x13097)); x13490, x15042); self.head[6], fma_sum!(x14339 *
+                fma_sum!(x17809; 2.0, x16904 - x17941); x13477, x14981); self.head[5],
+                fma_sum!(x14346 * fma_sum!(x2787; 2.0, x16911; x13081, x13475); x13483,
+                x14991)); x13978, fma_sum!(4.5 * (self.invariants[10] * x14303); 4.0,
+                self.invariants[9] * x16868); x13502, x14182; self.head[4],
+                fma_sum!(x17010; 2.0, fma_sum!(- (x13517 * x15638) - x13466 * x15028;
+                x13450, x15017)); self.invariants[8], fma_sum!(x17920 + x17989;
+                3.5555555555555554, x17918); self.invariants[7], x17924 + x17993); u[5],
+                fma_sum!(2.0 * fma_sum!(self.head[7] * fma_sum!(x14333 * fma_sum!(- 2.0 *
+                x17998; x12985, x13475); x13490, x15072); self.head[6], fma_sum!(x14339 *
+                fma_sum!(- 2.0 * x18006; x12397, x13475); x13477, x15082)); self.head[4],
+                fma_sum!(x16517; 2.0, fma_sum!(- (x13517 * x15728) - x13466 * x15114;
+                x13450, x15100))); u[4], fma_sum!(x15812; 2.0 * self.head[4], x15430);
+                fma_sum!(2.0 * fma_sum!(- (x12442 * x13477) - x12651 * x13483 - x12399 *
+                x13490; self.head[4], fma_sum!(- (x12489 * x13466); x12560, x13450));
+                q[7], x13498; q[6], x13502), x15203; fma_sum!(x13204; 2.0,
+                fma_sum!(fma_sum!(- (x12992 * x13477); - x13348, x13483) - x12998 *
+                x13490; self.head[4], fma_sum!(x12507 * x13450; x12489, x13517)); self
+                .invariants[8], fma_sum!(x13396; - 2.6666666666666665, x13216)), x15149;
+                fma_sum!(x13541; - 2.0, self.head[4] * x13517), x15777; 2.0 * (- (self
+                .head[4] * x13466) - self.invariants[4]), x15196); x4082, fma_sum!(12.0 *
+                (self.invariants[24] * x10739); 4.0 * self.invariants[23], x10737); self
+                .head[4] * x13450, x15167
             );
         f[9] = tau[9]
             - fma_sum!(
-                17.499098541229934 * (self.invariants[22] * x10371); 52.4972956236898 *
-                self.invariants[23], x10373; 0.5, fma_sum!(- fma_sum!(u[7] *
-                (10.868252626494384 * (- x15820 - x15821)); 0.00084 * x13497, x13728;
-                0.00042 * x13502, x13754; 0.00114 * x13507, x13739; 0.4, fma_sum!(x13411
-                * x13763; x13520, x14285; x13454, x13776); self.invariants[15],
-                fma_sum!(2.0 * fma_sum!(10.868252626494384 * x16148; - 7.245501750996255,
-                x3150); 14.49100350199251, x3150); self.invariants[14],
-                fma_sum!(14.49100350199251 * x16156; - 6.593406593406593, x16158); self
-                .invariants[10], fma_sum!(q[9] * x15844; - 3.956043956043956, x16163);
-                self.invariants[9], fma_sum!(q[9] * x15849; q[8], x15425; -
-                3.956043956043956, x16171; - 3.296703296703296, x16169); self
-                .invariants[8], fma_sum!(x16177; q[9], x15856; q[8], x15432;
-                3.956043956043956, x16180; - 3.296703296703296, x16182); self
-                .invariants[7], fma_sum!(x16188; x13426, fma_sum!(- 3.296703296703296 *
-                x16191; - 3.956043956043956, x16189); x13384, fma_sum!(x14307;
-                3.296703296703296, x14196); 3.296703296703296, x16200; 3.956043956043956,
-                x16198); self.invariants[6], fma_sum!(x16206; q[9], x15874; q[8], x15876;
-                3.296703296703296, x16209; - 3.956043956043956, x3062); self
-                .invariants[5], fma_sum!(x16216; q[9], x15882; q[8], x15479;
-                3.956043956043956, x16219; - 3.296703296703296, x3047); self
-                .invariants[4], fma_sum!(x16227; q[8], x15495; 3.296703296703296,
-                x16229); self.invariants[3], x16235; - 7.245501750996255 * u[6], x15519;
-                self.invariants[17], fma_sum!(2.0 * fma_sum!(- 5.434126313247192 *
-                x16242; - 3.6227508754981277, x16244); 21.736505252988767, x3171); self
-                .invariants[16], fma_sum!(2.0 * fma_sum!(- 3.6227508754981277 * x16252; -
-                10.868252626494384, x3164); 6.593406593406593, x16256)) -
-                fma_sum!(x12784; 0.00084 * x12047, x13007; 0.00042 * x12065, x13011;
-                0.00114 * x1001, x13014; 0.4, fma_sum!(x12164 * x13049; x12107, x13035);
-                self.invariants[8], fma_sum!(x12666; - 3.956043956043956, x331); self
-                .invariants[7], fma_sum!(x12670; - 7.252747252747252, x333); self
-                .invariants[6], fma_sum!(x12673; - 3.296703296703296, x328)) * x14115;
-                u[9], fma_sum!(x16011; 0.00084, fma_sum!(x13497 * fma_sum!(x8375; -
-                3.2967032967032965, x13019); x13007, x13728); 0.00042,
-                fma_sum!(3.2967032967032965 * (x13502 * (- x13021 - x7483)); x13011,
-                x13754); 0.00114, fma_sum!(x2310 * x13742; x13014, x13739); q[7],
-                fma_sum!(- 118.11891515330207 * (u[7] * self.invariants[19]); -
-                78.74594343553471 * u[6], self.invariants[18]); q[6], fma_sum!(-
-                78.74594343553471 * (u[7] * self.invariants[18]); - 52.4972956236898 *
-                u[6], self.invariants[17]); 0.2, fma_sum!(x16043; 2.0, fma_sum!(- (x13049
-                * x14285) - x13035 * x13776 - x3388 * x13454; x13023, x13763)); self
-                .invariants[8], fma_sum!(x16046; 5.43412631324719, x533);
-                7.825141891075957 * x564, self.invariants[10]; self.invariants[9],
-                fma_sum!(x16052; 6.52095157589663, x16348)); u[8], fma_sum!(x16267;
-                0.00084, fma_sum!(x13497 * fma_sum!(x7471; - 3.2967032967032965, x12894);
-                x13007, x13821); 0.00042, fma_sum!(x13502 * fma_sum!(- 3.2967032967032965
-                * x12896; - 2.1978021978021975, x7483); x13011, x13842); 0.00114,
-                fma_sum!(x2310 * x13834; x13014, x13831); 0.2, fma_sum!(x16286; 2.0,
-                fma_sum!(- (x13049 * x14373) - x13035 * x13863; x13023, x13850)); self
-                .invariants[7], fma_sum!(x16297; - 0.6593406593406601, x13562); self
-                .invariants[6], fma_sum!(x15720; - 0.3663003663003659, x13582); self
-                .invariants[9], fma_sum!(x16090; 6.52095157589663, x564); self
-                .invariants[8], fma_sum!(x15727; 5.796401400797005, x550;
-                5.43412631324719, x551)); u[7], fma_sum!(0.00084 * fma_sum!(x13497 *
-                fma_sum!(3.2967032967032965 * (x7483 - x12764); 5.434126313247192,
-                x12056); x13007, x13916); 0.00042, fma_sum!(x13502 * fma_sum!(x8375; -
-                3.2967032967032965, x12767; 5.434126313247192, x12074); x13011, x13888);
-                0.00114, fma_sum!(x13507 * fma_sum!(- 10.868252626494384; x1151, x2310;
-                5.434126313247192, x12090); x13014, x13899); self.invariants[19],
-                fma_sum!(118.11891515330207 * x504; 10.868252626494384, x13476); x13002,
-                x13380; self.invariants[18], fma_sum!(78.74594343553471 * x15672;
-                10.868252626494384, x13486); 0.2, fma_sum!(x15944; 2.0, fma_sum!(-
-                (x13049 * x14443) - x13035 * x13936; x13023, x13928)); self
-                .invariants[8], fma_sum!(x16403 + x16727; 5.43412631324719, x491); self
-                .invariants[7], x16408 + x16730; 2.0 * self.invariants[17],
-                fma_sum!(5.434126313247192 * x13491; 26.2486478118449, x500);
-                7.825141891075957 * x495, self.invariants[10]; 6.52095157589663 * self
-                .invariants[9], x15550); u[6], fma_sum!(x16372; 0.00084, fma_sum!(x13497
-                * fma_sum!(x16375; - 3.2967032967032965, x12634; 2.1978021978021975,
-                x7483); x13007, x14005); 0.00042, fma_sum!(x13502 * fma_sum!(x7471 +
-                x16382; - 3.2967032967032965, x12637); x13011, x13980); 0.00114,
-                fma_sum!(x13507 * fma_sum!(- 7.245501750996255 + x16388; x1136, x2310);
-                x13014, x13990); 0.2, fma_sum!(x15590; 2.0, fma_sum!(- (x13049 * x14525)
-                - x13035 * x14024; x13023, x14016)); self.invariants[7], x16404 + x16464
-                + x16727; self.invariants[6], x16468 + x16730; self.invariants[8],
-                fma_sum!(5.796401400797005 * x493; 5.43412631324719, x492)); u[5],
-                fma_sum!(0.00084 * fma_sum!(x13497 * fma_sum!(- 3.2967032967032965 *
-                x12511; x2310, x12544); x13007, x14048); 0.00042, fma_sum!(x13502 *
-                fma_sum!(- 3.2967032967032965 * x12513; x2310, x12055); x13011, x14058);
-                0.2, fma_sum!(x15217; 2.0, fma_sum!(- (x13049 * x14584) - x13035 *
-                x14090; x13023, x14076))); u[4], fma_sum!(0.4 * x14284; - 2.0, x15144);
-                fma_sum!(q[7] * x13002; q[6], x12874; - 0.00084 * x12056, x13007; -
-                0.00042 * x12074, x13011; - 0.00114 * x12090, x13014; 0.4, fma_sum!(-
-                (x12112 * x13035); x12164, x13023)), x14179; fma_sum!(x12821; - 0.00084 *
-                x12155, x13007; - 0.00042 * x12158, x13011; - 0.00114 * x1004, x13014;
-                0.4, fma_sum!(x12107 * x13023; x12112, x13049); self.invariants[7],
-                x13054), x14125; fma_sum!(x13063; - 0.4, x13049), x14624; fma_sum!(- 2.0
-                * self.invariants[3]; - 0.4, x13035), x14172); 0.2 * x13023, x14143
+                0.5 * fma_sum!(- fma_sum!(2.0 * fma_sum!(fma_sum!(fma_sum!(x14340 *
+                x14689; x14347, x14610); x14334, x14597); self.head[4], fma_sum!(x14199 *
+                x14636; x14277, x15322; x14240, x14671)); x316, fma_sum!(fma_sum!(u[7] *
+                x17376; - 6.0 * u[6], x16728); self.invariants[12], fma_sum!(q[9] *
+                x17221; - 3.6, x17613); self.invariants[11], fma_sum!(self.invariants[1]
+                * fma_sum!(- 3.6 * x17619; - 3.0, x17617); x674, fma_sum!(q[9] * x17230;
+                q[8], x17232))); x4317, fma_sum!(2.0 * fma_sum!(9.0 * x17632; - 6.0,
+                x17634); 12.0, x17634); self.invariants[16], fma_sum!(12.0 * x17641; -
+                6.0, x17643); self.invariants[10], fma_sum!(x17650; x316, fma_sum!(q[8] *
+                x17259; self.invariants[1], fma_sum!(q[9] * x17261; 3.6, x17653; - 3.0,
+                x17655))); self.invariants[9], fma_sum!(x17665; x2786, fma_sum!(x14231 *
+                fma_sum!(- 3.0 * x17668; - 3.6, x17666); x14186, x15362; 3.0, x17675;
+                3.6, x17673)); self.invariants[8], fma_sum!(x17683; x2786, fma_sum!(q[9]
+                * x17282; q[8], x17284; 3.0, x17686; - 3.6, x17688)); self.invariants[7],
+                fma_sum!(x17696; x2786, fma_sum!(q[9] * x17292; q[8], x16788; 3.6,
+                x17699; - 3.0, x17701)); self.invariants[6], fma_sum!(x17710; x2786,
+                fma_sum!(q[8] * x16807; 3.0, x17712)); self.invariants[5], x17720;
+                x16695, fma_sum!(2.0 * fma_sum!(- 4.5 * x17722; - 3.0, x17724); 18.0,
+                x17728); self.invariants[18], fma_sum!(2.0 * (x316 * fma_sum!(- 3.0 *
+                x17734; - 9.0, x17732)); 6.0, x17739)) - fma_sum!(x13330; 2.0,
+                fma_sum!(fma_sum!(fma_sum!(x12570 * x13656; x12466, x13661); x12567,
+                x13667); self.head[4], fma_sum!(x12560 * x13689; x12507, x13646)); self
+                .invariants[10], fma_sum!(x13172; - 3.6, x13567); self.invariants[9],
+                fma_sum!(x13177; - 6.6, x13571); self.invariants[8], fma_sum!(x13182; -
+                3.0, x13575)) * x15139; u[9], fma_sum!(x17449; 2.0, fma_sum!(self.head[7]
+                * fma_sum!(x14333 * fma_sum!(x18150; - 3.0, x17752); x13667, x14597);
+                self.head[6], fma_sum!(3.0 * (x17760 * (- x13625 - x18157)); x13656,
+                x14689); self.head[5], fma_sum!(x13654 * x14613; x13661, x14610)); x4082,
+                fma_sum!(q[7] * fma_sum!(- 81.0 * (u[7] * self.invariants[21]); - 54.0 *
+                u[6], self.invariants[20]); q[6], fma_sum!(- 54.0 * (u[7] * self
+                .invariants[20]); - 36.0 * u[6], self.invariants[19]); 6.48 * x12687,
+                x14364); self.head[4], fma_sum!(x17488; 2.0, fma_sum!(- (x13689 * x15322)
+                - x13646 * x14671 - x14240 * x14645; x13627, x14636)); self
+                .invariants[10], fma_sum!(x17491; 4.5, x17786); self.invariants[11],
+                fma_sum!(x17496; 5.4, x17853)); u[8], fma_sum!(x17751; 2.0, fma_sum!(self
+                .head[7] * fma_sum!(x14333 * fma_sum!(x18201; - 3.0, x17807); x13667,
+                x14749); self.head[6], fma_sum!(x17760 * fma_sum!(- 3.0 * x13448; - 2.0,
+                x18157); x13656, x14817); self.head[5], fma_sum!(x13654 * x14762; x13661,
+                x14759)); self.head[4], fma_sum!(x17776; 2.0, fma_sum!(- (x13689 *
+                x15440) - x13646 * x14804; x13627, x14778)); self.invariants[9],
+                fma_sum!(x17788; - 0.6000000000000001, x17789); self.invariants[8],
+                fma_sum!(x17086; - 0.3333333333333335, x17793); self.invariants[11],
+                fma_sum!(x17536; 5.4, x17848); self.invariants[10], fma_sum!(x17098;
+                x13978, fma_sum!(4.8 * x14381; 4.5, x14379))); u[7], fma_sum!(2.0 *
+                fma_sum!(fma_sum!(- x17352; self.invariants[19], fma_sum!(4.5 * x16878;
+                18.0, x17870)); self.head[7], fma_sum!(x14333 * fma_sum!(3.0 * (self
+                .invariants[0] * (x18157 - x13289)); 4.5, x16891); x13667, x14925); self
+                .head[6], fma_sum!(x14339 * fma_sum!(x18150; - 3.0, x17890; 4.5, x16904);
+                x13656, x14854); self.head[5], fma_sum!(x14346 * fma_sum!(x3008; 4.5,
+                x16911; x13274, x13654); x13661, x14867)); x4082,
+                fma_sum!(fma_sum!(fma_sum!(54.0 * (self.invariants[20] * x14310); 6.48 *
+                x12687, x14303); q[7], fma_sum!(81.0 * x17467; 54.0, x17469)); 5.4 *
+                x14073, x16868); x316, fma_sum!(x17242; - 18.0, x17372); self.head[4],
+                fma_sum!(x17381; 2.0, fma_sum!(- (x13689 * x15538) - x13646 * x14908;
+                x13627, x14896)); self.invariants[10], fma_sum!(x17917 + x18301; 4.5,
+                x17918); self.invariants[9], x17923 + x18304); u[6], fma_sum!(x17879;
+                2.0, fma_sum!(self.head[7] * fma_sum!(x14333 * fma_sum!(x17884; self
+                .invariants[0], fma_sum!(- 3.0 * x13097; 2.0, x18157)); x13667, x15042);
+                self.head[6], fma_sum!(x14339 * fma_sum!(x17892 + x18201; - 3.0, x17941);
+                x13656, x14981); self.head[5], fma_sum!(x14346 * fma_sum!(x17899; x13081,
+                x13654); x13661, x14991)); self.head[4], fma_sum!(x16924; 2.0, fma_sum!(-
+                (x13689 * x15638) - x13646 * x15028; x13627, x15017)); self
+                .invariants[9], x17919 + x17989 + x18301; self.invariants[8], x17993 +
+                x18304; x14005, fma_sum!(4.8 * x14314; 4.5, x14316)); u[5], fma_sum!(2.0
+                * fma_sum!(self.head[7] * fma_sum!(x14333 * fma_sum!(- 3.0 * x17998;
+                x12985, x13654); x13667, x15072); self.head[6], fma_sum!(x14339 *
+                fma_sum!(- 3.0 * x18006; x12397, x13654); x13656, x15082)); self.head[4],
+                fma_sum!(x16465; 2.0, fma_sum!(- (x13689 * x15728) - x13646 * x15114;
+                x13627, x15100))); 2.0 * u[4], fma_sum!(- x16381; self.head[4], x15308);
+                fma_sum!(2.0 * fma_sum!(- (x12442 * x13656) - x12651 * x13661 - x12399 *
+                x13667; self.head[4], fma_sum!(- (x12489 * x13646); x12560, x13627));
+                q[7], fma_sum!(- 18.0 * x4317; - 2.0, self.invariants[8]); q[6], x13498),
+                x15203; fma_sum!(x13384; 2.0, fma_sum!(fma_sum!(- (x12992 * x13656); -
+                x13348, x13661) - x12998 * x13667; self.head[4], fma_sum!(x12507 *
+                x13627; x12489, x13689)); self.invariants[9], fma_sum!(x13217; - 3.6,
+                x13218)), x15149; fma_sum!(x13713; - 2.0, self.head[4] * x13689), x15777;
+                2.0 * (- (self.head[4] * x13646) - self.invariants[5]), x15196); x4082,
+                fma_sum!(36.0 * (self.invariants[25] * x10739); 12.0 * self
+                .invariants[24], x10737); self.head[4] * x13627, x15167
             );
     }
     fn dynamics(
@@ -2657,2126 +2838,2253 @@ impl crate::Multibody<DOF> for Simulator {
         let x115 = fma_sum!(8.36664029845347; - 0.8517443114562933, c0);
         let (s2, c2) = q[2].sin_cos();
         let (s3, c3) = q[3].sin_cos();
-        let x317 = q[6] * q[6];
-        let x322 = q[7] * q[7];
-        let x325 = q[6] * q[7];
-        let x328 = q[8] * q[8];
-        let x331 = q[9] * q[9];
-        let x333 = q[8] * q[9];
-        let x352 = 0.91 + q[4];
-        let x359 = -q[5];
-        let x379 = q[6] * q[8];
-        let x380 = q[6] * q[9];
-        let x381 = q[7] * q[8];
-        let x383 = q[7] * q[9];
-        let x396 = q[5] * q[5];
-        let x399 = -0.5 * x396;
-        let x403 = q[6] * x396;
-        let x404 = q[7] * x396;
-        let x407 = q[5] * q[8];
-        let x408 = q[5] * q[9];
-        let x413 = q[5] * q[6];
-        let x414 = q[5] * q[7];
-        let x417 = q[8] * x396;
-        let x418 = q[9] * x396;
-        let x491 = u[6] * q[8];
-        let x492 = u[7] * q[8];
-        let x493 = u[6] * q[9];
-        let x495 = u[7] * q[9];
-        let x500 = q[6] * u[8];
-        let x501 = q[6] * u[9];
-        let x502 = q[7] * u[8];
-        let x504 = q[7] * u[9];
-        let x516 = u[5] * q[6];
-        let x517 = u[5] * q[7];
-        let x520 = u[5] * q[8];
-        let x521 = u[5] * q[9];
-        let x532 = q[6] * u[6];
-        let x533 = q[8] * u[8];
-        let x548 = u[6] * q[7];
-        let x549 = q[6] * u[7];
-        let x550 = u[8] * q[9];
-        let x551 = q[8] * u[9];
-        let x563 = q[7] * u[7];
-        let x564 = q[9] * u[9];
-        let x642 = x352 * x352;
-        let x865 = u[5] * u[5];
-        let x1001 = fma_sum!(2.1978021978021975 * q[6]; 3.2967032967032965, q[7]);
-        let x1004 = fma_sum!(2.1978021978021975 * q[8]; 3.2967032967032965, q[9]);
-        let x1136 = fma_sum!(- 7.245501750996255 * q[7]; - 4.83033450066417, q[6]);
-        let x1138 = 1.0989010989010988 * x396;
-        let x1139 = -2.1978021978021975 + x1138;
-        let x1143 = 0.058241758241758236 * q[5];
-        let x1151 = fma_sum!(- 7.245501750996255 * q[6]; - 10.868252626494384, q[7]);
-        let x1153 = 1.6483516483516483 * x396;
-        let x1154 = -3.2967032967032965 + x1153;
-        let x1158 = 0.08736263736263736 * q[5];
-        let x1164 = fma_sum!(- 7.245501750996255 * q[9]; - 4.83033450066417, q[8]);
-        let x1175 = fma_sum!(- 7.245501750996255 * q[8]; - 10.868252626494384, q[9]);
-        let x1825 = 2.0 * u[4];
-        let x1900 = x1001 * x1001;
-        let x1901 = x1004 * x1004;
-        let x2006 = fma_sum!(- 2.415167250332085 * q[8]; - 3.6227508754981277, q[9]);
-        let x2101 = fma_sum!(- 3.6227508754981277 * q[8]; - 5.434126313247192, q[9]);
-        let x2213 = fma_sum!(2.415167250332085 * q[6]; 3.6227508754981277, q[7]);
-        let x2310 = fma_sum!(3.6227508754981277 * q[6]; 5.434126313247192, q[7]);
-        let x2399 = fma_sum!(2.415167250332085 * q[8]; 3.6227508754981277, q[9]);
-        let x2407 = fma_sum!(3.6227508754981277 * q[8]; 5.434126313247192, q[9]);
-        let x2436 = fma_sum!(0.0635 * x1001; 0.0265, x1004);
-        let x2441 = fma_sum!(0.058241758241758236; 0.13956043956043954, q[5]);
-        let x2446 = fma_sum!(0.08736263736263736; 0.20934065934065935, q[5]);
-        let x2449 = -0.13956043956043954 + x1143;
-        let x2452 = -0.20934065934065935 + x1158;
-        let x2478 = fma_sum!(- 2.415167250332085 * q[6]; - 3.6227508754981277, q[7]);
-        let x2484 = fma_sum!(- 3.6227508754981277 * q[6]; - 5.434126313247192, q[7]);
-        let x2548 = u[4] * u[6];
-        let x2565 = u[4] * u[7];
-        let x2655 = u[5] * u[8];
-        let x2670 = u[5] * u[9];
-        let x2677 = q[7] * x865;
-        let x2700 = fma_sum!(- 2.415167250332085; 1.2075836251660426, x396);
-        let x2705 = fma_sum!(0.0635 * x2700; 0.06400193213380026, q[5]);
-        let x2709 = fma_sum!(- 3.6227508754981277; 1.8113754377490638, x396);
-        let x2714 = fma_sum!(0.0635 * x2709; 0.09600289820070038, q[5]);
-        let x2739 = fma_sum!(- 4.83033450066417; 2.415167250332085, x396);
-        let x2744 = fma_sum!(0.0635 * x2739; 0.12800386426760052, q[5]);
-        let x2747 = fma_sum!(- 7.245501750996255; 3.6227508754981277, x396);
-        let x2752 = fma_sum!(0.0635 * x2747; 0.19200579640140075, q[5]);
-        let x2758 = fma_sum!(- 0.1533631203960874 * q[5]; 0.0265, x2700);
-        let x2764 = fma_sum!(- 0.2300446805941311 * q[5]; 0.0265, x2709);
-        let x2779 = fma_sum!(2.415167250332085 * u[8]; 3.6227508754981277, u[9]);
-        let x2925 = fma_sum!(- 5.434126313247192; 2.717063156623596, x396);
-        let x2930 = fma_sum!(0.0635 * x2925; 0.14400434730105058, q[5]);
-        let x2953 = fma_sum!(- 10.868252626494384; 5.434126313247192, x396);
-        let x2958 = fma_sum!(0.0635 * x2953; 0.28800869460210116, q[5]);
-        let x2965 = fma_sum!(- 0.3450670208911967 * q[5]; 0.0265, x2925);
-        let x2980 = fma_sum!(3.6227508754981277 * u[8]; 5.434126313247192, u[9]);
-        let x3047 = u[4] * u[8];
-        let x3062 = u[4] * u[9];
-        let x3150 = u[5] * u[6];
-        let x3164 = u[5] * u[7];
-        let x3171 = q[9] * x865;
-        let x3201 = fma_sum!(- 0.3067262407921748 * q[5]; 0.0265, x2739);
-        let x3208 = fma_sum!(- 0.4600893611882622 * q[5]; 0.0265, x2747);
-        let x3241 = fma_sum!(- 2.415167250332085 * u[6]; - 3.6227508754981277, u[7]);
-        let x3388 = fma_sum!(- 0.6901340417823933 * q[5]; 0.0265, x2953);
-        let x3421 = fma_sum!(- 3.6227508754981277 * u[6]; - 5.434126313247192, u[7]);
-        let x3455 = fma_sum!(0.4; 2.0, self.invariants[0]);
-        let x3456 = 0.5 * x3455;
-        let x3459 = q[6] * self.invariants[2];
-        let x3462 = q[7] * self.invariants[3];
-        let x3470 = x352 * self.invariants[1];
-        let x3498 = 2.0 * x317;
-        let x3517 = 2.0 * x322;
-        let x3563 = q[8] * self.invariants[2];
-        let x3565 = q[9] * self.invariants[3];
-        let x3574 = q[8] * x352;
-        let x3612 = 2.0 * x328;
-        let x3619 = 2.0 * x331;
-        let x3680 = q[6] * x352;
-        let x3734 = fma_sum!(- 0.4; - 2.0, self.invariants[1]);
-        let x3737 = q[6] * self.invariants[3];
-        let x3739 = q[7] * self.invariants[4];
-        let x3743 = q[8] * self.invariants[3];
-        let x3745 = q[9] * self.invariants[4];
-        let x3748 = 2.0 * self.invariants[2];
-        let x3862 = -0.39999999999999925 * self.invariants[2];
-        let x3893 = q[8] * self.invariants[4];
-        let x3895 = q[9] * self.invariants[5];
-        let x3939 = q[6] * self.invariants[4];
-        let x3942 = q[7] * self.invariants[5];
-        let x4031 = x352 * self.invariants[4];
-        let x6853 = u[5] * self.invariants[13];
-        let x6953 = u[6] * self.invariants[4];
-        let x6955 = u[7] * self.invariants[5];
-        let x7106 = x1139 * x2006;
-        let x7115 = q[5] * x2006;
-        let x7222 = x1139 * x2101;
-        let x7231 = q[5] * x2101;
-        let x7345 = x1139 * x2213;
-        let x7357 = q[5] * x2213;
-        let x7471 = x1139 * x2310;
-        let x7483 = q[5] * x2310;
-        let x7859 = u[5] * self.invariants[14];
-        let x8077 = x1154 * x2006;
-        let x8180 = x1154 * x2101;
-        let x8264 = x1154 * x2213;
-        let x8375 = x1154 * x2310;
-        let x8917 = u[8] * self.invariants[4];
-        let x8919 = u[9] * self.invariants[5];
-        let x10367 = fma_sum!(q[6]; u[6], self.invariants[25]);
-        let x10369 = fma_sum!(q[7]; u[7], self.invariants[25]);
-        let x10371 = fma_sum!(q[8]; u[8], self.invariants[25]);
-        let x10373 = fma_sum!(q[9]; u[9], self.invariants[25]);
-        let x10992 = 0.411 + x3456;
-        let x12014 = x322 + x331;
-        let x12015 = 10.868252626494384 * x12014;
-        let x12016 = self.invariants[8] * x12015;
-        let x12021 = x317 + x328;
-        let x12022 = 4.83033450066417 * x12021;
-        let x12023 = self.invariants[5] * x12022;
-        let x12030 = -x381 - x380;
-        let x12031 = 7.245501750996255 * x12030;
-        let x12036 = fma_sum!(
-            fma_sum!(0.5 * x12031; - 2.415167250332085, x379); - 5.434126313247192, x383
+        let x315 = q[6] * q[6];
+        let x316 = self.invariants[0] * self.invariants[0];
+        let x321 = q[7] * q[7];
+        let x329 = q[8] * q[8];
+        let x332 = q[9] * q[9];
+        let x359 = q[4] + self.invariants[1];
+        let x366 = -q[5];
+        let x394 = q[6] * self.invariants[0];
+        let x395 = q[7] * self.invariants[0];
+        let x406 = q[5] * q[5];
+        let x408 = -0.5 * x406;
+        let x535 = q[6] * x316;
+        let x541 = q[8] * x316;
+        let x549 = q[7] * x316;
+        let x558 = q[9] * x316;
+        let x659 = x359 * x359;
+        let x674 = self.invariants[1] * self.invariants[1];
+        let x878 = u[5] * u[5];
+        let x1087 = self.invariants[0] * self.head[0];
+        let x1151 = self.invariants[0] * x406;
+        let x1152 = fma_sum!(x1151; - 2.0, self.invariants[0]);
+        let x1155 = q[5] * self.invariants[0];
+        let x1834 = 2.0 * u[4];
+        let x2501 = self.invariants[0] * self.head[1];
+        let x2704 = u[5] * self.invariants[0];
+        let x2760 = x316 * x406;
+        let x2764 = q[5] * x316;
+        let x2786 = x316 * self.invariants[1];
+        let x2787 = -4.0 * x316;
+        let x2794 = -6.0 * x316;
+        let x3008 = -9.0 * x316;
+        let x3529 = 2.0 * self.head[4];
+        let x3530 = fma_sum!(x3529; 2.0, self.invariants[2]);
+        let x3531 = 0.5 * x3530;
+        let x3534 = q[6] * self.invariants[4];
+        let x3537 = q[7] * self.invariants[5];
+        let x3546 = x359 * self.invariants[3];
+        let x3575 = 2.0 * x315;
+        let x3586 = q[6] * q[7];
+        let x3595 = 2.0 * x321;
+        let x3646 = q[8] * self.invariants[4];
+        let x3648 = q[9] * self.invariants[5];
+        let x3658 = q[8] * x359;
+        let x3697 = 2.0 * x329;
+        let x3701 = q[8] * q[9];
+        let x3705 = 2.0 * x332;
+        let x3745 = q[6] * q[8];
+        let x3749 = q[7] * q[8];
+        let x3751 = q[6] * q[9];
+        let x3755 = q[7] * q[9];
+        let x3774 = q[6] * x359;
+        let x3836 = q[6] * self.invariants[5];
+        let x3838 = q[7] * self.invariants[6];
+        let x3842 = q[8] * self.invariants[5];
+        let x3844 = q[9] * self.invariants[6];
+        let x3847 = 2.0 * self.invariants[4];
+        let x3970 = -0.39999999999999925 * self.invariants[4];
+        let x4005 = q[8] * self.invariants[6];
+        let x4007 = q[9] * self.invariants[7];
+        let x4082 = self.invariants[0].powi(4);
+        let x4099 = x316 * self.invariants[15];
+        let x4156 = x359 * self.invariants[6];
+        let x4169 = self.invariants[0] * self.invariants[15];
+        let x4185 = q[8] * self.invariants[7];
+        let x4274 = x316 * self.invariants[16];
+        let x4317 = x316 * self.invariants[17];
+        let x4385 = q[6] * self.invariants[6];
+        let x4387 = q[7] * self.invariants[7];
+        let x10733 = fma_sum!(q[6]; u[6], self.invariants[27]);
+        let x10735 = fma_sum!(q[7]; u[7], self.invariants[27]);
+        let x10737 = fma_sum!(q[8]; u[8], self.invariants[27]);
+        let x10739 = fma_sum!(q[9]; u[9], self.invariants[27]);
+        let x11353 = 0.411 + x3531;
+        let x12367 = x3586 + x3701;
+        let x12369 = x316 * (12.0 * x12367);
+        let x12370 = q[7] * x12369;
+        let x12372 = x321 + x332;
+        let x12373 = 9.0 * (x316 * x12372);
+        let x12374 = q[6] * x12373;
+        let x12376 = fma_sum!(- 0.25 * x12370; - 0.2, x12374);
+        let x12378 = q[6] * x12369;
+        let x12380 = x315 + x329;
+        let x12381 = 4.0 * (x316 * x12380);
+        let x12382 = q[7] * x12381;
+        let x12397 = fma_sum!(3.0 * (q[7] * x1155); 2.0 * q[6], x1155)
+            + fma_sum!(
+                - 3.0 * (q[9] * self.invariants[0]); - 2.0, q[8] * self.invariants[0]
+            );
+        let x12398 = fma_sum!(1.5 * (q[9] * x1151); q[8], x1151) + x12397;
+        let x12399 = self.head[7] * x12398;
+        let x12402 = -x3749 - x3751;
+        let x12403 = 6.0 * (x316 * x12402);
+        let x12405 = q[8] * x535;
+        let x12408 = q[7] * x558;
+        let x12410 = fma_sum!(fma_sum!(0.5 * x12403; - 2.0, x12405); - 4.5, x12408);
+        let x12411 = x406 * x558;
+        let x12415 = x406 * x535;
+        let x12418 = fma_sum!(x12410; 2.25 * q[7], x12411)
+            + fma_sum!(- 0.25 * (x406 * x12403); q[8], x12415);
+        let x12420 = q[5] * x535;
+        let x12425 = fma_sum!(4.5 * (x321 * x2764); 6.0 * q[7], x12420)
+            + fma_sum!(x366; 2.0 * x315, x2764);
+        let x12426 = x12418 + x12425;
+        let x12436 = q[9] * x1155;
+        let x12438 = q[8] * x1155;
+        let x12441 = fma_sum!(1.5 * (q[7] * x1151); q[6], x1151)
+            + fma_sum!(- 3.0 * x395; - 2.0, x394)
+            + fma_sum!(- 3.0 * x12436; - 2.0, x12438);
+        let x12442 = self.head[6] * x12441;
+        let x12444 = fma_sum!(- 4.5; 2.25, x406);
+        let x12446 = -2.0 + x406;
+        let x12458 = q[5] * x12403;
+        let x12460 = fma_sum!(
+            1.0 + x408; x316, fma_sum!(x321 * x12444; x315, x12446; q[6], fma_sum!(q[7] *
+            fma_sum!(- 6.0; 3.0, x406); - 2.0, q[5] * q[8]); - 4.5 * q[5], x3755); 0.5,
+            x12458
         );
-        let x12042 = fma_sum!(x12036; 2.717063156623596 * x383, x396)
-            + fma_sum!(- 0.25 * (x396 * x12031); 1.2075836251660426 * x379, x396);
-        let x12046 = fma_sum!(
-            5.434126313247192 * (q[5] * x322); 7.245501750996255 * q[5], x325
-        ) + fma_sum!(x359; 2.415167250332085 * q[5], x317);
-        let x12047 = x12042 + x12046;
-        let x12055 = fma_sum!(3.2967032967032965 * x414; 2.1978021978021975, x413)
-            + fma_sum!(- 2.1978021978021975 * q[8]; - 3.2967032967032965, q[9]);
-        let x12056 = fma_sum!(1.6483516483516483 * x418; 1.0989010989010988, x417)
-            + x12055;
-        let x12065 = fma_sum!(
-            1.0 + x399; - 2.415167250332085, x317; - 5.434126313247192, x322; x396,
-            fma_sum!(2.717063156623596 * x322; 3.6227508754981277, x325;
-            1.2075836251660426, x317); q[5], x12036; - 7.245501750996255, x325
+        let x12465 = fma_sum!(3.0 * x395; 2.0, x394);
+        let x12466 = self.head[5] * x12465;
+        let x12480 = fma_sum!(
+            fma_sum!(6.0 * (x316 * (- x3701 - x3586)); 2.0 * x316, - x329 - x315); 4.5 *
+            x316, - x332 - x321
         );
-        let x12074 = fma_sum!(1.6483516483516483 * x404; 1.0989010989010988, x403)
-            + fma_sum!(- 2.1978021978021975 * q[6]; - 3.2967032967032965, q[7])
-            + fma_sum!(- 3.2967032967032965 * x408; - 2.1978021978021975, x407);
-        let x12089 = fma_sum!(
-            fma_sum!(7.245501750996255 * (- x333 - x325); 2.415167250332085, - x328 -
-            x317); 5.434126313247192, - x331 - x322
+        let x12481 = 1.0 + x12480;
+        let x12489 = fma_sum!(
+            fma_sum!(fma_sum!(q[6] + q[7]; self.head[0], x12465); self.head[1], x12460);
+            self.head[2], x12426
         );
-        let x12090 = 1.0 + x12089;
-        let x12093 = x325 + x333;
-        let x12094 = 14.49100350199251 * x12093;
-        let x12107 = -0.19999999999999962
+        let x12490 = self.head[4] * x12489;
+        let x12491 = self.invariants[1] * x12373;
+        let x12494 = self.invariants[1] * x12369;
+        let x12496 = self.invariants[1] * x12381;
+        let x12507 = -0.19999999999999962
             - fma_sum!(
-                0.91 + (fma_sum!(- 0.09100000000000001 * x12015; - 0.11375, x12094) +
-                fma_sum!(q[4]; - 0.15166666666666667, x12022) + fma_sum!(0.0635 * x12074;
-                0.0375, x12090)); 0.0265, x12056
+                fma_sum!(x359; - 0.1, x12491) + fma_sum!(- 0.125 * x12494; -
+                0.16666666666666666, x12496) + fma_sum!(self.head[1] * x12441; self
+                .head[0], x12481); self.head[2], x12398
             );
-        let x12112 = fma_sum!(
-            fma_sum!(fma_sum!(q[6] + q[7]; 0.0375, x1001); 0.0635, x12065); 0.0265,
-            x12047
-        );
-        let x12114 = q[7] * x12094;
-        let x12116 = q[6] * x12015;
-        let x12118 = fma_sum!(- 0.2275 * x12114; - 0.18200000000000002, x12116);
-        let x12120 = q[6] * x12094;
-        let x12122 = q[7] * x12022;
-        let x12129 = fma_sum!(
-            q[7] * fma_sum!(- 0.18200000000000002 * x12016; 2.0, x4031); q[6], fma_sum!(-
-            0.30333333333333334 * x12023; 0.39999999999999925, self.invariants[2]); -
-            0.00084 * x12047, x12056; - 0.00042 * x12065, x12074; - 0.00114 * x1001,
-            x12090; - 0.4 * x12107, x12112; self.invariants[7], x12118; self
-            .invariants[6], fma_sum!(- 0.2275 * x12120; - 0.30333333333333334, x12122);
-            self.invariants[3], fma_sum!(0.39999999999999925 * q[7]; 2.0, x3680)
-        );
-        let x12130 = c3 * x12129;
-        let x12132 = x380 + x381;
-        let x12145 = fma_sum!(
-            fma_sum!(- 0.5 * (q[5] * x12031); 2.415167250332085, q[5] * x379);
-            5.434126313247192, q[5] * x383
-        );
-        let x12148 = fma_sum!(
-            fma_sum!(- 2.415167250332085 * x328; - 7.245501750996255, x333); -
-            5.434126313247192, x331
-        );
-        let x12149 = x12145 + x12148;
-        let x12155 = fma_sum!(
-            1.0 + x399 + x12149; x396, fma_sum!(2.717063156623596 * x331;
-            3.6227508754981277, x333; 1.2075836251660426, x328)
-        );
-        let x12158 = fma_sum!(q[5] + x12042; q[5], x12148);
-        let x12164 = fma_sum!(
-            fma_sum!(fma_sum!(q[8] + q[9]; 0.0375, x1004); 0.0635, x12158); 0.0265,
-            x12155
-        );
-        let x12166 = fma_sum!(
-            - 0.00114 * (x1001 * x1004); 2.0, fma_sum!(fma_sum!(x383 * self
-            .invariants[6]; x379, self.invariants[4]); self.invariants[5], x12132); -
-            0.00084 * x12047, x12155; - 0.00042 * x12065, x12158; 0.4 * x12112, x12164
-        );
-        let x12167 = s3 * x12166;
-        let x12173 = 0.4 * x12112;
-        let x12174 = fma_sum!(x12173; 2.0, x3459 + x3462);
-        let x12175 = -0.3000000000000002 * x12174;
-        let x12176 = fma_sum!(x12175; 0.5, - x12130 - x12167);
-        let x12178 = self.invariants[4] * x12094;
-        let x12182 = self.invariants[5] * x12015;
-        let x12184 = fma_sum!(
-            fma_sum!(0.2275 * x12178; - 2.0, x3470); 0.18200000000000002, x12182
-        );
-        let x12186 = self.invariants[3] * x12022;
-        let x12188 = fma_sum!(
-            x12184; - 0.39999999999999925, self.invariants[0]; 0.4, x12107;
-            0.30333333333333334, x12186
-        );
-        let x12190 = fma_sum!(- 0.03698999999999999; 0.5, x12188);
-        let x12197 = fma_sum!(2.0 * (- x3565 - x3563); - 0.4, x12164);
-        let x12199 = fma_sum!(- (s3 * x12190); 0.5 * c3, x12197);
-        let x12200 = 0.6000000000000004 * x12199;
-        let x12208 = 2.0 * (x12164 * x12164);
-        let x12210 = 2.0 * (x12112 * x12112);
-        let x12213 = 4.0 * x333;
-        let x12214 = 4.0 * x325;
-        let x12219 = fma_sum!(
-            0.0006039999999999999; 0.5, fma_sum!(self.invariants[4] * (x3498 + x3612);
-            self.invariants[6], x3517 + x3619; 4.0, self.invariants[11]; 0.00084, x12056
-            * x12056; 0.00042, x12074 * x12074; 0.00114, x12090 * x12090; 0.2, x12208 +
-            x12210; self.invariants[5], x12213 + x12214)
-        );
-        let x12222 = -2.0 * x4031;
-        let x12232 = q[9] * x12094;
-        let x12234 = q[8] * x12015;
-        let x12236 = fma_sum!(0.2275 * x12232; 0.18200000000000002, x12234);
-        let x12238 = q[8] * x12094;
-        let x12240 = q[9] * x12022;
-        let x12247 = fma_sum!(
-            q[9] * fma_sum!(x12222; 0.18200000000000002, x12016); q[8], fma_sum!(x3862;
-            0.30333333333333334, x12023); 0.00084 * x12056, x12155; 0.00042 * x12074,
-            x12158; 0.00114 * x1004, x12090; 0.4 * x12107, x12164; self.invariants[7],
-            x12236; self.invariants[6], fma_sum!(0.2275 * x12238; 0.30333333333333334,
-            x12240); self.invariants[3], fma_sum!(- 0.39999999999999925 * q[9]; - 2.0,
-            x3574)
-        );
-        let x12248 = 0.5 * (c3 * x12247);
-        let x12249 = fma_sum!(x12248; - s3, x12219);
-        let x12251 = s3 * x12247;
-        let x12253 = x12015 * x12022;
-        let x12256 = 0.025878125000000002 * (x12094 * x12094);
-        let x12269 = self.invariants[9] * x12015;
-        let x12272 = fma_sum!(
-            fma_sum!(0.016562000000000004 * (self.invariants[10] * (x12015 * x12015));
-            0.041405000000000004 * x12094, x12269); 2.0, self.invariants[11]
-        );
-        let x12274 = fma_sum!(
-            self.invariants[8] * fma_sum!(x12256; 0.055206666666666675, x12253);
-            0.06900833333333334 * (self.invariants[7] * x12022), x12094
-        ) + fma_sum!(2.0 * (x642 * self.invariants[2]); - 0.12133333333333311, x12186)
-            + (fma_sum!(
-                0.0799999999999997 * self.invariants[0]; 0.7999999999999985, x3470
-            ) + x12272);
-        let x12280 = 2.0 * (x12107 * x12107);
-        let x12286 = fma_sum!(
-            - 0.36400000000000005 * (x352 * x12015); 0.046005555555555556, x12022 *
-            x12022
-        );
-        let x12290 = -0.455 * (x352 * x12094);
-        let x12291 = fma_sum!(x12290; - 0.07279999999999986, x12015);
-        let x12294 = x352 * x12022;
-        let x12297 = fma_sum!(
-            - 0.6066666666666667 * x12294; - 0.09099999999999983, x12094
-        );
-        let x12301 = 0.5
-            * fma_sum!(
-                x12274; 0.00114, x1901; 0.00084, x12155 * x12155; 0.00042, x12158 *
-                x12158; 0.2, x12210 + x12280; self.invariants[6], x3517 + x12286; self
-                .invariants[5], x12214 + x12291; self.invariants[4], x3498 + x12297
-            );
-        let x12302 = 0.004353099999999998 + x12301;
-        let x12304 = fma_sum!(- 0.5 * x12251; c3, x12302);
-        let x12306 = fma_sum!(x12200; c3, x12249; s3, x12304);
-        let x12308 = fma_sum!(- (c2 * x12176); - s2, x12306);
-        let x12312 = fma_sum!(c3 * x12219; 0.5, x12251);
-        let x12315 = fma_sum!(x12248; s3, x12302);
-        let x12317 = fma_sum!(0.005805999999999992; c3, x12312; s3, x12315);
-        let x12318 = 0.17364817766693036 * (c1 * x12317);
-        let x12326 = 0.5 * (x12130 + x12167);
-        let x12328 = x12175 - x12326;
-        let x12332 = fma_sum!(x12200; - s3, x12312; c3, x12315);
-        let x12334 = fma_sum!(- (s2 * x12328); c2, x12332);
-        let x12336 = c3 * x12190;
-        let x12337 = s3 * x12197;
-        let x12339 = fma_sum!(x12336; 0.5, x12337);
-        let x12341 = fma_sum!(0.3600000000000005 * x10992; - 1.2000000000000008, x12339);
-        let x12354 = fma_sum!(
-            x12274; 0.00114, x1900; 0.00084, x12047 * x12047; 0.00042, x12065 * x12065;
-            0.2, x12208 + x12280; self.invariants[6], x3619 + x12286; self.invariants[5],
-            x12213 + x12291; self.invariants[4], x3612 + x12297
-        );
-        let x12355 = 0.5 * x12354;
-        let x12356 = 0.345676251 + x12341 + x12355;
-        let x12358 = s3 * x12129;
-        let x12360 = c3 * x12166;
-        let x12362 = 0.5 * (-x12358 + x12360);
-        let x12363 = c2 * x12362;
-        let x12365 = fma_sum!(- x12363; - s2, x12356);
-        let x12369 = 0.5 * (x12358 - x12360);
-        let x12373 = fma_sum!(0.343323151 + x12341; - s3, x12249; c3, x12304);
-        let x12375 = fma_sum!(- (s2 * x12369); c2, x12373);
-        let x12382 = s2 * x12362;
-        let x12383 = fma_sum!(x12382; - c2, x12356);
-        let x12387 = fma_sum!(- (c2 * x12369); - s2, x12373);
-        let x12389 = fma_sum!(- (s2 * x12383); c2, x12387);
-        let x12398 = s2 * x12174;
-        let x12400 = c2 * x12199;
-        let x12403 = fma_sum!(
-            - (s1 * fma_sum!(- 0.895491 + x12339; - 0.6000000000000004, x10992)); c1,
-            fma_sum!(x12400; 0.5, x12398)
-        );
-        let x12407 = fma_sum!(- (c2 * x12328); - s2, x12332);
-        let x12417 = fma_sum!(- (c2 * x12383); - s2, x12387);
-        let x12418 = 0.9848077530122082 * x12417;
-        let x12444 = fma_sum!(- x12336; - 0.5, x12337);
-        let x12446 = 0.004353099999999998 + x12355;
-        let x12448 = fma_sum!(- x12446; - 0.6000000000000004, x12444);
-        let x12455 = s1 * c2;
-        let x12464 = fma_sum!(- x12382; - c2, x12448);
-        let x12479 = 0.4 * x12164;
-        let x12480 = fma_sum!(x12479; 2.0, x3743 + x3745);
-        let x12482 = fma_sum!(0.3000000000000002 * (s3 * x3734); - 0.5, x12480);
-        let x12486 = fma_sum!(x12173; 2.0, x3737 + x3739);
-        let x12487 = c3 * x12486;
-        let x12489 = fma_sum!(- (c2 * x12482); - 0.5 * s2, x12487);
-        let x12491 = s3 * x12486;
-        let x12500 = fma_sum!(x12056; x1004, x12155; x1001, x12047);
-        let x12504 = fma_sum!(x12074; x1004, x12158; x1001, x12065);
-        let x12506 = 1.0 + x1900 + x1901 + x12089;
-        let x12510 = fma_sum!(
-            fma_sum!(2.415167250332085 * x317; 7.245501750996255, x325);
-            5.434126313247192, x322
-        );
-        let x12511 = -1.0 + x12145 + x12510;
-        let x12513 = x12036 + x12046;
-        let x12515 = fma_sum!(0.0265 * x12511; 0.0635, x12513);
-        let x12519 = fma_sum!(
-            fma_sum!(2.415167250332085 * x328; 7.245501750996255, x333);
-            5.434126313247192, x331
-        );
+        let x12512 = self.invariants[10] * x12491;
+        let x12517 = self.invariants[7] * x12496;
         let x12525 = fma_sum!(
-            fma_sum!(- 0.5 * x12031; 2.415167250332085, x379); 5.434126313247192, x383
+            self.invariants[1] * fma_sum!(self.invariants[9] * x12376; self
+            .invariants[8], fma_sum!(- 0.25 * x12378; - 0.3333333333333333, x12382));
+            2.0, - (x12399 * x12426) - x12442 * x12460 - x12466 * x12481 - x12490 *
+            x12507; q[7], fma_sum!(- 0.2 * x12512; 2.0, x4156); q[6], fma_sum!(-
+            0.3333333333333333 * x12517; 0.39999999999999925, self.invariants[4]); self
+            .invariants[5], fma_sum!(0.39999999999999925 * q[7]; 2.0, x3774)
         );
-        let x12526 = fma_sum!(x359 + x12525; q[5], x12519);
-        let x12528 = 1.0 + x12149;
-        let x12530 = fma_sum!(0.0265 * x12526; 0.0635, x12528);
-        let x12535 = fma_sum!(
-            - 4.0 * self.invariants[12]; - 0.00084 * x12056, x12500; - 0.00042 * x12074,
-            x12504; - 0.00114 * x12090, x12506; 0.4, fma_sum!(- (x12112 * x12530);
-            x12164, x12515)
+        let x12526 = c3 * x12525;
+        let x12528 = x3749 + x3751;
+        let x12530 = fma_sum!(2.0 * q[8]; 3.0, q[9]);
+        let x12531 = self.invariants[0] * x12530;
+        let x12540 = fma_sum!(
+            fma_sum!(- 2.0 * (x316 * x329); - 6.0, q[8] * x558); - 4.5, x316 * x332
         );
-        let x12544 = fma_sum!(
-            fma_sum!(x1001; 2.1978021978021975, x407); 3.2967032967032965, x408
+        let x12542 = fma_sum!(q[5] + x12418; q[5], x12540);
+        let x12549 = q[5] * x558;
+        let x12552 = fma_sum!(
+            fma_sum!(- 0.5 * x12458; 2.0, q[8] * x12420); 4.5, q[7] * x12549
         );
-        let x12547 = fma_sum!(0.0265 * x12544; 0.0635, x12055);
-        let x12553 = fma_sum!(
-            - 0.00084 * (x12155 * x12500); - 0.00042 * x12158, x12504; - 0.00114 * x1004,
-            x12506; 0.4, fma_sum!(x12107 * x12515; x12112, x12547); - 6.593406593406593,
-            q[9] * self.invariants[14]; - 4.395604395604395, q[8] * self.invariants[13]
+        let x12553 = x12540 + x12552;
+        let x12558 = fma_sum!(
+            1.0 + x408 + x12553; x2760, fma_sum!(x329; 2.25, x332; 3.0, x3701)
         );
-        let x12556 = 0.5 * fma_sum!(c3 * x12535; s3, x12553);
-        let x12562 = 0.2 * fma_sum!(- (c3 * x12530); s3, x12547);
-        let x12573 = fma_sum!(
-            0.00084 * (x12047 * x12500); 0.00042 * x12065, x12504; 0.00114 * x1001,
-            x12506; 0.4, fma_sum!(x12164 * x12547; x12107, x12530); 6.593406593406593,
-            q[7] * self.invariants[14]; 4.395604395604395, q[6] * self.invariants[13]
+        let x12560 = fma_sum!(
+            fma_sum!(fma_sum!(q[8] + q[9]; self.head[0], x12531); self.head[1], x12542);
+            self.head[2], x12558
         );
-        let x12575 = fma_sum!(- 0.6000000000000004 * x12562; - 0.5, x12573);
-        let x12583 = fma_sum!(
-            0.5 * fma_sum!(- (s3 * x12535); c3, x12553); - 0.12000000000000009, x12515
+        let x12567 = self.head[7] * x12426;
+        let x12570 = self.head[6] * x12460;
+        let x12576 = 2.0
+            * fma_sum!(
+                fma_sum!(- (x12466 * x12531); x12490, x12560) + fma_sum!(self
+                .invariants[8] * x3755; self.invariants[6], x3745) + (- (x12558 * x12567)
+                - x12542 * x12570); self.invariants[7], x12528
+            );
+        let x12577 = s3 * x12576;
+        let x12583 = 2.0 * x12490;
+        let x12584 = fma_sum!(x12583; 2.0, x3534 + x3537);
+        let x12585 = -0.3000000000000002 * x12584;
+        let x12586 = fma_sum!(x12585; 0.5, - x12526 - x12577);
+        let x12588 = self.invariants[7] * x12373;
+        let x12590 = self.invariants[6] * x12369;
+        let x12592 = fma_sum!(0.2 * x12588; 0.25, x12590);
+        let x12593 = self.invariants[5] * x12381;
+        let x12597 = self.head[4] * x12507;
+        let x12599 = -2.0 * x3546;
+        let x12600 = fma_sum!(
+            x12599; - 0.39999999999999925, self.invariants[2]; self.invariants[1],
+            fma_sum!(x12592; 0.3333333333333333, x12593); 2.0, x12597
         );
-        let x12609 = fma_sum!(- (c2 * x12575); - s2, x12583);
-        let x12612 = fma_sum!(
-            2.0 * self.invariants[5]; 14.49100350199251, self.invariants[14]
+        let x12602 = fma_sum!(- 0.03698999999999999; 0.5, x12600);
+        let x12604 = self.head[4] * x12560;
+        let x12609 = 2.0 * (-x12604 - x3648 - x3646);
+        let x12611 = fma_sum!(- (s3 * x12602); 0.5 * c3, x12609);
+        let x12612 = 0.6000000000000004 * x12611;
+        let x12622 = 2.0 * (x12560 * x12560);
+        let x12624 = 2.0 * (x12489 * x12489);
+        let x12627 = 4.0 * x3701;
+        let x12628 = 4.0 * x3586;
+        let x12633 = fma_sum!(
+            0.0006039999999999999; 0.5, fma_sum!(self.invariants[6] * (x3575 + x3697);
+            self.invariants[8], x3595 + x3705; 4.0, self.invariants[13]; 2.0,
+            fma_sum!(self.head[7] * (x12398 * x12398); self.head[6], x12441 * x12441;
+            self.head[5], x12481 * x12481); self.head[4], x12622 + x12624; self
+            .invariants[7], x12627 + x12628)
         );
-        let x12614 = fma_sum!(
-            2.0 * self.invariants[4]; 9.66066900132834, self.invariants[13]
+        let x12635 = q[9] * x12369;
+        let x12637 = q[8] * x12373;
+        let x12639 = fma_sum!(0.25 * x12635; 0.2, x12637);
+        let x12641 = q[8] * x12369;
+        let x12643 = q[9] * x12381;
+        let x12651 = self.head[5] * x12481;
+        let x12657 = -2.0 * x4156;
+        let x12666 = fma_sum!(
+            self.invariants[1] * fma_sum!(self.invariants[9] * x12639; self
+            .invariants[8], fma_sum!(0.25 * x12641; 0.3333333333333333, x12643)); 2.0,
+            fma_sum!(x12399 * x12558; x12442, x12542; x12531, x12651; x12507, x12604);
+            q[9], fma_sum!(x12657; 0.2, x12512); q[8], fma_sum!(x3970;
+            0.3333333333333333, x12517); self.invariants[5], fma_sum!(-
+            0.39999999999999925 * q[9]; - 2.0, x3658)
         );
-        let x12616 = 2.1978021978021975 * x12155;
-        let x12618 = fma_sum!(x12616; x2006, x12056);
-        let x12620 = 2.1978021978021975 * x12158;
-        let x12622 = fma_sum!(x12620; x2006, x12074);
-        let x12625 = fma_sum!(2.1978021978021975 * x1004; x2006, x12090);
-        let x12629 = fma_sum!(7.245501750996255 * x414; 4.83033450066417, x413);
-        let x12633 = x2006
-            + fma_sum!(1.8113754377490638 * x418; 1.2075836251660426, x417);
-        let x12634 = x12629 + x12633;
-        let x12637 = fma_sum!(x1136 + x7115; x396, x2213);
-        let x12639 = fma_sum!(1.0824175824175823; 0.0265, x12634; 0.0635, x12637);
-        let x12643 = fma_sum!(3.6227508754981277 * x408; 2.415167250332085, x407);
-        let x12646 = fma_sum!(0.0265 * x12643; 0.0635, x12633);
-        let x12651 = fma_sum!(
-            q[9] * x12612; q[8], x12614; - 0.00084 * x12056, x12618; - 0.00042 * x12074,
-            x12622; - 0.00114 * x12090, x12625; 0.4, fma_sum!(- (x12112 * x12646);
-            x12164, x12639)
+        let x12667 = 0.5 * (c3 * x12666);
+        let x12668 = fma_sum!(x12667; - s3, x12633);
+        let x12670 = s3 * x12666;
+        let x12672 = x674 * self.invariants[10];
+        let x12673 = x12373 * x12381;
+        let x12676 = 0.03125 * (x12369 * x12369);
+        let x12679 = x674 * x12381;
+        let x12687 = x674 * self.invariants[12];
+        let x12691 = x674 * x12369;
+        let x12692 = self.invariants[11] * x12373;
+        let x12695 = fma_sum!(
+            fma_sum!(0.020000000000000004 * (x12687 * (x12373 * x12373)); 0.05 * x12691,
+            x12692); 2.0, self.invariants[13]
         );
-        let x12654 = fma_sum!(
-            fma_sum!(x3862; - 2.0 * x352, self.invariants[3]); - 4.395604395604395, self
-            .invariants[12]
-        );
-        let x12662 = x1143
-            + (fma_sum!(0.0375 * x1136; 0.0635, x1139)
-                + fma_sum!(- 1.465201465201465 * q[6]; - 1.648351648351648, q[7]));
-        let x12666 = 0.18200000000000002 * x12015;
-        let x12670 = 0.2275 * x12094;
-        let x12673 = 0.30333333333333334 * x12022;
-        let x12676 = fma_sum!(
-            x12654; - 0.00084 * x12155, x12618; - 0.00042 * x12158, x12622; - 0.00114 *
-            x1004, x12625; 0.4, fma_sum!(x12107 * x12639; x12112, x12662); self
-            .invariants[7], fma_sum!(x12666; - 3.296703296703296, x322); self
-            .invariants[6], fma_sum!(x12670; - 6.227106227106226, x325); self
-            .invariants[5], fma_sum!(x12673; - 2.93040293040293, x317)
-        );
-        let x12679 = 0.5 * fma_sum!(c3 * x12651; s3, x12676);
-        let x12683 = fma_sum!(3.296703296703296 * x3739; 2.93040293040293, x3737);
-        let x12685 = fma_sum!(x12683; - 0.4, x12662);
-        let x12688 = fma_sum!(- 0.5 * (s3 * x12685); - 0.2 * c3, x12646);
-        let x12692 = fma_sum!(
-            - 3.296703296703296 * (x383 * self.invariants[7]); - 2.93040293040293 * x379,
-            self.invariants[5]
-        );
-        let x12700 = -3.296703296703296 * x381;
-        let x12704 = fma_sum!(
-            x12692; 0.00084 * x12047, x12618; 0.00042 * x12065, x12622; 0.00114 * x1001,
-            x12625; 0.4, fma_sum!(x12164 * x12662; x12107, x12646); self.invariants[6],
-            fma_sum!(x12700; - 2.93040293040293, x380)
-        );
-        let x12706 = fma_sum!(- 0.6000000000000004 * x12688; - 0.5, x12704);
-        let x12714 = fma_sum!(x3748; 0.4, x12639);
-        let x12716 = fma_sum!(
-            0.5 * fma_sum!(- (s3 * x12651); c3, x12676); - 0.3000000000000002, x12714
-        );
-        let x12740 = fma_sum!(- (c2 * x12706); - s2, x12716);
-        let x12743 = fma_sum!(
-            2.0 * self.invariants[6]; 21.736505252988767, self.invariants[15]
-        );
-        let x12746 = 3.2967032967032965 * x12155;
-        let x12748 = fma_sum!(x12746; x2101, x12056);
-        let x12750 = 3.2967032967032965 * x12158;
-        let x12752 = fma_sum!(x12750; x2101, x12074);
-        let x12755 = fma_sum!(3.2967032967032965 * x1004; x2101, x12090);
-        let x12759 = fma_sum!(10.868252626494384 * x414; 7.245501750996255, x413);
-        let x12763 = x2101
-            + fma_sum!(2.717063156623596 * x418; 1.8113754377490638, x417);
-        let x12764 = x12759 + x12763;
-        let x12767 = fma_sum!(x1151 + x7231; x396, x2310);
-        let x12769 = fma_sum!(1.1236263736263736; 0.0265, x12764; 0.0635, x12767);
-        let x12773 = fma_sum!(5.434126313247192 * x408; 3.6227508754981277, x407);
-        let x12776 = fma_sum!(0.0265 * x12773; 0.0635, x12763);
-        let x12781 = fma_sum!(
-            q[9] * x12743; q[8], x12612; - 0.00084 * x12056, x12748; - 0.00042 * x12074,
-            x12752; - 0.00114 * x12090, x12755; 0.4, fma_sum!(- (x12112 * x12776);
-            x12164, x12769)
-        );
-        let x12784 = fma_sum!(
-            fma_sum!(x12222; - 0.39999999999999925, self.invariants[3]); -
-            6.593406593406593, self.invariants[13]
-        );
-        let x12792 = x1158
-            + (fma_sum!(0.0375 * x1151; 0.0635, x1154)
-                + fma_sum!(- 1.648351648351648 * q[6]; - 1.978021978021978, q[7]));
-        let x12803 = fma_sum!(
-            x12784; - 0.00084 * x12155, x12748; - 0.00042 * x12158, x12752; - 0.00114 *
-            x1004, x12755; 0.4, fma_sum!(x12107 * x12769; x12112, x12792); self
-            .invariants[8], fma_sum!(x12666; - 3.956043956043956, x322); self
-            .invariants[7], fma_sum!(x12670; - 7.252747252747252, x325); self
-            .invariants[6], fma_sum!(x12673; - 3.296703296703296, x317)
-        );
-        let x12806 = 0.5 * fma_sum!(c3 * x12781; s3, x12803);
-        let x12810 = fma_sum!(3.956043956043956 * x3942; 3.296703296703296, x3939);
-        let x12812 = fma_sum!(x12810; - 0.4, x12792);
-        let x12815 = fma_sum!(- 0.5 * (s3 * x12812); - 0.2 * c3, x12776);
-        let x12821 = fma_sum!(
-            - 3.956043956043956 * (x383 * self.invariants[8]); - 3.296703296703296, x379
-            * self.invariants[6]
-        );
-        let x12829 = -3.296703296703296 * x380;
-        let x12833 = fma_sum!(
-            x12821; 0.00084 * x12047, x12748; 0.00042 * x12065, x12752; 0.00114 * x1001,
-            x12755; 0.4, fma_sum!(x12164 * x12792; x12107, x12776); self.invariants[7],
-            fma_sum!(x12829; - 3.956043956043956, x381)
-        );
-        let x12835 = fma_sum!(- 0.6000000000000004 * x12815; - 0.5, x12833);
-        let x12843 = fma_sum!(2.0 * self.invariants[3]; 0.4, x12769);
-        let x12845 = fma_sum!(
-            0.5 * fma_sum!(- (s3 * x12781); c3, x12803); - 0.3000000000000002, x12843
-        );
-        let x12869 = fma_sum!(- (c2 * x12835); - s2, x12845);
-        let x12874 = fma_sum!(
-            - 14.49100350199251 * self.invariants[14]; - 2.0, self.invariants[5]
-        );
-        let x12878 = fma_sum!(
-            - 9.66066900132834 * self.invariants[13]; - 2.0, self.invariants[4]
-        );
-        let x12882 = fma_sum!(- 2.1978021978021975 * x12047; x2213, x12056);
-        let x12886 = fma_sum!(- 2.1978021978021975 * x12065; x2213, x12074);
-        let x12889 = fma_sum!(- 2.1978021978021975 * x1001; x2213, x12090);
-        let x12894 = x2478
-            + fma_sum!(1.8113754377490638 * x404; 1.2075836251660426, x403);
-        let x12896 = q[5] * x2478;
-        let x12898 = fma_sum!(0.0265 * x12894; 0.0635, x12896);
-        let x12903 = fma_sum!(3.6227508754981277 * x414; 2.415167250332085, x413);
-        let x12904 = x1164 + x12903;
-        let x12905 = fma_sum!(x12904; x396, x2399);
-        let x12908 = fma_sum!(x12894; q[5], x1164);
-        let x12910 = fma_sum!(1.0824175824175823; 0.0265, x12905; 0.0635, x12908);
-        let x12915 = fma_sum!(
-            q[7] * x12874; q[6], x12878; - 0.00084 * x12056, x12882; - 0.00042 * x12074,
-            x12886; - 0.00114 * x12090, x12889; 0.4, fma_sum!(- (x12112 * x12910);
-            x12164, x12898)
-        );
-        let x12924 = fma_sum!(
-            fma_sum!(0.0375 * x1164; - 0.13956043956043954, q[5]) + fma_sum!(-
-            1.465201465201465 * q[8]; - 1.648351648351648, q[9]); 0.0265, x1139
-        );
-        let x12929 = fma_sum!(x12829; - 2.93040293040293, x381);
-        let x12931 = fma_sum!(
-            x12692; - 0.00084 * x12155, x12882; - 0.00042 * x12158, x12886; - 0.00114 *
-            x1004, x12889; 0.4, fma_sum!(x12107 * x12898; x12112, x12924); self
-            .invariants[6], x12929
-        );
-        let x12934 = 0.5 * fma_sum!(c3 * x12915; s3, x12931);
-        let x12938 = fma_sum!(3.296703296703296 * x3745; 2.93040293040293, x3743);
-        let x12940 = fma_sum!(x12938; - 0.4, x12924);
-        let x12944 = fma_sum!(- 2.0 * self.invariants[2]; - 0.4, x12910);
-        let x12947 = 0.5 * fma_sum!(- (s3 * x12940); c3, x12944);
-        let x12963 = fma_sum!(
-            x12654; 0.00084 * x12047, x12882; 0.00042 * x12065, x12886; 0.00114 * x1001,
-            x12889; 0.4, fma_sum!(x12164 * x12924; x12107, x12910); self.invariants[7],
-            fma_sum!(x12666; - 3.296703296703296, x331); self.invariants[6],
-            fma_sum!(x12670; - 6.227106227106226, x333); self.invariants[5],
-            fma_sum!(x12673; - 2.93040293040293, x328)
-        );
-        let x12965 = fma_sum!(- 0.6000000000000004 * x12947; - 0.5, x12963);
-        let x12973 = fma_sum!(
-            0.5 * fma_sum!(- (s3 * x12915); c3, x12931); - 0.12000000000000009, x12898
-        );
-        let x12997 = fma_sum!(- (c2 * x12965); - s2, x12973);
-        let x13002 = fma_sum!(
-            - 21.736505252988767 * self.invariants[15]; - 2.0, self.invariants[6]
-        );
-        let x13007 = fma_sum!(- 3.2967032967032965 * x12047; x2310, x12056);
-        let x13011 = fma_sum!(- 3.2967032967032965 * x12065; x2310, x12074);
-        let x13014 = fma_sum!(- 3.2967032967032965 * x1001; x2310, x12090);
-        let x13019 = x2484
-            + fma_sum!(2.717063156623596 * x404; 1.8113754377490638, x403);
-        let x13021 = q[5] * x2484;
-        let x13023 = fma_sum!(0.0265 * x13019; 0.0635, x13021);
-        let x13028 = fma_sum!(5.434126313247192 * x414; 3.6227508754981277, x413);
-        let x13029 = x1175 + x13028;
-        let x13030 = fma_sum!(x13029; x396, x2407);
-        let x13033 = fma_sum!(x13019; q[5], x1175);
-        let x13035 = fma_sum!(1.1236263736263736; 0.0265, x13030; 0.0635, x13033);
-        let x13040 = fma_sum!(
-            q[7] * x13002; q[6], x12874; - 0.00084 * x12056, x13007; - 0.00042 * x12074,
-            x13011; - 0.00114 * x12090, x13014; 0.4, fma_sum!(- (x12112 * x13035);
-            x12164, x13023)
-        );
-        let x13049 = fma_sum!(
-            fma_sum!(0.0375 * x1175; - 0.20934065934065935, q[5]) + fma_sum!(-
-            1.648351648351648 * q[8]; - 1.978021978021978, q[9]); 0.0265, x1154
-        );
-        let x13054 = fma_sum!(x12700; - 3.956043956043956, x380);
-        let x13056 = fma_sum!(
-            x12821; - 0.00084 * x12155, x13007; - 0.00042 * x12158, x13011; - 0.00114 *
-            x1004, x13014; 0.4, fma_sum!(x12107 * x13023; x12112, x13049); self
-            .invariants[7], x13054
-        );
-        let x13059 = 0.5 * fma_sum!(c3 * x13040; s3, x13056);
-        let x13063 = fma_sum!(3.956043956043956 * x3895; 3.296703296703296, x3893);
-        let x13065 = fma_sum!(x13063; - 0.4, x13049);
-        let x13069 = fma_sum!(- 2.0 * self.invariants[3]; - 0.4, x13035);
-        let x13072 = 0.5 * fma_sum!(- (s3 * x13065); c3, x13069);
-        let x13088 = fma_sum!(
-            x12784; 0.00084 * x12047, x13007; 0.00042 * x12065, x13011; 0.00114 * x1001,
-            x13014; 0.4, fma_sum!(x12164 * x13049; x12107, x13035); self.invariants[8],
-            fma_sum!(x12666; - 3.956043956043956, x331); self.invariants[7],
-            fma_sum!(x12670; - 7.252747252747252, x333); self.invariants[6],
-            fma_sum!(x12673; - 3.296703296703296, x328)
-        );
-        let x13090 = fma_sum!(- 0.6000000000000004 * x13072; - 0.5, x13088);
-        let x13098 = fma_sum!(
-            0.5 * fma_sum!(- (s3 * x13040); c3, x13056); - 0.12000000000000009, x13023
-        );
-        let x13122 = fma_sum!(- (c2 * x13090); - s2, x13098);
-        let x13239 = fma_sum!(
-            - 52.4972956236898 * self.invariants[17]; 5.43412631324719, self
-            .invariants[8]
-        );
-        let x13265 = fma_sum!(
-            fma_sum!(6.52095157589663 * (x383 * self.invariants[9]); 4.830334500664169 *
-            x379, self.invariants[7]); - 78.74594343553471 * x383, self.invariants[18]
+        let x12697 = fma_sum!(
+            x12672 * fma_sum!(x12676; 0.06666666666666667, x12673); 0.08333333333333333 *
+            (self.invariants[9] * x12369), x12679
         )
             + fma_sum!(
-                52.4972956236898 * (self.invariants[17] * x12030); - 34.99819708245987 *
-                x379, self.invariants[16]
+                2.0 * (x659 * self.invariants[4]); - 0.13333333333333308 * self
+                .invariants[5], x12496
+            )
+            + (fma_sum!(
+                0.0799999999999997 * self.invariants[2]; 0.7999999999999985, x3546
+            ) + x12695);
+        let x12702 = x12531 * x12531;
+        let x12707 = 2.0 * (x12507 * x12507);
+        let x12713 = fma_sum!(
+            - 0.4 * (x359 * x12491); 0.05555555555555555 * x674, x12381 * x12381
+        );
+        let x12718 = fma_sum!(- 0.07999999999999985 * x12491; - 0.5 * x359, x12494);
+        let x12723 = fma_sum!(
+            - 0.6666666666666666 * (x359 * x12496); - 0.09999999999999981, x12494
+        );
+        let x12727 = 0.5
+            * fma_sum!(
+                x12697; 2.0, fma_sum!(self.head[7] * (x12558 * x12558); self.head[6],
+                x12542 * x12542; self.head[5], x12702); self.head[4], x12624 + x12707;
+                self.invariants[8], x3595 + x12713; self.invariants[7], x12628 + x12718;
+                self.invariants[6], x3575 + x12723
             );
-        let x13374 = fma_sum!(u[2]; 0.17364817766693036, x50);
-        let x13376 = x48 * c2;
-        let x13378 = fma_sum!(- (x52 * s2); 0.17364817766693036, x13376);
-        let x13380 = fma_sum!(c3 * x13374; - s3, x13378);
-        let x13381 = q[9] * x13380;
-        let x13384 = fma_sum!(s3 * x13374; c3, x13378);
-        let x13385 = x12022 * x13384;
-        let x13387 = fma_sum!(u[7] + x13381; 0.15166666666666667, x13385);
-        let x13389 = q[8] * x13380;
-        let x13390 = u[6] + x13389;
-        let x13393 = x48 * s2;
-        let x13397 = fma_sum!(
-            fma_sum!(0.03472963553338607 * (u[0] * c2); - 0.19696155060244167, x13393);
-            0.6000000000000004, x13378
+        let x12728 = 0.004353099999999998 + x12727;
+        let x12730 = fma_sum!(- 0.5 * x12670; c3, x12728);
+        let x12732 = fma_sum!(x12612; c3, x12668; s3, x12730);
+        let x12734 = fma_sum!(- (c2 * x12586); - s2, x12732);
+        let x12738 = fma_sum!(c3 * x12633; 0.5, x12670);
+        let x12741 = fma_sum!(x12667; s3, x12728);
+        let x12743 = fma_sum!(0.005805999999999992; c3, x12738; s3, x12741);
+        let x12744 = 0.17364817766693036 * (c1 * x12743);
+        let x12752 = 0.5 * (x12526 + x12577);
+        let x12754 = x12585 - x12752;
+        let x12758 = fma_sum!(x12612; - s3, x12738; c3, x12741);
+        let x12760 = fma_sum!(- (s2 * x12754); c2, x12758);
+        let x12762 = c3 * x12602;
+        let x12763 = s3 * x12609;
+        let x12765 = fma_sum!(x12762; 0.5, x12763);
+        let x12767 = fma_sum!(0.3600000000000005 * x11353; - 1.2000000000000008, x12765);
+        let x12772 = x12465 * x12465;
+        let x12784 = fma_sum!(
+            x12697; 2.0, fma_sum!(self.head[7] * (x12426 * x12426); self.head[6], x12460
+            * x12460; self.head[5], x12772); self.head[4], x12622 + x12707; self
+            .invariants[8], x3705 + x12713; self.invariants[7], x12627 + x12718; self
+            .invariants[6], x3697 + x12723
         );
-        let x13398 = -x13397;
-        let x13399 = fma_sum!(x13398; - 0.19999999999999962, x13384);
-        let x13400 = self.invariants[0] * x13399;
-        let x13405 = x12107 * x13384;
-        let x13411 = fma_sum!(
-            x13398 + x13405; x12164, x13380; u[9], x13023; u[8], x12898; u[7], x12769;
-            u[6], x12639; u[5], x12515
+        let x12785 = 0.5 * x12784;
+        let x12786 = 0.345676251 + x12767 + x12785;
+        let x12788 = s3 * x12525;
+        let x12790 = c3 * x12576;
+        let x12792 = 0.5 * (-x12788 + x12790);
+        let x12793 = c2 * x12792;
+        let x12795 = fma_sum!(- x12793; - s2, x12786);
+        let x12799 = 0.5 * (x12788 - x12790);
+        let x12803 = fma_sum!(0.343323151 + x12767; - s3, x12668; c3, x12730);
+        let x12805 = fma_sum!(- (s2 * x12799); c2, x12803);
+        let x12812 = s2 * x12792;
+        let x12813 = fma_sum!(x12812; - c2, x12786);
+        let x12817 = fma_sum!(- (c2 * x12799); - s2, x12803);
+        let x12819 = fma_sum!(- (s2 * x12813); c2, x12817);
+        let x12828 = s2 * x12584;
+        let x12830 = c2 * x12611;
+        let x12833 = fma_sum!(
+            - (s1 * fma_sum!(- 0.895491 + x12765; - 0.6000000000000004, x11353)); c1,
+            fma_sum!(x12830; 0.5, x12828)
         );
+        let x12837 = fma_sum!(- (c2 * x12754); - s2, x12758);
+        let x12847 = fma_sum!(- (c2 * x12813); - s2, x12817);
+        let x12848 = 0.9848077530122082 * x12847;
+        let x12874 = fma_sum!(- x12762; - 0.5, x12763);
+        let x12876 = 0.004353099999999998 + x12785;
+        let x12878 = fma_sum!(- x12876; - 0.6000000000000004, x12874);
+        let x12885 = s1 * c2;
+        let x12894 = fma_sum!(- x12812; - c2, x12878);
+        let x12900 = 2.0 * (-self.head[4] - self.invariants[3]);
+        let x12912 = 2.0 * x12604;
+        let x12913 = fma_sum!(x12912; 2.0, x3842 + x3844);
+        let x12915 = fma_sum!(0.3000000000000002 * (s3 * x12900); - 0.5, x12913);
+        let x12919 = fma_sum!(x12583; 2.0, x3836 + x3838);
+        let x12920 = c3 * x12919;
+        let x12922 = fma_sum!(- (c2 * x12915); - 0.5 * s2, x12920);
+        let x12924 = s3 * x12919;
+        let x12936 = fma_sum!(
+            fma_sum!(2.0 * (x315 * x316); 6.0, q[7] * x535); 4.5, x316 * x321
+        );
+        let x12937 = -1.0 + x12552 + x12936;
+        let x12939 = x12410 + x12425;
+        let x12941 = fma_sum!(self.head[2] * x12937; self.head[1], x12939);
+        let x12946 = x316 * fma_sum!(x3697; 4.5, x332; 6.0, x3701);
+        let x12952 = fma_sum!(fma_sum!(- 0.5 * x12403; 2.0, x12405); 4.5, x12408);
+        let x12953 = fma_sum!(x366 + x12952; q[5], x12946);
+        let x12955 = 1.0 + x12553;
+        let x12957 = fma_sum!(self.head[2] * x12953; self.head[1], x12955);
+        let x12964 = fma_sum!(x12441; x12531, x12542; x12460, x12465);
+        let x12967 = 1.0 + x12480 + x12702 + x12772;
+        let x12973 = fma_sum!(x12398; x12531, x12558; x12426, x12465);
+        let x12979 = fma_sum!(
+            - 4.0 * self.invariants[14]; 2.0, fma_sum!(- (x12442 * x12964) - x12651 *
+            x12967 - x12399 * x12973; self.head[4], fma_sum!(- (x12489 * x12957); x12560,
+            x12941))
+        );
+        let x12985 = fma_sum!(fma_sum!(x12465; 2.0, x12438); 3.0, x12436);
+        let x12988 = fma_sum!(self.head[2] * x12985; self.head[1], x12397);
+        let x12992 = self.head[6] * x12542;
+        let x12995 = self.head[5] * x12967;
+        let x12998 = self.head[7] * x12558;
+        let x13008 = fma_sum!(
+            2.0 * fma_sum!(fma_sum!(- (x12964 * x12992); - x12531, x12995) - x12973 *
+            x12998; self.head[4], fma_sum!(x12507 * x12941; x12489, x12988)); self
+            .invariants[0], fma_sum!(- 6.0 * (q[9] * self.invariants[16]); - 4.0 * q[8],
+            self.invariants[15])
+        );
+        let x13011 = 0.5 * fma_sum!(c3 * x12979; s3, x13008);
+        let x13016 = self.head[4] * fma_sum!(s3 * x12988; - c3, x12957);
+        let x13033 = fma_sum!(
+            2.0 * fma_sum!(fma_sum!(fma_sum!(x12570 * x12964; x12466, x12967); x12567,
+            x12973); self.head[4], fma_sum!(x12560 * x12988; x12507, x12957)); self
+            .invariants[0], fma_sum!(6.0 * (q[7] * self.invariants[16]); 4.0 * q[6], self
+            .invariants[15])
+        );
+        let x13035 = fma_sum!(- 0.6000000000000004 * x13016; - 0.5, x13033);
+        let x13042 = self.head[4] * x12941;
+        let x13044 = fma_sum!(
+            0.5 * fma_sum!(- (s3 * x12979); c3, x13008); - 0.6000000000000004, x13042
+        );
+        let x13069 = fma_sum!(- (c2 * x13035); - s2, x13044);
+        let x13081 = fma_sum!(- 4.0 * x535; - 6.0, x549);
+        let x13082 = fma_sum!(
+            x13081; x316, fma_sum!(x406 * fma_sum!(2.0 * q[6]; 3.0, q[7]); q[5],
+            fma_sum!(- 2.0 * q[8]; - 3.0, q[9]))
+        );
+        let x13084 = 2.0 * x1087;
+        let x13086 = q[5] * x549;
+        let x13089 = fma_sum!(6.0 * x13086; 4.0, x12420);
+        let x13091 = x406 * x541;
+        let x13095 = fma_sum!(- 3.0 * x558; - 2.0, x541);
+        let x13096 = fma_sum!(x13091; 1.5, x12411) + x13095;
+        let x13097 = x13089 + x13096;
+        let x13099 = fma_sum!(
+            1.0 + fma_sum!(x13084; self.head[1], x13082); self.head[2], x13097
+        );
+        let x13102 = q[5] * x541;
+        let x13104 = fma_sum!(3.0 * x12549; 2.0, x13102);
+        let x13107 = fma_sum!(self.head[2] * x13104; self.head[1], x13096);
+        let x13112 = self.invariants[0] * x12542;
+        let x13113 = 2.0 * x13112;
+        let x13115 = fma_sum!(x13113; x12441, x13095);
+        let x13118 = self.invariants[0] * x12531;
+        let x13121 = fma_sum!(2.0 * x13118; x12481, x13095);
+        let x13125 = self.invariants[0] * x12558;
+        let x13126 = 2.0 * x13125;
+        let x13128 = fma_sum!(x13126; x12398, x13095);
+        let x13135 = fma_sum!(2.0 * self.invariants[7]; 12.0, x4274);
+        let x13138 = fma_sum!(2.0 * self.invariants[6]; 8.0, x4099);
+        let x13140 = fma_sum!(
+            2.0 * fma_sum!(- (x12442 * x13115) - x12651 * x13121 - x12399 * x13128; self
+            .head[4], fma_sum!(- (x12489 * x13107); x12560, x13099)); q[9], x13135; q[8],
+            x13138
+        );
+        let x13144 = fma_sum!(
+            fma_sum!(x3970; - 2.0 * x359, self.invariants[5]); - 4.0, self.invariants[0]
+            * self.invariants[14]
+        );
+        let x13148 = q[7] * x2786;
+        let x13150 = q[6] * x2786;
+        let x13154 = self.head[2] * x1155;
+        let x13155 = 2.0 * x13154;
+        let x13156 = fma_sum!(self.head[1] * x1152; self.head[0], x13081)
+            + fma_sum!(- 1.5 * x13148; - 1.3333333333333333, x13150) + x13155;
+        let x13162 = self.head[5] * x13121;
+        let x13170 = x321 * x2786;
+        let x13172 = 0.2 * x12491;
+        let x13175 = q[7] * x13150;
+        let x13177 = 0.25 * x12494;
+        let x13180 = x315 * x2786;
+        let x13182 = 0.3333333333333333 * x12496;
+        let x13185 = fma_sum!(
+            x13144; 2.0, fma_sum!(fma_sum!(- (x12992 * x13115); - x12531, x13162) -
+            x12998 * x13128; self.head[4], fma_sum!(x12507 * x13099; x12489, x13156));
+            self.invariants[9], fma_sum!(x13172; - 3.0, x13170); self.invariants[8],
+            fma_sum!(x13177; - 5.666666666666666, x13175); self.invariants[7],
+            fma_sum!(x13182; - 2.6666666666666665, x13180)
+        );
+        let x13188 = 0.5 * fma_sum!(c3 * x13140; s3, x13185);
+        let x13193 = x2786 * fma_sum!(3.0 * x3838; 2.6666666666666665, x3836);
+        let x13194 = self.head[4] * x13156;
+        let x13196 = fma_sum!(x13193; - 2.0, x13194);
+        let x13198 = c3 * self.head[4];
+        let x13200 = fma_sum!(- 0.5 * (s3 * x13196); - x13107, x13198);
+        let x13204 = fma_sum!(
+            - 3.0 * (q[9] * self.invariants[9] * x13148); - 2.6666666666666665 * x4185,
+            x13150
+        );
+        let x13216 = q[8] * x13148;
+        let x13217 = -3.0 * x13216;
+        let x13218 = q[9] * x13150;
+        let x13222 = fma_sum!(
+            x13204; 2.0, fma_sum!(fma_sum!(fma_sum!(x12570 * x13115; x12466, x13121);
+            x12567, x13128); self.head[4], fma_sum!(x12560 * x13156; x12507, x13107));
+            self.invariants[8], fma_sum!(x13217; - 2.6666666666666665, x13218)
+        );
+        let x13224 = fma_sum!(- 0.6000000000000004 * x13200; - 0.5, x13222);
+        let x13232 = fma_sum!(x3847; 2.0 * self.head[4], x13099);
+        let x13234 = fma_sum!(
+            0.5 * fma_sum!(- (s3 * x13140); c3, x13185); - 0.3000000000000002, x13232
+        );
+        let x13241 = s3 * self.head[4];
+        let x13259 = fma_sum!(- (c2 * x13224); - s2, x13234);
+        let x13274 = fma_sum!(- 9.0 * x549; - 6.0, x535);
+        let x13275 = fma_sum!(
+            x13274; x316, fma_sum!(x406 * fma_sum!(4.5 * q[7]; 3.0, q[6]); q[5],
+            fma_sum!(- 4.5 * q[9]; - 3.0, q[8]))
+        );
+        let x13277 = 3.0 * x1087;
+        let x13281 = fma_sum!(9.0 * x13086; 6.0, x12420);
+        let x13287 = fma_sum!(- 4.5 * x558; - 3.0, x541);
+        let x13288 = fma_sum!(2.25 * x12411; 1.5, x13091) + x13287;
+        let x13289 = x13281 + x13288;
+        let x13291 = fma_sum!(
+            1.0 + fma_sum!(x13277; self.head[1], x13275); self.head[2], x13289
+        );
+        let x13295 = fma_sum!(4.5 * x12549; 3.0, x13102);
+        let x13298 = fma_sum!(self.head[2] * x13295; self.head[1], x13288);
+        let x13303 = 3.0 * x13112;
+        let x13305 = fma_sum!(x13303; x12441, x13287);
+        let x13310 = fma_sum!(3.0 * x13118; x12481, x13287);
+        let x13314 = 3.0 * x13125;
+        let x13316 = fma_sum!(x13314; x12398, x13287);
+        let x13323 = fma_sum!(2.0 * self.invariants[8]; 18.0, x4317);
+        let x13326 = fma_sum!(
+            2.0 * fma_sum!(- (x12442 * x13305) - x12651 * x13310 - x12399 * x13316; self
+            .head[4], fma_sum!(- (x12489 * x13298); x12560, x13291)); q[9], x13323; q[8],
+            x13135
+        );
+        let x13330 = fma_sum!(
+            fma_sum!(x12657; - 0.39999999999999925, self.invariants[5]); - 6.0, x4169
+        );
+        let x13333 = fma_sum!(- 3.0 * self.invariants[0]; 1.5, x1151);
+        let x13341 = 3.0 * x13154;
+        let x13342 = fma_sum!(self.head[1] * x13333; self.head[0], x13274)
+            + fma_sum!(- 1.8 * x13148; - 1.5, x13150) + x13341;
+        let x13348 = self.head[5] * x12531;
+        let x13365 = fma_sum!(
+            x13330; 2.0, fma_sum!(fma_sum!(- (x12992 * x13305); - x13310, x13348) -
+            x12998 * x13316; self.head[4], fma_sum!(x12507 * x13291; x12489, x13342));
+            self.invariants[10], fma_sum!(x13172; - 3.6, x13170); self.invariants[9],
+            fma_sum!(x13177; - 6.6, x13175); self.invariants[8], fma_sum!(x13182; - 3.0,
+            x13180)
+        );
+        let x13368 = 0.5 * fma_sum!(c3 * x13326; s3, x13365);
+        let x13373 = x2786 * fma_sum!(3.6 * x4387; 3.0, x4385);
+        let x13374 = self.head[4] * x13342;
+        let x13376 = fma_sum!(x13373; - 2.0, x13374);
+        let x13379 = fma_sum!(- 0.5 * (s3 * x13376); - x13198, x13298);
+        let x13384 = fma_sum!(
+            - 3.6 * (x13148 * (q[9] * self.invariants[10])); - 3.0 * (q[8] * self
+            .invariants[8]), x13150
+        );
+        let x13396 = -3.0 * x13218;
+        let x13400 = fma_sum!(
+            x13384; 2.0, fma_sum!(fma_sum!(fma_sum!(x12570 * x13305; x12466, x13310);
+            x12567, x13316); self.head[4], fma_sum!(x12560 * x13342; x12507, x13298));
+            self.invariants[9], fma_sum!(x13396; - 3.6, x13216)
+        );
+        let x13402 = fma_sum!(- 0.6000000000000004 * x13379; - 0.5, x13400);
+        let x13411 = 2.0 * fma_sum!(self.invariants[5]; self.head[4], x13291);
         let x13413 = fma_sum!(
-            2.0 * fma_sum!(x13400; self.invariants[3], x13387; self.invariants[2],
-            x13390); x12184, x13384; 0.4, x13411
+            0.5 * fma_sum!(- (s3 * x13326); c3, x13365); - 0.3000000000000002, x13411
         );
-        let x13418 = fma_sum!(- (x52 * c2); - 0.17364817766693036, x13393);
-        let x13420 = fma_sum!(
-            fma_sum!(0.03472963553338607 * (u[0] * s2); 0.19696155060244167, x13376); -
-            0.6000000000000004, x13418
+        let x13437 = fma_sum!(- (c2 * x13402); - s2, x13413);
+        let x13440 = x406 * x549;
+        let x13445 = fma_sum!(- 3.0 * x549; - 2.0, x535);
+        let x13446 = fma_sum!(x12415; 1.5, x13440) + x13445;
+        let x13448 = q[5] * x13445;
+        let x13450 = fma_sum!(self.head[2] * x13446; self.head[1], x13448);
+        let x13454 = fma_sum!(- 4.0 * x541; - 6.0, x558);
+        let x13456 = fma_sum!(x13446; q[5], x13454);
+        let x13462 = fma_sum!(3.0 * x13086; 2.0, x12420);
+        let x13463 = x13454 + x13462;
+        let x13464 = fma_sum!(x13463; x2760, x12530);
+        let x13466 = fma_sum!(
+            1.0 + fma_sum!(x13084; self.head[1], x13456); self.head[2], x13464
         );
-        let x13422 = fma_sum!(0.19696155060244167 * (x50 * s3); c3, x13420);
-        let x13426 = u[3] - x13418;
-        let x13427 = x12022 * x13426;
-        let x13429 = q[7] * x13380;
-        let x13430 = fma_sum!(- u[9] + x13429; - 0.15166666666666667, x13427);
-        let x13432 = q[6] * x13380;
-        let x13433 = -u[8] + x13432;
-        let x13436 = fma_sum!(x13422; 0.19999999999999962, x13426);
-        let x13437 = self.invariants[0] * x13436;
-        let x13444 = fma_sum!(
-            fma_sum!(- 0.2275 * x12178; 2.0, x3470); - 0.18200000000000002, x12182
+        let x13471 = self.invariants[0] * x12460;
+        let x13475 = fma_sum!(3.0 * x549; 2.0, x535);
+        let x13477 = fma_sum!(- 2.0 * x13471; x12441, x13475);
+        let x13480 = self.invariants[0] * x12465;
+        let x13483 = fma_sum!(- 2.0 * x13480; x12481, x13475);
+        let x13487 = self.invariants[0] * x12426;
+        let x13490 = fma_sum!(- 2.0 * x13487; x12398, x13475);
+        let x13498 = fma_sum!(- 12.0 * x4274; - 2.0, self.invariants[7]);
+        let x13502 = fma_sum!(- 8.0 * x4099; - 2.0, self.invariants[6]);
+        let x13504 = fma_sum!(
+            2.0 * fma_sum!(- (x12442 * x13477) - x12651 * x13483 - x12399 * x13490; self
+            .head[4], fma_sum!(- (x12489 * x13466); x12560, x13450)); q[7], x13498; q[6],
+            x13502
         );
-        let x13447 = -(x12107 * x13426);
-        let x13454 = fma_sum!(
-            x13422 + x13447; x12112, x13380; - u[9], x13035; - u[8], x12910; - u[7],
-            x12776; - u[6], x12646; - u[5], x12530
+        let x13507 = self.head[1] * x1155;
+        let x13511 = q[9] * x2786;
+        let x13513 = q[8] * x2786;
+        let x13517 = fma_sum!(
+            fma_sum!(- 2.0 * x13507; self.head[0], x13454) + fma_sum!(- 1.5 * x13511; -
+            1.3333333333333333, x13513); self.head[2], x1152
         );
-        let x13456 = fma_sum!(
-            2.0 * fma_sum!(x13437; self.invariants[3], x13430; self.invariants[2],
-            x13433); x13426, x13444; 0.4, x13454
+        let x13533 = fma_sum!(
+            x13204; 2.0, fma_sum!(fma_sum!(- (x12992 * x13477); - x13348, x13483) -
+            x12998 * x13490; self.head[4], fma_sum!(x12507 * x13450; x12489, x13517));
+            self.invariants[8], fma_sum!(x13396; - 2.6666666666666665, x13216)
         );
-        let x13464 = fma_sum!(3.2967032967032965 * u[7]; 2.1978021978021975, x520);
-        let x13466 = -x13384
-            + (fma_sum!(2.1978021978021975 * u[6]; 3.2967032967032965, x521) + x13464);
-        let x13469 = fma_sum!(- 3.2967032967032965 * u[9]; 2.1978021978021975, x516);
-        let x13471 = fma_sum!(
-            x13426 + x13469; - 2.1978021978021975, u[8]; 3.2967032967032965, x517
+        let x13536 = 0.5 * fma_sum!(c3 * x13504; s3, x13533);
+        let x13541 = x2786 * fma_sum!(3.0 * x3844; 2.6666666666666665, x3842);
+        let x13542 = self.head[4] * x13517;
+        let x13544 = fma_sum!(x13541; - 2.0, x13542);
+        let x13551 = 2.0 * (-(self.head[4] * x13466) - self.invariants[4]);
+        let x13554 = 0.5 * fma_sum!(- (s3 * x13544); c3, x13551);
+        let x13567 = x332 * x2786;
+        let x13571 = q[9] * x13513;
+        let x13575 = x329 * x2786;
+        let x13579 = fma_sum!(
+            x13144; 2.0, fma_sum!(fma_sum!(fma_sum!(x12570 * x13477; x12466, x13483);
+            x12567, x13490); self.head[4], fma_sum!(x12560 * x13517; x12507, x13466));
+            self.invariants[9], fma_sum!(x13172; - 3.0, x13567); self.invariants[8],
+            fma_sum!(x13177; - 5.666666666666666, x13571); self.invariants[7],
+            fma_sum!(x13182; - 2.6666666666666665, x13575)
         );
-        let x13474 = -x495;
-        let x13476 = 10.868252626494384 * (x504 + x13474);
-        let x13486 = 7.245501750996255 * (-(-x502 - x501) + (-x493 - x492));
-        let x13489 = -x491;
-        let x13491 = 4.83033450066417 * (x500 + x13489);
-        let x13495 = -x13380
-            + (fma_sum!(0.5 * x13476; 0.5, x13486) + fma_sum!(u[5]; 0.5, x13491));
-        let x13497 = fma_sum!(x12155 * x13466; x12047, x13471; x12056, x13495);
-        let x13502 = fma_sum!(x12158 * x13466; x12065, x13471; x12074, x13495);
-        let x13507 = fma_sum!(x1004 * x13466; x1001, x13471; x12090, x13495);
-        let x13511 = fma_sum!(0.19696155060244167 * (x50 * c3); - s3, x13420);
-        let x13520 = fma_sum!(
-            - u[4] + x13511; - x12112, x13384; - x12164, x13426; - u[9], x13049; - u[8],
-            x12924; - u[7], x12792; - u[6], x12662; - u[5], x12547
+        let x13581 = fma_sum!(- 0.6000000000000004 * x13554; - 0.5, x13579);
+        let x13588 = self.head[4] * x13450;
+        let x13590 = fma_sum!(
+            0.5 * fma_sum!(- (s3 * x13504); c3, x13533); - 0.6000000000000004, x13588
         );
-        let x13528 = fma_sum!(x12256; 0.027603333333333337, x12253);
-        let x13535 = 1.978021978021978 * (-x564 - x563);
-        let x13542 = -x549 - x548;
-        let x13545 = -x551 - x550;
-        let x13548 = 1.648351648351648 * (x13542 + x13545);
-        let x13560 = q[7] * x13384;
-        let x13562 = q[9] * x13426;
-        let x13568 = fma_sum!(- x13560 - x13562; - 1.465201465201465, - x533 - x532);
-        let x13575 = x352 * x13426;
-        let x13580 = q[6] * x13384;
-        let x13582 = q[8] * x13426;
-        let x13584 = -x13580 - x13582;
-        let x13592 = fma_sum!(x12290; - 0.03639999999999993, x12015);
-        let x13605 = fma_sum!(
-            - 0.30333333333333334 * x12294; - 0.045499999999999916, x12094
+        let x13614 = fma_sum!(- (c2 * x13581); - s2, x13590);
+        let x13622 = fma_sum!(- 4.5 * x549; - 3.0, x535);
+        let x13623 = fma_sum!(2.25 * x13440; 1.5, x12415) + x13622;
+        let x13625 = q[5] * x13622;
+        let x13627 = fma_sum!(self.head[2] * x13623; self.head[1], x13625);
+        let x13631 = fma_sum!(- 9.0 * x558; - 6.0, x541);
+        let x13633 = fma_sum!(x13623; q[5], x13631);
+        let x13638 = fma_sum!(4.5 * q[9]; 3.0, q[8]);
+        let x13642 = fma_sum!(4.5 * x13086; 3.0, x12420);
+        let x13643 = x13631 + x13642;
+        let x13644 = fma_sum!(x13643; x2760, x13638);
+        let x13646 = fma_sum!(
+            1.0 + fma_sum!(x13277; self.head[1], x13633); self.head[2], x13644
         );
-        let x13629 = fma_sum!(0.39999999999999925 * x13426; 2.0, x13436);
-        let x13634 = fma_sum!(
-            - 4.395604395604395 * (u[8] * self.invariants[12]); x12272, x13426; 0.00084 *
-            x12047, x13497; 0.00042 * x12065, x13502; 0.00114 * x1001, x13507; 0.4, -
-            (x12164 * x13520) - x12107 * x13454; self.invariants[8], fma_sum!(x13426 *
-            x13528; - 0.18200000000000002 * x12015, x13430; 2.0, q[9] * x13535); self
-            .invariants[7], fma_sum!(2.0 * fma_sum!(q[9] * x13548; q[8], x13535); x12094,
-            fma_sum!(0.03450416666666667 * x13427; - 0.2275, x13430); -
-            0.18200000000000002 * x12015, x13433); self.invariants[6], fma_sum!(2.0 *
-            fma_sum!(- (q[9] * x13568); q[8], x13548); - 0.2275 * x12094, x13433; -
-            0.36400000000000005 * x12015, x13575; - 0.30333333333333334 * x12022,
-            x13430); self.invariants[5], fma_sum!(2.0 * (- (q[9] * x13584) - q[8] *
-            x13568); x13426, x13592; - 0.30333333333333334 * x12022, x13433; -
-            0.18200000000000002 * x12015, x13436); self.invariants[4], fma_sum!(2.0 *
-            fma_sum!(- (q[8] * x13584); u[4], q[9]; x352, x13430); x13426, x13605; -
-            0.2275 * x12094, x13436); self.invariants[3], fma_sum!(2.0 * fma_sum!(- (q[9]
-            * x13511); u[4], q[8]; x352, x13433); - 0.30333333333333334 * x12022, x13436;
-            0.39999999999999925, x13430); self.invariants[2], fma_sum!(2.0 * fma_sum!(-
-            (q[8] * x13511); x642, x13426); 0.39999999999999925, x13433); x3470, x13629;
-            0.39999999999999925, x13437; 6.593406593406593 * x517, self.invariants[14];
-            2.0 * self.invariants[13], x13469
+        let x13654 = fma_sum!(4.5 * x549; 3.0, x535);
+        let x13656 = fma_sum!(- 3.0 * x13471; x12441, x13654);
+        let x13661 = fma_sum!(- 3.0 * x13480; x12481, x13654);
+        let x13667 = fma_sum!(- 3.0 * x13487; x12398, x13654);
+        let x13678 = fma_sum!(
+            2.0 * fma_sum!(- (x12442 * x13656) - x12651 * x13661 - x12399 * x13667; self
+            .head[4], fma_sum!(- (x12489 * x13646); x12560, x13627)); q[7], fma_sum!(-
+            18.0 * x4317; - 2.0, self.invariants[8]); q[6], x13498
         );
-        let x13669 = x352 * x13384;
-        let x13715 = fma_sum!(0.39999999999999925 * x13384; - 2.0, x13399);
-        let x13720 = fma_sum!(
-            - 4.395604395604395 * (u[6] * self.invariants[12]); x12272, x13384; - 0.00084
-            * x12155, x13497; - 0.00042 * x12158, x13502; - 0.00114 * x1004, x13507; 0.4,
-            fma_sum!(- (x12112 * x13520); x12107, x13411); self.invariants[8],
-            fma_sum!(x13384 * x13528; 0.18200000000000002 * x12015, x13387; 2.0, q[7] *
-            x13535); self.invariants[7], fma_sum!(2.0 * fma_sum!(q[7] * x13548; q[6],
-            x13535); x12094, fma_sum!(0.03450416666666667 * x13385; 0.2275, x13387);
-            0.18200000000000002 * x12015, x13390); self.invariants[6], fma_sum!(2.0 *
-            fma_sum!(- (q[7] * x13568); q[6], x13548); 0.2275 * x12094, x13390; -
-            0.36400000000000005 * x12015, x13669; 0.30333333333333334 * x12022, x13387);
-            self.invariants[5], fma_sum!(2.0 * (- (q[7] * x13584) - q[6] * x13568);
-            x13384, x13592; 0.30333333333333334 * x12022, x13390; 0.18200000000000002 *
-            x12015, x13399); self.invariants[4], fma_sum!(2.0 * fma_sum!(- (x352 *
-            x13387) - q[6] * x13584; u[4], q[7]); x13384, x13605; 0.2275 * x12094,
-            x13399); self.invariants[3], fma_sum!(2.0 * fma_sum!(- (x352 * x13390) - q[7]
-            * x13511; u[4], q[6]); 0.30333333333333334 * x12022, x13399; -
-            0.39999999999999925, x13387); self.invariants[2], fma_sum!(2.0 * fma_sum!(-
-            (q[6] * x13511); x642, x13384); - 0.39999999999999925, x13390); x3470,
-            x13715; - 0.39999999999999925, x13400; - 6.593406593406593 * x521, self
-            .invariants[14]; - 2.0 * self.invariants[13], x13464
+        let x13689 = fma_sum!(
+            fma_sum!(- 3.0 * x13507; self.head[0], x13631) + fma_sum!(- 1.8 * x13511; -
+            1.5, x13513); self.head[2], x13333
         );
-        let x13724 = x1154 * x13495;
-        let x13725 = u[5] * x12155;
-        let x13728 = fma_sum!(
-            x13724; x13030, x13466; x13019, x13471; 3.2967032967032965, x13725; x3421,
-            x12056
+        let x13705 = fma_sum!(
+            x13384; 2.0, fma_sum!(fma_sum!(- (x12992 * x13656); - x13348, x13661) -
+            x12998 * x13667; self.head[4], fma_sum!(x12507 * x13627; x12489, x13689));
+            self.invariants[9], fma_sum!(x13217; - 3.6, x13218)
         );
-        let x13735 = fma_sum!(x13466; u[5], x1004);
-        let x13739 = fma_sum!(3.2967032967032965 * x13735; x1175, x13495; x3421, x12090);
-        let x13742 = x1175 * x13507;
-        let x13746 = q[5] * x13495;
-        let x13749 = fma_sum!(- x13746; u[5], x12158);
-        let x13754 = fma_sum!(
-            3.2967032967032965 * x13749; x13033, x13466; x13021, x13471; x3421, x12074
+        let x13708 = 0.5 * fma_sum!(c3 * x13678; s3, x13705);
+        let x13713 = x2786 * fma_sum!(3.6 * x4007; 3.0, x4005);
+        let x13714 = self.head[4] * x13689;
+        let x13716 = fma_sum!(x13713; - 2.0, x13714);
+        let x13723 = 2.0 * (-(self.head[4] * x13646) - self.invariants[5]);
+        let x13726 = 0.5 * fma_sum!(- (s3 * x13716); c3, x13723);
+        let x13748 = fma_sum!(
+            x13330; 2.0, fma_sum!(fma_sum!(fma_sum!(x12570 * x13656; x12466, x13661);
+            x12567, x13667); self.head[4], fma_sum!(x12560 * x13689; x12507, x13646));
+            self.invariants[10], fma_sum!(x13172; - 3.6, x13567); self.invariants[9],
+            fma_sum!(x13177; - 6.6, x13571); self.invariants[8], fma_sum!(x13182; - 3.0,
+            x13575)
         );
-        let x13756 = q[5] * x13502;
-        let x13761 = fma_sum!(0.0635 * x2484; 0.0265, x13028);
-        let x13763 = fma_sum!(
-            u[6] * x2764; u[7], x2965; x13035, x13380; - x13049, x13384; u[5], x13761
+        let x13750 = fma_sum!(- 0.6000000000000004 * x13726; - 0.5, x13748);
+        let x13757 = self.head[4] * x13627;
+        let x13759 = fma_sum!(
+            0.5 * fma_sum!(- (s3 * x13678); c3, x13705); - 0.6000000000000004, x13757
         );
-        let x13774 = fma_sum!(
-            0.0265 * fma_sum!(x2310; q[5], fma_sum!(10.868252626494384 * q[9];
-            7.245501750996255, q[8])); 0.0635, x13029
+        let x13783 = fma_sum!(- (c2 * x13750); - s2, x13759);
+        let x13851 = self.head[6] * x12964;
+        let x13855 = self.head[7] * x12973;
+        let x13924 = self.head[6] * x13115;
+        let x13928 = self.head[7] * x13128;
+        let x13955 = self.invariants[18] * x4082;
+        let x13965 = fma_sum!(- 36.0 * self.invariants[19]; 4.5, x12672);
+        let x13978 = x674 * x4082;
+        let x13979 = q[7] * x13978;
+        let x13984 = q[9] * self.invariants[20];
+        let x13985 = q[7] * x4082;
+        let x13988 = self.invariants[19] * x4082;
+        let x13992 = fma_sum!(
+            fma_sum!(5.4 * (q[9] * self.invariants[11] * x13979); 4.0 * x3745, self
+            .invariants[9] * x13978); - 54.0 * x13984, x13985
+        ) + fma_sum!(36.0 * (x12402 * x13988); - 24.0 * x3745, x13955);
+        let x14005 = self.invariants[10] * x13978;
+        let x14045 = self.head[6] * x13305;
+        let x14047 = self.head[5] * x13310;
+        let x14050 = self.head[7] * x13316;
+        let x14073 = x674 * self.invariants[11];
+        let x14079 = q[8] * self.invariants[20];
+        let x14176 = fma_sum!(u[2]; 0.17364817766693036, x50);
+        let x14178 = x48 * c2;
+        let x14180 = fma_sum!(- (x52 * s2); 0.17364817766693036, x14178);
+        let x14182 = fma_sum!(c3 * x14176; - s3, x14180);
+        let x14186 = fma_sum!(s3 * x14176; c3, x14180);
+        let x14187 = x12507 * x14186;
+        let x14193 = x48 * s2;
+        let x14197 = fma_sum!(
+            fma_sum!(0.03472963553338607 * (u[0] * c2); - 0.19696155060244167, x14193);
+            0.6000000000000004, x14180
         );
-        let x13776 = fma_sum!(
-            - (u[6] * x2714); - u[7], x2930; - u[8], x3208; - u[9], x3388; x13049,
-            x13426; x13023, x13380; - u[5], x13774
+        let x14198 = -x14197;
+        let x14199 = fma_sum!(
+            x14187 + x14198; x12560, x14182; u[9], x13627; u[8], x13450; u[7], x13291;
+            u[6], x13099; u[5], x12941
         );
-        let x13782 = q[7] * x13426;
-        let x13785 = fma_sum!(- (q[9] * x13782); x331, x13384);
-        let x13787 = 0.18200000000000002 * (x12015 * x13384);
-        let x13791 = q[8] * x13384;
-        let x13792 = q[9] * x13791;
-        let x13794 = 0.2275 * (x12094 * x13384);
-        let x13799 = fma_sum!(2.0 * x13381; 2.0, x13387);
-        let x13801 = q[6] * x13426;
-        let x13804 = fma_sum!(- (q[8] * x13801); x328, x13384);
-        let x13810 = fma_sum!(2.0 * x13389; 2.0, x13390);
-        let x13818 = x1139 * x13495;
-        let x13821 = fma_sum!(
-            x13818; x12905, x13466; x12894, x13471; 2.1978021978021975, x13725; x3241,
-            x12056
+        let x14201 = q[9] * x14182;
+        let x14202 = self.invariants[1] * x14186;
+        let x14203 = x12381 * x14202;
+        let x14205 = fma_sum!(u[7] + x14201; 0.16666666666666666, x14203);
+        let x14207 = q[8] * x14182;
+        let x14208 = u[6] + x14207;
+        let x14211 = fma_sum!(x14198; - 0.19999999999999962, x14186);
+        let x14212 = self.invariants[2] * x14211;
+        let x14218 = fma_sum!(
+            2.0 * fma_sum!(x14212; self.head[4], x14199; self.invariants[5], x14205; self
+            .invariants[4], x14208); x14186, fma_sum!(x12599; self.invariants[1], x12592)
         );
-        let x13831 = fma_sum!(2.1978021978021975 * x13735; x1164, x13495; x3241, x12090);
-        let x13834 = x1164 * x13507;
-        let x13842 = fma_sum!(
-            2.1978021978021975 * x13749; x12908, x13466; x12896, x13471; x3241, x12074
+        let x14223 = fma_sum!(- (x52 * c2); - 0.17364817766693036, x14193);
+        let x14225 = fma_sum!(
+            fma_sum!(0.03472963553338607 * (u[0] * s2); 0.19696155060244167, x14178); -
+            0.6000000000000004, x14223
         );
-        let x13848 = fma_sum!(0.0635 * x2478; 0.0265, x12903);
-        let x13850 = fma_sum!(
-            u[6] * x2758; u[7], x2764; x12910, x13380; - x12924, x13384; u[5], x13848
+        let x14227 = fma_sum!(0.19696155060244167 * (x50 * s3); c3, x14225);
+        let x14231 = u[3] - x14223;
+        let x14233 = -(x12507 * x14231);
+        let x14240 = fma_sum!(
+            x14227 + x14233; x12489, x14182; - u[9], x13646; - u[8], x13466; - u[7],
+            x13298; - u[6], x13107; - u[5], x12957
         );
-        let x13861 = fma_sum!(
-            0.0265 * fma_sum!(x2213; q[5], fma_sum!(7.245501750996255 * q[9];
-            4.83033450066417, q[8])); 0.0635, x12904
+        let x14242 = self.invariants[1] * x14231;
+        let x14243 = x12381 * x14242;
+        let x14245 = q[7] * x14182;
+        let x14246 = fma_sum!(- u[9] + x14245; - 0.16666666666666666, x14243);
+        let x14248 = q[6] * x14182;
+        let x14249 = -u[8] + x14248;
+        let x14252 = fma_sum!(x14227; 0.19999999999999962, x14231);
+        let x14253 = self.invariants[2] * x14252;
+        let x14258 = fma_sum!(- 0.2 * x12588; - 0.25, x12590);
+        let x14260 = 2.0 * x3546;
+        let x14263 = fma_sum!(
+            2.0 * fma_sum!(x14253; self.head[4], x14240; self.invariants[5], x14246; self
+            .invariants[4], x14249); x14231, fma_sum!(x14260; self.invariants[1], x14258)
         );
-        let x13863 = fma_sum!(
-            - (u[6] * x2705); - u[7], x2714; - u[8], x3201; - u[9], x3208; x12924,
-            x13426; x12898, x13380; - u[5], x13861
+        let x14268 = fma_sum!(0.19696155060244167 * (x50 * c3); - s3, x14225);
+        let x14277 = fma_sum!(
+            - u[4] + x14268; - x12489, x14186; - x12560, x14231; - u[9], x13689; - u[8],
+            x13517; - u[7], x13342; - u[6], x13156; - u[5], x12988
         );
-        let x13885 = u[5] * x12065;
-        let x13888 = fma_sum!(
-            x13724; x12763, x13466; x12767, x13471; 3.2967032967032965, x13885; x2980,
-            x12074
+        let x14288 = fma_sum!(3.0 * (u[7] * self.invariants[0]); 2.0 * q[8], x2704);
+        let x14290 = -x14186
+            + (fma_sum!(2.0 * (u[6] * self.invariants[0]); 3.0 * q[9], x2704) + x14288);
+        let x14292 = u[5] * q[7];
+        let x14298 = fma_sum!(- 3.0 * (u[9] * self.invariants[0]); 2.0 * q[6], x2704);
+        let x14299 = fma_sum!(
+            x14231 + x14298; self.invariants[0], fma_sum!(3.0 * x14292; - 2.0, u[8])
         );
-        let x13895 = fma_sum!(x13471; u[5], x1001);
-        let x13899 = fma_sum!(3.2967032967032965 * x13895; x1151, x13495; x2980, x12090);
-        let x13902 = x1151 * x13507;
-        let x13911 = fma_sum!(x13746; u[5], x12047);
-        let x13916 = fma_sum!(
-            3.2967032967032965 * x13911; x12773, x13466; x12764, x13471; x2980, x12056
+        let x14302 = q[7] * u[9];
+        let x14303 = u[7] * q[9];
+        let x14304 = -x14303;
+        let x14306 = 9.0 * (x316 * (x14302 + x14304));
+        let x14308 = q[7] * u[8];
+        let x14310 = q[6] * u[9];
+        let x14314 = u[6] * q[9];
+        let x14316 = u[7] * q[8];
+        let x14320 = 6.0 * (x316 * (-(-x14308 - x14310) + (-x14314 - x14316)));
+        let x14323 = q[6] * u[8];
+        let x14324 = u[6] * q[8];
+        let x14325 = -x14324;
+        let x14327 = 4.0 * (x316 * (x14323 + x14325));
+        let x14331 = -x14182
+            + (fma_sum!(0.5 * x14306; 0.5, x14320) + fma_sum!(u[5]; 0.5, x14327));
+        let x14333 = fma_sum!(x12558 * x14290; x12426, x14299; x12398, x14331);
+        let x14334 = self.head[7] * x14333;
+        let x14339 = fma_sum!(x12542 * x14290; x12460, x14299; x12441, x14331);
+        let x14340 = self.head[6] * x14339;
+        let x14346 = fma_sum!(x12531 * x14290; x12465, x14299; x12481, x14331);
+        let x14347 = self.head[5] * x14346;
+        let x14361 = x674 * fma_sum!(x12676; 0.03333333333333333, x12673);
+        let x14364 = q[9] * u[9];
+        let x14366 = q[7] * u[7];
+        let x14370 = 1.8 * (x2786 * (-x14364 - x14366));
+        let x14374 = q[6] * u[7];
+        let x14376 = u[6] * q[7];
+        let x14378 = -x14374 - x14376;
+        let x14379 = q[8] * u[9];
+        let x14381 = u[8] * q[9];
+        let x14383 = -x14379 - x14381;
+        let x14385 = 1.5 * (x2786 * (x14378 + x14383));
+        let x14390 = x12679 * x14231;
+        let x14399 = q[7] * x14186;
+        let x14401 = q[9] * x14231;
+        let x14403 = q[8] * u[8];
+        let x14405 = q[6] * u[6];
+        let x14409 = fma_sum!(
+            - x14399 - x14401; - 1.3333333333333333 * x2786, - x14403 - x14405
         );
-        let x13918 = q[5] * x13497;
-        let x13926 = fma_sum!(
-            0.0265 * fma_sum!(x12773; 7.245501750996255, q[6]; 10.868252626494384, q[7]);
-            0.0635, x2101 + x12759
+        let x14416 = x359 * x14231;
+        let x14423 = q[6] * x14186;
+        let x14425 = q[8] * x14231;
+        let x14427 = -x14423 - x14425;
+        let x14436 = fma_sum!(- 0.5 * (x359 * x12369); - 0.039999999999999925, x12373);
+        let x14451 = fma_sum!(
+            - 0.3333333333333333 * (x359 * x12381); - 0.049999999999999906, x12369
         );
-        let x13928 = fma_sum!(
-            u[6] * x2752; u[7], x2958; u[8], x2764; u[9], x2965; x12776, x13380; -
-            x12792, x13384; u[5], x13926
+        let x14477 = fma_sum!(0.39999999999999925 * x14231; 2.0, x14252);
+        let x14480 = fma_sum!(
+            2.0 * fma_sum!(fma_sum!(x12426 * x14334; x12460, x14340) + fma_sum!(x12465 *
+            x14347; self.invariants[15], x14298); self.head[4], - (x12560 * x14277) -
+            x12507 * x14240); self.invariants[0], fma_sum!(6.0 * (self.invariants[16] *
+            x14292); - 4.0 * u[8], self.invariants[14]); x12695, x14231; self
+            .invariants[10], fma_sum!(x14231 * x14361; - 0.2 * x12491, x14246; 2.0 *
+            q[9], x14370); self.invariants[9], fma_sum!(2.0 * fma_sum!(q[9] * x14385;
+            q[8], x14370); x12369, fma_sum!(0.041666666666666664 * x14390; - 0.25, self
+            .invariants[1] * x14246); - 0.2 * x12491, x14249); self.invariants[8],
+            fma_sum!(2.0 * fma_sum!(- (q[9] * x14409); q[8], x14385); self.invariants[1],
+            fma_sum!(- 0.25 * (x12369 * x14249); - 0.4 * x12373, x14416; -
+            0.3333333333333333 * x12381, x14246)); self.invariants[7], fma_sum!(2.0 * (-
+            (q[9] * x14427) - q[8] * x14409); self.invariants[1], fma_sum!(x14231 *
+            x14436; - 0.3333333333333333 * x12381, x14249; - 0.2 * x12373, x14252)); self
+            .invariants[6], fma_sum!(2.0 * fma_sum!(- (q[8] * x14427); u[4], q[9]; x359,
+            x14246); self.invariants[1], fma_sum!(x14231 * x14451; - 0.25 * x12369,
+            x14252)); self.invariants[5], fma_sum!(2.0 * fma_sum!(- (q[9] * x14268);
+            u[4], q[8]; x359, x14249); - 0.3333333333333333 * x12496, x14252;
+            0.39999999999999925, x14246); self.invariants[4], fma_sum!(2.0 * fma_sum!(-
+            (q[8] * x14268); x659, x14231); 0.39999999999999925, x14249); x3546, x14477;
+            0.39999999999999925, x14253
         );
-        let x13934 = fma_sum!(0.0265 * x2407; 0.0635, x12773);
-        let x13936 = fma_sum!(
-            - (u[8] * x2714); - u[9], x2930; x12792, x13426; x12769, x13380; - u[5],
-            x13934
+        let x14515 = x12679 * x14186;
+        let x14530 = x359 * x14186;
+        let x14582 = fma_sum!(0.39999999999999925 * x14186; - 2.0, x14211);
+        let x14585 = fma_sum!(
+            2.0 * fma_sum!(- (x12558 * x14334) - x12542 * x14340 + fma_sum!(- (self
+            .invariants[15] * x14288); - x12531, x14347); self.head[4], fma_sum!(-
+            (x12489 * x14277); x12507, x14199)); self.invariants[0], fma_sum!(- 6.0 *
+            (self.invariants[16] * (u[5] * q[9])); - 4.0 * u[6], self.invariants[14]);
+            x12695, x14186; self.invariants[10], fma_sum!(x14186 * x14361; 0.2 * x12491,
+            x14205; 2.0 * q[7], x14370); self.invariants[9], fma_sum!(2.0 * fma_sum!(q[7]
+            * x14385; q[6], x14370); x12369, fma_sum!(0.041666666666666664 * x14515;
+            0.25, self.invariants[1] * x14205); 0.2 * x12491, x14208); self
+            .invariants[8], fma_sum!(2.0 * fma_sum!(- (q[7] * x14409); q[6], x14385);
+            self.invariants[1], fma_sum!(0.25 * (x12369 * x14208); - 0.4 * x12373,
+            x14530; 0.3333333333333333 * x12381, x14205)); self.invariants[7],
+            fma_sum!(2.0 * (- (q[7] * x14427) - q[6] * x14409); self.invariants[1],
+            fma_sum!(x14186 * x14436; 0.3333333333333333 * x12381, x14208; 0.2 * x12373,
+            x14211)); self.invariants[6], fma_sum!(2.0 * fma_sum!(- (x359 * x14205) -
+            q[6] * x14427; u[4], q[7]); self.invariants[1], fma_sum!(x14186 * x14451;
+            0.25 * x12369, x14211)); self.invariants[5], fma_sum!(2.0 * fma_sum!(- (x359
+            * x14208) - q[7] * x14268; u[4], q[6]); 0.3333333333333333 * x12496, x14211;
+            - 0.39999999999999925, x14205); self.invariants[4], fma_sum!(2.0 * fma_sum!(-
+            (q[6] * x14268); x659, x14186); - 0.39999999999999925, x14208); x3546,
+            x14582; - 0.39999999999999925, x14212
         );
-        let x13941 = q[9] * x13384;
-        let x13945 = fma_sum!(- (x322 * x13426); q[7], x13941);
-        let x13948 = -0.18200000000000002 * (x12015 * x13426);
-        let x13955 = q[7] * x13801;
-        let x13958 = -0.2275 * (x12094 * x13426);
-        let x13962 = 2.0 * x13430;
-        let x13963 = fma_sum!(x13962; 2.0, x13429);
-        let x13967 = fma_sum!(- (x317 * x13426); q[6], x13791);
-        let x13972 = 2.0 * (x13432 + x13433);
-        let x13980 = fma_sum!(
-            x13818; x12633, x13466; x12637, x13471; 2.1978021978021975, x13885; x2779,
-            x12074
+        let x14589 = x13333 * x14331;
+        let x14590 = x2704 * x12558;
+        let x14593 = -3.0 * u[6];
+        let x14595 = x316 * fma_sum!(x14593; - 4.5, u[7]);
+        let x14597 = fma_sum!(
+            x14589; x13644, x14290; x13623, x14299; 3.0, x14590; x12398, x14595
         );
-        let x13990 = fma_sum!(2.1978021978021975 * x13895; x1136, x13495; x2779, x12090);
-        let x13993 = x1136 * x13507;
-        let x14005 = fma_sum!(
-            2.1978021978021975 * x13911; x12643, x13466; x12634, x13471; x2779, x12056
+        let x14606 = self.invariants[0] * fma_sum!(x14290; u[5], x12531);
+        let x14610 = fma_sum!(3.0 * x14606; x13631, x14331; x12481, x14595);
+        let x14613 = x13631 * x14346;
+        let x14619 = x316 * x12444;
+        let x14621 = self.head[1] * x2764;
+        let x14623 = fma_sum!(self.head[2] * x14619; - 4.5, x14621);
+        let x14627 = x316 * fma_sum!(- 3.0; 1.5, x406);
+        let x14630 = fma_sum!(self.head[2] * x14627; - 3.0, x14621);
+        let x14634 = fma_sum!(self.head[2] * x13642; self.head[1], x13622);
+        let x14636 = fma_sum!(
+            x13646 * x14182; - x13689, x14186; u[7], x14623; u[6], x14630; u[5], x14634
         );
-        let x14014 = fma_sum!(
-            0.0265 * fma_sum!(x12643; 4.83033450066417, q[6]; 7.245501750996255, q[7]);
-            0.0635, x2006 + x12629
+        let x14642 = fma_sum!(x3008; 4.5, x2760);
+        let x14645 = fma_sum!(self.head[2] * x14642; - 9.0, x14621);
+        let x14648 = fma_sum!(x2794; 3.0, x2760);
+        let x14651 = fma_sum!(self.head[2] * x14648; - 6.0, x14621);
+        let x14653 = self.head[2] * x2764;
+        let x14656 = fma_sum!(4.5 * x14653; self.head[1], x14619);
+        let x14660 = fma_sum!(3.0 * x14653; self.head[1], x14627);
+        let x14669 = fma_sum!(
+            self.head[2] * fma_sum!(x13654; x2764, fma_sum!(9.0 * q[9]; 6.0, q[8])); self
+            .head[1], x13643
         );
-        let x14016 = fma_sum!(
-            u[6] * x2744; u[7], x2752; u[8], x2758; u[9], x2764; x12646, x13380; -
-            x12662, x13384; u[5], x14014
+        let x14671 = fma_sum!(
+            x13689 * x14231; x13627, x14182; - u[9], x14645; - u[8], x14651; - u[7],
+            x14656; - u[6], x14660; - u[5], x14669
         );
-        let x14022 = fma_sum!(0.0265 * x2399; 0.0635, x12643);
-        let x14024 = fma_sum!(
-            - (u[8] * x2705); - u[9], x2714; x12662, x13426; x12639, x13380; - u[5],
-            x14022
+        let x14680 = q[5] * x14331;
+        let x14684 = self.invariants[0] * fma_sum!(- x14680; u[5], x12542);
+        let x14689 = fma_sum!(
+            3.0 * x14684; x13633, x14290; x13625, x14299; x12441, x14595
         );
-        let x14048 = fma_sum!(x12526 * x13466; x12511, x13471; x12544, x13495);
-        let x14058 = fma_sum!(x12528 * x13466; x12513, x13471; x12055, x13495);
-        let x14074 = fma_sum!(0.0265 * x12525; 0.0635, - 1.0 + x12510);
-        let x14076 = fma_sum!(
-            x12530 * x13380; - x12547, x13384; u[9], x13761; u[8], x13848; u[7], x13926;
-            u[6], x14014; u[5], x14074
+        let x14691 = x1155 * x14339;
+        let x14700 = q[7] * x14231;
+        let x14704 = x2786 * fma_sum!(- (q[9] * x14700); x332, x14186);
+        let x14706 = 0.2 * (x12373 * x14202);
+        let x14713 = q[8] * x14186;
+        let x14714 = q[9] * x14713;
+        let x14718 = 0.25 * (x12369 * x14202);
+        let x14723 = fma_sum!(2.0 * x14201; 2.0, x14205);
+        let x14725 = q[6] * x14231;
+        let x14729 = x2786 * fma_sum!(- (q[8] * x14725); x329, x14186);
+        let x14735 = fma_sum!(2.0 * x14207; 2.0, x14208);
+        let x14742 = x1152 * x14331;
+        let x14744 = -3.0 * u[7];
+        let x14747 = x316 * fma_sum!(x14744; - 2.0, u[6]);
+        let x14749 = fma_sum!(
+            x14742; x13464, x14290; x13446, x14299; 2.0, x14590; x12398, x14747
         );
-        let x14088 = fma_sum!(0.0265 * (- 1.0 + x12519); 0.0635, x12525);
-        let x14090 = fma_sum!(
-            x12547 * x13426; x12515, x13380; - u[9], x13774; - u[8], x13861; - u[7],
-            x13934; - u[6], x14022; - u[5], x14088
+        let x14759 = fma_sum!(2.0 * x14606; x13454, x14331; x12481, x14747);
+        let x14762 = x13454 * x14346;
+        let x14769 = x316 * x12446;
+        let x14772 = fma_sum!(self.head[2] * x14769; - 2.0, x14621);
+        let x14776 = fma_sum!(self.head[2] * x13462; self.head[1], x13445);
+        let x14778 = fma_sum!(
+            x13466 * x14182; - x13517, x14186; u[7], x14630; u[6], x14772; u[5], x14776
         );
-        let x14103 = 2.0 * x13782;
-        let x14104 = fma_sum!(x14103; - 2.0, x13941);
-        let x14107 = 2.0 * x13801;
-        let x14108 = fma_sum!(x14107; - 2.0, x13791);
-        let x14113 = u[1] * x50;
-        let x14115 = fma_sum!(- (u[2] * x13378); - 0.17364817766693036 * s2, x14113);
-        let x14119 = u[1] * x48;
-        let x14123 = fma_sum!(u[2] * x13418; 0.17364817766693036 * c2, x14113);
-        let x14125 = fma_sum!(
-            u[3] * x13380; - 0.17364817766693036 * s3, x14119; c3, x14123
+        let x14785 = fma_sum!(x2787; 2.0, x2760);
+        let x14788 = fma_sum!(self.head[2] * x14785; - 4.0, x14621);
+        let x14793 = fma_sum!(2.0 * x14653; self.head[1], x14769);
+        let x14802 = fma_sum!(
+            self.head[2] * fma_sum!(x13475; x2764, fma_sum!(6.0 * q[9]; 4.0, q[8])); self
+            .head[1], x13463
         );
-        let x14128 = x13384 * x13511;
-        let x14134 = fma_sum!(
+        let x14804 = fma_sum!(
+            x13517 * x14231; x13450, x14182; - u[9], x14651; - u[8], x14788; - u[7],
+            x14660; - u[6], x14793; - u[5], x14802
+        );
+        let x14817 = fma_sum!(
+            2.0 * x14684; x13456, x14290; x13448, x14299; x12441, x14747
+        );
+        let x14847 = x2704 * x12460;
+        let x14852 = x316 * fma_sum!(4.5 * u[9]; 3.0, u[8]);
+        let x14854 = fma_sum!(
+            x14589; x13288, x14290; x13275, x14299; 3.0, x14847; x12441, x14852
+        );
+        let x14863 = self.invariants[0] * fma_sum!(x14299; u[5], x12465);
+        let x14867 = fma_sum!(3.0 * x14863; x13274, x14331; x12481, x14852);
+        let x14870 = x13274 * x14346;
+        let x14880 = fma_sum!(9.0 * x14653; self.head[1], x14642);
+        let x14884 = fma_sum!(6.0 * x14653; self.head[1], x14648);
+        let x14894 = fma_sum!(
+            self.head[2] * fma_sum!(x13295; x316, fma_sum!(9.0 * q[7]; 6.0, q[6])); self
+            .head[1], x13281 + x13287
+        );
+        let x14896 = fma_sum!(
+            x13298 * x14182; - x13342, x14186; u[9], x14623; u[8], x14630; u[7], x14880;
+            u[6], x14884; u[5], x14894
+        );
+        let x14903 = x316 * self.head[2];
+        let x14906 = fma_sum!(x13638 * x14903; self.head[1], x13295);
+        let x14908 = fma_sum!(
+            x13342 * x14231; x13291, x14182; - u[9], x14656; - u[8], x14660; - u[5],
+            x14906
+        );
+        let x14920 = self.invariants[0] * fma_sum!(x14680; u[5], x12426);
+        let x14925 = fma_sum!(
+            3.0 * x14920; x13295, x14290; x13289, x14299; x12398, x14852
+        );
+        let x14927 = x1155 * x14333;
+        let x14935 = q[9] * x14186;
+        let x14940 = x2786 * fma_sum!(- (x321 * x14231); q[7], x14935);
+        let x14942 = x12373 * x14242;
+        let x14943 = -0.2 * x14942;
+        let x14950 = q[7] * x14725;
+        let x14954 = x12369 * x14242;
+        let x14955 = -0.25 * x14954;
+        let x14959 = 2.0 * x14246;
+        let x14960 = fma_sum!(x14959; 2.0, x14245);
+        let x14965 = x2786 * fma_sum!(- (x315 * x14231); q[6], x14713);
+        let x14970 = 2.0 * (x14248 + x14249);
+        let x14979 = x316 * fma_sum!(2.0 * u[8]; 3.0, u[9]);
+        let x14981 = fma_sum!(
+            x14742; x13096, x14290; x13082, x14299; 2.0, x14847; x12441, x14979
+        );
+        let x14991 = fma_sum!(2.0 * x14863; x13081, x14331; x12481, x14979);
+        let x14994 = x13081 * x14346;
+        let x15005 = fma_sum!(4.0 * x14653; self.head[1], x14785);
+        let x15015 = fma_sum!(
+            self.head[2] * fma_sum!(x13104; x316, fma_sum!(6.0 * q[7]; 4.0, q[6])); self
+            .head[1], x13089 + x13095
+        );
+        let x15017 = fma_sum!(
+            x13107 * x14182; - x13156, x14186; u[9], x14630; u[8], x14772; u[7], x14884;
+            u[6], x15005; u[5], x15015
+        );
+        let x15026 = fma_sum!(x12530 * x14903; self.head[1], x13104);
+        let x15028 = fma_sum!(
+            x13156 * x14231; x13099, x14182; - u[9], x14660; - u[8], x14793; - u[5],
+            x15026
+        );
+        let x15042 = fma_sum!(
+            2.0 * x14920; x13104, x14290; x13097, x14299; x12398, x14979
+        );
+        let x15072 = fma_sum!(x12953 * x14290; x12937, x14299; x12985, x14331);
+        let x15082 = fma_sum!(x12955 * x14290; x12939, x14299; x12397, x14331);
+        let x15098 = fma_sum!(self.head[2] * x12952; self.head[1], - 1.0 + x12936);
+        let x15100 = fma_sum!(
+            x12957 * x14182; - x12988, x14186; u[9], x14634; u[8], x14776; u[7], x14894;
+            u[6], x15015; u[5], x15098
+        );
+        let x15112 = fma_sum!(self.head[2] * (- 1.0 + x12946); self.head[1], x12952);
+        let x15114 = fma_sum!(
+            x12988 * x14231; x12941, x14182; - u[9], x14669; - u[8], x14802; - u[7],
+            x14906; - u[6], x15026; - u[5], x15112
+        );
+        let x15127 = 2.0 * x14700;
+        let x15128 = fma_sum!(x15127; - 2.0, x14935);
+        let x15131 = 2.0 * x14725;
+        let x15132 = fma_sum!(x15131; - 2.0, x14713);
+        let x15137 = u[1] * x50;
+        let x15139 = fma_sum!(- (u[2] * x14180); - 0.17364817766693036 * s2, x15137);
+        let x15143 = u[1] * x48;
+        let x15147 = fma_sum!(u[2] * x14223; 0.17364817766693036 * c2, x15137);
+        let x15149 = fma_sum!(
+            u[3] * x14182; - 0.17364817766693036 * s3, x15143; c3, x15147
+        );
+        let x15152 = x14186 * x14268;
+        let x15158 = fma_sum!(
             c1 * x46; s1, fma_sum!(1.4752644225000706; 4.830482028524881, c0)
         );
-        let x14136 = fma_sum!(- (x115 * c2); - s2, x14134);
-        let x14137 = x13374 * x13418;
-        let x14139 = x14123 - x14137;
-        let x14142 = -fma_sum!(x14136; 0.6000000000000004, x14139);
-        let x14143 = -fma_sum!(x14128; - x13380, x13422) + x14142;
-        let x14146 = fma_sum!(x12479; 2.0, x3563 + x3565);
-        let x14150 = fma_sum!(
+        let x15160 = fma_sum!(- (x115 * c2); - s2, x15158);
+        let x15161 = x14176 * x14223;
+        let x15163 = x15147 - x15161;
+        let x15166 = -fma_sum!(x15160; 0.6000000000000004, x15163);
+        let x15167 = -fma_sum!(x15152; - x14182, x14227) + x15166;
+        let x15170 = fma_sum!(x12912; 2.0, x3646 + x3648);
+        let x15174 = fma_sum!(
             fma_sum!(- (s1 * x46); 4.830482028524881, c0 * c1); 1.4752644225000706, c1
         );
-        let x14153 = x13418 * x13418 + x13378 * x13378;
-        let x14155 = fma_sum!(x14150; 0.6000000000000004, x14153);
-        let x14158 = fma_sum!(- (x115 * s2); c2, x14134);
-        let x14159 = x13374 * x13378;
-        let x14161 = -x14115;
-        let x14162 = -x14159 + x14161;
-        let x14164 = fma_sum!(x14158; 0.6000000000000004, x14162);
-        let x14166 = fma_sum!(s3 * x14155; c3, x14164);
-        let x14168 = -(x13426 * x13511);
-        let x14172 = x14166 - fma_sum!(x14168; - x13380, x13397);
-        let x14179 = fma_sum!(
-            - (u[3] * x13384); - 0.17364817766693036 * c3, x14119; - s3, x14123
+        let x15177 = x14223 * x14223 + x14180 * x14180;
+        let x15179 = fma_sum!(x15174; 0.6000000000000004, x15177);
+        let x15182 = fma_sum!(- (x115 * s2); c2, x15158);
+        let x15183 = x14176 * x14180;
+        let x15185 = -x15139;
+        let x15186 = -x15183 + x15185;
+        let x15188 = fma_sum!(x15182; 0.6000000000000004, x15186);
+        let x15190 = fma_sum!(s3 * x15179; c3, x15188);
+        let x15192 = -(x14231 * x14268);
+        let x15196 = x15190 - fma_sum!(x15192; - x14182, x14197);
+        let x15203 = fma_sum!(
+            - (u[3] * x14186); - 0.17364817766693036 * c3, x15143; - s3, x15147
         );
-        let x14181 = fma_sum!(
-            0.5 * fma_sum!(- (x13413 * x13422) - x13397 * x13456 - x13384 * x13634 -
-            x12129 * x14115; x13426, x13720; u[9], fma_sum!(14.49100350199251 * (u[6] *
-            self.invariants[14]); 21.736505252988767 * u[7], self.invariants[15];
-            0.00084, - (x12056 * x13728) - x1154 * x13497; 0.00114, - (x12090 * x13739) -
-            x13742; - 0.00042 * x12074, x13754; 0.0013846153846153845, x13756; 0.4,
-            fma_sum!(x12164 * x13763; x13035, x13411; x12112, x13776; x13023, x13454);
-            self.invariants[8], fma_sum!(x13787; 3.956043956043956, x13785); self
-            .invariants[7], fma_sum!(x13794; x13054, x13426; 7.252747252747252, x13792);
-            self.invariants[6], fma_sum!(x13799; 3.296703296703296, x13804); self
-            .invariants[5], x13810; - 2.0 * self.invariants[4], x13669; 2.0 * self
-            .invariants[3], x13399); u[8], fma_sum!(9.66066900132834 * (u[6] * self
-            .invariants[13]); 14.49100350199251 * u[7], self.invariants[14]; 0.00084, -
-            (x12056 * x13821) - x1139 * x13497; 0.00114, - (x12090 * x13831) - x13834; -
-            0.00042 * x12074, x13842; 0.0009230769230769231, x13756; 0.4, fma_sum!(x12164
-            * x13850; x12910, x13411; x12112, x13863; x12898, x13454); self
-            .invariants[7], fma_sum!(x13787; 3.296703296703296, x13785); self
-            .invariants[6], fma_sum!(x13794; x12929, x13426; 6.227106227106226, x13792);
-            self.invariants[5], fma_sum!(x13799; 2.93040293040293, x13804); self
-            .invariants[4], x13810; - 2.0 * self.invariants[3], x13669; 2.0 * self
-            .invariants[2], x13399); u[7], fma_sum!(- 14.49100350199251 * (u[8] * self
-            .invariants[14]); - 21.736505252988767 * u[9], self.invariants[15]; 0.00042,
-            - (x12074 * x13888) - x1154 * x13502; 0.00114, - (x12090 * x13899) - x13902;
-            2.0, fma_sum!(self.invariants[4] * x13575; self.invariants[3], x13436); -
-            0.00084 * x12056, x13916; - 0.002769230769230769, x13918; 0.4,
-            fma_sum!(x12164 * x13928; x12776, x13411; x12112, x13936; x12769, x13454);
-            self.invariants[8], fma_sum!(x13948; 3.956043956043956, x13945); self
-            .invariants[7], fma_sum!(x13958; x13384, fma_sum!(3.296703296703296 * x380;
-            3.956043956043956, x381); - 7.252747252747252, x13955); self.invariants[6],
-            fma_sum!(x13963; 3.296703296703296, x13967); self.invariants[5], x13972);
-            u[6], fma_sum!(- 9.66066900132834 * (u[8] * self.invariants[13]); -
-            14.49100350199251 * u[9], self.invariants[14]; 0.00042, - (x12074 * x13980) -
-            x1139 * x13502; 0.00114, - (x12090 * x13990) - x13993; 2.0, fma_sum!(self
-            .invariants[3] * x13575; self.invariants[2], x13436); - 0.00084 * x12056,
-            x14005; - 0.0018461538461538461, x13918; 0.4, fma_sum!(x12164 * x14016;
-            x12646, x13411; x12112, x14024; x12639, x13454); self.invariants[7],
-            fma_sum!(x13948; 3.296703296703296, x13945); self.invariants[6],
-            fma_sum!(x13958; x13384, fma_sum!(3.296703296703296 * x381; 2.93040293040293,
-            x380); - 6.227106227106226, x13955); self.invariants[5], fma_sum!(x13963;
-            2.93040293040293, x13967); self.invariants[4], x13972); u[5],
-            fma_sum!(0.00084 * (- (x12056 * x14048) - x12544 * x13497); 0.00042, -
-            (x12074 * x14058) - x12055 * x13502; 0.4, fma_sum!(x12164 * x14076; x12530,
-            x13411; x12112, x14090; x12515, x13454)); u[4], fma_sum!(0.4 * fma_sum!(-
-            (x12164 * x13384); x12112, x13426); self.invariants[4], x14104; self
-            .invariants[3], x14108); x12247, x14125; x14143, x14146; x12174, x14172);
-            x12219, x14179
+        let x15205 = fma_sum!(
+            0.5 * fma_sum!(- (x14218 * x14227) - x14197 * x14263 - x14186 * x14480 -
+            x12525 * x15139; x14231, x14585; u[9], fma_sum!(2.0 * fma_sum!(- (self
+            .invariants[6] * x14530); self.head[7], - (x12398 * x14597) - x13333 *
+            x14333; self.head[5], - (x12481 * x14610) - x14613; self.head[4],
+            fma_sum!(x12560 * x14636; x13646, x14199; x12489, x14671; x13627, x14240));
+            self.head[6], fma_sum!(- 2.0 * (x12441 * x14689); 6.0, x14691); x316,
+            fma_sum!(18.0 * (u[7] * self.invariants[17]); 12.0 * u[6], self
+            .invariants[16]); self.invariants[10], fma_sum!(x14706; 3.6, x14704); self
+            .invariants[9], fma_sum!(x14718; x2786, fma_sum!(x14231 * fma_sum!(- 3.0 *
+            x3749; - 3.6, x3751); 6.6, x14714)); self.invariants[8], fma_sum!(x14723;
+            3.0, x14729); self.invariants[7], x14735; 2.0 * self.invariants[5], x14211);
+            u[8], fma_sum!(2.0 * fma_sum!(- (self.invariants[5] * x14530); self.head[7],
+            - (x12398 * x14749) - x1152 * x14333; self.head[5], - (x12481 * x14759) -
+            x14762; self.head[4], fma_sum!(x12560 * x14778; x13466, x14199; x12489,
+            x14804; x13450, x14240)); self.head[6], fma_sum!(- 2.0 * (x12441 * x14817);
+            4.0, x14691); x316, fma_sum!(12.0 * (u[7] * self.invariants[16]); 8.0 * u[6],
+            self.invariants[15]); self.invariants[9], fma_sum!(x14706; 3.0, x14704); self
+            .invariants[8], fma_sum!(x14718; x2786, fma_sum!(x14231 * fma_sum!(- 3.0 *
+            x3751; - 2.6666666666666665, x3749); 5.666666666666666, x14714)); self
+            .invariants[7], fma_sum!(x14723; 2.6666666666666665, x14729); self
+            .invariants[6], x14735; 2.0 * self.invariants[4], x14211); u[7], fma_sum!(2.0
+            * fma_sum!(fma_sum!(self.invariants[6] * x14416; self.invariants[5], x14252);
+            self.head[6], - (x12441 * x14854) - x13333 * x14339; self.head[5], - (x12481
+            * x14867) - x14870; self.head[4], fma_sum!(x12560 * x14896; x13298, x14199;
+            x12489, x14908; x13291, x14240)); self.head[7], fma_sum!(- 2.0 * (x12398 *
+            x14925); - 6.0, x14927); x316, fma_sum!(- 18.0 * (u[9] * self
+            .invariants[17]); - 12.0 * u[8], self.invariants[16]); self.invariants[10],
+            fma_sum!(x14943; 3.6, x14940); self.invariants[9], fma_sum!(x14955; x2786,
+            fma_sum!(x14186 * fma_sum!(3.0 * x3751; 3.6, x3749); - 6.6, x14950)); self
+            .invariants[8], fma_sum!(x14960; 3.0, x14965); self.invariants[7], x14970);
+            u[6], fma_sum!(2.0 * fma_sum!(fma_sum!(self.invariants[5] * x14416; self
+            .invariants[4], x14252); self.head[6], - (x12441 * x14981) - x1152 * x14339;
+            self.head[5], - (x12481 * x14991) - x14994; self.head[4], fma_sum!(x12560 *
+            x15017; x13107, x14199; x12489, x15028; x13099, x14240)); self.head[7],
+            fma_sum!(- 2.0 * (x12398 * x15042); - 4.0, x14927); x316, fma_sum!(- 12.0 *
+            (u[9] * self.invariants[16]); - 8.0 * u[8], self.invariants[15]); self
+            .invariants[9], fma_sum!(x14943; 3.0, x14940); self.invariants[8],
+            fma_sum!(x14955; x2786, fma_sum!(x14186 * fma_sum!(3.0 * x3749;
+            2.6666666666666665, x3751); - 5.666666666666666, x14950)); self
+            .invariants[7], fma_sum!(x14960; 2.6666666666666665, x14965); self
+            .invariants[6], x14970); 2.0 * u[5], fma_sum!(self.head[7] * (- (x12398 *
+            x15072) - x12985 * x14333); self.head[6], - (x12441 * x15082) - x12397 *
+            x14339; self.head[4], fma_sum!(x12560 * x15100; x12957, x14199; x12489,
+            x15114; x12941, x14240)); u[4], fma_sum!(2.0 * (self.head[4] * fma_sum!(-
+            (x12560 * x14186); x12489, x14231)); self.invariants[6], x15128; self
+            .invariants[5], x15132); x12666, x15149; x15167, x15170; x12584, x15196);
+            x12633, x15203
         );
-        let x14192 = fma_sum!(
-            2.0 * fma_sum!(- (u[4] * self.invariants[1]); self.invariants[3], x13568;
-            self.invariants[2], x13584; self.invariants[0], x13511; - self.invariants[5],
-            x13535; - self.invariants[4], x13548); 0.4, x13520
+        let x15215 = 2.0
+            * fma_sum!(
+                - (u[4] * self.invariants[3]); self.head[4], x14277; self.invariants[5],
+                x14409; self.invariants[4], x14427; self.invariants[2], x14268; - self
+                .invariants[7], x14370; - self.invariants[6], x14385
+            );
+        let x15222 = q[9] * x14208;
+        let x15223 = q[8] * x14205;
+        let x15224 = q[7] * x14249;
+        let x15225 = q[6] * x14246;
+        let x15261 = q[9] * x14205;
+        let x15262 = q[7] * x14246;
+        let x15270 = q[8] * x14208;
+        let x15271 = q[6] * x14249;
+        let x15277 = q[9] * x14211;
+        let x15278 = q[7] * x14252;
+        let x15284 = fma_sum!(
+            2.0 * fma_sum!(fma_sum!(- (x12481 * x14347); - self.invariants[17], x14306) +
+            fma_sum!(- (self.invariants[16] * x14320); - self.invariants[15], x14327) +
+            (- (x12398 * x14334) - x12441 * x14340); self.head[4], fma_sum!(x12560 *
+            x14199; x12489, x14240); self.invariants[7], x15222 + x15223 + x15224 +
+            x15225; self.invariants[4], fma_sum!(q[8] * x14211; q[6], x14252)); self
+            .invariants[1], fma_sum!(0.2 * (self.invariants[10] * x12373 * (x14935 -
+            x14700)); self.invariants[9], fma_sum!(x12376 * x14231; x12639, x14186));
+            4.0, fma_sum!(- (u[5] * self.invariants[14]); self.invariants[13], x14182);
+            self.invariants[8], fma_sum!(2.0 * (x15261 + x15262); 0.25 * x12494, x14713 -
+            x14725); self.invariants[6], fma_sum!(2.0 * (x15270 + x15271); x359, x15128);
+            self.invariants[5], fma_sum!(2.0 * (x15277 + x15278); x359, x15132)
         );
-        let x14195 = q[9] * x13390;
-        let x14196 = q[8] * x13387;
-        let x14197 = q[7] * x13433;
-        let x14198 = q[6] * x13430;
-        let x14230 = q[9] * x13387;
-        let x14231 = q[7] * x13430;
-        let x14239 = q[8] * x13390;
-        let x14240 = q[6] * x13433;
-        let x14246 = q[9] * x13399;
-        let x14247 = q[7] * x13436;
-        let x14253 = fma_sum!(
-            2.0 * fma_sum!(fma_sum!(fma_sum!(- (self.invariants[14] * x13486); - self
-            .invariants[13], x13491); - self.invariants[15], x13476); self.invariants[5],
-            x14195 + x14196 + x14197 + x14198; self.invariants[2], fma_sum!(q[8] *
-            x13399; q[6], x13436)); 4.0, fma_sum!(- (u[5] * self.invariants[12]); self
-            .invariants[11], x13380); - 0.00084 * x12056, x13497; - 0.00042 * x12074,
-            x13502; - 0.00114 * x12090, x13507; 0.4, fma_sum!(x12164 * x13411; x12112,
-            x13454); 0.18200000000000002 * x12016, x13941 - x13782; self.invariants[7],
-            fma_sum!(x12118 * x13426; x12236, x13384); self.invariants[6], fma_sum!(2.0 *
-            (x14230 + x14231); 0.2275 * x12094, x13791 - x13801); self.invariants[4],
-            fma_sum!(2.0 * (x14239 + x14240); x352, x14104); self.invariants[3],
-            fma_sum!(2.0 * (x14246 + x14247); x352, x14108)
+        let x15308 = -(x13627 * x14186) - x13646 * x14231;
+        let x15312 = x316 * fma_sum!(- 9.0 * self.head[0]; - 1.8, self.invariants[1]);
+        let x15317 = x316 * fma_sum!(- 6.0 * self.head[0]; - 1.5, self.invariants[1]);
+        let x15320 = fma_sum!(x13341; - 3.0, x2501);
+        let x15322 = fma_sum!(x15308; - u[9], x15312; - u[8], x15317; - u[5], x15320);
+        let x15331 = u[5] * self.invariants[16];
+        let x15333 = -x14347;
+        let x15336 = x316 * x674;
+        let x15339 = fma_sum!(
+            0.7200000000000002 * (self.invariants[12] * x12373); 0.9 * self
+            .invariants[11], x12369
         );
-        let x14270 = fma_sum!(
-            0.7200000000000001 * (self.invariants[10] * x12015); 0.9 * self
-            .invariants[9], x12094
+        let x15343 = x15336 * fma_sum!(q[9] * x15339; 0.6000000000000001 * q[8], x12692);
+        let x15347 = self.invariants[1] * (x15261 - x14302);
+        let x15349 = x674 * x14186;
+        let x15356 = x12491 * x14182;
+        let x15357 = 0.2 * x15356;
+        let x15362 = fma_sum!(3.0 * x15223; 3.6, x15222);
+        let x15367 = x12679 * x14713;
+        let x15371 = x12494 * x14182;
+        let x15372 = 0.25 * x15371;
+        let x15375 = x12496 * x14182;
+        let x15377 = fma_sum!(x15127; 0.3333333333333333, x15375);
+        let x15379 = x15270 - x14323;
+        let x15381 = x359 * x14935;
+        let x15389 = fma_sum!(- 6.0 * x3658; - 0.7199999999999986, q[9]);
+        let x15399 = x2786 * fma_sum!(- 0.5999999999999989 * x14186; 3.0, x14211);
+        let x15401 = x359 * x14182;
+        let x15402 = -2.0 * x15401;
+        let x15405 = self.invariants[5] * x14182;
+        let x15430 = -(x13450 * x14186) - x13466 * x14231;
+        let x15435 = x316
+            * fma_sum!(- 4.0 * self.head[0]; - 1.3333333333333333, self.invariants[1]);
+        let x15438 = fma_sum!(x13155; - 2.0, x2501);
+        let x15440 = fma_sum!(x15430; - u[9], x15317; - u[8], x15435; - u[5], x15438);
+        let x15449 = x12692 * x15336;
+        let x15451 = self.invariants[10] * x15336;
+        let x15456 = fma_sum!(
+            0.6000000000000001 * (q[9] * x15449); x15451, fma_sum!(0.5333333333333333 *
+            x12637; 0.75, x12635)
         );
-        let x14273 = fma_sum!(q[9] * x14270; 0.6 * q[8], x12269);
-        let x14284 = -(x13023 * x13384) - x13035 * x13426;
-        let x14285 = fma_sum!(
-            x14284; - u[5], x2452; 1.9200579640140076, u[8]; 2.3855814515155176, u[9]
+        let x15458 = u[5] * self.invariants[15];
+        let x15473 = fma_sum!(3.0 * x15222; 2.6666666666666665, x15223);
+        let x15491 = fma_sum!(- 5.333333333333333 * x3658; - 0.5999999999999989, q[9]);
+        let x15501 = x2786
+            * fma_sum!(2.6666666666666665 * x14211; - 0.5333333333333323, x14186);
+        let x15505 = self.invariants[4] * x14182;
+        let x15530 = -(x13291 * x14186) - x13298 * x14231;
+        let x15535 = self.invariants[0] * fma_sum!(self.head[2]; q[5], self.head[1]);
+        let x15536 = 3.0 * x15535;
+        let x15538 = fma_sum!(x15530; - u[7], x15312; - u[6], x15317; - u[5], x15536);
+        let x15550 = x15336 * fma_sum!(q[7] * x15339; 0.6000000000000001 * q[6], x12692);
+        let x15553 = -3.6 * u[7];
+        let x15559 = x12691 * x14423;
+        let x15563 = 2.0 * x14370;
+        let x15569 = 3.0 * x14205;
+        let x15574 = x12679 * x14423;
+        let x15578 = 2.0 * x14385;
+        let x15582 = -2.0 * x14409;
+        let x15583 = fma_sum!(x15582; 2.0, x14399);
+        let x15584 = 3.0 * x14208;
+        let x15587 = q[7] * x14530;
+        let x15594 = -2.0 * x14427;
+        let x15595 = fma_sum!(x15594; 2.0, x14423);
+        let x15598 = fma_sum!(- 6.0 * x3774; - 0.7199999999999986, q[7]);
+        let x15600 = q[7] * x14211;
+        let x15609 = -2.0 * (self.invariants[5] * x14268);
+        let x15633 = -(x13099 * x14186) - x13107 * x14231;
+        let x15636 = 2.0 * x15535;
+        let x15638 = fma_sum!(x15633; - u[7], x15317; - u[6], x15435; - u[5], x15636);
+        let x15652 = fma_sum!(
+            0.6000000000000001 * (q[7] * x15449); x15451, fma_sum!(0.5333333333333333 *
+            x12374; 0.75, x12370)
         );
-        let x14293 = x14230 - x504;
-        let x14299 = x12015 * x13380;
-        let x14300 = 0.18200000000000002 * x14299;
-        let x14305 = fma_sum!(0.49999999999999994 * x13385; 3.296703296703296, x13387);
-        let x14307 = 3.956043956043956 * x14195;
-        let x14310 = x12094 * x13380;
-        let x14311 = 0.2275 * x14310;
-        let x14314 = x12022 * x13380;
-        let x14316 = fma_sum!(x14103; 0.30333333333333334, x14314);
-        let x14318 = x14239 - x500;
-        let x14320 = x352 * x13941;
-        let x14326 = fma_sum!(- 6.593406593406592 * x3574; - 0.7912087912087896, q[9]);
-        let x14333 = fma_sum!(- 0.659340659340658 * x13384; 3.296703296703296, x13399);
-        let x14335 = x352 * x13380;
-        let x14336 = -2.0 * x14335;
-        let x14339 = self.invariants[3] * x13380;
-        let x14349 = fma_sum!(
-            0.6 * (q[9] * x12269); self.invariants[8], fma_sum!(0.5333333333333333 *
-            x12234; 0.7499999999999999, x12232)
+        let x15664 = -2.6666666666666665 * u[6];
+        let x15687 = fma_sum!(- 5.333333333333333 * x3774; - 0.5999999999999989, q[7]);
+        let x15697 = -2.0 * (self.invariants[4] * x14268);
+        let x15719 = -(x12941 * x14186) - x12957 * x14231;
+        let x15726 = fma_sum!(self.head[2] * x12531; self.head[1], x12465);
+        let x15728 = fma_sum!(
+            x15719; - u[9], x15320; - u[8], x15438; - u[7], x15536; - u[6], x15636; -
+            u[5], x15726
         );
-        let x14372 = -(x12898 * x13384) - x12910 * x13426;
-        let x14373 = fma_sum!(
-            x14372; - u[5], x2449; 1.6463390089763714, u[8]; 1.9200579640140076, u[9]
+        let x15745 = self.invariants[8] * x12373;
+        let x15747 = self.invariants[7] * x12369;
+        let x15751 = x359 * self.invariants[4];
+        let x15753 = fma_sum!(
+            self.invariants[1] * fma_sum!(- 0.4 * x15745; - 0.5, x15747); 4.0, x15751
         );
-        let x14389 = fma_sum!(0.4444444444444444 * x13385; 2.93040293040293, x13387);
-        let x14391 = 3.296703296703296 * x14195;
-        let x14402 = fma_sum!(- 5.86080586080586 * x3574; - 0.659340659340658, q[9]);
-        let x14409 = fma_sum!(2.93040293040293 * x13399; - 0.5860805860805849, x13384);
-        let x14413 = self.invariants[2] * x13380;
-        let x14432 = fma_sum!(q[7] * x14270; 0.6 * q[6], x12269);
-        let x14442 = -(x12769 * x13384) - x12776 * x13426;
-        let x14443 = fma_sum!(
-            x14442; - u[5], x2446; 1.9200579640140076, u[6]; 2.3855814515155176, u[7]
+        let x15769 = 2.0 * (-x12490 - x3537 - x3534);
+        let x15772 = fma_sum!(c3 * x15179; - s3, x15188);
+        let x15777 = x15772 - fma_sum!(x14186 * x14197; x14227, x14231);
+        let x15792 = fma_sum!(x15166; 0.08999999999999997, - (x14182 * x14231) - x15149);
+        let x15794 = fma_sum!(
+            0.5 * fma_sum!(- (x14231 * x15284); x14197, x15215; x14218, x14268; u[9],
+            fma_sum!(2.0 * fma_sum!(- (x13348 * x14610); self.head[7], - (x12558 *
+            x14597) - x13644 * x14333; self.head[6], - (x12542 * x14689) - x13633 *
+            x14339; self.head[4], fma_sum!(- (x13689 * x14199) - x12489 * x15322 - x13627
+            * x14277; x12507, x14636)); 6.0 * self.invariants[0], - x15331 + x15333;
+            x14186, x15343; self.invariants[10], fma_sum!(x15357; x316, fma_sum!(3.6 *
+            x15347; x15349, fma_sum!(0.6 * x12643; 0.75, x12641))); self.invariants[9],
+            fma_sum!(x15372; x316, fma_sum!(self.invariants[1] * fma_sum!(x15362; - 3.0,
+            x14308; - 3.6, x14310); 0.5, x15367)); self.invariants[8], fma_sum!(x15377;
+            x2786, fma_sum!(3.0 * x15379; - 7.2, x15381)); self.invariants[7],
+            fma_sum!(x15131; x2786, fma_sum!(x14186 * x15389; 3.6, x15277)); self
+            .invariants[6], fma_sum!(x15402; q[8], x15399); - 0.39999999999999925,
+            x15405); u[8], fma_sum!(2.0 * fma_sum!(- (x13348 * x14759); self.head[7], -
+            (x12558 * x14749) - x13464 * x14333; self.head[6], - (x12542 * x14817) -
+            x13456 * x14339; self.head[4], fma_sum!(- (x13517 * x14199) - x12489 * x15440
+            - x13450 * x14277; x12507, x14778)); x14186, x15456; 4.0 * self
+            .invariants[0], x15333 - x15458; self.invariants[9], fma_sum!(x15357; x316,
+            fma_sum!(3.0 * x15347; x15349, fma_sum!(0.6666666666666666 * x12641; 0.5,
+            x12643))); self.invariants[8], fma_sum!(x15372; x316, fma_sum!(self
+            .invariants[1] * fma_sum!(x15473; - 3.0, x14310; - 2.6666666666666665,
+            x14308); 0.4444444444444444, x15367)); self.invariants[7], fma_sum!(x15377;
+            x2786, fma_sum!(2.6666666666666665 * x15379; - 6.0, x15381)); self
+            .invariants[6], fma_sum!(x15131; x2786, fma_sum!(x14186 * x15491; 3.0,
+            x15277)); self.invariants[5], fma_sum!(x15402; q[8], x15501); -
+            0.39999999999999925, x15505); u[7], fma_sum!(x15609; 2.0, fma_sum!(- (x13348
+            * x14867); self.head[7], - (x12558 * x14925) - x13295 * x14333; self.head[6],
+            - (x12542 * x14854) - x13288 * x14339; self.head[4], fma_sum!(- (x13342 *
+            x14199) - x12489 * x15538 - x13291 * x14277; x12507, x14896)); x14186,
+            x15550; self.invariants[10], fma_sum!(x15563; x316, fma_sum!(q[7] *
+            fma_sum!(self.invariants[1] * fma_sum!(x15553; 3.6, x14205); 0.6, x14515);
+            0.75, x15559)); self.invariants[9], fma_sum!(x15578; x316, fma_sum!(self
+            .invariants[1] * fma_sum!(q[7] * fma_sum!(x14593; 3.6, x14208); q[6], x15553
+            + x15569); 0.5, x15574)); self.invariants[8], fma_sum!(x15583; x2786,
+            fma_sum!(q[6] * (x14593 + x15584); - 7.2, x15587)); self.invariants[7],
+            fma_sum!(x15595; x2786, fma_sum!(x14186 * x15598; 3.6, x15600)); self
+            .invariants[6], fma_sum!(x1834; q[6], x15399)); u[6], fma_sum!(x15697; 2.0,
+            fma_sum!(- (x13348 * x14991); self.head[7], - (x12558 * x15042) - x13104 *
+            x14333; self.head[6], - (x12542 * x14981) - x13096 * x14339; self.head[4],
+            fma_sum!(- (x13156 * x14199) - x12489 * x15638 - x13099 * x14277; x12507,
+            x15017)); x14186, x15652; self.invariants[9], fma_sum!(x15563; x316,
+            fma_sum!(q[7] * fma_sum!(self.invariants[1] * (x14744 + x15569); 0.5,
+            x14515); 0.6666666666666666, x15559)); self.invariants[8], fma_sum!(x15578;
+            x316, fma_sum!(self.invariants[1] * fma_sum!(q[7] * (x15584 + x15664); q[6],
+            fma_sum!(x14744; 2.6666666666666665, x14205)); 0.4444444444444444, x15574));
+            self.invariants[7], fma_sum!(x15583; x2786, fma_sum!(q[6] * fma_sum!(x15664;
+            2.6666666666666665, x14208); - 6.0, x15587)); self.invariants[6],
+            fma_sum!(x15595; x2786, fma_sum!(x14186 * x15687; 3.0, x15600)); self
+            .invariants[5], fma_sum!(x1834; q[6], x15501)); 2.0 * u[5], fma_sum!(self
+            .head[7] * (- (x12558 * x15072) - x12953 * x14333); self.head[6], - (x12542 *
+            x15082) - x12955 * x14339; self.head[4], fma_sum!(- (x12988 * x14199) -
+            x12489 * x15728 - x12941 * x14277; x12507, x15100)); u[4], fma_sum!(2.0 *
+            fma_sum!(- (self.invariants[5] * x14208); self.head[4], - x14187 - x14199);
+            x14186, x15753; self.invariants[6], fma_sum!(- 0.3333333333333333 * x14203; -
+            2.0, x14205); self.invariants[3], x14582); - x12576, x15139; x12666, x15203;
+            x12600, x15167; x15769, x15777); x15149, 0.001024 + x12727; x14182,
+            fma_sum!(0.5 * x14480; 0.00042000000000000023, x14231); -
+            0.03698999999999999, x15792
         );
-        let x14452 = -3.956043956043956 * u[7];
-        let x14455 = x12094 * x13580;
-        let x14457 = 2.0 * x13535;
-        let x14461 = -3.296703296703296 * u[6];
-        let x14466 = 2.0 * x13548;
-        let x14470 = -2.0 * x13568;
-        let x14471 = fma_sum!(x14470; 2.0, x13560);
-        let x14472 = 3.296703296703296 * x13390;
-        let x14475 = x352 * x13560;
-        let x14480 = -2.0 * x13584;
-        let x14481 = fma_sum!(x14480; 2.0, x13580);
-        let x14484 = fma_sum!(- 6.593406593406592 * x3680; - 0.7912087912087896, q[7]);
-        let x14486 = q[7] * x13399;
-        let x14493 = self.invariants[3] * x13511;
-        let x14494 = -2.0 * x14493;
-        let x14502 = fma_sum!(
-            0.6 * (q[7] * x12269); self.invariants[8], fma_sum!(0.5333333333333333 *
-            x12116; 0.7499999999999999, x12114)
+        let x15798 = fma_sum!(
+            c3 * x15205; s3, x15794; - 0.0020000000000000018 * x14180, x14223; -
+            0.0010082013195341962, x15143
         );
-        let x14524 = -(x12639 * x13384) - x12646 * x13426;
-        let x14525 = fma_sum!(
-            x14524; - u[5], x2441; 1.6463390089763714, u[6]; 1.9200579640140076, u[7]
+        let x15803 = u[9] * self.invariants[7];
+        let x15805 = u[8] * self.invariants[6];
+        let x15809 = self.head[4] * x15322;
+        let x15811 = self.invariants[5] * x14231;
+        let x15812 = -2.0 * x15811;
+        let x15815 = self.head[4] * x15440;
+        let x15826 = u[7] * self.invariants[7];
+        let x15828 = u[6] * self.invariants[6];
+        let x15832 = self.head[4] * x15538;
+        let x15834 = self.invariants[5] * x14186;
+        let x15835 = -2.0 * x15834;
+        let x15838 = self.head[4] * x15638;
+        let x15854 = u[5] * self.head[4];
+        let x15855 = x15728 * x15854;
+        let x15856 = x14186 * x14186;
+        let x15857 = x14231 * x14231;
+        let x15858 = x15856 + x15857;
+        let x15862 = fma_sum!(
+            x15855; 0.5, fma_sum!(- (x14186 * x14218); x14231, x14263; u[9],
+            fma_sum!(x15812; x2786, fma_sum!(3.6 * x15803; 3.0, x15805); 2.0, x15809);
+            u[8], fma_sum!(2.0 * (x15815 - self.invariants[4] * x14231); x2786,
+            fma_sum!(3.0 * (u[9] * self.invariants[6]); 2.6666666666666665 * u[8], self
+            .invariants[5])); u[7], fma_sum!(x15835; x2786, fma_sum!(3.6 * x15826; 3.0,
+            x15828); 2.0, x15832); u[6], fma_sum!(2.0 * (x15838 - self.invariants[4] *
+            x14186); x2786, fma_sum!(3.0 * (u[7] * self.invariants[6]);
+            2.6666666666666665 * u[6], self.invariants[5])); - x12609, x15139; x15149,
+            x15769; x3530, x15777); 0.411, fma_sum!(x15772; 0.08999999999999997, x15858)
         );
-        let x14532 = -3.296703296703296 * u[7];
-        let x14538 = -2.93040293040293 * u[6];
-        let x14553 = fma_sum!(- 5.86080586080586 * x3680; - 0.659340659340658, q[7]);
-        let x14561 = -2.0 * (self.invariants[2] * x13511);
-        let x14583 = -(x12515 * x13384) - x12530 * x13426;
-        let x14584 = fma_sum!(
-            x14583; - u[5], x2436; - u[6], x2441; - u[7], x2446; - u[8], x2449; - u[9],
-            x2452
+        let x15871 = x2786 * x14231;
+        let x15891 = 2.0 * x15405;
+        let x15899 = 2.0 * x15505;
+        let x15906 = fma_sum!(
+            x14260; 0.39999999999999925, self.invariants[2]; self.invariants[1],
+            fma_sum!(x14258; - 0.3333333333333333, x12593); - 2.0, x12597
         );
-        let x14593 = self.invariants[6] * x12015;
-        let x14595 = self.invariants[5] * x12094;
-        let x14597 = x352 * self.invariants[2];
-        let x14599 = fma_sum!(
-            - 0.36400000000000005 * x14593; - 0.455, x14595; 4.0, x14597
+        let x15918 = fma_sum!(x15190; 0.08999999999999997, x15185 - x14182 * x14186);
+        let x15920 = fma_sum!(
+            0.5 * fma_sum!(- (x15139 * x15906); x14231, fma_sum!(- x15215; u[4],
+            fma_sum!(x3529; 2.0, self.invariants[3])); x14182, x14218; u[9],
+            fma_sum!(x15871 * fma_sum!(- 3.6 * x4007; - 3.0, x4005); 2.0 * self.head[4],
+            x14671); u[8], fma_sum!(x15871 * fma_sum!(- 3.0 * x3844; -
+            2.6666666666666665, x3842); 2.0 * self.head[4], x14804); u[7],
+            fma_sum!(x15891; x15871, fma_sum!(- 3.6 * x4387; - 3.0, x4385); 2.0 * self
+            .head[4], x14908); u[6], fma_sum!(x15899; x15871, fma_sum!(- 3.0 * x3838; -
+            2.6666666666666665, x3836); 2.0 * self.head[4], x15028); x12584, x15203;
+            x3530, x15196); x15114, x15854; 0.411, x15918
         );
-        let x14619 = fma_sum!(c3 * x14155; - s3, x14164);
-        let x14624 = x14619 - fma_sum!(x13384 * x13397; x13422, x13426);
-        let x14630 = fma_sum!(2.0 * (- x3462 - x3459); - 0.4, x12112);
-        let x14640 = x13380 * x13426;
-        let x14645 = fma_sum!(x14142; 0.08999999999999997, - x14640 - x14125);
-        let x14647 = fma_sum!(
-            0.5 * fma_sum!(- (x13426 * x14253) - x12166 * x14115; x13397, x14192; x13413,
-            x13511; u[9], fma_sum!(0.00084 * (- (x12155 * x13728) - x13030 * x13497);
-            0.00042, - (x12158 * x13754) - x13033 * x13502; x13384, x14273; - 0.00114 *
-            x1004, x13739; - 0.003758241758241758, x13507; 0.4, fma_sum!(- (x13049 *
-            x13411) - x12112 * x14285 - x13023 * x13520; x12107, x13763); self
-            .invariants[8], fma_sum!(x14300; 3.956043956043956, x14293; x13384,
-            fma_sum!(0.6 * x12240; 0.7499999999999999, x12238)); self.invariants[7],
-            fma_sum!(x14307 + x14311; q[8], x14305; - 3.296703296703296, x502; -
-            3.956043956043956, x501); self.invariants[6], fma_sum!(x14316;
-            3.296703296703296, x14318; - 7.912087912087912, x14320); self.invariants[5],
-            fma_sum!(x14107; x13384, x14326; 3.956043956043956, x14246); self
-            .invariants[4], fma_sum!(x14336; q[8], x14333); - 0.39999999999999925,
-            x14339; - 6.593406593406593, x7859); u[8], fma_sum!(x13384 * x14349; 0.00084,
-            - (x12155 * x13821) - x12905 * x13497; 0.00042, - (x12158 * x13842) - x12908
-            * x13502; - 0.00114 * x1004, x13831; - 0.0025054945054945052, x13507; 0.4,
-            fma_sum!(- (x12924 * x13411) - x12112 * x14373 - x12898 * x13520; x12107,
-            x13850); self.invariants[7], fma_sum!(x14300; 3.296703296703296, x14293;
-            x13384, fma_sum!(0.6666666666666666 * x12238; 0.49999999999999994, x12240));
-            self.invariants[6], fma_sum!(x14311 + x14391; q[8], x14389; -
-            3.296703296703296, x501; - 2.93040293040293, x502); self.invariants[5],
-            fma_sum!(x14316; 2.93040293040293, x14318; - 6.593406593406592, x14320); self
-            .invariants[4], fma_sum!(x14107; x13384, x14402; 3.296703296703296, x14246);
-            self.invariants[3], fma_sum!(x14336; q[8], x14409); - 0.39999999999999925,
-            x14413; - 4.395604395604395, x6853); u[7], fma_sum!(x14494; 0.00084, -
-            (x12155 * x13916) - x12773 * x13497; 0.00042, - (x12158 * x13888) - x12763 *
-            x13502; x13384, x14432; - 0.00114 * x1004, x13899; 0.4, fma_sum!(- (x12792 *
-            x13411) - x12112 * x14443 - x12769 * x13520; x12107, x13928); self
-            .invariants[8], fma_sum!(x14457; q[7], fma_sum!(x14452; 0.6, x13385;
-            3.956043956043956, x13387); 0.7499999999999999, x14455); self.invariants[7],
-            fma_sum!(x14466; q[7], fma_sum!(x14461; 3.956043956043956, x13390); q[6],
-            x14305 + x14452); self.invariants[6], fma_sum!(x14471; q[6], x14461 + x14472;
-            - 7.912087912087912, x14475); self.invariants[5], fma_sum!(x14481; x13384,
-            x14484; 3.956043956043956, x14486); self.invariants[4], fma_sum!(x1825; q[6],
-            x14333)); u[6], fma_sum!(x14561; x13384, x14502; 0.00084, - (x12155 * x14005)
-            - x12643 * x13497; 0.00042, - (x12158 * x13980) - x12633 * x13502; - 0.00114
-            * x1004, x13990; 0.4, fma_sum!(- (x12662 * x13411) - x12112 * x14525 - x12639
-            * x13520; x12107, x14016); self.invariants[7], fma_sum!(x14457; q[7], x14305
-            + x14532; 0.6666666666666666, x14455); self.invariants[6], fma_sum!(x14466;
-            q[7], x14472 + x14538; q[6], x14389 + x14532); self.invariants[5],
-            fma_sum!(x14471; q[6], fma_sum!(x14538; 2.93040293040293, x13390); -
-            6.593406593406592, x14475); self.invariants[4], fma_sum!(x14481; x13384,
-            x14553; 3.296703296703296, x14486); self.invariants[3], fma_sum!(x1825; q[6],
-            x14409)); u[5], fma_sum!(0.00084 * (- (x12155 * x14048) - x12526 * x13497);
-            0.00042, - (x12158 * x14058) - x12528 * x13502; 0.4, fma_sum!(- (x12547 *
-            x13411) - x12112 * x14584 - x12515 * x13520; x12107, x14076)); u[4],
-            fma_sum!(x13384 * x14599; 0.4, - x13405 - x13411; self.invariants[4],
-            fma_sum!(- 0.30333333333333334 * x13385; - 2.0, x13387); - 2.0 * self
-            .invariants[3], x13390; self.invariants[1], x13715); x12247, x14179; x12188,
-            x14143; x14624, x14630); x14125, 0.001024 + x12301; x13380, fma_sum!(0.5 *
-            x13634; 0.00042000000000000023, x13426); - 0.03698999999999999, x14645
+        let x15922 = fma_sum!(- (s3 * x15862); c3, x15920);
+        let x15951 = -3.6 * u[9];
+        let x15957 = x12691 * x14425;
+        let x15964 = -3.0 * u[8];
+        let x15967 = -3.0 * x14246;
+        let x15972 = x12679 * x14425;
+        let x15979 = fma_sum!(x15582; 2.0, x14401);
+        let x15980 = -3.0 * x14249;
+        let x15983 = q[9] * x14416;
+        let x15990 = fma_sum!(x15594; 2.0, x14425);
+        let x15992 = q[9] * x14252;
+        let x16001 = x2786 * fma_sum!(- 0.5999999999999989 * x14231; - 3.0, x14252);
+        let x16028 = -3.0 * u[9];
+        let x16039 = -2.6666666666666665 * u[8];
+        let x16069 = x2786
+            * fma_sum!(- 2.6666666666666665 * x14252; - 0.5333333333333323, x14231);
+        let x16100 = self.invariants[1] * (x14304 - x15262);
+        let x16102 = x674 * x14231;
+        let x16109 = -0.2 * x15356;
+        let x16114 = fma_sum!(- 3.0 * x15225; - 3.6, x15224);
+        let x16119 = x12679 * x14725;
+        let x16123 = -0.25 * x15371;
+        let x16128 = fma_sum!(2.0 * x14935; - 0.3333333333333333, x15375);
+        let x16130 = x14325 - x15271;
+        let x16132 = q[7] * x14416;
+        let x16142 = 2.0 * x14713;
+        let x16146 = 2.0 * x15401;
+        let x16186 = fma_sum!(- 3.0 * x15224; - 2.6666666666666665, x15225);
+        let x16260 = -fma_sum!(
+            0.5 * fma_sum!(- (x14263 * x14268) - x14182 * x14585; x14227, x15215; u[9],
+            fma_sum!(x15609; 2.0, fma_sum!(self.head[7] * fma_sum!(x12426 * x14597;
+            x13623, x14333); self.head[6], fma_sum!(x12460 * x14689; x13625, x14339);
+            x12466, x14610; self.head[4], fma_sum!(- (x12560 * x15322) - x13646 * x14277
+            - x12507 * x14671; x13689, x14240)); x14231, x15343; self.invariants[10],
+            fma_sum!(x15563; x316, fma_sum!(q[9] * fma_sum!(self.invariants[1] *
+            fma_sum!(x15951; - 3.6, x14246); 0.6, x14390); 0.75, x15957)); self
+            .invariants[9], fma_sum!(x15578; x316, fma_sum!(self.invariants[1] *
+            fma_sum!(q[9] * fma_sum!(x15964; - 3.6, x14249); q[8], x15951 + x15967); 0.5,
+            x15972)); self.invariants[8], fma_sum!(x15979; x2786, fma_sum!(q[8] * (x15964
+            + x15980); - 7.2, x15983)); self.invariants[7], fma_sum!(x15990; x2786,
+            fma_sum!(x14231 * x15389; - 3.6, x15992)); self.invariants[6],
+            fma_sum!(x1834; q[8], x16001)); u[8], fma_sum!(x15697; 2.0, fma_sum!(self
+            .head[7] * fma_sum!(x12426 * x14749; x13446, x14333); self.head[6],
+            fma_sum!(x12460 * x14817; x13448, x14339); x12466, x14759; self.head[4],
+            fma_sum!(- (x12560 * x15440) - x13466 * x14277 - x12507 * x14804; x13517,
+            x14240)); x14231, x15456; self.invariants[9], fma_sum!(x15563; x316,
+            fma_sum!(q[9] * fma_sum!(self.invariants[1] * (x15967 + x16028); 0.5,
+            x14390); 0.6666666666666666, x15957)); self.invariants[8], fma_sum!(x15578;
+            x316, fma_sum!(self.invariants[1] * fma_sum!(q[9] * (x15980 + x16039); q[8],
+            fma_sum!(x16028; - 2.6666666666666665, x14246)); 0.4444444444444444,
+            x15972)); self.invariants[7], fma_sum!(x15979; x2786, fma_sum!(q[8] *
+            fma_sum!(x16039; - 2.6666666666666665, x14249); - 6.0, x15983)); self
+            .invariants[6], fma_sum!(x15990; x2786, fma_sum!(x14231 * x15491; - 3.0,
+            x15992)); self.invariants[5], fma_sum!(x1834; q[8], x16069)); u[7],
+            fma_sum!(2.0 * fma_sum!(self.head[7] * fma_sum!(x12426 * x14925; x13289,
+            x14333); self.head[6], fma_sum!(x12460 * x14854; x13275, x14339); x12466,
+            x14867; self.head[4], fma_sum!(- (x12560 * x15538) - x13298 * x14277 - x12507
+            * x14908; x13342, x14240)); 6.0 * self.invariants[0], x14347 + x15331;
+            x14231, x15550; self.invariants[10], fma_sum!(x16109; x316, fma_sum!(3.6 *
+            x16100; x16102, fma_sum!(0.6 * x12382; 0.75, x12378))); self.invariants[9],
+            fma_sum!(x16123; x316, fma_sum!(self.invariants[1] * fma_sum!(x16114; - 3.0,
+            x14314; - 3.6, x14316); 0.5, x16119)); self.invariants[8], fma_sum!(x16128;
+            x2786, fma_sum!(3.0 * x16130; - 7.2, x16132)); self.invariants[7],
+            fma_sum!(x16142; x2786, fma_sum!(x14231 * x15598; - 3.6, x15278)); self
+            .invariants[6], fma_sum!(x16146; q[6], x16001); 0.39999999999999925, x15405);
+            u[6], fma_sum!(2.0 * fma_sum!(self.head[7] * fma_sum!(x12426 * x15042;
+            x13097, x14333); self.head[6], fma_sum!(x12460 * x14981; x13082, x14339);
+            x12466, x14991; self.head[4], fma_sum!(- (x12560 * x15638) - x13107 * x14277
+            - x12507 * x15028; x13156, x14240)); x14231, x15652; 4.0 * self
+            .invariants[0], x14347 + x15458; self.invariants[9], fma_sum!(x16109; x316,
+            fma_sum!(3.0 * x16100; x16102, fma_sum!(0.6666666666666666 * x12378; 0.5,
+            x12382))); self.invariants[8], fma_sum!(x16123; x316, fma_sum!(self
+            .invariants[1] * fma_sum!(x16186; - 3.0, x14316; - 2.6666666666666665,
+            x14314); 0.4444444444444444, x16119)); self.invariants[7], fma_sum!(x16128;
+            x2786, fma_sum!(2.6666666666666665 * x16130; - 6.0, x16132)); self
+            .invariants[6], fma_sum!(x16142; x2786, fma_sum!(x14231 * x15687; - 3.0,
+            x15278)); self.invariants[5], fma_sum!(x16146; q[6], x16069);
+            0.39999999999999925, x15505); 2.0 * u[5], fma_sum!(self.head[7] *
+            fma_sum!(x12426 * x15072; x12937, x14333); self.head[6], fma_sum!(x12460 *
+            x15082; x12939, x14339); self.head[4], fma_sum!(- (x12560 * x15728) - x12957
+            * x14277 - x12507 * x15114; x12988, x14240)); u[4], fma_sum!(2.0 *
+            fma_sum!(self.head[4] * (x14233 + x14240); self.invariants[5], x14249);
+            x14231, x15753; self.invariants[6], fma_sum!(x14959; - 0.3333333333333333,
+            x14243); self.invariants[3], x14477); x12525, x15203; x12576, x15149; x12609,
+            x15777; x15196, x15906); x14186, fma_sum!(0.5 * x15284; - 0.00042, x14182);
+            x15139, fma_sum!(- 0.0010240000000000002; - 0.5, x12784);
+            0.03698999999999999, x15918
         );
-        let x14651 = fma_sum!(
-            c3 * x14181; s3, x14647; - 0.0020000000000000018 * x13378, x13418; -
-            0.0010082013195341962, x14119
+        let x16262 = fma_sum!(x15182; 0.261, x15186);
+        let x16266 = fma_sum!(
+            x16260; - 0.6000000000000004, x15922; - 0.895491, x16262;
+            0.10379400000000001, x15183; 0.1076, x15139
         );
-        let x14659 = self.invariants[3] * x13426;
-        let x14660 = -2.0 * x14659;
-        let x14670 = self.invariants[3] * x13384;
-        let x14671 = -2.0 * x14670;
-        let x14684 = u[5] * x14584;
-        let x14686 = x13384 * x13384;
-        let x14687 = x13426 * x13426;
-        let x14688 = x14686 + x14687;
-        let x14692 = fma_sum!(
-            0.5 * fma_sum!(- (x13384 * x13413) - x12197 * x14115; x13426, x13456; u[9],
-            fma_sum!(x14660; 0.4, x14285; 3.956043956043956, x8919; 3.296703296703296,
-            x8917); u[8], fma_sum!(2.93040293040293 * (u[8] * self.invariants[3]);
-            3.296703296703296 * u[9], self.invariants[4]; 0.4, x14373; - 2.0 * self
-            .invariants[2], x13426); u[7], fma_sum!(x14671; 0.4, x14443;
-            3.956043956043956, x6955; 3.296703296703296, x6953); u[6],
-            fma_sum!(2.93040293040293 * (u[6] * self.invariants[3]); 3.296703296703296 *
-            u[7], self.invariants[4]; 0.4, x14525; - 2.0 * self.invariants[2], x13384);
-            x14125, x14630; x3455, x14624); 0.2, x14684; 0.411, fma_sum!(x14619;
-            0.08999999999999997, x14688)
+        let x16296 = fma_sum!(
+            0.5 * fma_sum!(- (x14182 * x14263); x14186, fma_sum!(x15215; u[4], x12900);
+            u[9], fma_sum!(x15891; x13713, x14186; 2.0 * self.head[4], x14636); u[8],
+            fma_sum!(x15899; x13541, x14186; 2.0 * self.head[4], x14778); u[7],
+            fma_sum!(x13373 * x14186; 2.0 * self.head[4], x14896); u[6], fma_sum!(x13193
+            * x14186; 2.0 * self.head[4], x15017); x15170, x15203; x12600, x15149; x3530,
+            x15167); x15100, x15854; 0.411, x15792
         );
-        let x14720 = 2.0 * x14339;
-        let x14728 = 2.0 * x14413;
-        let x14733 = fma_sum!(
-            x13444; 0.39999999999999925, self.invariants[0]; - 0.4, x12107; -
-            0.30333333333333334, x12186
+        let x16301 = fma_sum!(x15160; 0.261, x15163);
+        let x16305 = fma_sum!(
+            - 0.6000000000000004 * x16296; - s3, x15205; c3, x15794; 0.895491, x16301; -
+            0.10179400000000001, x15161; 0.1096, x15147
         );
-        let x14741 = x13380 * x13384;
-        let x14745 = fma_sum!(x14166; 0.08999999999999997, x14161 - x14741);
-        let x14747 = fma_sum!(
-            0.5 * fma_sum!(- (x14115 * x14733); x13426, fma_sum!(- x14192; u[4],
-            fma_sum!(0.4; 2.0, self.invariants[1])); x13380, x13413; u[9],
-            fma_sum!(x13426 * fma_sum!(- 3.956043956043956 * x3895; - 3.296703296703296,
-            x3893); 0.4, x13776); u[8], fma_sum!(x13426 * fma_sum!(- 3.296703296703296 *
-            x3745; - 2.93040293040293, x3743); 0.4, x13863); u[7], fma_sum!(x14720;
-            x13426, fma_sum!(- 3.956043956043956 * x3942; - 3.296703296703296, x3939);
-            0.4, x13936); u[6], fma_sum!(x14728; x13426, fma_sum!(- 3.296703296703296 *
-            x3739; - 2.93040293040293, x3737); 0.4, x14024); x12174, x14179; x3455,
-            x14172); 0.2 * u[5], x14090; 0.411, x14745
+        let x16320 = fma_sum!(- x16296; 3.431, x16301);
+        let x16323 = fma_sum!(x15922; 3.431, x16262);
+        let x16337 = fma_sum!(- (c2 * x16266); - s2, x16305);
+        let x16352 = x14186 * x14205;
+        let x16354 = x14231 * x14246;
+        let x16357 = x14186 * x14208;
+        let x16359 = x14231 * x14249;
+        let x16363 = x14186 * x14211;
+        let x16365 = x14231 * x14252;
+        let x16375 = -x15856 - x15857;
+        let x16381 = self.invariants[6] * x14231;
+        let x16400 = self.invariants[6] * x14186;
+        let x16465 = fma_sum!(
+            fma_sum!(- 2.0 * (x14277 * x15320); - 2.0 * x14240, x14669); 2.0 * x14199,
+            x14634
         );
-        let x14749 = fma_sum!(- (s3 * x14692); c3, x14747);
-        let x14777 = -3.956043956043956 * u[9];
-        let x14780 = x12094 * x13582;
-        let x14785 = -3.296703296703296 * u[8];
-        let x14790 = fma_sum!(0.49999999999999994 * x13427; - 3.296703296703296, x13430);
-        let x14796 = fma_sum!(x14470; 2.0, x13562);
-        let x14797 = -3.296703296703296 * x13433;
-        let x14800 = x352 * x13562;
-        let x14805 = fma_sum!(x14480; 2.0, x13582);
-        let x14807 = q[9] * x13436;
-        let x14813 = fma_sum!(- 0.659340659340658 * x13426; - 3.296703296703296, x13436);
-        let x14838 = -3.296703296703296 * u[9];
-        let x14844 = -2.93040293040293 * u[8];
-        let x14849 = fma_sum!(0.4444444444444444 * x13427; - 2.93040293040293, x13430);
-        let x14866 = fma_sum!(- 2.93040293040293 * x13436; - 0.5860805860805849, x13426);
-        let x14893 = x13474 - x14231;
-        let x14899 = -0.18200000000000002 * x14299;
-        let x14903 = -3.956043956043956 * x14197;
-        let x14906 = -0.2275 * x14310;
-        let x14911 = fma_sum!(2.0 * x13941; - 0.30333333333333334, x14314);
-        let x14913 = x13489 - x14240;
-        let x14915 = x352 * x13782;
-        let x14921 = 2.0 * x13791;
-        let x14925 = 2.0 * x14335;
-        let x14960 = -3.296703296703296 * x14197;
-        let x15024 = -fma_sum!(
-            0.5 * fma_sum!(- (x13456 * x13511) - x13380 * x13720; x13422, x14192; u[9],
-            fma_sum!(x14494; 0.00084, fma_sum!(x12047 * x13728; x13019, x13497); 0.00042,
-            fma_sum!(x12065 * x13754; x13021, x13502); x13426, x14273; 0.00114 * x1001,
-            x13739; 0.4, fma_sum!(- (x12164 * x14285) - x13035 * x13520 - x12107 *
-            x13776; x13049, x13454); self.invariants[8], fma_sum!(x14457; q[9],
-            fma_sum!(x14777; 0.6, x13427; - 3.956043956043956, x13430);
-            0.7499999999999999, x14780); self.invariants[7], fma_sum!(x14466; q[9],
-            fma_sum!(x14785; - 3.956043956043956, x13433); q[8], x14777 + x14790); self
-            .invariants[6], fma_sum!(x14796; q[8], x14785 + x14797; - 7.912087912087912,
-            x14800); self.invariants[5], fma_sum!(x14805; x13426, x14326; -
-            3.956043956043956, x14807); self.invariants[4], fma_sum!(x1825; q[8],
-            x14813)); u[8], fma_sum!(x14561; x13426, x14349; 0.00084, fma_sum!(x12047 *
-            x13821; x12894, x13497); 0.00042, fma_sum!(x12065 * x13842; x12896, x13502);
-            0.00114 * x1001, x13831; 0.4, fma_sum!(- (x12164 * x14373) - x12910 * x13520
-            - x12107 * x13863; x12924, x13454); self.invariants[7], fma_sum!(x14457;
-            q[9], x14790 + x14838; 0.6666666666666666, x14780); self.invariants[6],
-            fma_sum!(x14466; q[9], x14797 + x14844; q[8], x14838 + x14849); self
-            .invariants[5], fma_sum!(x14796; q[8], fma_sum!(x14844; - 2.93040293040293,
-            x13433); - 6.593406593406592, x14800); self.invariants[4], fma_sum!(x14805;
-            x13426, x14402; - 3.296703296703296, x14807); self.invariants[3],
-            fma_sum!(x1825; q[8], x14866)); u[7], fma_sum!(0.00084 * fma_sum!(x12047 *
-            x13916; x12764, x13497); 0.00042, fma_sum!(x12065 * x13888; x12767, x13502);
-            x13426, x14432; 0.00114 * x1001, x13899; 0.003758241758241758, x13507; 0.4,
-            fma_sum!(- (x12164 * x14443) - x12776 * x13520 - x12107 * x13936; x12792,
-            x13454); self.invariants[8], fma_sum!(x14899; 3.956043956043956, x14893;
-            x13426, fma_sum!(0.6 * x12122; 0.7499999999999999, x12120)); self
-            .invariants[7], fma_sum!(x14903 + x14906; q[6], x14790; - 3.296703296703296,
-            x493; - 3.956043956043956, x492); self.invariants[6], fma_sum!(x14911;
-            3.296703296703296, x14913; - 7.912087912087912, x14915); self.invariants[5],
-            fma_sum!(x14921; x13426, x14484; - 3.956043956043956, x14247); self
-            .invariants[4], fma_sum!(x14925; q[6], x14813); 0.39999999999999925, x14339;
-            6.593406593406593, x7859); u[6], fma_sum!(x13426 * x14502; 0.00084,
-            fma_sum!(x12047 * x14005; x12634, x13497); 0.00042, fma_sum!(x12065 * x13980;
-            x12637, x13502); 0.00114 * x1001, x13990; 0.0025054945054945052, x13507; 0.4,
-            fma_sum!(- (x12164 * x14525) - x12646 * x13520 - x12107 * x14024; x12662,
-            x13454); self.invariants[7], fma_sum!(x14899; 3.296703296703296, x14893;
-            x13426, fma_sum!(0.6666666666666666 * x12120; 0.49999999999999994, x12122));
-            self.invariants[6], fma_sum!(x14906 + x14960; q[6], x14849; -
-            3.296703296703296, x492; - 2.93040293040293, x493); self.invariants[5],
-            fma_sum!(x14911; 2.93040293040293, x14913; - 6.593406593406592, x14915); self
-            .invariants[4], fma_sum!(x14921; x13426, x14553; - 3.296703296703296,
-            x14247); self.invariants[3], fma_sum!(x14925; q[6], x14866);
-            0.39999999999999925, x14413; 4.395604395604395, x6853); u[5],
-            fma_sum!(0.00084 * fma_sum!(x12047 * x14048; x12511, x13497); 0.00042,
-            fma_sum!(x12065 * x14058; x12513, x13502); 0.4, fma_sum!(- (x12164 * x14584)
-            - x12530 * x13520 - x12107 * x14090; x12547, x13454)); u[4], fma_sum!(x13426
-            * x14599; 0.4, x13447 + x13454; self.invariants[4], fma_sum!(x13962; -
-            0.30333333333333334, x13427); 2.0 * self.invariants[3], x13433; self
-            .invariants[1], x13629); x12129, x14179; x12166, x14125; x12197, x14624;
-            x14172, x14733); x13384, fma_sum!(0.5 * x14253; - 0.00042, x13380); x14115,
-            fma_sum!(- 0.0010240000000000002; - 0.5, x12354); 0.03698999999999999, x14745
+        let x16475 = self.invariants[0] * self.invariants[16];
+        let x16477 = u[5] * x558;
+        let x16480 = u[5] * q[8];
+        let x16484 = self.invariants[0] * x14288;
+        let x16517 = fma_sum!(
+            fma_sum!(- 2.0 * (x14277 * x15438); - 2.0 * x14240, x14802); 2.0 * x14199,
+            x14776
         );
-        let x15026 = fma_sum!(x14158; 0.261, x14162);
-        let x15030 = fma_sum!(
-            x15024; - 0.6000000000000004, x14749; - 0.895491, x15026;
-            0.10379400000000001, x14159; 0.1076, x14115
+        let x16540 = self.invariants[0] * (q[5] + x12426);
+        let x16569 = fma_sum!(
+            fma_sum!(- 2.0 * (x14277 * x15536); - 2.0 * x14240, x14906); 2.0 * x14199,
+            x14894
         );
-        let x15060 = fma_sum!(
-            0.5 * fma_sum!(- (x13380 * x13456); x13384, fma_sum!(x14192; u[4], x3734);
-            u[9], fma_sum!(x14720; x13063, x13384; 0.4, x13763); u[8], fma_sum!(x14728;
-            x12938, x13384; 0.4, x13850); u[7], fma_sum!(x12810 * x13384; 0.4, x13928);
-            u[6], fma_sum!(x12683 * x13384; 0.4, x14016); x14146, x14179; x12188, x14125;
-            x3455, x14143); 0.2 * u[5], x14076; 0.411, x14645
+        let x16580 = u[5] * x549;
+        let x16583 = u[5] * q[6];
+        let x16587 = self.invariants[0] * x14298;
+        let x16621 = fma_sum!(
+            fma_sum!(- 2.0 * (x14277 * x15636); - 2.0 * x14240, x15026); 2.0 * x14199,
+            x15015
         );
-        let x15065 = fma_sum!(x14136; 0.261, x14139);
-        let x15069 = fma_sum!(
-            - 0.6000000000000004 * x15060; - s3, x14181; c3, x14647; 0.895491, x15065; -
-            0.10179400000000001, x14137; 0.1096, x14123
-        );
-        let x15084 = fma_sum!(- x15060; 3.431, x15065);
-        let x15087 = fma_sum!(x14749; 3.431, x15026);
-        let x15101 = fma_sum!(- (c2 * x15030); - s2, x15069);
-        let x15111 = x13384 * x13387;
-        let x15113 = x13426 * x13430;
-        let x15116 = x13384 * x13390;
-        let x15118 = x13426 * x13433;
-        let x15122 = x13384 * x13399;
-        let x15124 = x13426 * x13436;
-        let x15134 = -x14686 - x14687;
-        let x15144 = self.invariants[4] * x13426;
-        let x15155 = self.invariants[4] * x13384;
-        let x15217 = fma_sum!(
-            fma_sum!(- 2.0 * (x2452 * x13520); - 2.0 * x13454, x13774); 2.0 * x13411,
-            x13761
-        );
-        let x15258 = fma_sum!(
-            fma_sum!(- 2.0 * (x2449 * x13520); - 2.0 * x13454, x13861); 2.0 * x13411,
-            x13848
-        );
-        let x15277 = q[5] + x12047;
-        let x15303 = fma_sum!(
-            fma_sum!(- 2.0 * (x2446 * x13520); - 2.0 * x13454, x13934); 2.0 * x13411,
-            x13926
-        );
-        let x15346 = fma_sum!(
-            fma_sum!(- 2.0 * (x2441 * x13520); - 2.0 * x13454, x14022); 2.0 * x13411,
-            x14014
-        );
-        let x15410 = u[9] * x13380;
-        let x15418 = u[8] * x13380;
-        let x15420 = u[5] * x13426;
-        let x15424 = x12015 * x14688;
-        let x15425 = 0.3 * x15424;
-        let x15427 = u[7] * x13535;
-        let x15431 = x12094 * x14688;
-        let x15432 = 0.37499999999999994 * x15431;
-        let x15434 = 0.26666666666666666 * x15424;
-        let x15436 = u[6] * x13535;
-        let x15438 = u[7] * x13548;
-        let x15444 = fma_sum!(
-            2.0 * (x13384 * x13535); - 0.18200000000000002 * x12015, x14640
-        );
-        let x15446 = x15111 - x15113;
-        let x15447 = 3.296703296703296 * x15446;
-        let x15449 = 0.3333333333333333 * x15431;
-        let x15451 = u[7] * x13568;
-        let x15453 = u[6] * x13548;
-        let x15459 = fma_sum!(2.0 * (x13384 * x13548); - 0.2275 * x12094, x14640);
-        let x15463 = q[7] * x13390;
-        let x15465 = q[6] * x13387;
-        let x15469 = u[7] * x13584;
-        let x15471 = u[6] * x13568;
-        let x15477 = fma_sum!(- 2.0 * (x13384 * x13568); 2.0 * x13380, x13430);
-        let x15478 = x352 * x15134;
-        let x15479 = 3.296703296703296 * x15478;
-        let x15482 = x15116 - x15118;
-        let x15483 = 2.93040293040293 * x15482;
-        let x15485 = u[6] * x13584;
-        let x15492 = fma_sum!(- 2.0 * (x13384 * x13584); 2.0 * x13380, x13433);
-        let x15494 = x15122 - x15124;
-        let x15495 = 3.296703296703296 * x15494;
-        let x15497 = 2.93040293040293 * x15478;
-        let x15499 = u[7] * x13511;
-        let x15507 = fma_sum!(2.0 * (u[4] * x13384); 2.0 * x13380, x13575);
-        let x15508 = 2.93040293040293 * x15494;
-        let x15510 = u[6] * x13511;
-        let x15517 = 2.0 * fma_sum!(- x14128; x13380, x13436);
-        let x15519 = self.invariants[18] * x13476;
-        let x15525 = u[9] * x13491;
-        let x15527 = u[8] * x13486;
-        let x15535 = u[8] * x13491;
-        let x15539 = u[5] * x13469;
-        let x15545 = self.invariants[5] * x13380;
-        let x15550 = x492 + x493;
-        let x15563 = self.invariants[14] * x13380;
-        let x15566 = fma_sum!(
-            2.0 * x15545; 78.74594343553471 * x495, self.invariants[18]
-        )
+        let x16695 = x316 * self.invariants[19];
+        let x16704 = 0.30000000000000004 * x15858;
+        let x16706 = x12373 * (x674 * x16704);
+        let x16709 = x14370 * (u[7] * self.invariants[1]);
+        let x16713 = u[6] * x14370;
+        let x16715 = u[7] * x14385;
+        let x16719 = 0.375 * x15858;
+        let x16720 = x12369 * x16719;
+        let x16722 = 0.26666666666666666 * (x12373 * x15858);
+        let x16728 = self.invariants[20] * x14306;
+        let x16732 = u[9] * x14182;
+        let x16734 = u[5] * u[8];
+        let x16741 = u[8] * x316 * x14182;
+        let x16743 = x2704 * x14231;
+        let x16749 = fma_sum!(2.0 * (x14186 * x14370); - 0.2 * x14182, x14942);
+        let x16750 = 0.3333333333333333 * (x12691 * x15858);
+        let x16753 = x16352 - x16354;
+        let x16754 = 3.0 * x16753;
+        let x16756 = u[7] * x14409;
+        let x16758 = u[6] * x14385;
+        let x16768 = fma_sum!(2.0 * (x14186 * x14385); - 0.25 * x14182, x14954);
+        let x16770 = q[7] * x14208;
+        let x16772 = q[6] * x14205;
+        let x16776 = u[7] * x14427;
+        let x16778 = u[6] * x14409;
+        let x16786 = fma_sum!(- 2.0 * (x14186 * x14409); 2.0 * x14182, x14246);
+        let x16787 = x359 * x16375;
+        let x16788 = 3.0 * x16787;
+        let x16791 = x16357 - x16359;
+        let x16792 = 2.6666666666666665 * x16791;
+        let x16794 = u[6] * x14427;
+        let x16796 = u[4] * u[7];
+        let x16804 = fma_sum!(- 2.0 * (x14186 * x14427); 2.0 * x14182, x14249);
+        let x16806 = x16363 - x16365;
+        let x16807 = 3.0 * x16806;
+        let x16809 = 2.6666666666666665 * x16787;
+        let x16811 = u[7] * x14268;
+        let x16813 = u[4] * u[6];
+        let x16822 = fma_sum!(2.0 * (u[4] * x14186); 2.0 * x14182, x14416);
+        let x16823 = 2.6666666666666665 * x16806;
+        let x16825 = u[6] * x14268;
+        let x16834 = 2.0 * fma_sum!(- x15152; x14182, x14252);
+        let x16836 = x316 * self.invariants[18];
+        let x16837 = u[9] * x14327;
+        let x16839 = u[8] * x14320;
+        let x16843 = q[7] * x878;
+        let x16847 = u[5] * u[9];
+        let x16849 = u[8] * x14327;
+        let x16854 = x2704 * x14298;
+        let x16860 = self.invariants[7] * x14182;
+        let x16862 = q[9] * x4082;
+        let x16863 = u[7] * x16862;
+        let x16866 = x316 * x16728;
+        let x16868 = x14314 + x14316;
+        let x16870 = x316 * x14320;
+        let x16876 = x4082 * x14324;
+        let x16878 = x316 * x14327;
+        let x16885 = x4274 * x14182;
+        let x16888 = fma_sum!(2.0 * x16860; 54.0 * self.invariants[20], x16863)
             + fma_sum!(
-                - 7.245501750996255 * x15519; 2.0 * self.invariants[17],
-                fma_sum!(26.2486478118449 * x15550; - 3.6227508754981277, x13486)
+                - 6.0 * x16866; 2.0 * self.invariants[19], fma_sum!(18.0 * (x4082 *
+                x16868); - 3.0, x16870)
             )
             + fma_sum!(
-                fma_sum!(2.0 * (self.invariants[16] * fma_sum!(17.499098541229934 * x491;
-                - 3.6227508754981277, x13491)); 6.52095157589663 * x504, self
-                .invariants[9]); 14.49100350199251, x15563
+                fma_sum!(2.0 * (self.invariants[18] * fma_sum!(12.0 * x16876; - 3.0,
+                x16878)); 5.4 * self.invariants[11], u[9] * x13979); 12.0, x16885
             );
-        let x15568 = -3.6227508754981277 * x12056;
-        let x15576 = -3.6227508754981277 * x12074;
-        let x15582 = -3.6227508754981277 * x12090;
-        let x15590 = fma_sum!(2.0 * (x2764 * x13411); - 2.0 * x2714, x13454);
-        let x15600 = 3.956043956043956 * x13941;
-        let x15601 = 4.830334500664169 * x500;
-        let x15602 = -3.296703296703296 * x13782;
-        let x15605 = 3.296703296703296 * x13791;
-        let x15606 = -2.93040293040293 * x13801;
-        let x15654 = fma_sum!(2.0 * (x2758 * x13411); - 2.0 * x2705, x13454);
-        let x15664 = 3.296703296703296 * x13941;
-        let x15668 = 2.93040293040293 * x13791;
-        let x15672 = x501 + x502;
-        let x15677 = fma_sum!(
-            - 3.296703296703296 * (u[4] * self.invariants[5]); 3.296703296703296 * self
-            .invariants[4], x13511
+        let x16889 = self.invariants[0] * x13644;
+        let x16891 = x316 * x12398;
+        let x16892 = -3.0 * x16891;
+        let x16893 = x13095 * x13333;
+        let x16900 = q[5] * x13095;
+        let x16904 = x316 * x12441;
+        let x16905 = -3.0 * x16904;
+        let x16911 = x316 * x12481;
+        let x16913 = fma_sum!(6.0 * x316; - 3.0, x16911);
+        let x16924 = fma_sum!(2.0 * (x14199 * x14630); - 2.0 * x14240, x14660);
+        let x16934 = x13511 * x14186;
+        let x16935 = 3.6 * x16934;
+        let x16936 = x13978 * x14323;
+        let x16937 = 4.0 * x16936;
+        let x16938 = x13148 * x14231;
+        let x16939 = -3.0 * x16938;
+        let x16942 = x13513 * x14186;
+        let x16943 = 3.0 * x16942;
+        let x16944 = x13150 * x14231;
+        let x16945 = -2.6666666666666665 * x16944;
+        let x16954 = self.invariants[0] * x13464;
+        let x16958 = x1152 * x13095;
+        let x16994 = x316 * x14306;
+        let x17003 = x14308 + x14310;
+        let x17010 = fma_sum!(2.0 * (x14199 * x14772); - 2.0 * x14240, x14793);
+        let x17020 = 3.0 * x16934;
+        let x17024 = 2.6666666666666665 * x16942;
+        let x17029 = x2786 * x14268;
+        let x17031 = u[4] * x2786;
+        let x17033 = fma_sum!(
+            3.0 * (self.invariants[6] * x17029); - 3.0 * self.invariants[7], x17031
         );
-        let x15683 = fma_sum!(x15677; - 78.74594343553471 * x564, self.invariants[18])
-            + fma_sum!(
-                52.4972956236898 * (self.invariants[17] * x13545); - 34.99819708245987 *
-                x533, self.invariants[16]
-            );
-        let x15702 = 3.8401159280280153 * x13520;
-        let x15703 = fma_sum!(x15702; 2.0 * x2752, x13411);
-        let x15713 = 3.296703296703296 * x13568;
-        let x15715 = fma_sum!(x15713; 4.830334500664169, x532);
-        let x15720 = 3.296703296703296 * x13584;
-        let x15724 = -3.296703296703296 * (self.invariants[9] * x13535);
-        let x15727 = -3.296703296703296 * x13548;
-        let x15735 = fma_sum!(
-            fma_sum!(- 2.93040293040293 * (u[4] * self.invariants[4]); 2.93040293040293,
-            x14493); 2.93040293040293 * self.invariants[5], x13584
+        let x17034 = u[9] * self.invariants[20];
+        let x17040 = fma_sum!(x17033; - 54.0 * x16862, x17034)
+            + fma_sum!(36.0 * (x13988 * x14383); - 24.0 * x13955, x14403);
+        let x17041 = self.invariants[0] * x14333;
+        let x17049 = self.invariants[0] * x13288;
+        let x17063 = -2.0 * (x14277 * x15317);
+        let x17064 = fma_sum!(x17063; 2.0 * x14199, x14884);
+        let x17074 = x2786 * x14409;
+        let x17075 = 3.0 * x17074;
+        let x17076 = x13978 * x14405;
+        let x17078 = fma_sum!(x17075; 4.0, x17076);
+        let x17079 = x13148 * x14186;
+        let x17083 = x13150 * x14186;
+        let x17085 = x2786 * x14427;
+        let x17086 = 3.0 * x17085;
+        let x17089 = u[7] * x13979;
+        let x17091 = x2786 * x14370;
+        let x17092 = -3.0 * (self.invariants[11] * x17091);
+        let x17097 = x2786 * x14385;
+        let x17098 = -3.0 * x17097;
+        let x17107 = fma_sum!(
+            fma_sum!(2.6666666666666665 * (self.invariants[5] * x17029); -
+            2.6666666666666665 * self.invariants[6], x17031); 2.6666666666666665 * self
+            .invariants[7], x17085
         );
-        let x15759 = 3.292678017952743 * x13520;
-        let x15762 = 2.93040293040293 * x13568;
-        let x15769 = -2.93040293040293 * x13535;
-        let x15773 = x548 + x549;
-        let x15775 = -2.93040293040293 * x13548;
-        let x15820 = self.invariants[19] * x13476;
-        let x15821 = self.invariants[18] * x13486;
-        let x15844 = 0.36000000000000004 * x15424;
-        let x15849 = 0.45 * x15431;
-        let x15856 = 3.956043956043956 * x15446;
-        let x15874 = 3.956043956043956 * x15478;
-        let x15876 = 3.296703296703296 * x15482;
-        let x15882 = 3.956043956043956 * x15494;
-        let x15944 = fma_sum!(2.0 * (x2965 * x13411); - 2.0 * x2930, x13454);
-        let x15955 = -3.956043956043956 * x13782;
-        let x15958 = -3.296703296703296 * x13801;
-        let x16011 = fma_sum!(
-            3.956043956043956 * (self.invariants[7] * x13584); 3.956043956043956 * self
-            .invariants[5], x13511
+        let x17113 = self.invariants[0] * x13096;
+        let x17140 = -2.0 * (x14277 * x15435);
+        let x17143 = 2.6666666666666665 * x17074;
+        let x17147 = -2.6666666666666665 * x17091;
+        let x17152 = x13978 * (x14374 + x14376);
+        let x17154 = -2.6666666666666665 * x17097;
+        let x17159 = self.invariants[0] * x12953;
+        let x17167 = self.invariants[0] * x12955;
+        let x17203 = self.head[4] * x15196;
+        let x17221 = 0.3600000000000001 * (x12373 * (x674 * x15858));
+        let x17230 = 0.45 * (x12369 * x15858);
+        let x17232 = x12373 * x16704;
+        let x17238 = self.invariants[21] * x14306;
+        let x17240 = self.invariants[20] * x14320;
+        let x17242 = fma_sum!(9.0 * x17238; 9.0, x17240);
+        let x17259 = x12691 * x16719;
+        let x17261 = 3.6 * x16753;
+        let x17282 = 3.6 * x16787;
+        let x17284 = 3.0 * x16791;
+        let x17292 = 3.6 * x16806;
+        let x17327 = x13287 * x13333;
+        let x17333 = q[5] * x13287;
+        let x17352 = self.invariants[8] * x14182;
+        let x17372 = self.invariants[17] * x14182;
+        let x17376 = fma_sum!(- 9.0 * x17238; - 9.0, x17240);
+        let x17381 = fma_sum!(2.0 * (x14199 * x14623); - 2.0 * x14240, x14656);
+        let x17392 = -3.6 * x16938;
+        let x17395 = -3.0 * x16944;
+        let x17401 = x1152 * x13287;
+        let x17449 = fma_sum!(
+            3.6 * (self.invariants[9] * x17085); 3.6 * self.invariants[7], x17029
         )
             + fma_sum!(
-                - 3.956043956043956 * (u[4] * self.invariants[6]); - 3.956043956043956 *
-                self.invariants[10], x13535
+                - 3.6 * (self.invariants[12] * x17091); - 3.6 * self.invariants[8],
+                x17031
             );
-        let x16043 = 4.771162903031035 * x13520;
-        let x16046 = 3.956043956043956 * x13568;
-        let x16052 = -3.956043956043956 * x13548;
-        let x16090 = -3.296703296703296 * x13535;
-        let x16148 = u[7] * x13380;
-        let x16156 = u[6] * x13380;
-        let x16158 = u[5] * x13384;
-        let x16163 = u[9] * x13535;
-        let x16169 = u[8] * x13535;
-        let x16171 = u[9] * x13548;
-        let x16177 = fma_sum!(
-            0.18200000000000002 * (x12015 * x14741); 2.0 * x13426, x13535
-        );
-        let x16180 = u[9] * x13568;
-        let x16182 = u[8] * x13548;
-        let x16188 = fma_sum!(0.2275 * (x12094 * x14741); 2.0 * x13426, x13548);
-        let x16189 = q[9] * x13433;
-        let x16191 = q[8] * x13430;
-        let x16198 = u[9] * x13584;
-        let x16200 = u[8] * x13568;
-        let x16206 = fma_sum!(2.0 * (x13380 * x13387); - 2.0 * x13426, x13568);
-        let x16209 = u[8] * x13584;
-        let x16216 = fma_sum!(2.0 * (x13380 * x13390); - 2.0 * x13426, x13584);
-        let x16219 = u[9] * x13511;
-        let x16227 = fma_sum!(- 2.0 * (x13380 * x13669); 2.0, u[4] * x13426);
-        let x16229 = u[8] * x13511;
-        let x16235 = 2.0 * fma_sum!(x14168; x13380, x13399);
-        let x16242 = u[7] * x13491;
-        let x16244 = u[6] * x13486;
-        let x16252 = u[6] * x13491;
-        let x16256 = u[5] * x13464;
-        let x16267 = fma_sum!(x15677; - 78.74594343553471 * x563, self.invariants[18])
+        let x17467 = u[9] * self.invariants[21];
+        let x17469 = u[8] * self.invariants[20];
+        let x17488 = -2.0 * (x14277 * x15312);
+        let x17491 = 3.6 * x17074;
+        let x17496 = -3.6 * x17097;
+        let x17536 = -3.0 * x17091;
+        let x17613 = x14370 * (u[9] * self.invariants[1]);
+        let x17617 = u[8] * x14370;
+        let x17619 = u[9] * x14385;
+        let x17632 = u[7] * x14182;
+        let x17634 = u[5] * u[6];
+        let x17641 = u[6] * x316 * x14182;
+        let x17643 = x2704 * x14186;
+        let x17647 = x14182 * x14202;
+        let x17650 = fma_sum!(0.2 * (x12373 * x17647); 2.0 * x14231, x14370);
+        let x17653 = u[9] * x14409;
+        let x17655 = u[8] * x14385;
+        let x17665 = fma_sum!(0.25 * (x12369 * x17647); 2.0 * x14231, x14385);
+        let x17666 = q[9] * x14249;
+        let x17668 = q[8] * x14246;
+        let x17673 = u[9] * x14427;
+        let x17675 = u[8] * x14409;
+        let x17683 = fma_sum!(2.0 * (x14182 * x14205); - 2.0 * x14231, x14409);
+        let x17686 = u[8] * x14427;
+        let x17688 = u[4] * u[9];
+        let x17696 = fma_sum!(2.0 * (x14182 * x14208); - 2.0 * x14231, x14427);
+        let x17699 = u[9] * x14268;
+        let x17701 = u[4] * u[8];
+        let x17710 = fma_sum!(- 2.0 * (x14182 * x14530); 2.0, u[4] * x14231);
+        let x17712 = u[8] * x14268;
+        let x17720 = 2.0 * fma_sum!(x15192; x14182, x14211);
+        let x17722 = u[7] * x14327;
+        let x17724 = u[6] * x14320;
+        let x17728 = q[9] * x878;
+        let x17732 = u[5] * u[7];
+        let x17734 = u[6] * x14327;
+        let x17739 = x2704 * x14288;
+        let x17751 = fma_sum!(x17033; - 54.0 * self.invariants[20], u[7] * x13985)
+            + fma_sum!(36.0 * (x13988 * x14378); - 24.0 * x13955, x14405);
+        let x17752 = self.invariants[0] * x13623;
+        let x17754 = x13333 * x13475;
+        let x17760 = self.invariants[0] * x14339;
+        let x17762 = q[5] * x13475;
+        let x17776 = fma_sum!(x17063; - 2.0 * x14240, x14651);
+        let x17786 = x13978 * x14403;
+        let x17788 = fma_sum!(x17075; 4.0, x17786);
+        let x17789 = x13511 * x14231;
+        let x17793 = x13513 * x14231;
+        let x17797 = self.invariants[11] * x13978;
+        let x17807 = self.invariants[0] * x13446;
+        let x17809 = x1152 * x13475;
+        let x17848 = x13978 * x14364;
+        let x17853 = x13978 * (x14379 + x14381);
+        let x17863 = x4082 * x17003;
+        let x17870 = x4082 * x14323;
+        let x17879 = fma_sum!(- 2.0 * x16860; 54.0 * x13985, x17034)
             + fma_sum!(
-                52.4972956236898 * (self.invariants[17] * x13542); - 34.99819708245987 *
-                x532, self.invariants[16]
-            );
-        let x16286 = fma_sum!(x15702; - 2.0 * x3208, x13454);
-        let x16297 = fma_sum!(x15713; 4.830334500664169, x533);
-        let x16348 = x550 + x551;
-        let x16372 = fma_sum!(
-            - 2.0 * x15545; 78.74594343553471 * x504, self.invariants[18]
-        )
-            + fma_sum!(
-                7.245501750996255 * x15519; 2.0 * self.invariants[17],
-                fma_sum!(26.2486478118449 * x15672; 3.6227508754981277, x13486)
+                6.0 * x16866; 2.0 * self.invariants[19], fma_sum!(18.0 * x17863; 3.0,
+                x16870)
             )
             + fma_sum!(
-                fma_sum!(2.0 * (self.invariants[16] * fma_sum!(17.499098541229934 * x500;
-                3.6227508754981277, x13491)); 6.52095157589663 * x495, self
-                .invariants[9]); - 14.49100350199251, x15563
+                fma_sum!(2.0 * (self.invariants[18] * fma_sum!(12.0 * x17870; 3.0,
+                x16878)); 5.4 * x14303, x17797); - 12.0, x16885
             );
-        let x16375 = 3.6227508754981277 * x12056;
-        let x16382 = 3.6227508754981277 * x12074;
-        let x16388 = 3.6227508754981277 * x12090;
-        let x16403 = 3.956043956043956 * x13782;
-        let x16404 = 4.830334500664169 * x491;
-        let x16405 = -3.296703296703296 * x13941;
-        let x16408 = 3.296703296703296 * x13801;
-        let x16409 = -2.93040293040293 * x13791;
-        let x16464 = 3.296703296703296 * x13782;
-        let x16468 = 2.93040293040293 * x13801;
-        let x16727 = -3.956043956043956 * x13941;
-        let x16730 = -3.296703296703296 * x13791;
+        let x17884 = 3.0 * x16891;
+        let x17890 = self.invariants[0] * x13275;
+        let x17892 = 3.0 * x16904;
+        let x17899 = fma_sum!(x2794; 3.0, x16911);
+        let x17917 = 3.6 * x16938;
+        let x17918 = x13978 * x14324;
+        let x17919 = 4.0 * x17918;
+        let x17920 = -3.0 * x16934;
+        let x17923 = 3.0 * x16944;
+        let x17924 = -2.6666666666666665 * x16942;
+        let x17941 = self.invariants[0] * x13082;
+        let x17989 = 3.0 * x16938;
+        let x17993 = 2.6666666666666665 * x16944;
+        let x17998 = self.invariants[0] * x12937;
+        let x18006 = self.invariants[0] * x12939;
+        let x18150 = x13333 * x13654;
+        let x18157 = q[5] * x13654;
+        let x18201 = x1152 * x13654;
+        let x18301 = -3.6 * x16934;
+        let x18304 = -3.0 * x16942;
         m[0][0] = fma_sum!(
-            0.36550000000000016; 0.04000000000000001, 3.842 + x3456; 0.17364817766693036,
-            fma_sum!(c1 * fma_sum!(x12318; 0.9848077530122082, x12308;
-            0.17364817766693036 * s1, fma_sum!(- (s2 * x12176); c2, x12306)); s1,
-            fma_sum!(0.17364817766693036 * fma_sum!(c1 * x12334; s1, fma_sum!(- (s2 *
-            x12365); c2, x12375)); 0.9848077530122082, x12389)); 0.4, x12403;
-            0.9848077530122082, fma_sum!(x12418; 0.17364817766693036, fma_sum!(c1 *
-            x12407; s1, fma_sum!(- (c2 * x12365); - s2, x12375)))
+            0.36550000000000016; 0.04000000000000001, 3.842 + x3531; 0.17364817766693036,
+            fma_sum!(c1 * fma_sum!(x12744; 0.9848077530122082, x12734;
+            0.17364817766693036 * s1, fma_sum!(- (s2 * x12586); c2, x12732)); s1,
+            fma_sum!(0.17364817766693036 * fma_sum!(c1 * x12760; s1, fma_sum!(- (s2 *
+            x12795); c2, x12805)); 0.9848077530122082, x12819)); 0.4, x12833;
+            0.9848077530122082, fma_sum!(x12848; 0.17364817766693036, fma_sum!(c1 *
+            x12837; s1, fma_sum!(- (c2 * x12795); - s2, x12805)))
         );
         m[1][0] = fma_sum!(
-            x12418; 0.17364817766693036, fma_sum!(c1 * x12308; s1, x12389);
-            0.19696155060244167, x12403
+            x12848; 0.17364817766693036, fma_sum!(c1 * x12734; s1, x12819);
+            0.19696155060244167, x12833
         );
-        m[1][1] = x12417;
+        m[1][1] = x12847;
         m[2][0] = fma_sum!(
-            x12318; 0.2, fma_sum!(- 0.17364817766693036 * fma_sum!(- x12400; - 0.5,
-            x12398); 0.9848077530122082 * s1, fma_sum!(0.5 * (c2 * x12174); - s2,
-            x12199)); 0.9848077530122082, x12407; 0.17364817766693036 * s1, x12334
+            x12744; 0.2, fma_sum!(- 0.17364817766693036 * fma_sum!(- x12830; - 0.5,
+            x12828); 0.9848077530122082 * s1, fma_sum!(0.5 * (c2 * x12584); - s2,
+            x12611)); 0.9848077530122082, x12837; 0.17364817766693036 * s1, x12760
         );
-        m[2][1] = x12407;
-        m[2][2] = x12317;
+        m[2][1] = x12837;
+        m[2][2] = x12743;
         m[3][0] = fma_sum!(
-            0.17364817766693036 * fma_sum!(c1 * x12326; s1, fma_sum!(x12363; - s2,
-            x12448)); 0.2, fma_sum!(x12444 * fma_sum!(0.17364817766693036 * s2;
-            0.9848077530122082, x12455); 0.9848077530122082 * c1, x12199);
-            0.9848077530122082, x12464
+            0.17364817766693036 * fma_sum!(c1 * x12752; s1, fma_sum!(x12793; - s2,
+            x12878)); 0.2, fma_sum!(x12874 * fma_sum!(0.17364817766693036 * s2;
+            0.9848077530122082, x12885); 0.9848077530122082 * c1, x12611);
+            0.9848077530122082, x12894
         );
-        m[3][1] = x12464;
-        m[3][2] = x12326;
-        m[3][3] = x12446;
+        m[3][1] = x12894;
+        m[3][2] = x12752;
+        m[3][3] = x12876;
         m[4][0] = fma_sum!(
-            0.2 * (x3734 * fma_sum!(s3 * fma_sum!(- 0.08682408883346518 * s2; -
-            0.4924038765061041, x12455); 0.4924038765061041, c1 * c3));
-            0.9848077530122082, x12489; 0.08682408883346518 * c1, x12491;
-            0.17364817766693036 * s1, fma_sum!(- (s2 * x12482); 0.5 * c2, x12487)
+            0.2 * (x12900 * fma_sum!(s3 * fma_sum!(- 0.08682408883346518 * s2; -
+            0.4924038765061041, x12885); 0.4924038765061041, c1 * c3));
+            0.9848077530122082, x12922; 0.08682408883346518 * c1, x12924;
+            0.17364817766693036 * s1, fma_sum!(- (s2 * x12915); 0.5 * c2, x12920)
         );
-        m[4][1] = x12489;
-        m[4][2] = 0.5 * x12491;
-        m[4][3] = 0.5 * x12480;
-        m[4][4] = 0.5 * (0.4 + x3748);
+        m[4][1] = x12922;
+        m[4][2] = 0.5 * x12924;
+        m[4][3] = 0.5 * x12913;
+        m[4][4] = 0.5 * (x3529 + x3847);
         m[5][0] = fma_sum!(
-            0.17364817766693036 * fma_sum!(c1 * x12556; s1, fma_sum!(- (s2 * x12575); c2,
-            x12583)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(0.2 * (c1 * (- (c3 *
-            x12547) - s3 * x12530)); s1, fma_sum!(0.2 * (s2 * x12515); c2, x12562)); -
-            0.17364817766693036, fma_sum!(0.2 * (c2 * x12515); - s2, x12562));
-            0.9848077530122082, x12609
+            0.17364817766693036 * fma_sum!(c1 * x13011; s1, fma_sum!(- (s2 * x13035); c2,
+            x13044)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(c1 * (self.head[4] *
+            fma_sum!(- (c3 * x12988); - s3, x12957)); s1, fma_sum!(s2 * x13042; c2,
+            x13016)); - 0.17364817766693036, fma_sum!(c2 * x13042; - s2, x13016));
+            0.9848077530122082, x13069
         );
-        m[5][1] = x12609;
-        m[5][2] = x12556;
-        m[5][3] = 0.5 * x12573;
-        m[5][4] = 0.2 * x12547;
+        m[5][1] = x13069;
+        m[5][2] = x13011;
+        m[5][3] = 0.5 * x13033;
+        m[5][4] = self.head[4] * x12988;
         m[5][5] = 0.5
             * fma_sum!(
-                4.0 * self.invariants[13]; 0.00084, x12500 * x12500; 0.00042, x12504 *
-                x12504; 0.00114, x12506 * x12506; 0.4, x12515 * x12515 + x12547 * x12547
-                + x12530 * x12530; self.invariants[17], 21.736505252988767 * x12014;
-                28.98200700398502 * self.invariants[16], x12093; 9.66066900132834 * self
-                .invariants[15], x12021
+                4.0 * self.invariants[15]; 2.0, fma_sum!(fma_sum!(fma_sum!(self.head[6] *
+                (x12964 * x12964); self.head[5], x12967 * x12967); self.head[7], x12973 *
+                x12973); self.head[4], x12941 * x12941 + x12988 * x12988 + x12957 *
+                x12957); x316, fma_sum!(24.0 * (self.invariants[18] * x12367); 8.0 * self
+                .invariants[17], x12380); self.invariants[19], x316 * (18.0 * x12372)
             );
         m[6][0] = fma_sum!(
-            0.17364817766693036 * fma_sum!(c1 * x12679; s1, fma_sum!(- (s2 * x12706); c2,
-            x12716)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(c1 * fma_sum!(0.5 * (c3
-            * x12685); - 0.2 * s3, x12646); s1, fma_sum!(0.5 * (s2 * x12714); c2,
-            x12688)); - 0.17364817766693036, fma_sum!(0.5 * (c2 * x12714); - s2,
-            x12688)); 0.9848077530122082, x12740
+            0.17364817766693036 * fma_sum!(c1 * x13188; s1, fma_sum!(- (s2 * x13224); c2,
+            x13234)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(c1 * fma_sum!(0.5 * (c3
+            * x13196); - x13107, x13241); s1, fma_sum!(0.5 * (s2 * x13232); c2, x13200));
+            - 0.17364817766693036, fma_sum!(0.5 * (c2 * x13232); - s2, x13200));
+            0.9848077530122082, x13259
         );
-        m[6][1] = x12740;
-        m[6][2] = x12679;
-        m[6][3] = 0.5 * x12704;
+        m[6][1] = x13259;
+        m[6][2] = x13188;
+        m[6][3] = 0.5 * x13222;
         m[6][4] = 0.5
             * fma_sum!(
-                0.4 * x12662; - 3.296703296703296, x3942; - 2.93040293040293, x3939
+                x2786 * fma_sum!(- 3.0 * x4387; - 2.6666666666666665, x4385); 2.0, x13194
             );
-        m[6][5] = 0.5
-            * fma_sum!(
-                0.00084 * (x12500 * x12618); 0.00042 * x12504, x12622; 0.00114 * x12506,
-                x12625; 0.4, fma_sum!(x12515 * x12639; x12547, x12662; x12530, x12646)
-            );
+        m[6][5] = fma_sum!(
+            fma_sum!(fma_sum!(x13115 * x13851; x12995, x13121); x13128, x13855); self
+            .head[4], fma_sum!(x12941 * x13099; x12988, x13156; x12957, x13107)
+        );
         m[6][6] = 0.5
             * fma_sum!(
-                x12614; 4.29363066725704 * x317, self.invariants[6]; 5.43412631324719 *
-                x322, self.invariants[8]; 23.33213138830658 * x328, self.invariants[15];
-                52.4972956236898 * x331, self.invariants[17]; 0.00084, x12618 * x12618;
-                0.00042, x12622 * x12622; 0.00114, x12625 * x12625; 0.4, x12639 * x12639
-                + x12662 * x12662 + x12646 * x12646; 69.99639416491974 * x333, self
-                .invariants[16]; 9.660669001328339 * x325, self.invariants[7]
+                x13138; 2.0, fma_sum!(fma_sum!(fma_sum!(self.head[6] * (x13115 * x13115);
+                self.head[5], x13121 * x13121); self.head[7], x13128 * x13128); self
+                .head[4], x13099 * x13099 + x13156 * x13156 + x13107 * x13107); x4082,
+                fma_sum!(x674 * fma_sum!(4.5 * (x321 * self.invariants[10]); 8.0 * self
+                .invariants[9], x3586; 3.5555555555555554 * x315, self.invariants[8]);
+                36.0 * x332, self.invariants[19]; 48.0 * self.invariants[18], x3701; 16.0
+                * x329, self.invariants[17])
             );
         m[7][0] = fma_sum!(
-            0.17364817766693036 * fma_sum!(c1 * x12806; s1, fma_sum!(- (s2 * x12835); c2,
-            x12845)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(c1 * fma_sum!(0.5 * (c3
-            * x12812); - 0.2 * s3, x12776); s1, fma_sum!(0.5 * (s2 * x12843); c2,
-            x12815)); - 0.17364817766693036, fma_sum!(0.5 * (c2 * x12843); - s2,
-            x12815)); 0.9848077530122082, x12869
+            0.17364817766693036 * fma_sum!(c1 * x13368; s1, fma_sum!(- (s2 * x13402); c2,
+            x13413)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(c1 * fma_sum!(0.5 * (c3
+            * x13376); - x13241, x13298); s1, fma_sum!(0.5 * (s2 * x13411); c2, x13379));
+            - 0.17364817766693036, fma_sum!(0.5 * (c2 * x13411); - s2, x13379));
+            0.9848077530122082, x13437
         );
-        m[7][1] = x12869;
-        m[7][2] = x12806;
-        m[7][3] = 0.5 * x12833;
+        m[7][1] = x13437;
+        m[7][2] = x13368;
+        m[7][3] = 0.5 * x13400;
         m[7][4] = 0.5
             * fma_sum!(
-                0.4 * x12792; - 3.956043956043956, q[7] * self.invariants[6]; -
-                3.296703296703296, q[6] * self.invariants[5]
+                x2786 * fma_sum!(- 3.6 * (q[7] * self.invariants[8]); - 3.0, q[6] * self
+                .invariants[7]); 2.0, x13374
             );
-        m[7][5] = 0.5
-            * fma_sum!(
-                0.00084 * (x12500 * x12748); 0.00042 * x12504, x12752; 0.00114 * x12506,
-                x12755; 0.4, fma_sum!(x12515 * x12769; x12547, x12792; x12530, x12776)
-            );
+        m[7][5] = fma_sum!(
+            fma_sum!(fma_sum!(x13305 * x13851; x12995, x13310); x13316, x13855); self
+            .head[4], fma_sum!(x12941 * x13291; x12988, x13342; x12957, x13298)
+        );
         m[7][6] = 0.5
             * fma_sum!(
-                x12612; 4.830334500664169 * x317, self.invariants[7]; 6.52095157589663 *
-                x322, self.invariants[9]; 34.99819708245987 * x328, self.invariants[16];
-                78.74594343553471 * x331, self.invariants[18]; 0.00084 * x12618, x12748;
-                0.00042 * x12622, x12752; 0.00114 * x12625, x12755; 0.4, fma_sum!(x12639
-                * x12769; x12662, x12792; x12646, x12776); 104.9945912473796 * x333, self
-                .invariants[17]; 11.230527714044195 * x325, self.invariants[8]
+                x13135; 2.0, fma_sum!(fma_sum!(fma_sum!(x13305 * x13924; x13162, x13310);
+                x13316, x13928); self.head[4], fma_sum!(x13099 * x13291; x13156, x13342;
+                x13107, x13298)); x4082, fma_sum!(x674 * fma_sum!(5.4 * (x321 * self
+                .invariants[11]); 9.3 * self.invariants[10], x3586; 4.0 * x315, self
+                .invariants[9]); 54.0, x332 * self.invariants[20]; 72.0 * self
+                .invariants[19], x3701; 24.0 * x329, self.invariants[18])
             );
         m[7][7] = 0.5
             * fma_sum!(
-                x12743; 5.43412631324719 * x317, self.invariants[8]; 7.825141891075957 *
-                x322, self.invariants[10]; 52.4972956236898 * x328, self.invariants[17];
-                118.11891515330207 * x331, self.invariants[19]; 157.49188687106943 *
-                x333, self.invariants[18]; 0.00084, x12748 * x12748; 0.00042, x12752 *
-                x12752; 0.00114, x12755 * x12755; 0.4, x12769 * x12769 + x12792 * x12792
-                + x12776 * x12776; 13.04190315179326 * x325, self.invariants[9]
+                x13323; 2.0, fma_sum!(fma_sum!(fma_sum!(self.head[6] * (x13305 * x13305);
+                self.head[5], x13310 * x13310); self.head[7], x13316 * x13316); self
+                .head[4], x13291 * x13291 + x13342 * x13342 + x13298 * x13298); x4082,
+                fma_sum!(x674 * fma_sum!(6.48 * (x321 * self.invariants[12]); 10.8 * self
+                .invariants[11], x3586; 4.5 * x315, self.invariants[10]); 108.0 * self
+                .invariants[20], x3701; 81.0, x332 * self.invariants[21]; 36.0 * x329,
+                self.invariants[19])
             );
         m[8][0] = fma_sum!(
-            0.17364817766693036 * fma_sum!(c1 * x12934; s1, fma_sum!(- (s2 * x12965); c2,
-            x12973)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(0.5 * (c1 * fma_sum!(c3
-            * x12940; s3, x12944)); s1, fma_sum!(0.2 * (s2 * x12898); c2, x12947)); -
-            0.17364817766693036, fma_sum!(0.2 * (c2 * x12898); - s2, x12947));
-            0.9848077530122082, x12997
+            0.17364817766693036 * fma_sum!(c1 * x13536; s1, fma_sum!(- (s2 * x13581); c2,
+            x13590)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(0.5 * (c1 * fma_sum!(c3
+            * x13544; s3, x13551)); s1, fma_sum!(s2 * x13588; c2, x13554)); -
+            0.17364817766693036, fma_sum!(c2 * x13588; - s2, x13554));
+            0.9848077530122082, x13614
         );
-        m[8][1] = x12997;
-        m[8][2] = x12934;
-        m[8][3] = 0.5 * x12963;
+        m[8][1] = x13614;
+        m[8][2] = x13536;
+        m[8][3] = 0.5 * x13579;
         m[8][4] = 0.5
             * fma_sum!(
-                0.4 * x12924; - 3.296703296703296, x3895; - 2.93040293040293, x3893
+                x2786 * fma_sum!(- 3.0 * x4007; - 2.6666666666666665, x4005); 2.0, x13542
             );
-        m[8][5] = 0.5
-            * fma_sum!(
-                0.00084 * (x12500 * x12882); 0.00042 * x12504, x12886; 0.00114 * x12506,
-                x12889; 0.4, fma_sum!(x12515 * x12898; x12547, x12924; x12530, x12910)
-            );
+        m[8][5] = fma_sum!(
+            fma_sum!(fma_sum!(x13477 * x13851; x12995, x13483); x13490, x13855); self
+            .head[4], fma_sum!(x12941 * x13450; x12988, x13517; x12957, x13466)
+        );
         m[8][6] = 0.5
             * fma_sum!(
-                x383 * x13239; x379, fma_sum!(- 23.33213138830658 * self.invariants[15];
-                4.29363066725704, self.invariants[6]); 0.00084 * x12618, x12882; 0.00042
-                * x12622, x12886; 0.00114 * x12625, x12889; 0.4, fma_sum!(x12639 *
-                x12898; x12662, x12924; x12646, x12910); 34.99819708245987 * self
-                .invariants[16], x12030; 4.830334500664169 * self.invariants[7], x12132
+                2.0 * fma_sum!(fma_sum!(x13490 * x13928; x13477, x13924) +
+                fma_sum!(x13162 * x13483; 12.0 * x12402, x13955); self.head[4],
+                fma_sum!(x13099 * x13450; x13156, x13517; x13107, x13466)); x4082,
+                fma_sum!(fma_sum!(x3755 * x13965; x3745, fma_sum!(- 16.0 * self
+                .invariants[17]; 3.5555555555555554, x674 * self.invariants[8])); 4.0 *
+                x12528, x674 * self.invariants[9])
             );
         m[8][7] = 0.5
             * fma_sum!(
-                x13265; 0.00084 * x12748, x12882; 0.00042 * x12752, x12886; 0.00114 *
-                x12755, x12889; 0.4, fma_sum!(x12769 * x12898; x12792, x12924; x12776,
-                x12910); self.invariants[8], fma_sum!(5.796401400797005 * x381;
-                5.43412631324719, x380)
+                x13992; 2.0, fma_sum!(fma_sum!(fma_sum!(x13477 * x14045; x13483, x14047);
+                x13490, x14050); self.head[4], fma_sum!(x13291 * x13450; x13342, x13517;
+                x13298, x13466)); x14005, fma_sum!(4.8 * x3749; 4.5, x3751)
             );
         m[8][8] = 0.5
             * fma_sum!(
-                x12614; 4.29363066725704 * x328, self.invariants[6]; 5.43412631324719 *
-                x331, self.invariants[8]; 23.33213138830658 * x317, self.invariants[15];
-                52.4972956236898 * x322, self.invariants[17]; 0.00084, x12882 * x12882;
-                0.00042, x12886 * x12886; 0.00114, x12889 * x12889; 0.4, x12898 * x12898
-                + x12924 * x12924 + x12910 * x12910; 69.99639416491974 * x325, self
-                .invariants[16]; 9.660669001328339 * x333, self.invariants[7]
+                x13138; 2.0, fma_sum!(fma_sum!(fma_sum!(self.head[6] * (x13477 * x13477);
+                self.head[5], x13483 * x13483); self.head[7], x13490 * x13490); self
+                .head[4], x13450 * x13450 + x13517 * x13517 + x13466 * x13466); x4082,
+                fma_sum!(x674 * fma_sum!(4.5 * (x332 * self.invariants[10]); 8.0 * self
+                .invariants[9], x3701; 3.5555555555555554 * x329, self.invariants[8]);
+                36.0 * x321, self.invariants[19]; 48.0 * self.invariants[18], x3586; 16.0
+                * x315, self.invariants[17])
             );
         m[9][0] = fma_sum!(
-            0.17364817766693036 * fma_sum!(c1 * x13059; s1, fma_sum!(- (s2 * x13090); c2,
-            x13098)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(0.5 * (c1 * fma_sum!(c3
-            * x13065; s3, x13069)); s1, fma_sum!(0.2 * (s2 * x13023); c2, x13072)); -
-            0.17364817766693036, fma_sum!(0.2 * (c2 * x13023); - s2, x13072));
-            0.9848077530122082, x13122
+            0.17364817766693036 * fma_sum!(c1 * x13708; s1, fma_sum!(- (s2 * x13750); c2,
+            x13759)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(0.5 * (c1 * fma_sum!(c3
+            * x13716; s3, x13723)); s1, fma_sum!(s2 * x13757; c2, x13726)); -
+            0.17364817766693036, fma_sum!(c2 * x13757; - s2, x13726));
+            0.9848077530122082, x13783
         );
-        m[9][1] = x13122;
-        m[9][2] = x13059;
-        m[9][3] = 0.5 * x13088;
+        m[9][1] = x13783;
+        m[9][2] = x13708;
+        m[9][3] = 0.5 * x13748;
         m[9][4] = 0.5
             * fma_sum!(
-                0.4 * x13049; - 3.956043956043956, q[9] * self.invariants[6]; -
-                3.296703296703296, q[8] * self.invariants[5]
+                x2786 * fma_sum!(- 3.6 * (q[9] * self.invariants[8]); - 3.0, x4185); 2.0,
+                x13714
             );
-        m[9][5] = 0.5
-            * fma_sum!(
-                0.00084 * (x12500 * x13007); 0.00042 * x12504, x13011; 0.00114 * x12506,
-                x13014; 0.4, fma_sum!(x12515 * x13023; x12547, x13049; x12530, x13035)
-            );
+        m[9][5] = fma_sum!(
+            fma_sum!(fma_sum!(x13656 * x13851; x12995, x13661); x13667, x13855); self
+            .head[4], fma_sum!(x12941 * x13627; x12988, x13689; x12957, x13646)
+        );
         m[9][6] = 0.5
             * fma_sum!(
-                x13265; 0.00084 * x12618, x13007; 0.00042 * x12622, x13011; 0.00114 *
-                x12625, x13014; 0.4, fma_sum!(x12639 * x13023; x12662, x13049; x12646,
-                x13035); self.invariants[8], fma_sum!(5.796401400797005 * x380;
-                5.43412631324719, x381)
+                x13992; 2.0, fma_sum!(fma_sum!(fma_sum!(x13656 * x13924; x13162, x13661);
+                x13667, x13928); self.head[4], fma_sum!(x13099 * x13627; x13156, x13689;
+                x13107, x13646)); x14005, fma_sum!(4.8 * x3751; 4.5, x3749)
             );
         m[9][7] = 0.5
             * fma_sum!(
-                q[7] * fma_sum!(q[9] * fma_sum!(- 118.11891515330207 * self
-                .invariants[19]; 7.825141891075957, self.invariants[10]); -
-                78.74594343553471 * q[8], self.invariants[18]); q[6], fma_sum!(q[8] *
-                x13239; - 78.74594343553471 * q[9], self.invariants[18]); 0.00084 *
-                x12748, x13007; 0.00042 * x12752, x13011; 0.00114 * x12755, x13014; 0.4,
-                fma_sum!(x12769 * x13023; x12792, x13049; x12776, x13035);
-                6.52095157589663 * self.invariants[9], x12132
+                2.0 * fma_sum!(fma_sum!(fma_sum!(x13656 * x14045; x13661, x14047);
+                x13667, x14050); self.head[4], fma_sum!(x13291 * x13627; x13342, x13689;
+                x13298, x13646)); x4082, fma_sum!(fma_sum!(q[7] * fma_sum!(q[9] *
+                fma_sum!(- 81.0 * self.invariants[21]; 6.48, x12687); - 54.0, x14079);
+                q[6], fma_sum!(q[8] * x13965; - 54.0, x13984)); 5.4 * x12528, x14073)
             );
         m[9][8] = 0.5
             * fma_sum!(
-                x12612; 4.830334500664169 * x328, self.invariants[7]; 6.52095157589663 *
-                x331, self.invariants[9]; 34.99819708245987 * x317, self.invariants[16];
-                78.74594343553471 * x322, self.invariants[18]; 0.00084 * x12882, x13007;
-                0.00042 * x12886, x13011; 0.00114 * x12889, x13014; 0.4, fma_sum!(x12898
-                * x13023; x12924, x13049; x12910, x13035); 104.9945912473796 * x325, self
-                .invariants[17]; 11.230527714044195 * x333, self.invariants[8]
+                x13135; 2.0, fma_sum!(fma_sum!(fma_sum!(x13656 * (self.head[6] * x13477);
+                x13661, self.head[5] * x13483); x13667, self.head[7] * x13490); self
+                .head[4], fma_sum!(x13450 * x13627; x13517, x13689; x13466, x13646));
+                x4082, fma_sum!(x674 * fma_sum!(5.4 * (x332 * self.invariants[11]); 9.3 *
+                self.invariants[10], x3701; 4.0 * x329, self.invariants[9]); 54.0, x321 *
+                self.invariants[20]; 72.0 * self.invariants[19], x3586; 24.0 * x315, self
+                .invariants[18])
             );
         m[9][9] = 0.5
             * fma_sum!(
-                x12743; 5.43412631324719 * x328, self.invariants[8]; 7.825141891075957 *
-                x331, self.invariants[10]; 52.4972956236898 * x317, self.invariants[17];
-                118.11891515330207 * x322, self.invariants[19]; 157.49188687106943 *
-                x325, self.invariants[18]; 0.00084, x13007 * x13007; 0.00042, x13011 *
-                x13011; 0.00114, x13014 * x13014; 0.4, x13023 * x13023 + x13049 * x13049
-                + x13035 * x13035; 13.04190315179326 * x333, self.invariants[9]
+                x13323; 2.0, fma_sum!(fma_sum!(fma_sum!(self.head[6] * (x13656 * x13656);
+                self.head[5], x13661 * x13661); self.head[7], x13667 * x13667); self
+                .head[4], x13627 * x13627 + x13689 * x13689 + x13646 * x13646); x4082,
+                fma_sum!(x674 * fma_sum!(6.48 * (x332 * self.invariants[12]); 10.8 * self
+                .invariants[11], x3701; 4.5 * x329, self.invariants[10]); 108.0 * self
+                .invariants[20], x3586; 81.0, x321 * self.invariants[21]; 36.0 * x315,
+                self.invariants[19])
             );
         f[0] = tau[0]
             - fma_sum!(
-                0.17364817766693036 * fma_sum!(c1 * x14651; s1, fma_sum!(- (s2 * x15030);
-                c2, x15069)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(c1 *
-                fma_sum!(c3 * x14692; s3, x14747; 3.431, fma_sum!(x14150; 0.261,
-                x14153)); s1, fma_sum!(- (s2 * x15084); c2, x15087)); -
-                0.17364817766693036, fma_sum!(- (c2 * x15084); - s2, x15087));
-                0.9848077530122082, x15101
+                0.17364817766693036 * fma_sum!(c1 * x15798; s1, fma_sum!(- (s2 * x16266);
+                c2, x16305)); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(c1 *
+                fma_sum!(c3 * x15862; s3, x15920; 3.431, fma_sum!(x15174; 0.261,
+                x15177)); s1, fma_sum!(- (s2 * x16320); c2, x16323)); -
+                0.17364817766693036, fma_sum!(- (c2 * x16320); - s2, x16323));
+                0.9848077530122082, x16337
             );
-        f[1] = tau[1] - x15101;
-        f[2] = tau[2] - x14651;
-        f[3] = tau[3] + x15024;
+        f[1] = tau[1] - x16337;
+        f[2] = tau[2] - x15798;
+        f[3] = tau[3] + x16260;
         f[4] = tau[4]
             - fma_sum!(
-                1.2075836251660426 * (self.invariants[20] * fma_sum!(q[4]; u[4], self
-                .invariants[25])); 0.5, fma_sum!(- fma_sum!(2.0 * fma_sum!(self
-                .invariants[4] * (- x15111 + x15113); self.invariants[3], - x15116 +
-                x15118; x14597, x14688; self.invariants[1], - x15122 + x15124);
-                fma_sum!(0.18200000000000002 * x14593; 0.2275, x14595), x15134; 0.4,
-                fma_sum!(- (x13384 * x13411); x13426, x13454)) - x12480 * x14115; u[9],
-                fma_sum!(- 3.296703296703296 * (u[8] * self.invariants[5]); -
-                3.956043956043956 * u[9], self.invariants[6]; - 0.4, x14285; 2.0,
-                x15144); u[8], fma_sum!(- 0.4 * x14373; 2.0, x14659; - 3.296703296703296,
-                x8919; - 2.93040293040293, x8917); u[7], fma_sum!(- 3.296703296703296 *
-                (u[6] * self.invariants[5]); - 3.956043956043956 * u[7], self
-                .invariants[6]; - 0.4, x14443; 2.0, x15155); u[6], fma_sum!(- 0.4 *
-                x14525; 2.0, x14670; - 3.296703296703296, x6955; - 2.93040293040293,
-                x6953); x12486, x14125; x3734, x14624); - 0.2, x14684
+                - x15855; x316 * self.invariants[22], fma_sum!(q[4]; u[4], self
+                .invariants[27]); 0.5, fma_sum!(- fma_sum!(2.0 * fma_sum!(self.head[4] *
+                fma_sum!(- (x14186 * x14199); x14231, x14240); self.invariants[6], -
+                x16352 + x16354; self.invariants[5], - x16357 + x16359; x15751, x15858;
+                self.invariants[3], - x16363 + x16365); self.invariants[1], fma_sum!(0.2
+                * x15745; 0.25, x15747) * x16375) - x12913 * x15139; u[9], fma_sum!(2.0 *
+                (- x15809 + x16381); x2786, fma_sum!(- 3.6 * (u[9] * self.invariants[8]);
+                - 3.0 * u[8], self.invariants[7])); u[8], fma_sum!(2.0 * (x15811 -
+                x15815); x2786, fma_sum!(- 3.0 * x15803; - 2.6666666666666665, x15805));
+                u[7], fma_sum!(2.0 * (- x15832 + x16400); x2786, fma_sum!(- 3.6 * (u[7] *
+                self.invariants[8]); - 3.0 * u[6], self.invariants[7])); u[6],
+                fma_sum!(2.0 * (x15834 - x15838); x2786, fma_sum!(- 3.0 * x15826; -
+                2.6666666666666665, x15828)); x12919, x15149; x12900, x15777)
             );
         f[5] = tau[5]
             - fma_sum!(
-                1.2075836251660426 * (self.invariants[24] * fma_sum!(q[5]; u[5], self
-                .invariants[25])); 0.2, fma_sum!(fma_sum!(- (x12547 * x14624) - x12530 *
-                x14172; x12515, x14143); u[4], x14583); 0.5, fma_sum!(- fma_sum!(0.00084
-                * (x13497 * x14048); 0.00042 * x13502, x14058; 0.4, fma_sum!(x13411 *
-                x14076; x13520, x14584; x13454, x14090)) - x12573 * x14115; u[9],
-                fma_sum!(0.00084 * fma_sum!(x13497 * fma_sum!(- 3.2967032967032965 +
-                x1153 + x12746; x1004, x13030; x1001, x13019); x12500, x13728); 0.00042,
-                fma_sum!(x13502 * fma_sum!(x12750; - 3.2967032967032965, q[5]; x1004,
-                x13033; x1001, x13021); x12504, x13754); 0.00114, fma_sum!(x13507 *
-                fma_sum!(x1175; 6.593406593406593, x1004); x12506, x13739); 0.2,
-                fma_sum!(x15217; 2.0, fma_sum!(- (x12547 * x14285) - x12530 * x13776;
-                x12515, x13763)); - 6.593406593406593 * self.invariants[14], x13384;
-                43.473010505977534 * x521, self.invariants[17]; self.invariants[16],
-                fma_sum!(- 21.736505252988767 * u[7]; 14.49100350199251, x520;
-                6.593406593406593, x13464)); u[8], fma_sum!(0.00084 * fma_sum!(x13497 *
-                fma_sum!(- 2.1978021978021975 + x1138 + x12616; x1004, x12905; x1001,
-                x12894); x12500, x13821); 0.00042, fma_sum!(x13502 * fma_sum!(x12620; -
-                2.1978021978021975, q[5]; x1004, x12908; x1001, x12896); x12504, x13842);
-                0.00114, fma_sum!(x13507 * fma_sum!(x1164; 4.395604395604395, x1004);
-                x12506, x13831); 0.2, fma_sum!(x15258; 2.0, fma_sum!(- (x12547 * x14373)
-                - x12530 * x13863; x12515, x13850)); - 4.395604395604395, self
-                .invariants[13] * x13384; 28.98200700398502 * x521, self.invariants[16];
-                self.invariants[15], fma_sum!(- 14.49100350199251 * u[7];
-                9.66066900132834, x520; 4.395604395604395, x13464)); u[7],
-                fma_sum!(0.00084 * fma_sum!(x13497 * fma_sum!(3.2967032967032965 *
-                x15277; x1004, x12773; x1001, x12764); x12500, x13916); 0.00042,
-                fma_sum!(x13502 * fma_sum!(- 3.2967032967032965 + x1153; x1004, x12763;
-                x1001, x12767; 3.2967032967032965, x12065); x12504, x13888); 0.00114,
-                fma_sum!(x13507 * fma_sum!(x1151; 6.593406593406593, x1001); x12506,
-                x13899); 0.2, fma_sum!(x15303; 2.0, fma_sum!(- (x12547 * x14443) - x12530
-                * x13936; x12515, x13928)); 6.593406593406593 * self.invariants[14],
-                x13426; 43.473010505977534 * x517, self.invariants[17]; self
-                .invariants[16], fma_sum!(21.736505252988767 * u[9]; 14.49100350199251,
-                x516; 6.593406593406593, x13469)); u[6], fma_sum!(0.00084 *
-                fma_sum!(x13497 * fma_sum!(2.1978021978021975 * x15277; x1004, x12643;
-                x1001, x12634); x12500, x14005); 0.00042, fma_sum!(x13502 * fma_sum!(-
-                2.1978021978021975 + x1138; x1004, x12633; x1001, x12637;
-                2.1978021978021975, x12065); x12504, x13980); 0.00114, fma_sum!(x13507 *
-                fma_sum!(x1136; 4.395604395604395, x1001); x12506, x13990); 0.2,
-                fma_sum!(x15346; 2.0, fma_sum!(- (x12547 * x14525) - x12530 * x14024;
-                x12515, x14016)); 4.395604395604395, self.invariants[13] * x13426;
-                28.98200700398502 * x517, self.invariants[16]; self.invariants[15],
-                fma_sum!(14.49100350199251 * u[9]; 9.66066900132834, x516;
-                4.395604395604395, x13469)); u[5], fma_sum!(0.00084 * fma_sum!(x13497 *
-                fma_sum!(x12544; x1004, x12526; x1001, x12511); x12500, x14048); 0.00042,
-                fma_sum!(x13502 * fma_sum!(x12055; x1004, x12528; x1001, x12513); x12504,
-                x14058); 0.4, fma_sum!(- (x12547 * x14584) - x2436 * x13520 - x12530 *
-                x14090 - x13454 * x14088; x12515, x14076; x13411, x14074)); x12535,
-                x14179; x12553, x14125)
+                x316 * self.invariants[26] * fma_sum!(q[5]; u[5], self.invariants[27]);
+                0.5, fma_sum!(- (x13033 * x15139); - 2.0, fma_sum!(fma_sum!(x14334 *
+                x15072; x14340, x15082); self.head[4], fma_sum!(x14199 * x15100; x14277,
+                x15728; x14240, x15114)); u[9], fma_sum!(2.0 * fma_sum!(self.head[7] *
+                fma_sum!(x14333 * fma_sum!(x13314 + x13333; x12531, x13644; x12465,
+                x13623); x12973, x14597); self.head[6], fma_sum!(x14339 *
+                fma_sum!(x13303; x12531, x13633; x12465, x13625; - 3.0, x1155); x12964,
+                x14689); self.head[5], fma_sum!(x14346 * fma_sum!(x13631; 6.0, x13118);
+                x12967, x14610)); self.head[4], fma_sum!(x16465; 2.0, fma_sum!(- (x12988
+                * x15322) - x12957 * x14671; x12941, x14636)); - 6.0 * x14186, x16475;
+                36.0 * self.invariants[19], x16477; self.invariants[18], fma_sum!(x316 *
+                fma_sum!(- 18.0 * u[7]; 12.0, x16480); 6.0, x16484)); u[8], fma_sum!(2.0
+                * fma_sum!(self.head[7] * fma_sum!(x14333 * fma_sum!(x1152 + x13126;
+                x12531, x13464; x12465, x13446); x12973, x14749); self.head[6],
+                fma_sum!(x14339 * fma_sum!(x13113; x12531, x13456; x12465, x13448; - 2.0,
+                x1155); x12964, x14817); self.head[5], fma_sum!(x14346 * fma_sum!(x13454;
+                4.0, x13118); x12967, x14759)); self.head[4], fma_sum!(x16517; 2.0,
+                fma_sum!(- (x12988 * x15440) - x12957 * x14804; x12941, x14778)); - 4.0,
+                x4169 * x14186; 24.0 * self.invariants[18], x16477; self.invariants[17],
+                fma_sum!(x316 * fma_sum!(- 12.0 * u[7]; 8.0, x16480); 4.0, x16484));
+                u[7], fma_sum!(2.0 * fma_sum!(self.head[7] * fma_sum!(x14333 *
+                fma_sum!(3.0 * x16540; x12531, x13295; x12465, x13289); x12973, x14925);
+                self.head[6], fma_sum!(x14339 * fma_sum!(x13333; x12531, x13288; x12465,
+                x13275; 3.0, x13471); x12964, x14854); self.head[5], fma_sum!(x14346 *
+                fma_sum!(x13274; 6.0, x13480); x12967, x14867)); self.head[4],
+                fma_sum!(x16569; 2.0, fma_sum!(- (x12988 * x15538) - x12957 * x14908;
+                x12941, x14896)); 6.0 * x14231, x16475; 36.0 * self.invariants[19],
+                x16580; self.invariants[18], fma_sum!(x316 * fma_sum!(18.0 * u[9]; 12.0,
+                x16583); 6.0, x16587)); u[6], fma_sum!(2.0 * fma_sum!(self.head[7] *
+                fma_sum!(x14333 * fma_sum!(2.0 * x16540; x12531, x13104; x12465, x13097);
+                x12973, x15042); self.head[6], fma_sum!(x14339 * fma_sum!(x1152; x12531,
+                x13096; x12465, x13082; 2.0, x13471); x12964, x14981); self.head[5],
+                fma_sum!(x14346 * fma_sum!(x13081; 4.0, x13480); x12967, x14991)); self
+                .head[4], fma_sum!(x16621; 2.0, fma_sum!(- (x12988 * x15638) - x12957 *
+                x15028; x12941, x15017)); 4.0, x4169 * x14231; 24.0 * self
+                .invariants[18], x16580; self.invariants[17], fma_sum!(x316 *
+                fma_sum!(12.0 * u[9]; 8.0, x16583); 4.0, x16587)); 2.0 * u[5],
+                fma_sum!(self.head[7] * fma_sum!(x14333 * fma_sum!(x12985; x12531,
+                x12953; x12465, x12937); x12973, x15072); self.head[6], fma_sum!(x14339 *
+                fma_sum!(x12397; x12531, x12955; x12465, x12939); x12964, x15082); self
+                .head[4], fma_sum!(- (x12988 * x15728) - x14277 * x15726 - x12957 *
+                x15114 - x14240 * x15112; x12941, x15100; x14199, x15098)); x12979,
+                x15203; x13008, x15149); self.head[4], fma_sum!(u[4] * x15719; x12941,
+                x15167; - x12988, x15777; - x12957, x15196)
             );
         f[6] = tau[6]
             - fma_sum!(
-                5.833032847076645 * (self.invariants[21] * x10367); 17.499098541229934 *
-                self.invariants[22], x10369; 0.5, fma_sum!(- fma_sum!(0.00084 * (x13497 *
-                x14005); 0.00042 * x13502, x13980; 0.00114 * x13507, x13990; 0.4,
-                fma_sum!(x13411 * x14016; x13520, x14525; x13454, x14024); self
-                .invariants[14], fma_sum!(2.0 * fma_sum!(- 7.245501750996255 * x15410;
-                4.83033450066417, x2655); - 9.66066900132834, x2655); self
-                .invariants[13], fma_sum!(- 9.66066900132834 * x15418; 4.395604395604395,
-                x15420); self.invariants[9], fma_sum!(q[7] * x15425; - 3.296703296703296,
-                x15427); self.invariants[8], fma_sum!(q[7] * x15432; q[6], x15434; -
-                2.93040293040293, x15436; - 3.296703296703296, x15438); self
-                .invariants[7], fma_sum!(x15444; q[7], x15447; q[6], x15449;
-                3.296703296703296, x15451; - 2.93040293040293, x15453); self
-                .invariants[6], fma_sum!(x15459; x13426, fma_sum!(x14960; -
-                2.93040293040293, x14198); x13384, fma_sum!(3.296703296703296 * x15463;
-                2.93040293040293, x15465); 3.296703296703296, x15469; 2.93040293040293,
-                x15471); self.invariants[5], fma_sum!(x15477; q[7], x15479; q[6], x15483;
-                2.93040293040293, x15485; - 3.296703296703296, x2565); self
-                .invariants[4], fma_sum!(x15492; q[7], x15495; q[6], x15497;
-                3.296703296703296, x15499; - 2.93040293040293, x2548); self
-                .invariants[3], fma_sum!(x15507; q[6], x15508; 2.93040293040293, x15510);
-                self.invariants[2], x15517; 7.245501750996255 * u[9], x15519; 2.0 * self
-                .invariants[17], fma_sum!(2.415167250332085 * (u[8] * x13476);
-                3.6227508754981277 * u[9], x13486); self.invariants[16], fma_sum!(2.0 *
-                fma_sum!(3.6227508754981277 * x15525; 2.415167250332085, x15527);
-                14.49100350199251, x2677); self.invariants[15], fma_sum!(2.0 *
-                fma_sum!(7.245501750996255 * x2670; 2.415167250332085, x15535);
-                4.395604395604395, x15539)) - x12704 * x14115; u[9], fma_sum!(x15566;
-                0.00084, fma_sum!(x13497 * fma_sum!(x8077 + x15568; 2.1978021978021975,
-                x13030); x12618, x13728); 0.00042, fma_sum!(x13502 * fma_sum!(x15576;
-                2.1978021978021975, x13033; - 3.2967032967032965, x7115); x12622,
-                x13754); 0.00114, fma_sum!(x13507 * fma_sum!(7.245501750996255 + x15582;
-                x1175, x2006); x12625, x13739); 0.2, fma_sum!(x15590; 2.0, fma_sum!(-
-                (x12662 * x14285) - x12646 * x13776; x12639, x13763)); self
-                .invariants[7], x15600 + x15601 + x15602; self.invariants[6], x15605 +
-                x15606; self.invariants[8], fma_sum!(5.796401400797005 * x501;
-                5.43412631324719, x502)); u[8], fma_sum!(0.00084 * fma_sum!(x13497 *
-                fma_sum!(x7106; 2.1978021978021975, x12905; - 2.415167250332085, x12056);
-                x12618, x13821); 0.00042, fma_sum!(x13502 * fma_sum!(2.1978021978021975 *
-                (x12908 - x7115); - 2.415167250332085, x12074); x12622, x13842); 0.00114,
-                fma_sum!(x13507 * fma_sum!(4.83033450066417; x1164, x2006; -
-                2.415167250332085, x12090); x12625, x13831); 2.0, fma_sum!(self
-                .invariants[17] * fma_sum!(- 2.415167250332085 * x13476;
-                26.2486478118449, x495); self.invariants[16], fma_sum!(17.499098541229934
-                * x15550; - 2.415167250332085, x13486); self.invariants[15],
-                fma_sum!(11.66606569415329 * x491; - 2.415167250332085, x13491)); x12614,
-                x13380; 0.2, fma_sum!(x15654; 2.0, fma_sum!(- (x12662 * x14373) - x12646
-                * x13863; x12639, x13850)); self.invariants[6], fma_sum!(x15602 + x15664;
-                4.29363066725704, x500); self.invariants[5], x15606 + x15668;
-                5.43412631324719 * x504, self.invariants[8]; 4.830334500664169 * self
-                .invariants[7], x15672); u[7], fma_sum!(x15683 + x15724; 0.00084,
-                fma_sum!(x13497 * fma_sum!(2.1978021978021975 * x12773;
-                3.2967032967032965, x7115); x12618, x13916); 0.00042, fma_sum!(x13502 *
-                fma_sum!(x8077; 2.1978021978021975, x12763); x12622, x13888); 0.00114,
-                fma_sum!(x2006 * x13902; x12625, x13899); 0.2, fma_sum!(x15703; 2.0,
-                fma_sum!(- (x12662 * x14443) - x12646 * x13936; x12639, x13928)); self
-                .invariants[7], fma_sum!(x15715; 0.6593406593406601, x13560); self
-                .invariants[6], fma_sum!(x15720; 0.3663003663003659, x13580);
-                6.52095157589663 * x563, self.invariants[9]; self.invariants[8],
-                fma_sum!(x15727; 5.796401400797005, x549; 5.43412631324719, x548)); u[6],
-                fma_sum!(x15735; 0.00084, fma_sum!(2.1978021978021975 * (x13497 * (x7115
-                + x12643)); x12618, x14005); 0.00042, fma_sum!(x13502 * fma_sum!(x7106;
-                2.1978021978021975, x12633); x12622, x13980); 0.00114, fma_sum!(x2006 *
-                x13993; x12625, x13990); 0.2, fma_sum!(x15759; 2.0, fma_sum!(- (x12662 *
-                x14525) - x12646 * x14024; x12639, x14016; x2744, x13411)); self
-                .invariants[6], fma_sum!(x15762; 4.29363066725704, x532); -
-                52.4972956236898 * x564, self.invariants[17]; 34.99819708245987 * self
-                .invariants[16], x13545; - 23.33213138830658 * x533, self.invariants[15];
-                self.invariants[8], fma_sum!(x15769; 5.43412631324719, x563); self
-                .invariants[7], fma_sum!(x15775; 4.830334500664169, x15773)); u[5],
-                fma_sum!(0.00084 * fma_sum!(x13497 * fma_sum!(2.1978021978021975 *
-                x12526; x2006, x12544); x12618, x14048); 0.00042, fma_sum!(x13502 *
-                fma_sum!(2.1978021978021975 * x12528; x2006, x12055); x12622, x14058);
-                0.2, fma_sum!(x15346; 2.0, fma_sum!(- (x12662 * x14584) - x12646 *
-                x14090; x12639, x14076))); u[4], fma_sum!(x14671; 0.4, x14524); x12651,
-                x14179; x12676, x14125; x12714, x14143; x12685, x14624); - 0.2 * x12646,
-                x14172
+                0.5 * fma_sum!(- fma_sum!(2.0 * fma_sum!(fma_sum!(x14334 * x15042;
+                x14340, x14981) + fma_sum!(x14347 * x14991; x16695, fma_sum!(2.0 * (u[8]
+                * x14306); 3.0 * u[9], x14320)); self.head[4], fma_sum!(x14199 * x15017;
+                x14277, x15638; x14240, x15028)); x316, fma_sum!(self.invariants[11] *
+                fma_sum!(q[7] * x16706; - 3.0, x16709); self.invariants[10],
+                fma_sum!(self.invariants[1] * fma_sum!(- 2.6666666666666665 * x16713; -
+                3.0, x16715); x674, fma_sum!(q[7] * x16720; q[6], x16722)); 6.0 * u[9],
+                x16728); x4274, fma_sum!(2.0 * fma_sum!(- 6.0 * x16732; 4.0, x16734); -
+                8.0, x16734); self.invariants[15], fma_sum!(- 8.0 * x16741; 4.0, x16743);
+                self.invariants[9], fma_sum!(x16749; x316, fma_sum!(q[6] * x16750; self
+                .invariants[1], fma_sum!(q[7] * x16754; 3.0, x16756; -
+                2.6666666666666665, x16758))); self.invariants[8], fma_sum!(x16768;
+                x2786, fma_sum!(x14231 * x16186; x14186, fma_sum!(3.0 * x16770;
+                2.6666666666666665, x16772); 3.0, x16776; 2.6666666666666665, x16778));
+                self.invariants[7], fma_sum!(x16786; x2786, fma_sum!(q[7] * x16788; q[6],
+                x16792; 2.6666666666666665, x16794; - 3.0, x16796)); self.invariants[6],
+                fma_sum!(x16804; x2786, fma_sum!(q[7] * x16807; q[6], x16809; 3.0,
+                x16811; - 2.6666666666666665, x16813)); self.invariants[5],
+                fma_sum!(x16822; x2786, fma_sum!(q[6] * x16823; 2.6666666666666665,
+                x16825)); self.invariants[4], x16834; x16836, fma_sum!(2.0 * fma_sum!(3.0
+                * x16837; 2.0, x16839); 12.0, x16843); self.invariants[17], fma_sum!(2.0
+                * (x316 * fma_sum!(6.0 * x16847; 2.0, x16849)); 4.0, x16854)) - x13222 *
+                x15139; u[9], fma_sum!(x16888; 2.0, fma_sum!(self.head[7] *
+                fma_sum!(x14333 * fma_sum!(x16892 + x16893; 2.0, x16889); x13128,
+                x14597); self.head[6], fma_sum!(x14339 * fma_sum!(x16905; self
+                .invariants[0], fma_sum!(2.0 * x13633; - 3.0, x16900)); x13115, x14689);
+                self.head[5], fma_sum!(x14346 * fma_sum!(x16913; x13095, x13631); x13121,
+                x14610)); self.head[4], fma_sum!(x16924; 2.0, fma_sum!(- (x13156 *
+                x15322) - x13107 * x14671; x13099, x14636)); self.invariants[9], x16935 +
+                x16937 + x16939; self.invariants[8], x16943 + x16945; x14005,
+                fma_sum!(4.8 * x14310; 4.5, x14308)); u[8], fma_sum!(2.0 *
+                fma_sum!(fma_sum!(fma_sum!(self.invariants[18] * fma_sum!(x4082 *
+                fma_sum!(12.0 * x14316; 12.0, x14314); - 2.0, x16870); self
+                .invariants[17], fma_sum!(8.0 * x16876; - 2.0, x16878)); self
+                .invariants[19], fma_sum!(- 2.0 * x16994; 18.0, x16863)); self.head[7],
+                fma_sum!(x14333 * fma_sum!(x16958; 2.0, x16954 - x16891); x13128,
+                x14749); self.head[6], fma_sum!(2.0 * (x14339 * fma_sum!(- x16904; self
+                .invariants[0], x13456 - x16900)); x13115, x14817); self.head[5],
+                fma_sum!(x14346 * fma_sum!(x316 * fma_sum!(4.0; - 2.0, x12481); x13095,
+                x13454); x13121, x14759)); x13978, fma_sum!(4.5 * (self.invariants[10] *
+                x14302); 4.0 * self.invariants[9], x17003); x13138, x14182; self.head[4],
+                fma_sum!(x17010; 2.0, fma_sum!(- (x13156 * x15440) - x13107 * x14804;
+                x13099, x14778)); self.invariants[8], fma_sum!(x16939 + x17020;
+                3.5555555555555554, x16936); self.invariants[7], x16945 + x17024); u[7],
+                fma_sum!(x17040 + x17092; 2.0, fma_sum!(self.head[7] * fma_sum!(x17041 *
+                fma_sum!(2.0 * x13295; 3.0, x16900); x13128, x14925); self.head[6],
+                fma_sum!(x14339 * fma_sum!(x16893; 2.0, x17049); x13115, x14854); self
+                .head[5], fma_sum!(x13095 * x14870; x13121, x14867)); self.head[4],
+                fma_sum!(x17064; 2.0, fma_sum!(- (x13156 * x15538) - x13107 * x14908;
+                x13099, x14896)); self.invariants[9], fma_sum!(x17078;
+                0.6000000000000001, x17079); self.invariants[8], fma_sum!(x17086;
+                0.3333333333333335, x17083); 5.4 * self.invariants[11], x17089; self
+                .invariants[10], fma_sum!(x17098; x13978, fma_sum!(4.8 * x14374; 4.5,
+                x14376))); u[6], fma_sum!(x17107; 2.0, fma_sum!(self.head[7] *
+                fma_sum!(2.0 * (x17041 * (x13104 + x16900)); x13128, x15042); self
+                .head[6], fma_sum!(x14339 * fma_sum!(x16958; 2.0, x17113); x13115,
+                x14981); self.head[5], fma_sum!(x13095 * x14994; x13121, x14991)); x4082,
+                fma_sum!(fma_sum!(- 36.0 * (self.invariants[19] * x14364); - 16.0 * self
+                .invariants[17], x14403); 24.0 * self.invariants[18], x14383); self
+                .head[4], fma_sum!(x17140; 2.0, fma_sum!(- (x13156 * x15638) - x13107 *
+                x15028; x13099, x15017; x14199, x15005)); self.invariants[8],
+                fma_sum!(x17143; 3.5555555555555554, x17076); self.invariants[10],
+                fma_sum!(x17147; 4.5, x17089); self.invariants[9], fma_sum!(x17154; 4.0,
+                x17152)); u[5], fma_sum!(2.0 * fma_sum!(self.head[7] * fma_sum!(x14333 *
+                fma_sum!(2.0 * x17159; x12985, x13095); x13128, x15072); self.head[6],
+                fma_sum!(x14339 * fma_sum!(2.0 * x17167; x12397, x13095); x13115,
+                x15082)); self.head[4], fma_sum!(x16621; 2.0, fma_sum!(- (x13156 *
+                x15728) - x13107 * x15114; x13099, x15100))); u[4], fma_sum!(x15835; 2.0
+                * self.head[4], x15633); x13140, x15203; x13185, x15149; x13232, x15167;
+                x13196, x15777); x4082, fma_sum!(12.0 * (self.invariants[24] * x10735);
+                4.0 * self.invariants[23], x10733); - x13107, x17203
             );
         f[7] = tau[7]
             - fma_sum!(
-                17.499098541229934 * (self.invariants[22] * x10367); 52.4972956236898 *
-                self.invariants[23], x10369; 0.5, fma_sum!(- fma_sum!(u[9] *
-                (10.868252626494384 * (x15820 + x15821)); 0.00084 * x13497, x13916;
-                0.00042 * x13502, x13888; 0.00114 * x13507, x13899; 0.4, fma_sum!(x13411
-                * x13928; x13520, x14443; x13454, x13936); self.invariants[15],
-                fma_sum!(2.0 * fma_sum!(- 10.868252626494384 * x15410; 7.245501750996255,
-                x2655); - 14.49100350199251, x2655); self.invariants[14], fma_sum!(-
-                14.49100350199251 * x15418; 6.593406593406593, x15420); self
-                .invariants[10], fma_sum!(q[7] * x15844; - 3.956043956043956, x15427);
-                self.invariants[9], fma_sum!(q[7] * x15849; q[6], x15425; -
-                3.956043956043956, x15438; - 3.296703296703296, x15436); self
-                .invariants[8], fma_sum!(x15444; q[7], x15856; q[6], x15432;
-                3.956043956043956, x15451; - 3.296703296703296, x15453); self
-                .invariants[7], fma_sum!(x15459; x13426, fma_sum!(x14903; -
-                3.296703296703296, x14198); x13384, fma_sum!(3.296703296703296 * x15465;
-                3.956043956043956, x15463); 3.296703296703296, x15471; 3.956043956043956,
-                x15469); self.invariants[6], fma_sum!(x15477; q[7], x15874; q[6], x15876;
-                3.296703296703296, x15485; - 3.956043956043956, x2565); self
-                .invariants[5], fma_sum!(x15492; q[7], x15882; q[6], x15479;
-                3.956043956043956, x15499; - 3.296703296703296, x2548); self
-                .invariants[4], fma_sum!(x15507; q[6], x15495; 3.296703296703296,
-                x15510); self.invariants[3], x15517; 7.245501750996255 * u[8], x15519;
-                self.invariants[17], fma_sum!(2.0 * fma_sum!(5.434126313247192 * x15525;
-                3.6227508754981277, x15527); 21.736505252988767, x2677); self
-                .invariants[16], fma_sum!(2.0 * fma_sum!(3.6227508754981277 * x15535;
-                10.868252626494384, x2670); 6.593406593406593, x15539)) - x12833 *
-                x14115; u[9], fma_sum!(0.00084 * fma_sum!(x13497 * fma_sum!(x8180;
-                3.2967032967032965, x13030; - 5.434126313247192, x12056); x12748,
-                x13728); 0.00042, fma_sum!(x13502 * fma_sum!(3.2967032967032965 * (x13033
-                - x7231); - 5.434126313247192, x12074); x12752, x13754); 0.00114,
-                fma_sum!(x13507 * fma_sum!(10.868252626494384; x1175, x2101; -
-                5.434126313247192, x12090); x12755, x13739); self.invariants[19],
-                fma_sum!(118.11891515330207 * x495; - 10.868252626494384, x13476);
-                x12743, x13380; self.invariants[18], fma_sum!(78.74594343553471 * x15550;
-                - 10.868252626494384, x13486); 0.2, fma_sum!(x15944; 2.0, fma_sum!(-
-                (x12792 * x14285) - x12776 * x13776; x12769, x13763)); self
-                .invariants[8], fma_sum!(x15600 + x15955; 5.43412631324719, x500); self
-                .invariants[7], x15605 + x15958; 2.0 * self.invariants[17], fma_sum!(-
-                5.434126313247192 * x13491; 26.2486478118449, x491); 7.825141891075957 *
-                x504, self.invariants[10]; 6.52095157589663 * self.invariants[9],
-                x15672); u[8], fma_sum!(x15566; 0.00084, fma_sum!(x13497 * fma_sum!(x7222
-                + x15568; 3.2967032967032965, x12905); x12748, x13821); 0.00042,
-                fma_sum!(x13502 * fma_sum!(x15576; 3.2967032967032965, x12908; -
-                2.1978021978021975, x7231); x12752, x13842); 0.00114, fma_sum!(x13507 *
-                fma_sum!(7.245501750996255 + x15582; x1164, x2101); x12755, x13831); 0.2,
-                fma_sum!(x15590; 2.0, fma_sum!(- (x12792 * x14373) - x12776 * x13863;
-                x12769, x13850)); self.invariants[7], x15601 + x15664 + x15955; self
-                .invariants[6], x15668 + x15958; self.invariants[8],
-                fma_sum!(5.796401400797005 * x502; 5.43412631324719, x501)); u[7],
-                fma_sum!(x16011; 0.00084, fma_sum!(3.2967032967032965 * (x13497 * (x7231
-                + x12773)); x12748, x13916); 0.00042, fma_sum!(x13502 * fma_sum!(x8180;
-                3.2967032967032965, x12763); x12752, x13888); 0.00114, fma_sum!(x2101 *
-                x13902; x12755, x13899); q[9], fma_sum!(- 118.11891515330207 * (u[9] *
-                self.invariants[19]); - 78.74594343553471 * u[8], self.invariants[18]);
-                q[8], fma_sum!(- 78.74594343553471 * (u[9] * self.invariants[18]); -
-                52.4972956236898 * u[8], self.invariants[17]); 0.2, fma_sum!(x16043; 2.0,
-                fma_sum!(- (x12792 * x14443) - x12776 * x13936; x12769, x13928; x2958,
-                x13411)); self.invariants[8], fma_sum!(x16046; 5.43412631324719, x532);
-                7.825141891075957 * x563, self.invariants[10]; self.invariants[9],
-                fma_sum!(x16052; 6.52095157589663, x15773)); u[6], fma_sum!(x15683;
-                0.00084, fma_sum!(x13497 * fma_sum!(3.2967032967032965 * x12643;
-                2.1978021978021975, x7231); x12748, x14005); 0.00042, fma_sum!(x13502 *
-                fma_sum!(x7222; 3.2967032967032965, x12633); x12752, x13980); 0.00114,
-                fma_sum!(x2101 * x13993; x12755, x13990); 0.2, fma_sum!(x15703; 2.0,
-                fma_sum!(- (x12792 * x14525) - x12776 * x14024; x12769, x14016)); self
-                .invariants[7], fma_sum!(x15715; - 0.6593406593406601, x13560); self
-                .invariants[6], fma_sum!(x15720; - 0.3663003663003659, x13580); self
-                .invariants[9], fma_sum!(x16090; 6.52095157589663, x563); self
-                .invariants[8], fma_sum!(x15727; 5.796401400797005, x548;
-                5.43412631324719, x549)); u[5], fma_sum!(0.00084 * fma_sum!(x13497 *
-                fma_sum!(3.2967032967032965 * x12526; x2101, x12544); x12748, x14048);
-                0.00042, fma_sum!(x13502 * fma_sum!(3.2967032967032965 * x12528; x2101,
-                x12055); x12752, x14058); 0.2, fma_sum!(x15303; 2.0, fma_sum!(- (x12792 *
-                x14584) - x12776 * x14090; x12769, x14076))); u[4], fma_sum!(0.4 *
-                x14442; - 2.0, x15155); x12781, x14179; x12803, x14125; x12843, x14143;
-                x12812, x14624); - 0.2 * x12776, x14172
+                0.5 * fma_sum!(- fma_sum!(2.0 * fma_sum!(fma_sum!(fma_sum!(x14340 *
+                x14854; x14347, x14867); x14334, x14925); self.head[4], fma_sum!(x14199 *
+                x14896; x14277, x15538; x14240, x14908)); x316, fma_sum!(fma_sum!(u[9] *
+                x17242; 6.0 * u[8], x16728); self.invariants[12], fma_sum!(q[7] * x17221;
+                - 3.6, x16709); self.invariants[11], fma_sum!(self.invariants[1] *
+                fma_sum!(- 3.6 * x16715; - 3.0, x16713); x674, fma_sum!(q[7] * x17230;
+                q[6], x17232))); x4317, fma_sum!(2.0 * fma_sum!(- 9.0 * x16732; 6.0,
+                x16734); - 12.0, x16734); self.invariants[16], fma_sum!(- 12.0 * x16741;
+                6.0, x16743); self.invariants[10], fma_sum!(x16749; x316, fma_sum!(q[6] *
+                x17259; self.invariants[1], fma_sum!(q[7] * x17261; 3.6, x16756; - 3.0,
+                x16758))); self.invariants[9], fma_sum!(x16768; x2786, fma_sum!(x14231 *
+                x16114; x14186, fma_sum!(3.0 * x16772; 3.6, x16770); 3.0, x16778; 3.6,
+                x16776)); self.invariants[8], fma_sum!(x16786; x2786, fma_sum!(q[7] *
+                x17282; q[6], x17284; 3.0, x16794; - 3.6, x16796)); self.invariants[7],
+                fma_sum!(x16804; x2786, fma_sum!(q[7] * x17292; q[6], x16788; 3.6,
+                x16811; - 3.0, x16813)); self.invariants[6], fma_sum!(x16822; x2786,
+                fma_sum!(q[6] * x16807; 3.0, x16825)); self.invariants[5], x16834;
+                x16695, fma_sum!(2.0 * fma_sum!(4.5 * x16837; 3.0, x16839); 18.0,
+                x16843); self.invariants[18], fma_sum!(2.0 * (x316 * fma_sum!(3.0 *
+                x16849; 9.0, x16847)); 6.0, x16854)) - x13400 * x15139; u[9],
+                fma_sum!(2.0 * fma_sum!(fma_sum!(x17352; self.invariants[19], fma_sum!(-
+                4.5 * x16878; 18.0, x16876)); self.head[7], fma_sum!(x14333 *
+                fma_sum!(x17327; 3.0, x16889; - 4.5, x16891); x13316, x14597); self
+                .head[6], fma_sum!(x14339 * fma_sum!(3.0 * (self.invariants[0] * (x13633
+                - x17333)); - 4.5, x16904); x13305, x14689); self.head[5],
+                fma_sum!(x14346 * fma_sum!(x316 * fma_sum!(9.0; - 4.5, x12481); x13287,
+                x13631); x13310, x14610)); x4082, fma_sum!(fma_sum!(fma_sum!(54.0 * (self
+                .invariants[20] * x14314); 6.48 * x12687, x14302); u[7], fma_sum!(81.0 *
+                (q[9] * self.invariants[21]); 54.0, x14079)); 5.4 * x14073, x17003);
+                x316, fma_sum!(x17376; 18.0, x17372); self.head[4], fma_sum!(x17381; 2.0,
+                fma_sum!(- (x13342 * x15322) - x13298 * x14671; x13291, x14636)); self
+                .invariants[10], fma_sum!(x16935 + x17392; 4.5, x16936); self
+                .invariants[9], x16943 + x17395); u[8], fma_sum!(x16888; 2.0,
+                fma_sum!(self.head[7] * fma_sum!(x14333 * fma_sum!(x16892 + x17401; 3.0,
+                x16954); x13316, x14749); self.head[6], fma_sum!(x14339 *
+                fma_sum!(x16905; self.invariants[0], fma_sum!(3.0 * x13456; - 2.0,
+                x17333)); x13305, x14817); self.head[5], fma_sum!(x14346 *
+                fma_sum!(x16913; x13287, x13454); x13310, x14759)); self.head[4],
+                fma_sum!(x16924; 2.0, fma_sum!(- (x13342 * x15440) - x13298 * x14804;
+                x13291, x14778)); self.invariants[9], x16937 + x17020 + x17392; self
+                .invariants[8], x17024 + x17395; x14005, fma_sum!(4.8 * x14308; 4.5,
+                x14310)); u[7], fma_sum!(x17449; 2.0, fma_sum!(self.head[7] *
+                fma_sum!(3.0 * (x17041 * (x13295 + x17333)); x13316, x14925); self
+                .head[6], fma_sum!(x14339 * fma_sum!(x17327; 3.0, x17049); x13305,
+                x14854); self.head[5], fma_sum!(x13287 * x14870; x13310, x14867)); x4082,
+                fma_sum!(q[9] * fma_sum!(- 81.0 * x17467; - 54.0, x17469); q[8],
+                fma_sum!(- 54.0 * x17034; - 36.0 * u[8], self.invariants[19]); 6.48 *
+                x12687, x14366); self.head[4], fma_sum!(x17488; 2.0, fma_sum!(- (x13342 *
+                x15538) - x13298 * x14908; x13291, x14896; x14199, x14880)); self
+                .invariants[10], fma_sum!(x17491; 4.5, x17076); self.invariants[11],
+                fma_sum!(x17496; 5.4, x17152)); u[6], fma_sum!(x17040; 2.0, fma_sum!(self
+                .head[7] * fma_sum!(x17041 * fma_sum!(3.0 * x13104; 2.0, x17333); x13316,
+                x15042); self.head[6], fma_sum!(x14339 * fma_sum!(x17401; 3.0, x17113);
+                x13305, x14981); self.head[5], fma_sum!(x13287 * x14994; x13310,
+                x14991)); self.head[4], fma_sum!(x17064; 2.0, fma_sum!(- (x13342 *
+                x15638) - x13298 * x15028; x13291, x15017)); self.invariants[9],
+                fma_sum!(x17078; - 0.6000000000000001, x17079); self.invariants[8],
+                fma_sum!(x17086; - 0.3333333333333335, x17083); self.invariants[11],
+                fma_sum!(x17536; 5.4, x17089); self.invariants[10], fma_sum!(x17098;
+                x13978, fma_sum!(4.8 * x14376; 4.5, x14374))); u[5], fma_sum!(2.0 *
+                fma_sum!(self.head[7] * fma_sum!(x14333 * fma_sum!(3.0 * x17159; x12985,
+                x13287); x13316, x15072); self.head[6], fma_sum!(x14339 * fma_sum!(3.0 *
+                x17167; x12397, x13287); x13305, x15082)); self.head[4], fma_sum!(x16569;
+                2.0, fma_sum!(- (x13342 * x15728) - x13298 * x15114; x13291, x15100)));
+                2.0 * u[4], fma_sum!(- x16400; self.head[4], x15530); x13326, x15203;
+                x13365, x15149; x13411, x15167; x13376, x15777); x4082, fma_sum!(36.0 *
+                (self.invariants[25] * x10735); 12.0 * self.invariants[24], x10733); -
+                x13298, x17203
             );
         f[8] = tau[8]
             - fma_sum!(
-                5.833032847076645 * (self.invariants[21] * x10371); 17.499098541229934 *
-                self.invariants[22], x10373; 0.5, fma_sum!(- fma_sum!(0.00084 * (x13497 *
-                x13821); 0.00042 * x13502, x13842; 0.00114 * x13507, x13831; 0.4,
-                fma_sum!(x13411 * x13850; x13520, x14373; x13454, x13863); self
-                .invariants[14], fma_sum!(2.0 * fma_sum!(7.245501750996255 * x16148; -
-                4.83033450066417, x3150); 9.66066900132834, x3150); self.invariants[13],
-                fma_sum!(9.66066900132834 * x16156; - 4.395604395604395, x16158); self
-                .invariants[9], fma_sum!(q[9] * x15425; - 3.296703296703296, x16163);
-                self.invariants[8], fma_sum!(q[9] * x15432; q[8], x15434; -
-                2.93040293040293, x16169; - 3.296703296703296, x16171); self
-                .invariants[7], fma_sum!(x16177; q[9], x15447; q[8], x15449;
-                3.296703296703296, x16180; - 2.93040293040293, x16182); self
-                .invariants[6], fma_sum!(x16188; x13426, fma_sum!(- 3.296703296703296 *
-                x16189; - 2.93040293040293, x16191); x13384, fma_sum!(x14391;
-                2.93040293040293, x14196); 3.296703296703296, x16198; 2.93040293040293,
-                x16200); self.invariants[5], fma_sum!(x16206; q[9], x15479; q[8], x15483;
-                2.93040293040293, x16209; - 3.296703296703296, x3062); self
-                .invariants[4], fma_sum!(x16216; q[9], x15495; q[8], x15497;
-                3.296703296703296, x16219; - 2.93040293040293, x3047); self
-                .invariants[3], fma_sum!(x16227; q[8], x15508; 2.93040293040293, x16229);
-                self.invariants[2], x16235; - 7.245501750996255 * u[7], x15519; 2.0 *
-                self.invariants[17], fma_sum!(- 2.415167250332085 * (u[6] * x13476); -
-                3.6227508754981277 * u[7], x13486); self.invariants[16], fma_sum!(2.0 *
-                fma_sum!(- 3.6227508754981277 * x16242; - 2.415167250332085, x16244);
-                14.49100350199251, x3171); self.invariants[15], fma_sum!(2.0 * fma_sum!(-
-                7.245501750996255 * x3164; - 2.415167250332085, x16252);
-                4.395604395604395, x16256)) - x12963 * x14115; u[9], fma_sum!(x15724 +
-                x16267; 0.00084, fma_sum!(x13497 * fma_sum!(x8264; - 2.1978021978021975,
-                x13019); x12882, x13728); 0.00042, fma_sum!(x13502 * fma_sum!(-
-                2.1978021978021975 * x13021; - 3.2967032967032965, x7357); x12886,
-                x13754); 0.00114, fma_sum!(x2213 * x13742; x12889, x13739); 0.2,
-                fma_sum!(x16286; 2.0, fma_sum!(- (x12924 * x14285) - x12910 * x13776;
-                x12898, x13763)); self.invariants[7], fma_sum!(x16297;
-                0.6593406593406601, x13562); self.invariants[6], fma_sum!(x15720;
-                0.3663003663003659, x13582); 6.52095157589663 * x564, self.invariants[9];
-                self.invariants[8], fma_sum!(x15727; 5.796401400797005, x551;
-                5.43412631324719, x550)); u[8], fma_sum!(x15735; 0.00084, fma_sum!(x13497
-                * fma_sum!(x7345; - 2.1978021978021975, x12894); x12882, x13821);
-                0.00042, fma_sum!(2.1978021978021975 * (x13502 * (- x12896 - x7357));
-                x12886, x13842); 0.00114, fma_sum!(x2213 * x13834; x12889, x13831); 0.2,
-                fma_sum!(x15759; 2.0, fma_sum!(- (x12924 * x14373) - x12910 * x13863 -
-                x3201 * x13454; x12898, x13850)); self.invariants[6], fma_sum!(x15762;
-                4.29363066725704, x533); - 52.4972956236898 * x563, self.invariants[17];
-                34.99819708245987 * self.invariants[16], x13542; - 23.33213138830658 *
-                x532, self.invariants[15]; self.invariants[8], fma_sum!(x15769;
-                5.43412631324719, x564); self.invariants[7], fma_sum!(x15775;
-                4.830334500664169, x16348)); u[7], fma_sum!(x16372; 0.00084,
-                fma_sum!(x13497 * fma_sum!(x16375; - 2.1978021978021975, x12764;
-                3.2967032967032965, x7357); x12882, x13916); 0.00042, fma_sum!(x13502 *
-                fma_sum!(x8264 + x16382; - 2.1978021978021975, x12767); x12886, x13888);
-                0.00114, fma_sum!(x13507 * fma_sum!(- 7.245501750996255 + x16388; x1151,
-                x2213); x12889, x13899); 0.2, fma_sum!(x15590; 2.0, fma_sum!(- (x12924 *
-                x14443) - x12910 * x13936; x12898, x13928)); self.invariants[7], x16403 +
-                x16404 + x16405; self.invariants[6], x16408 + x16409; self.invariants[8],
-                fma_sum!(5.796401400797005 * x492; 5.43412631324719, x493)); u[6],
-                fma_sum!(0.00084 * fma_sum!(x13497 * fma_sum!(2.1978021978021975 * (x7357
-                - x12634); 2.415167250332085, x12056); x12882, x14005); 0.00042,
-                fma_sum!(x13502 * fma_sum!(x7345; - 2.1978021978021975, x12637;
-                2.415167250332085, x12074); x12886, x13980); 0.00114, fma_sum!(x13507 *
-                fma_sum!(- 4.83033450066417; x1136, x2213; 2.415167250332085, x12090);
-                x12889, x13990); 2.0, fma_sum!(self.invariants[17] *
-                fma_sum!(2.415167250332085 * x13476; 26.2486478118449, x504); self
-                .invariants[16], fma_sum!(17.499098541229934 * x15672; 2.415167250332085,
-                x13486); self.invariants[15], fma_sum!(11.66606569415329 * x500;
-                2.415167250332085, x13491)); x12878, x13380; 0.2, fma_sum!(x15654; 2.0,
-                fma_sum!(- (x12924 * x14525) - x12910 * x14024; x12898, x14016)); self
-                .invariants[6], fma_sum!(x16405 + x16464; 4.29363066725704, x491); self
-                .invariants[5], x16409 + x16468; 5.43412631324719 * x495, self
-                .invariants[8]; 4.830334500664169 * self.invariants[7], x15550); u[5],
-                fma_sum!(0.00084 * fma_sum!(x13497 * fma_sum!(- 2.1978021978021975 *
-                x12511; x2213, x12544); x12882, x14048); 0.00042, fma_sum!(x13502 *
-                fma_sum!(- 2.1978021978021975 * x12513; x2213, x12055); x12886, x14058);
-                0.2, fma_sum!(x15258; 2.0, fma_sum!(- (x12924 * x14584) - x12910 *
-                x14090; x12898, x14076))); u[4], fma_sum!(x14660; 0.4, x14372); x12915,
-                x14179; x12931, x14125; x12940, x14624; x12944, x14172); 0.2 * x12898,
-                x14143
+                0.5 * fma_sum!(- fma_sum!(2.0 * fma_sum!(fma_sum!(x14334 * x14749;
+                x14340, x14817) + fma_sum!(x14347 * x14759; x16695, fma_sum!(- 2.0 *
+                (u[6] * x14306); - 3.0 * u[7], x14320)); self.head[4], fma_sum!(x14199 *
+                x14778; x14277, x15440; x14240, x14804)); x316, fma_sum!(self
+                .invariants[11] * fma_sum!(q[9] * x16706; - 3.0, x17613); self
+                .invariants[10], fma_sum!(self.invariants[1] * fma_sum!(-
+                2.6666666666666665 * x17617; - 3.0, x17619); x674, fma_sum!(q[9] *
+                x16720; q[8], x16722)); - 6.0 * u[7], x16728); x4274, fma_sum!(2.0 *
+                fma_sum!(6.0 * x17632; - 4.0, x17634); 8.0, x17634); self.invariants[15],
+                fma_sum!(8.0 * x17641; - 4.0, x17643); self.invariants[9],
+                fma_sum!(x17650; x316, fma_sum!(q[8] * x16750; self.invariants[1],
+                fma_sum!(q[9] * x16754; 3.0, x17653; - 2.6666666666666665, x17655)));
+                self.invariants[8], fma_sum!(x17665; x2786, fma_sum!(x14231 * fma_sum!(-
+                3.0 * x17666; - 2.6666666666666665, x17668); x14186, x15473; 3.0, x17673;
+                2.6666666666666665, x17675)); self.invariants[7], fma_sum!(x17683; x2786,
+                fma_sum!(q[9] * x16788; q[8], x16792; 2.6666666666666665, x17686; - 3.0,
+                x17688)); self.invariants[6], fma_sum!(x17696; x2786, fma_sum!(q[9] *
+                x16807; q[8], x16809; 3.0, x17699; - 2.6666666666666665, x17701)); self
+                .invariants[5], fma_sum!(x17710; x2786, fma_sum!(q[8] * x16823;
+                2.6666666666666665, x17712)); self.invariants[4], x17720; x16836,
+                fma_sum!(2.0 * fma_sum!(- 3.0 * x17722; - 2.0, x17724); 12.0, x17728);
+                self.invariants[17], fma_sum!(2.0 * (x316 * fma_sum!(- 6.0 * x17732; -
+                2.0, x17734)); 4.0, x17739)) - x13579 * x15139; u[9], fma_sum!(x17092 +
+                x17751; 2.0, fma_sum!(self.head[7] * fma_sum!(x14333 * fma_sum!(x17754; -
+                2.0, x17752); x13490, x14597); self.head[6], fma_sum!(x17760 * fma_sum!(-
+                2.0 * x13625; - 3.0, x17762); x13477, x14689); self.head[5],
+                fma_sum!(x13475 * x14613; x13483, x14610)); self.head[4],
+                fma_sum!(x17776; 2.0, fma_sum!(- (x13517 * x15322) - x13466 * x14671;
+                x13450, x14636)); self.invariants[9], fma_sum!(x17788;
+                0.6000000000000001, x17789); self.invariants[8], fma_sum!(x17086;
+                0.3333333333333335, x17793); 5.4 * x14364, x17797; self.invariants[10],
+                fma_sum!(x17098; x13978, fma_sum!(4.8 * x14379; 4.5, x14381))); u[8],
+                fma_sum!(x17107; 2.0, fma_sum!(self.head[7] * fma_sum!(x14333 *
+                fma_sum!(x17809; - 2.0, x17807); x13490, x14749); self.head[6],
+                fma_sum!(2.0 * (x17760 * (- x13448 - x17762)); x13477, x14817); self
+                .head[5], fma_sum!(x13475 * x14762; x13483, x14759)); x4082,
+                fma_sum!(fma_sum!(- 36.0 * (self.invariants[19] * x14366); - 16.0 * self
+                .invariants[17], x14405); 24.0 * self.invariants[18], x14378); self
+                .head[4], fma_sum!(x17140; 2.0, fma_sum!(- (x13517 * x15440) - x13466 *
+                x14804 - x14240 * x14788; x13450, x14778)); self.invariants[8],
+                fma_sum!(x17143; 3.5555555555555554, x17786); self.invariants[10],
+                fma_sum!(x17147; 4.5, x17848); self.invariants[9], fma_sum!(x17154; 4.0,
+                x17853)); u[7], fma_sum!(x17879; 2.0, fma_sum!(self.head[7] *
+                fma_sum!(x14333 * fma_sum!(x17884; self.invariants[0], fma_sum!(- 2.0 *
+                x13289; 3.0, x17762)); x13490, x14925); self.head[6], fma_sum!(x14339 *
+                fma_sum!(x17754 + x17892; - 2.0, x17890); x13477, x14854); self.head[5],
+                fma_sum!(x14346 * fma_sum!(x17899; x13274, x13475); x13483, x14867));
+                self.head[4], fma_sum!(x16924; 2.0, fma_sum!(- (x13517 * x15538) - x13466
+                * x14908; x13450, x14896)); self.invariants[9], x17917 + x17919 + x17920;
+                self.invariants[8], x17923 + x17924; x14005, fma_sum!(4.8 * x14316; 4.5,
+                x14314)); u[6], fma_sum!(2.0 * fma_sum!(fma_sum!(fma_sum!(self
+                .invariants[18] * fma_sum!(12.0 * x17863; 2.0, x16870); self
+                .invariants[17], fma_sum!(8.0 * x17870; 2.0, x16878)); self
+                .invariants[19], fma_sum!(2.0 * x16994; 18.0, u[9] * x13985)); self
+                .head[7], fma_sum!(2.0 * (x14333 * fma_sum!(x16891; self.invariants[0],
+                x17762 - x13097)); x13490, x15042); self.head[6], fma_sum!(x14339 *
+                fma_sum!(x17809; 2.0, x16904 - x17941); x13477, x14981); self.head[5],
+                fma_sum!(x14346 * fma_sum!(x2787; 2.0, x16911; x13081, x13475); x13483,
+                x14991)); x13978, fma_sum!(4.5 * (self.invariants[10] * x14303); 4.0,
+                self.invariants[9] * x16868); x13502, x14182; self.head[4],
+                fma_sum!(x17010; 2.0, fma_sum!(- (x13517 * x15638) - x13466 * x15028;
+                x13450, x15017)); self.invariants[8], fma_sum!(x17920 + x17989;
+                3.5555555555555554, x17918); self.invariants[7], x17924 + x17993); u[5],
+                fma_sum!(2.0 * fma_sum!(self.head[7] * fma_sum!(x14333 * fma_sum!(- 2.0 *
+                x17998; x12985, x13475); x13490, x15072); self.head[6], fma_sum!(x14339 *
+                fma_sum!(- 2.0 * x18006; x12397, x13475); x13477, x15082)); self.head[4],
+                fma_sum!(x16517; 2.0, fma_sum!(- (x13517 * x15728) - x13466 * x15114;
+                x13450, x15100))); u[4], fma_sum!(x15812; 2.0 * self.head[4], x15430);
+                x13504, x15203; x13533, x15149; x13544, x15777; x13551, x15196); x4082,
+                fma_sum!(12.0 * (self.invariants[24] * x10739); 4.0 * self
+                .invariants[23], x10737); x13588, x15167
             );
         f[9] = tau[9]
             - fma_sum!(
-                17.499098541229934 * (self.invariants[22] * x10371); 52.4972956236898 *
-                self.invariants[23], x10373; 0.5, fma_sum!(- fma_sum!(u[7] *
-                (10.868252626494384 * (- x15820 - x15821)); 0.00084 * x13497, x13728;
-                0.00042 * x13502, x13754; 0.00114 * x13507, x13739; 0.4, fma_sum!(x13411
-                * x13763; x13520, x14285; x13454, x13776); self.invariants[15],
-                fma_sum!(2.0 * fma_sum!(10.868252626494384 * x16148; - 7.245501750996255,
-                x3150); 14.49100350199251, x3150); self.invariants[14],
-                fma_sum!(14.49100350199251 * x16156; - 6.593406593406593, x16158); self
-                .invariants[10], fma_sum!(q[9] * x15844; - 3.956043956043956, x16163);
-                self.invariants[9], fma_sum!(q[9] * x15849; q[8], x15425; -
-                3.956043956043956, x16171; - 3.296703296703296, x16169); self
-                .invariants[8], fma_sum!(x16177; q[9], x15856; q[8], x15432;
-                3.956043956043956, x16180; - 3.296703296703296, x16182); self
-                .invariants[7], fma_sum!(x16188; x13426, fma_sum!(- 3.296703296703296 *
-                x16191; - 3.956043956043956, x16189); x13384, fma_sum!(x14307;
-                3.296703296703296, x14196); 3.296703296703296, x16200; 3.956043956043956,
-                x16198); self.invariants[6], fma_sum!(x16206; q[9], x15874; q[8], x15876;
-                3.296703296703296, x16209; - 3.956043956043956, x3062); self
-                .invariants[5], fma_sum!(x16216; q[9], x15882; q[8], x15479;
-                3.956043956043956, x16219; - 3.296703296703296, x3047); self
-                .invariants[4], fma_sum!(x16227; q[8], x15495; 3.296703296703296,
-                x16229); self.invariants[3], x16235; - 7.245501750996255 * u[6], x15519;
-                self.invariants[17], fma_sum!(2.0 * fma_sum!(- 5.434126313247192 *
-                x16242; - 3.6227508754981277, x16244); 21.736505252988767, x3171); self
-                .invariants[16], fma_sum!(2.0 * fma_sum!(- 3.6227508754981277 * x16252; -
-                10.868252626494384, x3164); 6.593406593406593, x16256)) - x13088 *
-                x14115; u[9], fma_sum!(x16011; 0.00084, fma_sum!(x13497 * fma_sum!(x8375;
-                - 3.2967032967032965, x13019); x13007, x13728); 0.00042,
-                fma_sum!(3.2967032967032965 * (x13502 * (- x13021 - x7483)); x13011,
-                x13754); 0.00114, fma_sum!(x2310 * x13742; x13014, x13739); q[7],
-                fma_sum!(- 118.11891515330207 * (u[7] * self.invariants[19]); -
-                78.74594343553471 * u[6], self.invariants[18]); q[6], fma_sum!(-
-                78.74594343553471 * (u[7] * self.invariants[18]); - 52.4972956236898 *
-                u[6], self.invariants[17]); 0.2, fma_sum!(x16043; 2.0, fma_sum!(- (x13049
-                * x14285) - x13035 * x13776 - x3388 * x13454; x13023, x13763)); self
-                .invariants[8], fma_sum!(x16046; 5.43412631324719, x533);
-                7.825141891075957 * x564, self.invariants[10]; self.invariants[9],
-                fma_sum!(x16052; 6.52095157589663, x16348)); u[8], fma_sum!(x16267;
-                0.00084, fma_sum!(x13497 * fma_sum!(x7471; - 3.2967032967032965, x12894);
-                x13007, x13821); 0.00042, fma_sum!(x13502 * fma_sum!(- 3.2967032967032965
-                * x12896; - 2.1978021978021975, x7483); x13011, x13842); 0.00114,
-                fma_sum!(x2310 * x13834; x13014, x13831); 0.2, fma_sum!(x16286; 2.0,
-                fma_sum!(- (x13049 * x14373) - x13035 * x13863; x13023, x13850)); self
-                .invariants[7], fma_sum!(x16297; - 0.6593406593406601, x13562); self
-                .invariants[6], fma_sum!(x15720; - 0.3663003663003659, x13582); self
-                .invariants[9], fma_sum!(x16090; 6.52095157589663, x564); self
-                .invariants[8], fma_sum!(x15727; 5.796401400797005, x550;
-                5.43412631324719, x551)); u[7], fma_sum!(0.00084 * fma_sum!(x13497 *
-                fma_sum!(3.2967032967032965 * (x7483 - x12764); 5.434126313247192,
-                x12056); x13007, x13916); 0.00042, fma_sum!(x13502 * fma_sum!(x8375; -
-                3.2967032967032965, x12767; 5.434126313247192, x12074); x13011, x13888);
-                0.00114, fma_sum!(x13507 * fma_sum!(- 10.868252626494384; x1151, x2310;
-                5.434126313247192, x12090); x13014, x13899); self.invariants[19],
-                fma_sum!(118.11891515330207 * x504; 10.868252626494384, x13476); x13002,
-                x13380; self.invariants[18], fma_sum!(78.74594343553471 * x15672;
-                10.868252626494384, x13486); 0.2, fma_sum!(x15944; 2.0, fma_sum!(-
-                (x13049 * x14443) - x13035 * x13936; x13023, x13928)); self
-                .invariants[8], fma_sum!(x16403 + x16727; 5.43412631324719, x491); self
-                .invariants[7], x16408 + x16730; 2.0 * self.invariants[17],
-                fma_sum!(5.434126313247192 * x13491; 26.2486478118449, x500);
-                7.825141891075957 * x495, self.invariants[10]; 6.52095157589663 * self
-                .invariants[9], x15550); u[6], fma_sum!(x16372; 0.00084, fma_sum!(x13497
-                * fma_sum!(x16375; - 3.2967032967032965, x12634; 2.1978021978021975,
-                x7483); x13007, x14005); 0.00042, fma_sum!(x13502 * fma_sum!(x7471 +
-                x16382; - 3.2967032967032965, x12637); x13011, x13980); 0.00114,
-                fma_sum!(x13507 * fma_sum!(- 7.245501750996255 + x16388; x1136, x2310);
-                x13014, x13990); 0.2, fma_sum!(x15590; 2.0, fma_sum!(- (x13049 * x14525)
-                - x13035 * x14024; x13023, x14016)); self.invariants[7], x16404 + x16464
-                + x16727; self.invariants[6], x16468 + x16730; self.invariants[8],
-                fma_sum!(5.796401400797005 * x493; 5.43412631324719, x492)); u[5],
-                fma_sum!(0.00084 * fma_sum!(x13497 * fma_sum!(- 3.2967032967032965 *
-                x12511; x2310, x12544); x13007, x14048); 0.00042, fma_sum!(x13502 *
-                fma_sum!(- 3.2967032967032965 * x12513; x2310, x12055); x13011, x14058);
-                0.2, fma_sum!(x15217; 2.0, fma_sum!(- (x13049 * x14584) - x13035 *
-                x14090; x13023, x14076))); u[4], fma_sum!(0.4 * x14284; - 2.0, x15144);
-                x13040, x14179; x13056, x14125; x13065, x14624; x13069, x14172); 0.2 *
-                x13023, x14143
+                0.5 * fma_sum!(- fma_sum!(2.0 * fma_sum!(fma_sum!(fma_sum!(x14340 *
+                x14689; x14347, x14610); x14334, x14597); self.head[4], fma_sum!(x14199 *
+                x14636; x14277, x15322; x14240, x14671)); x316, fma_sum!(fma_sum!(u[7] *
+                x17376; - 6.0 * u[6], x16728); self.invariants[12], fma_sum!(q[9] *
+                x17221; - 3.6, x17613); self.invariants[11], fma_sum!(self.invariants[1]
+                * fma_sum!(- 3.6 * x17619; - 3.0, x17617); x674, fma_sum!(q[9] * x17230;
+                q[8], x17232))); x4317, fma_sum!(2.0 * fma_sum!(9.0 * x17632; - 6.0,
+                x17634); 12.0, x17634); self.invariants[16], fma_sum!(12.0 * x17641; -
+                6.0, x17643); self.invariants[10], fma_sum!(x17650; x316, fma_sum!(q[8] *
+                x17259; self.invariants[1], fma_sum!(q[9] * x17261; 3.6, x17653; - 3.0,
+                x17655))); self.invariants[9], fma_sum!(x17665; x2786, fma_sum!(x14231 *
+                fma_sum!(- 3.0 * x17668; - 3.6, x17666); x14186, x15362; 3.0, x17675;
+                3.6, x17673)); self.invariants[8], fma_sum!(x17683; x2786, fma_sum!(q[9]
+                * x17282; q[8], x17284; 3.0, x17686; - 3.6, x17688)); self.invariants[7],
+                fma_sum!(x17696; x2786, fma_sum!(q[9] * x17292; q[8], x16788; 3.6,
+                x17699; - 3.0, x17701)); self.invariants[6], fma_sum!(x17710; x2786,
+                fma_sum!(q[8] * x16807; 3.0, x17712)); self.invariants[5], x17720;
+                x16695, fma_sum!(2.0 * fma_sum!(- 4.5 * x17722; - 3.0, x17724); 18.0,
+                x17728); self.invariants[18], fma_sum!(2.0 * (x316 * fma_sum!(- 3.0 *
+                x17734; - 9.0, x17732)); 6.0, x17739)) - x13748 * x15139; u[9],
+                fma_sum!(x17449; 2.0, fma_sum!(self.head[7] * fma_sum!(x14333 *
+                fma_sum!(x18150; - 3.0, x17752); x13667, x14597); self.head[6],
+                fma_sum!(3.0 * (x17760 * (- x13625 - x18157)); x13656, x14689); self
+                .head[5], fma_sum!(x13654 * x14613; x13661, x14610)); x4082,
+                fma_sum!(q[7] * fma_sum!(- 81.0 * (u[7] * self.invariants[21]); - 54.0 *
+                u[6], self.invariants[20]); q[6], fma_sum!(- 54.0 * (u[7] * self
+                .invariants[20]); - 36.0 * u[6], self.invariants[19]); 6.48 * x12687,
+                x14364); self.head[4], fma_sum!(x17488; 2.0, fma_sum!(- (x13689 * x15322)
+                - x13646 * x14671 - x14240 * x14645; x13627, x14636)); self
+                .invariants[10], fma_sum!(x17491; 4.5, x17786); self.invariants[11],
+                fma_sum!(x17496; 5.4, x17853)); u[8], fma_sum!(x17751; 2.0, fma_sum!(self
+                .head[7] * fma_sum!(x14333 * fma_sum!(x18201; - 3.0, x17807); x13667,
+                x14749); self.head[6], fma_sum!(x17760 * fma_sum!(- 3.0 * x13448; - 2.0,
+                x18157); x13656, x14817); self.head[5], fma_sum!(x13654 * x14762; x13661,
+                x14759)); self.head[4], fma_sum!(x17776; 2.0, fma_sum!(- (x13689 *
+                x15440) - x13646 * x14804; x13627, x14778)); self.invariants[9],
+                fma_sum!(x17788; - 0.6000000000000001, x17789); self.invariants[8],
+                fma_sum!(x17086; - 0.3333333333333335, x17793); self.invariants[11],
+                fma_sum!(x17536; 5.4, x17848); self.invariants[10], fma_sum!(x17098;
+                x13978, fma_sum!(4.8 * x14381; 4.5, x14379))); u[7], fma_sum!(2.0 *
+                fma_sum!(fma_sum!(- x17352; self.invariants[19], fma_sum!(4.5 * x16878;
+                18.0, x17870)); self.head[7], fma_sum!(x14333 * fma_sum!(3.0 * (self
+                .invariants[0] * (x18157 - x13289)); 4.5, x16891); x13667, x14925); self
+                .head[6], fma_sum!(x14339 * fma_sum!(x18150; - 3.0, x17890; 4.5, x16904);
+                x13656, x14854); self.head[5], fma_sum!(x14346 * fma_sum!(x3008; 4.5,
+                x16911; x13274, x13654); x13661, x14867)); x4082,
+                fma_sum!(fma_sum!(fma_sum!(54.0 * (self.invariants[20] * x14310); 6.48 *
+                x12687, x14303); q[7], fma_sum!(81.0 * x17467; 54.0, x17469)); 5.4 *
+                x14073, x16868); x316, fma_sum!(x17242; - 18.0, x17372); self.head[4],
+                fma_sum!(x17381; 2.0, fma_sum!(- (x13689 * x15538) - x13646 * x14908;
+                x13627, x14896)); self.invariants[10], fma_sum!(x17917 + x18301; 4.5,
+                x17918); self.invariants[9], x17923 + x18304); u[6], fma_sum!(x17879;
+                2.0, fma_sum!(self.head[7] * fma_sum!(x14333 * fma_sum!(x17884; self
+                .invariants[0], fma_sum!(- 3.0 * x13097; 2.0, x18157)); x13667, x15042);
+                self.head[6], fma_sum!(x14339 * fma_sum!(x17892 + x18201; - 3.0, x17941);
+                x13656, x14981); self.head[5], fma_sum!(x14346 * fma_sum!(x17899; x13081,
+                x13654); x13661, x14991)); self.head[4], fma_sum!(x16924; 2.0, fma_sum!(-
+                (x13689 * x15638) - x13646 * x15028; x13627, x15017)); self
+                .invariants[9], x17919 + x17989 + x18301; self.invariants[8], x17993 +
+                x18304; x14005, fma_sum!(4.8 * x14314; 4.5, x14316)); u[5], fma_sum!(2.0
+                * fma_sum!(self.head[7] * fma_sum!(x14333 * fma_sum!(- 3.0 * x17998;
+                x12985, x13654); x13667, x15072); self.head[6], fma_sum!(x14339 *
+                fma_sum!(- 3.0 * x18006; x12397, x13654); x13656, x15082)); self.head[4],
+                fma_sum!(x16465; 2.0, fma_sum!(- (x13689 * x15728) - x13646 * x15114;
+                x13627, x15100))); 2.0 * u[4], fma_sum!(- x16381; self.head[4], x15308);
+                x13678, x15203; x13705, x15149; x13716, x15777; x13723, x15196); x4082,
+                fma_sum!(36.0 * (self.invariants[25] * x10739); 12.0 * self
+                .invariants[24], x10737); x13757, x15167
             );
         m[0][1] = m[1][0];
         m[0][2] = m[2][0];
@@ -4836,502 +5144,526 @@ impl crate::Multibody<DOF> for Simulator {
         let x100 = 0.09999999999999998 * s0;
         let (s2, c2) = q[2].sin_cos();
         let (s3, c3) = q[3].sin_cos();
-        let x317 = q[6] * q[6];
-        let x322 = q[7] * q[7];
-        let x325 = q[6] * q[7];
-        let x328 = q[8] * q[8];
-        let x331 = q[9] * q[9];
-        let x333 = q[8] * q[9];
-        let x352 = 0.91 + q[4];
-        let x359 = -q[5];
-        let x379 = q[6] * q[8];
-        let x383 = q[7] * q[9];
-        let x396 = q[5] * q[5];
-        let x399 = -0.5 * x396;
-        let x403 = q[6] * x396;
-        let x404 = q[7] * x396;
-        let x407 = q[5] * q[8];
-        let x408 = q[5] * q[9];
-        let x413 = q[5] * q[6];
-        let x414 = q[5] * q[7];
-        let x417 = q[8] * x396;
-        let x418 = q[9] * x396;
-        let x491 = u[6] * q[8];
-        let x493 = u[6] * q[9];
-        let x500 = q[6] * u[8];
-        let x516 = u[5] * q[6];
-        let x517 = u[5] * q[7];
-        let x520 = u[5] * q[8];
-        let x521 = u[5] * q[9];
-        let x642 = x352 * x352;
-        let x1001 = fma_sum!(2.1978021978021975 * q[6]; 3.2967032967032965, q[7]);
-        let x1004 = fma_sum!(2.1978021978021975 * q[8]; 3.2967032967032965, q[9]);
-        let x1136 = fma_sum!(- 7.245501750996255 * q[7]; - 4.83033450066417, q[6]);
-        let x1139 = fma_sum!(- 2.1978021978021975; 1.0989010989010988, x396);
-        let x1151 = fma_sum!(- 7.245501750996255 * q[6]; - 10.868252626494384, q[7]);
-        let x1154 = fma_sum!(- 3.2967032967032965; 1.6483516483516483, x396);
-        let x1164 = fma_sum!(- 7.245501750996255 * q[9]; - 4.83033450066417, q[8]);
-        let x1175 = fma_sum!(- 7.245501750996255 * q[8]; - 10.868252626494384, q[9]);
-        let x1461 = u[4] * q[6];
-        let x1473 = u[4] * q[7];
-        let x1715 = u[4] * q[8];
-        let x1729 = u[4] * q[9];
-        let x2006 = fma_sum!(- 2.415167250332085 * q[8]; - 3.6227508754981277, q[9]);
-        let x2101 = fma_sum!(- 3.6227508754981277 * q[8]; - 5.434126313247192, q[9]);
-        let x2213 = fma_sum!(2.415167250332085 * q[6]; 3.6227508754981277, q[7]);
-        let x2310 = fma_sum!(3.6227508754981277 * q[6]; 5.434126313247192, q[7]);
-        let x2478 = fma_sum!(- 2.415167250332085 * q[6]; - 3.6227508754981277, q[7]);
-        let x2484 = fma_sum!(- 3.6227508754981277 * q[6]; - 5.434126313247192, q[7]);
-        let x3470 = x352 * self.invariants[1];
-        let x12014 = x322 + x331;
-        let x12015 = 10.868252626494384 * x12014;
-        let x12021 = x317 + x328;
-        let x12022 = 4.83033450066417 * x12021;
-        let x12031 = 7.245501750996255 * (-(q[7] * q[8]) - q[6] * q[9]);
-        let x12036 = fma_sum!(
-            fma_sum!(0.5 * x12031; - 2.415167250332085, x379); - 5.434126313247192, x383
-        );
-        let x12042 = fma_sum!(x12036; 2.717063156623596 * x383, x396)
-            + fma_sum!(- 0.25 * (x396 * x12031); 1.2075836251660426 * x379, x396);
-        let x12046 = fma_sum!(
-            5.434126313247192 * (q[5] * x322); 7.245501750996255 * q[5], x325
-        ) + fma_sum!(x359; 2.415167250332085 * q[5], x317);
-        let x12047 = x12042 + x12046;
-        let x12055 = fma_sum!(3.2967032967032965 * x414; 2.1978021978021975, x413)
-            + fma_sum!(- 2.1978021978021975 * q[8]; - 3.2967032967032965, q[9]);
-        let x12056 = fma_sum!(1.6483516483516483 * x418; 1.0989010989010988, x417)
-            + x12055;
-        let x12065 = fma_sum!(
-            1.0 + x399; - 2.415167250332085, x317; - 5.434126313247192, x322; x396,
-            fma_sum!(2.717063156623596 * x322; 3.6227508754981277, x325;
-            1.2075836251660426, x317); q[5], x12036; - 7.245501750996255, x325
-        );
-        let x12074 = fma_sum!(1.6483516483516483 * x404; 1.0989010989010988, x403)
-            + fma_sum!(- 2.1978021978021975 * q[6]; - 3.2967032967032965, q[7])
-            + fma_sum!(- 3.2967032967032965 * x408; - 2.1978021978021975, x407);
-        let x12089 = fma_sum!(
-            fma_sum!(7.245501750996255 * (- x333 - x325); 2.415167250332085, - x328 -
-            x317); 5.434126313247192, - x331 - x322
-        );
-        let x12090 = 1.0 + x12089;
-        let x12093 = x325 + x333;
-        let x12094 = 14.49100350199251 * x12093;
-        let x12107 = -0.19999999999999962
-            - fma_sum!(
-                0.91 + (fma_sum!(- 0.09100000000000001 * x12015; - 0.11375, x12094) +
-                fma_sum!(q[4]; - 0.15166666666666667, x12022) + fma_sum!(0.0635 * x12074;
-                0.0375, x12090)); 0.0265, x12056
+        let x315 = q[6] * q[6];
+        let x316 = self.invariants[0] * self.invariants[0];
+        let x321 = q[7] * q[7];
+        let x329 = q[8] * q[8];
+        let x332 = q[9] * q[9];
+        let x359 = q[4] + self.invariants[1];
+        let x366 = -q[5];
+        let x394 = q[6] * self.invariants[0];
+        let x395 = q[7] * self.invariants[0];
+        let x406 = q[5] * q[5];
+        let x408 = -0.5 * x406;
+        let x535 = q[6] * x316;
+        let x541 = q[8] * x316;
+        let x549 = q[7] * x316;
+        let x558 = q[9] * x316;
+        let x659 = x359 * x359;
+        let x674 = self.invariants[1] * self.invariants[1];
+        let x1087 = self.invariants[0] * self.head[0];
+        let x1151 = self.invariants[0] * x406;
+        let x1152 = fma_sum!(x1151; - 2.0, self.invariants[0]);
+        let x1155 = q[5] * self.invariants[0];
+        let x1477 = u[4] * q[6];
+        let x1488 = u[4] * q[7];
+        let x1726 = u[4] * q[8];
+        let x1740 = u[4] * q[9];
+        let x2704 = u[5] * self.invariants[0];
+        let x2760 = x316 * x406;
+        let x2764 = q[5] * x316;
+        let x2786 = x316 * self.invariants[1];
+        let x3546 = x359 * self.invariants[3];
+        let x3586 = q[6] * q[7];
+        let x3697 = 2.0 * x329;
+        let x3701 = q[8] * q[9];
+        let x3989 = self.invariants[0] * self.invariants[14];
+        let x4169 = self.invariants[0] * self.invariants[15];
+        let x4317 = x316 * self.invariants[17];
+        let x12368 = 12.0 * (x3586 + x3701);
+        let x12369 = x316 * x12368;
+        let x12372 = x321 + x332;
+        let x12373 = 9.0 * (x316 * x12372);
+        let x12381 = 4.0 * (x316 * (x315 + x329));
+        let x12397 = fma_sum!(3.0 * (q[7] * x1155); 2.0 * q[6], x1155)
+            + fma_sum!(
+                - 3.0 * (q[9] * self.invariants[0]); - 2.0, q[8] * self.invariants[0]
             );
-        let x12112 = fma_sum!(
-            fma_sum!(fma_sum!(q[6] + q[7]; 0.0375, x1001); 0.0635, x12065); 0.0265,
-            x12047
+        let x12398 = fma_sum!(1.5 * (q[9] * x1151); q[8], x1151) + x12397;
+        let x12403 = 6.0 * (x316 * (-(q[7] * q[8]) - q[6] * q[9]));
+        let x12405 = q[8] * x535;
+        let x12408 = q[7] * x558;
+        let x12410 = fma_sum!(fma_sum!(0.5 * x12403; - 2.0, x12405); - 4.5, x12408);
+        let x12411 = x406 * x558;
+        let x12415 = x406 * x535;
+        let x12418 = fma_sum!(x12410; 2.25 * q[7], x12411)
+            + fma_sum!(- 0.25 * (x406 * x12403); q[8], x12415);
+        let x12420 = q[5] * x535;
+        let x12425 = fma_sum!(4.5 * (x321 * x2764); 6.0 * q[7], x12420)
+            + fma_sum!(x366; 2.0 * x315, x2764);
+        let x12426 = x12418 + x12425;
+        let x12436 = q[9] * x1155;
+        let x12438 = q[8] * x1155;
+        let x12441 = fma_sum!(1.5 * (q[7] * x1151); q[6], x1151)
+            + fma_sum!(- 3.0 * x395; - 2.0, x394)
+            + fma_sum!(- 3.0 * x12436; - 2.0, x12438);
+        let x12458 = q[5] * x12403;
+        let x12460 = fma_sum!(
+            1.0 + x408; x316, fma_sum!(x321 * fma_sum!(- 4.5; 2.25, x406); x315, - 2.0 +
+            x406; q[6], fma_sum!(q[7] * fma_sum!(- 6.0; 3.0, x406); - 2.0, q[5] * q[8]);
+            - 4.5 * q[5], q[7] * q[9]); 0.5, x12458
         );
-        let x12145 = fma_sum!(
-            fma_sum!(- 0.5 * (q[5] * x12031); 2.415167250332085, q[5] * x379);
-            5.434126313247192, q[5] * x383
+        let x12465 = fma_sum!(3.0 * x395; 2.0, x394);
+        let x12480 = fma_sum!(
+            fma_sum!(6.0 * (x316 * (- x3701 - x3586)); 2.0 * x316, - x329 - x315); 4.5 *
+            x316, - x332 - x321
         );
-        let x12148 = fma_sum!(
-            fma_sum!(- 2.415167250332085 * x328; - 7.245501750996255, x333); -
-            5.434126313247192, x331
+        let x12481 = 1.0 + x12480;
+        let x12489 = fma_sum!(
+            fma_sum!(fma_sum!(q[6] + q[7]; self.head[0], x12465); self.head[1], x12460);
+            self.head[2], x12426
         );
-        let x12149 = x12145 + x12148;
-        let x12155 = fma_sum!(
-            1.0 + x399 + x12149; x396, fma_sum!(2.717063156623596 * x331;
-            3.6227508754981277, x333; 1.2075836251660426, x328)
+        let x12491 = self.invariants[1] * x12373;
+        let x12494 = self.invariants[1] * x12369;
+        let x12496 = self.invariants[1] * x12381;
+        let x12507 = -0.19999999999999962
+            - fma_sum!(
+                fma_sum!(x359; - 0.1, x12491) + fma_sum!(- 0.125 * x12494; -
+                0.16666666666666666, x12496) + fma_sum!(self.head[1] * x12441; self
+                .head[0], x12481); self.head[2], x12398
+            );
+        let x12530 = fma_sum!(2.0 * q[8]; 3.0, q[9]);
+        let x12531 = self.invariants[0] * x12530;
+        let x12540 = fma_sum!(
+            fma_sum!(- 2.0 * (x316 * x329); - 6.0, q[8] * x558); - 4.5, x316 * x332
         );
-        let x12158 = fma_sum!(q[5] + x12042; q[5], x12148);
-        let x12164 = fma_sum!(
-            fma_sum!(fma_sum!(q[8] + q[9]; 0.0375, x1004); 0.0635, x12158); 0.0265,
-            x12155
+        let x12542 = fma_sum!(q[5] + x12418; q[5], x12540);
+        let x12549 = q[5] * x558;
+        let x12552 = fma_sum!(
+            fma_sum!(- 0.5 * x12458; 2.0, q[8] * x12420); 4.5, q[7] * x12549
         );
-        let x12178 = self.invariants[4] * x12094;
-        let x12182 = self.invariants[5] * x12015;
-        let x12184 = fma_sum!(
-            fma_sum!(0.2275 * x12178; - 2.0, x3470); 0.18200000000000002, x12182
+        let x12553 = x12540 + x12552;
+        let x12558 = fma_sum!(
+            1.0 + x408 + x12553; x2760, fma_sum!(x329; 2.25, x332; 3.0, x3701)
         );
-        let x12272 = fma_sum!(
-            fma_sum!(0.016562000000000004 * (self.invariants[10] * (x12015 * x12015));
-            0.041405000000000004 * x12094, self.invariants[9] * x12015); 2.0, self
-            .invariants[11]
+        let x12560 = fma_sum!(
+            fma_sum!(fma_sum!(q[8] + q[9]; self.head[0], x12531); self.head[1], x12542);
+            self.head[2], x12558
         );
-        let x12515 = fma_sum!(
-            0.0265 * (- 1.0 + x12145 + fma_sum!(fma_sum!(2.415167250332085 * x317;
-            7.245501750996255, x325); 5.434126313247192, x322)); 0.0635, x12036 + x12046
+        let x12588 = self.invariants[7] * x12373;
+        let x12590 = self.invariants[6] * x12369;
+        let x12592 = fma_sum!(0.2 * x12588; 0.25, x12590);
+        let x12599 = -2.0 * x3546;
+        let x12679 = x674 * x12381;
+        let x12695 = fma_sum!(
+            fma_sum!(0.020000000000000004 * (x674 * self.invariants[12] * (x12373 *
+            x12373)); 0.05 * (x674 * x12369), self.invariants[11] * x12373); 2.0, self
+            .invariants[13]
         );
-        let x12530 = fma_sum!(
-            0.0265 * fma_sum!(x359 + fma_sum!(fma_sum!(- 0.5 * x12031; 2.415167250332085,
-            x379); 5.434126313247192, x383); q[5], fma_sum!(fma_sum!(2.415167250332085 *
-            x328; 7.245501750996255, x333); 5.434126313247192, x331)); 0.0635, 1.0 +
-            x12149
+        let x12941 = fma_sum!(
+            self.head[2] * (- 1.0 + x12552 + fma_sum!(fma_sum!(2.0 * (x315 * x316); 6.0,
+            q[7] * x535); 4.5, x316 * x321)); self.head[1], x12410 + x12425
         );
-        let x12547 = fma_sum!(
-            0.0265 * fma_sum!(fma_sum!(x1001; 2.1978021978021975, x407);
-            3.2967032967032965, x408); 0.0635, x12055
+        let x12957 = fma_sum!(
+            self.head[2] * fma_sum!(x366 + fma_sum!(fma_sum!(- 0.5 * x12403; 2.0,
+            x12405); 4.5, x12408); q[5], x316 * fma_sum!(x3697; 4.5, x332; 6.0, x3701));
+            self.head[1], 1.0 + x12553
         );
-        let x12633 = x2006
-            + fma_sum!(1.8113754377490638 * x418; 1.2075836251660426, x417);
-        let x12639 = fma_sum!(
-            1.0824175824175823; 0.0265, fma_sum!(7.245501750996255 * x414;
-            4.83033450066417, x413) + x12633; 0.0635, fma_sum!(x1136; q[5], x2006; x396,
-            x2213)
+        let x12988 = fma_sum!(
+            self.head[2] * fma_sum!(fma_sum!(x12465; 2.0, x12438); 3.0, x12436); self
+            .head[1], x12397
         );
-        let x12646 = fma_sum!(
-            0.0265 * fma_sum!(3.6227508754981277 * x408; 2.415167250332085, x407);
-            0.0635, x12633
+        let x13081 = fma_sum!(- 4.0 * x535; - 6.0, x549);
+        let x13084 = 2.0 * x1087;
+        let x13086 = q[5] * x549;
+        let x13091 = x406 * x541;
+        let x13095 = fma_sum!(- 3.0 * x558; - 2.0, x541);
+        let x13096 = fma_sum!(x13091; 1.5, x12411) + x13095;
+        let x13099 = fma_sum!(
+            1.0 + fma_sum!(x13084; self.head[1], fma_sum!(x13081; x316, fma_sum!(x406 *
+            fma_sum!(2.0 * q[6]; 3.0, q[7]); q[5], fma_sum!(- 2.0 * q[8]; - 3.0,
+            q[9])))); self.head[2], fma_sum!(6.0 * x13086; 4.0, x12420) + x13096
         );
-        let x12662 = fma_sum!(
-            fma_sum!(0.0375 * x1136; 0.0635, x1139) + fma_sum!(- 1.465201465201465 *
-            q[6]; - 1.648351648351648, q[7]); 0.058241758241758236, q[5]
+        let x13102 = q[5] * x541;
+        let x13107 = fma_sum!(
+            self.head[2] * fma_sum!(3.0 * x12549; 2.0, x13102); self.head[1], x13096
         );
-        let x12763 = x2101
-            + fma_sum!(2.717063156623596 * x418; 1.8113754377490638, x417);
-        let x12769 = fma_sum!(
-            1.1236263736263736; 0.0265, fma_sum!(10.868252626494384 * x414;
-            7.245501750996255, x413) + x12763; 0.0635, fma_sum!(x1151; q[5], x2101; x396,
-            x2310)
+        let x13112 = self.invariants[0] * x12542;
+        let x13118 = self.invariants[0] * x12531;
+        let x13125 = self.invariants[0] * x12558;
+        let x13148 = q[7] * x2786;
+        let x13150 = q[6] * x2786;
+        let x13154 = self.head[2] * x1155;
+        let x13156 = fma_sum!(
+            fma_sum!(self.head[1] * x1152; self.head[0], x13081) + fma_sum!(- 1.5 *
+            x13148; - 1.3333333333333333, x13150); 2.0, x13154
         );
-        let x12776 = fma_sum!(
-            0.0265 * fma_sum!(5.434126313247192 * x408; 3.6227508754981277, x407);
-            0.0635, x12763
+        let x13274 = fma_sum!(- 9.0 * x549; - 6.0, x535);
+        let x13277 = 3.0 * x1087;
+        let x13287 = fma_sum!(- 4.5 * x558; - 3.0, x541);
+        let x13288 = fma_sum!(2.25 * x12411; 1.5, x13091) + x13287;
+        let x13291 = fma_sum!(
+            1.0 + fma_sum!(x13277; self.head[1], fma_sum!(x13274; x316, fma_sum!(x406 *
+            fma_sum!(4.5 * q[7]; 3.0, q[6]); q[5], fma_sum!(- 4.5 * q[9]; - 3.0,
+            q[8])))); self.head[2], fma_sum!(9.0 * x13086; 6.0, x12420) + x13288
         );
-        let x12792 = fma_sum!(
-            fma_sum!(0.0375 * x1151; 0.0635, x1154) + fma_sum!(- 1.648351648351648 *
-            q[6]; - 1.978021978021978, q[7]); 0.08736263736263736, q[5]
+        let x13298 = fma_sum!(
+            self.head[2] * fma_sum!(4.5 * x12549; 3.0, x13102); self.head[1], x13288
         );
-        let x12894 = x2478
-            + fma_sum!(1.8113754377490638 * x404; 1.2075836251660426, x403);
-        let x12898 = fma_sum!(0.0265 * x12894; 0.0635, q[5] * x2478);
-        let x12910 = fma_sum!(
-            1.0824175824175823; 0.0265, fma_sum!(x1164 + fma_sum!(3.6227508754981277 *
-            x414; 2.415167250332085, x413); x396, fma_sum!(2.415167250332085 * q[8];
-            3.6227508754981277, q[9])); 0.0635, fma_sum!(x12894; q[5], x1164)
+        let x13333 = fma_sum!(- 3.0 * self.invariants[0]; 1.5, x1151);
+        let x13342 = fma_sum!(
+            fma_sum!(self.head[1] * x13333; self.head[0], x13274) + fma_sum!(- 1.8 *
+            x13148; - 1.5, x13150); 3.0, x13154
         );
-        let x12924 = fma_sum!(
-            fma_sum!(0.0375 * x1164; - 0.13956043956043954, q[5]) + fma_sum!(-
-            1.465201465201465 * q[8]; - 1.648351648351648, q[9]); 0.0265, x1139
+        let x13440 = x406 * x549;
+        let x13445 = fma_sum!(- 3.0 * x549; - 2.0, x535);
+        let x13446 = fma_sum!(x12415; 1.5, x13440) + x13445;
+        let x13450 = fma_sum!(self.head[2] * x13446; self.head[1], q[5] * x13445);
+        let x13454 = fma_sum!(- 4.0 * x541; - 6.0, x558);
+        let x13466 = fma_sum!(
+            1.0 + fma_sum!(x13084; self.head[1], fma_sum!(x13446; q[5], x13454)); self
+            .head[2], fma_sum!(x13454 + fma_sum!(3.0 * x13086; 2.0, x12420); x2760,
+            x12530)
         );
-        let x13019 = x2484
-            + fma_sum!(2.717063156623596 * x404; 1.8113754377490638, x403);
-        let x13023 = fma_sum!(0.0265 * x13019; 0.0635, q[5] * x2484);
-        let x13035 = fma_sum!(
-            1.1236263736263736; 0.0265, fma_sum!(x1175 + fma_sum!(5.434126313247192 *
-            x414; 3.6227508754981277, x413); x396, fma_sum!(3.6227508754981277 * q[8];
-            5.434126313247192, q[9])); 0.0635, fma_sum!(x13019; q[5], x1175)
+        let x13471 = self.invariants[0] * x12460;
+        let x13475 = fma_sum!(3.0 * x549; 2.0, x535);
+        let x13480 = self.invariants[0] * x12465;
+        let x13487 = self.invariants[0] * x12426;
+        let x13507 = self.head[1] * x1155;
+        let x13511 = q[9] * x2786;
+        let x13513 = q[8] * x2786;
+        let x13517 = fma_sum!(
+            fma_sum!(- 2.0 * x13507; self.head[0], x13454) + fma_sum!(- 1.5 * x13511; -
+            1.3333333333333333, x13513); self.head[2], x1152
         );
-        let x13049 = fma_sum!(
-            fma_sum!(0.0375 * x1175; - 0.20934065934065935, q[5]) + fma_sum!(-
-            1.648351648351648 * q[8]; - 1.978021978021978, q[9]); 0.0265, x1154
+        let x13622 = fma_sum!(- 4.5 * x549; - 3.0, x535);
+        let x13623 = fma_sum!(2.25 * x13440; 1.5, x12415) + x13622;
+        let x13627 = fma_sum!(self.head[2] * x13623; self.head[1], q[5] * x13622);
+        let x13631 = fma_sum!(- 9.0 * x558; - 6.0, x541);
+        let x13646 = fma_sum!(
+            1.0 + fma_sum!(x13277; self.head[1], fma_sum!(x13623; q[5], x13631)); self
+            .head[2], fma_sum!(x13631 + fma_sum!(4.5 * x13086; 3.0, x12420); x2760,
+            fma_sum!(4.5 * q[9]; 3.0, q[8]))
         );
-        let x13374 = fma_sum!(u[2]; 0.17364817766693036, x50);
-        let x13376 = x48 * c2;
-        let x13378 = fma_sum!(- (x52 * s2); 0.17364817766693036, x13376);
-        let x13380 = fma_sum!(c3 * x13374; - s3, x13378);
-        let x13381 = q[9] * x13380;
-        let x13384 = fma_sum!(s3 * x13374; c3, x13378);
-        let x13385 = x12022 * x13384;
-        let x13387 = fma_sum!(u[7] + x13381; 0.15166666666666667, x13385);
-        let x13390 = fma_sum!(u[6]; q[8], x13380);
-        let x13393 = x48 * s2;
-        let x13395 = fma_sum!(
-            0.03472963553338607 * (u[0] * c2); - 0.19696155060244167, x13393
+        let x13654 = fma_sum!(4.5 * x549; 3.0, x535);
+        let x13689 = fma_sum!(
+            fma_sum!(- 3.0 * x13507; self.head[0], x13631) + fma_sum!(- 1.8 * x13511; -
+            1.5, x13513); self.head[2], x13333
         );
-        let x13397 = fma_sum!(x13395; 0.6000000000000004, x13378);
-        let x13398 = -x13397;
-        let x13399 = fma_sum!(x13398; - 0.19999999999999962, x13384);
-        let x13400 = self.invariants[0] * x13399;
-        let x13411 = fma_sum!(
-            x13398; x12164, x13380; x12107, x13384; u[9], x13023; u[8], x12898; u[7],
-            x12769; u[6], x12639; u[5], x12515
+        let x13841 = 18.0 * x12372;
+        let x14176 = fma_sum!(u[2]; 0.17364817766693036, x50);
+        let x14178 = x48 * c2;
+        let x14180 = fma_sum!(- (x52 * s2); 0.17364817766693036, x14178);
+        let x14182 = fma_sum!(c3 * x14176; - s3, x14180);
+        let x14186 = fma_sum!(s3 * x14176; c3, x14180);
+        let x14193 = x48 * s2;
+        let x14195 = fma_sum!(
+            0.03472963553338607 * (u[0] * c2); - 0.19696155060244167, x14193
         );
-        let x13416 = fma_sum!(
-            0.03472963553338607 * (u[0] * s2); 0.19696155060244167, x13376
+        let x14197 = fma_sum!(x14195; 0.6000000000000004, x14180);
+        let x14198 = -x14197;
+        let x14199 = fma_sum!(
+            x14198; x12560, x14182; x12507, x14186; u[9], x13627; u[8], x13450; u[7],
+            x13291; u[6], x13099; u[5], x12941
         );
-        let x13418 = fma_sum!(- (x52 * c2); - 0.17364817766693036, x13393);
-        let x13420 = fma_sum!(x13416; - 0.6000000000000004, x13418);
-        let x13422 = fma_sum!(0.19696155060244167 * (x50 * s3); c3, x13420);
-        let x13426 = u[3] - x13418;
-        let x13427 = x12022 * x13426;
-        let x13429 = q[7] * x13380;
-        let x13430 = fma_sum!(- u[9] + x13429; - 0.15166666666666667, x13427);
-        let x13432 = q[6] * x13380;
-        let x13433 = -u[8] + x13432;
-        let x13436 = fma_sum!(x13422; 0.19999999999999962, x13426);
-        let x13437 = self.invariants[0] * x13436;
-        let x13454 = fma_sum!(
-            x13422 - x12107 * x13426; x12112, x13380; - u[9], x13035; - u[8], x12910; -
-            u[7], x12776; - u[6], x12646; - u[5], x12530
+        let x14201 = q[9] * x14182;
+        let x14202 = self.invariants[1] * x14186;
+        let x14205 = fma_sum!(u[7] + x14201; 0.16666666666666666, x12381 * x14202);
+        let x14208 = fma_sum!(u[6]; q[8], x14182);
+        let x14211 = fma_sum!(x14198; - 0.19999999999999962, x14186);
+        let x14212 = self.invariants[2] * x14211;
+        let x14221 = fma_sum!(
+            0.03472963553338607 * (u[0] * s2); 0.19696155060244167, x14178
         );
-        let x13464 = fma_sum!(3.2967032967032965 * u[7]; 2.1978021978021975, x520);
-        let x13466 = -x13384
-            + (fma_sum!(2.1978021978021975 * u[6]; 3.2967032967032965, x521) + x13464);
-        let x13469 = fma_sum!(- 3.2967032967032965 * u[9]; 2.1978021978021975, x516);
-        let x13471 = fma_sum!(
-            x13426 + x13469; - 2.1978021978021975, u[8]; 3.2967032967032965, x517
+        let x14223 = fma_sum!(- (x52 * c2); - 0.17364817766693036, x14193);
+        let x14225 = fma_sum!(x14221; - 0.6000000000000004, x14223);
+        let x14227 = fma_sum!(0.19696155060244167 * (x50 * s3); c3, x14225);
+        let x14231 = u[3] - x14223;
+        let x14240 = fma_sum!(
+            x14227 - x12507 * x14231; x12489, x14182; - u[9], x13646; - u[8], x13466; -
+            u[7], x13298; - u[6], x13107; - u[5], x12957
         );
-        let x13476 = 10.868252626494384 * fma_sum!(- (u[7] * q[9]); q[7], u[9]);
-        let x13478 = -(q[7] * u[8]);
-        let x13486 = 7.245501750996255
-            * (-(x13478 - q[6] * u[9]) + (-x493 - u[7] * q[8]));
-        let x13491 = 4.83033450066417 * (x500 - x491);
-        let x13495 = -x13380
-            + (fma_sum!(0.5 * x13476; 0.5, x13486) + fma_sum!(u[5]; 0.5, x13491));
-        let x13497 = fma_sum!(x12155 * x13466; x12047, x13471; x12056, x13495);
-        let x13502 = fma_sum!(x12158 * x13466; x12065, x13471; x12074, x13495);
-        let x13507 = fma_sum!(x1004 * x13466; x1001, x13471; x12090, x13495);
-        let x13511 = fma_sum!(0.19696155060244167 * (x50 * c3); - s3, x13420);
-        let x13520 = fma_sum!(
-            - u[4] + x13511; - x12112, x13384; - x12164, x13426; - u[9], x13049; - u[8],
-            x12924; - u[7], x12792; - u[6], x12662; - u[5], x12547
+        let x14242 = self.invariants[1] * x14231;
+        let x14245 = q[7] * x14182;
+        let x14246 = fma_sum!(- u[9] + x14245; - 0.16666666666666666, x12381 * x14242);
+        let x14248 = q[6] * x14182;
+        let x14249 = -u[8] + x14248;
+        let x14252 = fma_sum!(x14227; 0.19999999999999962, x14231);
+        let x14253 = self.invariants[2] * x14252;
+        let x14268 = fma_sum!(0.19696155060244167 * (x50 * c3); - s3, x14225);
+        let x14277 = fma_sum!(
+            - u[4] + x14268; - x12489, x14186; - x12560, x14231; - u[9], x13689; - u[8],
+            x13517; - u[7], x13342; - u[6], x13156; - u[5], x12988
         );
-        let x13528 = fma_sum!(
-            0.025878125000000002 * (x12094 * x12094); 0.027603333333333337, x12015 *
-            x12022
+        let x14288 = fma_sum!(3.0 * (u[7] * self.invariants[0]); 2.0 * q[8], x2704);
+        let x14290 = -x14186
+            + (fma_sum!(2.0 * (u[6] * self.invariants[0]); 3.0 * q[9], x2704) + x14288);
+        let x14292 = u[5] * q[7];
+        let x14298 = fma_sum!(- 3.0 * (u[9] * self.invariants[0]); 2.0 * q[6], x2704);
+        let x14299 = fma_sum!(
+            x14231 + x14298; self.invariants[0], fma_sum!(3.0 * x14292; - 2.0, u[8])
         );
-        let x13535 = 1.978021978021978 * (-(q[9] * u[9]) - q[7] * u[7]);
-        let x13536 = q[9] * x13535;
-        let x13548 = 1.648351648351648
-            * (-(q[6] * u[7]) - u[6] * q[7] + (-(q[8] * u[9]) - u[8] * q[9]));
-        let x13549 = q[9] * x13548;
-        let x13550 = q[8] * x13535;
-        let x13568 = fma_sum!(
-            - (q[7] * x13384) - q[9] * x13426; - 1.465201465201465, - (q[8] * u[8]) -
-            q[6] * u[6]
+        let x14306 = 9.0 * (x316 * fma_sum!(- (u[7] * q[9]); q[7], u[9]));
+        let x14308 = q[7] * u[8];
+        let x14314 = u[6] * q[9];
+        let x14320 = 6.0 * (x316 * (-(-x14308 - q[6] * u[9]) + (-x14314 - u[7] * q[8])));
+        let x14323 = q[6] * u[8];
+        let x14324 = u[6] * q[8];
+        let x14327 = 4.0 * (x316 * (x14323 - x14324));
+        let x14331 = -x14182
+            + (fma_sum!(0.5 * x14306; 0.5, x14320) + fma_sum!(u[5]; 0.5, x14327));
+        let x14334 = self.head[7]
+            * fma_sum!(x12558 * x14290; x12426, x14299; x12398, x14331);
+        let x14340 = self.head[6]
+            * fma_sum!(x12542 * x14290; x12460, x14299; x12441, x14331);
+        let x14347 = self.head[5]
+            * fma_sum!(x12531 * x14290; x12465, x14299; x12481, x14331);
+        let x14361 = x674
+            * fma_sum!(
+                0.03125 * (x12369 * x12369); 0.03333333333333333, x12373 * x12381
+            );
+        let x14370 = 1.8 * (x2786 * (-(q[9] * u[9]) - q[7] * u[7]));
+        let x14385 = 1.5
+            * (x2786 * (-(q[6] * u[7]) - u[6] * q[7] + (-(q[8] * u[9]) - u[8] * q[9])));
+        let x14386 = q[9] * x14385;
+        let x14387 = q[8] * x14370;
+        let x14409 = fma_sum!(
+            - (q[7] * x14186) - q[9] * x14231; - 1.3333333333333333 * x2786, - (q[8] *
+            u[8]) - q[6] * u[6]
         );
-        let x13569 = q[9] * x13568;
-        let x13571 = q[8] * x13548;
-        let x13575 = x352 * x13426;
-        let x13584 = -(q[6] * x13384) - q[8] * x13426;
-        let x13585 = q[9] * x13584;
-        let x13587 = q[8] * x13568;
-        let x13592 = fma_sum!(- 0.455 * (x352 * x12094); - 0.03639999999999993, x12015);
-        let x13598 = q[8] * x13584;
-        let x13605 = fma_sum!(
-            - 0.30333333333333334 * (x352 * x12022); - 0.045499999999999916, x12094
+        let x14410 = q[9] * x14409;
+        let x14412 = q[8] * x14385;
+        let x14416 = x359 * x14231;
+        let x14427 = -(q[6] * x14186) - q[8] * x14231;
+        let x14428 = q[9] * x14427;
+        let x14430 = q[8] * x14409;
+        let x14436 = fma_sum!(- 0.5 * (x359 * x12369); - 0.039999999999999925, x12373);
+        let x14444 = q[8] * x14427;
+        let x14451 = fma_sum!(
+            - 0.3333333333333333 * (x359 * x12381); - 0.049999999999999906, x12369
         );
-        let x13610 = q[9] * x13511;
-        let x13619 = q[8] * x13511;
-        let x13648 = q[7] * x13535;
-        let x13652 = q[7] * x13548;
-        let x13653 = q[6] * x13535;
-        let x13663 = q[7] * x13568;
-        let x13665 = q[6] * x13548;
-        let x13669 = x352 * x13384;
-        let x13674 = q[7] * x13584;
-        let x13676 = q[6] * x13568;
-        let x13687 = q[6] * x13584;
-        let x13697 = q[7] * x13511;
-        let x13706 = q[6] * x13511;
-        let x13782 = q[7] * x13426;
-        let x13787 = 0.18200000000000002 * (x12015 * x13384);
-        let x13791 = q[8] * x13384;
-        let x13794 = 0.2275 * (x12094 * x13384);
-        let x13798 = 2.0 * x13387;
-        let x13801 = q[6] * x13426;
-        let x13809 = 2.0 * x13390;
-        let x13941 = q[9] * x13384;
-        let x15519 = self.invariants[18] * x13476;
-        let x15820 = self.invariants[19] * x13476;
-        let x15821 = self.invariants[18] * x13486;
-        let x16822 = q[7] * x13491;
-        let x16824 = q[6] * x13486;
-        let x16849 = u[8] - x13432;
-        let x16853 = 0.18200000000000002 * (x12015 * x13426);
-        let x16859 = 0.2275 * (x12094 * x13426);
-        let x16863 = -2.0 * x13430;
-        let x16868 = -2.0 * x13433;
-        let x16873 = -2.0 * x13575;
-        let x16877 = q[6] * x13491;
-        let x16992 = -2.0 * x13669;
-        let x16996 = q[9] * x13491;
-        let x16998 = q[8] * x13486;
-        let x17002 = q[8] * x13491;
-        let x17182 = fma_sum!(0.15038373318043533; 0.492403876506104, c0);
-        let x17185 = fma_sum!(c1 * x17182; - 0.4999999999999999, s0 * s1);
-        let x17187 = fma_sum!(x100; - 0.6000000000000004, x17185);
-        let x17191 = fma_sum!(s1 * x17182; 0.4999999999999999, s0 * c1);
-        let x17198 = fma_sum!(- (x95 * s2); c2, x17191);
-        let x17200 = fma_sum!(c3 * x17185; - s3, x17198);
+        let x14458 = q[9] * x14268;
+        let x14500 = u[5] * q[9];
+        let x14511 = q[7] * x14385;
+        let x14512 = q[6] * x14370;
+        let x14524 = q[7] * x14409;
+        let x14526 = q[6] * x14385;
+        let x14530 = x359 * x14186;
+        let x14537 = q[7] * x14427;
+        let x14539 = q[6] * x14409;
+        let x14552 = q[6] * x14427;
+        let x14564 = q[7] * x14268;
+        let x14700 = q[7] * x14231;
+        let x14706 = 0.2 * (x12373 * x14202);
+        let x14713 = q[8] * x14186;
+        let x14718 = 0.25 * (x12369 * x14202);
+        let x14722 = 2.0 * x14205;
+        let x14725 = q[6] * x14231;
+        let x14734 = 2.0 * x14208;
+        let x14935 = q[9] * x14186;
+        let x15207 = self.head[4] * x14277;
+        let x16480 = u[5] * q[8];
+        let x16484 = self.invariants[0] * x14288;
+        let x16583 = u[5] * q[6];
+        let x16587 = self.invariants[0] * x14298;
+        let x16695 = x316 * self.invariants[19];
+        let x16728 = self.invariants[20] * x14306;
+        let x16836 = x316 * self.invariants[18];
+        let x17238 = self.invariants[21] * x14306;
+        let x17240 = self.invariants[20] * x14320;
+        let x18442 = q[7] * x14327;
+        let x18444 = q[6] * x14320;
+        let x18458 = u[8] - x14248;
+        let x18460 = self.invariants[1] * self.invariants[11];
+        let x18466 = self.invariants[12] * x14370;
+        let x18467 = q[9] * self.invariants[1];
+        let x18487 = 0.2 * (x12373 * x14242);
+        let x18494 = 0.25 * (x12369 * x14242);
+        let x18501 = -2.0 * x14246;
+        let x18508 = -2.0 * x14249;
+        let x18511 = x13513 * x14268;
+        let x18513 = -2.0 * x14416;
+        let x18516 = q[6] * x14327;
+        let x18554 = self.invariants[1] * self.invariants[10];
+        let x18560 = self.invariants[11] * x14370;
+        let x18621 = q[9] * x14327;
+        let x18623 = q[8] * x14320;
+        let x18637 = q[7] * self.invariants[1];
+        let x18676 = x13150 * x14268;
+        let x18678 = -2.0 * x14530;
+        let x18681 = q[8] * x14327;
+        let x18849 = fma_sum!(0.15038373318043533; 0.492403876506104, c0);
+        let x18852 = fma_sum!(c1 * x18849; - 0.4999999999999999, s0 * s1);
+        let x18854 = fma_sum!(x100; - 0.6000000000000004, x18852);
+        let x18858 = fma_sum!(s1 * x18849; 0.4999999999999999, s0 * c1);
+        let x18865 = fma_sum!(- (x95 * s2); c2, x18858);
+        let x18867 = fma_sum!(c3 * x18852; - s3, x18865);
         e = fma_sum!(
-            0.18275000000000008 * x42; 0.6037918125830213, fma_sum!(q[4] * q[4] * self
-            .invariants[20]; x396, self.invariants[24]); 0.5,
-            fma_sum!(fma_sum!(0.0010240000000000002 * (x13426 * x13426);
-            0.0006039999999999999, x13380 * x13380) + fma_sum!(0.001024 * (x13384 *
-            x13384); 0.411, fma_sum!(x13398; - 0.08999999999999997, x13384) *
-            fma_sum!(x13398; - 0.08999999999999997, x13384) + x13511 * x13511 +
-            fma_sum!(x13422; 0.08999999999999997, x13426) * fma_sum!(x13422;
-            0.08999999999999997, x13426)) + (fma_sum!(0.005805999999999992 * (x13374 *
-            x13374); 0.1076, x13418 * x13418) + fma_sum!(0.1096 * (x13378 * x13378);
-            3.431, fma_sum!(fma_sum!(x13395; 0.261, x13378) * fma_sum!(x13395; 0.261,
-            x13378) + fma_sum!(x13416; - 0.261, x13418) * fma_sum!(x13416; - 0.261,
-            x13418); 0.038793852415718186 * x42, c1 * c1))); 0.5, fma_sum!(- (x13397 *
-            fma_sum!(2.0 * fma_sum!(x13400; self.invariants[3], x13387; self
-            .invariants[2], x13390); x12184, x13384; 0.4, x13411)); u[9], fma_sum!(2.0 *
-            fma_sum!(- (self.invariants[3] * x13436); self.invariants[17],
-            fma_sum!(5.434126313247192 * x16822; 3.6227508754981277, x16824)); q[7],
-            10.868252626494384 * (x15820 + x15821); 0.00084 * fma_sum!(-
-            3.2967032967032965 * x12047; x2310, x12056), x13497; 0.00042 * fma_sum!(-
-            3.2967032967032965 * x12065; x2310, x12074), x13502; 0.00114 * fma_sum!(-
-            3.2967032967032965 * x1001; x2310, x12090), x13507; 0.4, fma_sum!(- (x13049 *
-            x13520) - x13035 * x13454; x13023, x13411); self.invariants[15], fma_sum!(2.0
-            * fma_sum!(- 10.868252626494384 * x13429; 7.245501750996255, x516); -
-            6.593406593406593, x13469); 14.49100350199251 * self.invariants[14], x16849;
-            - 6.593406593406593, self.invariants[13] * x13426; self.invariants[8],
-            fma_sum!(x16853; 3.956043956043956, x13569; - 3.296703296703296, x13571);
-            self.invariants[7], fma_sum!(x16859; 3.296703296703296, x13587;
-            3.956043956043956, x13585); self.invariants[6], fma_sum!(x16863;
-            3.296703296703296, x13598; - 3.956043956043956, x1729); self.invariants[5],
-            fma_sum!(x16868; 3.956043956043956, x13610; - 3.296703296703296, x1715); self
-            .invariants[4], fma_sum!(x16873; 3.296703296703296, x13619);
-            7.245501750996255 * q[6], x15519; self.invariants[16], fma_sum!(2.0 *
-            fma_sum!(3.6227508754981277 * x16877; 10.868252626494384, x517); -
-            21.736505252988767, x517); - 3.956043956043956 * self.invariants[10], x13536;
-            self.invariants[9], fma_sum!(- 3.956043956043956 * x13549; -
-            3.296703296703296, x13550)); u[8], fma_sum!(2.0 * fma_sum!(- (self
-            .invariants[2] * x13436); self.invariants[17], fma_sum!(2.415167250332085 *
-            (q[6] * x13476); 3.6227508754981277 * q[7], x13486); self.invariants[16],
-            fma_sum!(3.6227508754981277 * x16822; 2.415167250332085, x16824)); 0.00084 *
-            fma_sum!(- 2.1978021978021975 * x12047; x2213, x12056), x13497; 0.00042 *
-            fma_sum!(- 2.1978021978021975 * x12065; x2213, x12074), x13502; 0.00114 *
-            fma_sum!(- 2.1978021978021975 * x1001; x2213, x12090), x13507; 0.4,
-            fma_sum!(- (x12924 * x13520) - x12910 * x13454; x12898, x13411); self
-            .invariants[14], fma_sum!(2.0 * fma_sum!(- 7.245501750996255 * x13429;
-            4.83033450066417, x516); - 4.395604395604395, x13469); 9.66066900132834 *
-            self.invariants[13], x16849; - 4.395604395604395 * self.invariants[12],
-            x13426; self.invariants[7], fma_sum!(x16853; 3.296703296703296, x13569; -
-            2.93040293040293, x13571); self.invariants[6], fma_sum!(x16859;
-            3.296703296703296, x13585; 2.93040293040293, x13587); self.invariants[5],
-            fma_sum!(x16863; 2.93040293040293, x13598; - 3.296703296703296, x1729); self
-            .invariants[4], fma_sum!(x16868; 3.296703296703296, x13610; -
-            2.93040293040293, x1715); self.invariants[3], fma_sum!(x16873;
-            2.93040293040293, x13619); 7.245501750996255 * q[7], x15519; self
-            .invariants[15], fma_sum!(2.0 * fma_sum!(7.245501750996255 * x517;
-            2.415167250332085, x16877); - 14.49100350199251, x517); - 3.296703296703296 *
-            self.invariants[9], x13536; self.invariants[8], fma_sum!(- 2.93040293040293 *
-            x13550; - 3.296703296703296, x13549)); u[7], fma_sum!(2.0 * (self
-            .invariants[3] * x13399); q[9], 10.868252626494384 * (- x15820 - x15821);
-            0.00084 * fma_sum!(3.2967032967032965 * x12155; x2101, x12056), x13497;
-            0.00042 * fma_sum!(3.2967032967032965 * x12158; x2101, x12074), x13502;
-            0.00114 * fma_sum!(3.2967032967032965 * x1004; x2101, x12090), x13507; 0.4,
-            fma_sum!(- (x12792 * x13520) - x12776 * x13454; x12769, x13411); self
-            .invariants[15], fma_sum!(6.593406593406593 * x13464; 2.0,
-            fma_sum!(10.868252626494384 * x13381; - 7.245501750996255, x520));
-            14.49100350199251 * self.invariants[14], x13390; - 6.593406593406593, self
-            .invariants[13] * x13384; self.invariants[8], fma_sum!(x13787;
-            3.956043956043956, x13663; - 3.296703296703296, x13665); self.invariants[7],
-            fma_sum!(x13794; 3.296703296703296, x13676; 3.956043956043956, x13674); self
-            .invariants[6], fma_sum!(x13798; 3.296703296703296, x13687; -
-            3.956043956043956, x1473); self.invariants[5], fma_sum!(x13809;
-            3.956043956043956, x13697; - 3.296703296703296, x1461); self.invariants[4],
-            fma_sum!(x16992; 3.296703296703296, x13706); - 7.245501750996255 * q[8],
-            x15519; 2.0 * self.invariants[17], fma_sum!(- 5.434126313247192 * x16996; -
-            3.6227508754981277, x16998); self.invariants[16], fma_sum!(2.0 * fma_sum!(-
-            3.6227508754981277 * x17002; - 10.868252626494384, x521); 21.736505252988767,
-            x521); - 3.956043956043956 * self.invariants[10], x13648; self.invariants[9],
-            fma_sum!(- 3.956043956043956 * x13652; - 3.296703296703296, x13653)); u[6],
-            fma_sum!(2.0 * (self.invariants[2] * x13399); 2.0, fma_sum!(self
-            .invariants[17] * fma_sum!(- 2.415167250332085 * (q[8] * x13476); -
-            3.6227508754981277 * q[9], x13486); self.invariants[16], fma_sum!(-
-            3.6227508754981277 * x16996; - 2.415167250332085, x16998)); 0.00084 *
-            fma_sum!(2.1978021978021975 * x12155; x2006, x12056), x13497; 0.00042 *
-            fma_sum!(2.1978021978021975 * x12158; x2006, x12074), x13502; 0.00114 *
-            fma_sum!(2.1978021978021975 * x1004; x2006, x12090), x13507; 0.4, fma_sum!(-
-            (x12662 * x13520) - x12646 * x13454; x12639, x13411); self.invariants[14],
-            fma_sum!(4.395604395604395 * x13464; 2.0, fma_sum!(7.245501750996255 *
-            x13381; - 4.83033450066417, x520)); 9.66066900132834 * self.invariants[13],
-            x13390; - 4.395604395604395 * self.invariants[12], x13384; self
-            .invariants[7], fma_sum!(x13787; 3.296703296703296, x13663; -
-            2.93040293040293, x13665); self.invariants[6], fma_sum!(x13794;
-            3.296703296703296, x13674; 2.93040293040293, x13676); self.invariants[5],
-            fma_sum!(x13798; 2.93040293040293, x13687; - 3.296703296703296, x1473); self
-            .invariants[4], fma_sum!(x13809; 3.296703296703296, x13697; -
-            2.93040293040293, x1461); self.invariants[3], fma_sum!(x16992;
-            2.93040293040293, x13706); - 7.245501750996255 * q[9], x15519; self
-            .invariants[15], fma_sum!(2.0 * fma_sum!(- 7.245501750996255 * x521; -
-            2.415167250332085, x17002); 14.49100350199251, x521); - 3.296703296703296 *
-            self.invariants[9], x13648; self.invariants[8], fma_sum!(- 2.93040293040293 *
-            x13653; - 3.296703296703296, x13652)); u[5], fma_sum!(0.00084 *
-            (fma_sum!(x12056; x1004, x12155; x1001, x12047) * x13497); 0.00042 *
-            fma_sum!(x12074; x1004, x12158; x1001, x12065), x13502; 0.00114 * (1.0 +
-            x1001 * x1001 + x1004 * x1004 + x12089), x13507; 0.4, fma_sum!(- (x12547 *
-            x13520) - x12530 * x13454; x12515, x13411); self.invariants[14],
-            fma_sum!(6.593406593406593 * (x13782 - x13941); 9.66066900132834, x491 -
-            x500; 2.0, x13491); self.invariants[13], fma_sum!(4.0 * u[5];
-            4.395604395604395, x13801 - x13791); - 4.0 * self.invariants[12], x13380;
-            u[5], self.invariants[17] * (21.736505252988767 * x12014); self
-            .invariants[16], fma_sum!(6.593406593406593 * fma_sum!(q[9] * x13464; q[7],
-            x13469); u[5], x12094; 2.0, x13476); self.invariants[15],
-            fma_sum!(14.49100350199251 * (x493 + x13478); 4.395604395604395,
-            fma_sum!(q[8] * x13464; q[6], x13469); 2.0, x13486)); u[4], fma_sum!(2.0 *
-            fma_sum!(- (self.invariants[4] * x13568) - self.invariants[3] * x13584 - self
-            .invariants[1] * x13511; u[4], self.invariants[2]; self.invariants[6],
-            x13535; self.invariants[5], x13548); - 0.4, x13520); x13426, fma_sum!(-
-            4.395604395604395 * (u[8] * self.invariants[12]); x12272, x13426; 0.00084 *
-            x12047, x13497; 0.00042 * x12065, x13502; 0.00114 * x1001, x13507; 0.4, -
-            (x12164 * x13520) - x12107 * x13454; self.invariants[8], fma_sum!(x13426 *
-            x13528; - 0.18200000000000002 * x12015, x13430; 2.0, x13536); self
-            .invariants[7], fma_sum!(2.0 * (x13549 + x13550); x12094,
-            fma_sum!(0.03450416666666667 * x13427; - 0.2275, x13430); -
-            0.18200000000000002 * x12015, x13433); self.invariants[6], fma_sum!(2.0 * (-
-            x13569 + x13571); - 0.2275 * x12094, x13433; - 0.36400000000000005 * x12015,
-            x13575; - 0.30333333333333334 * x12022, x13430); self.invariants[5],
-            fma_sum!(2.0 * (- x13585 - x13587); x13426, x13592; - 0.30333333333333334 *
-            x12022, x13433; - 0.18200000000000002 * x12015, x13436); self.invariants[4],
-            fma_sum!(2.0 * fma_sum!(x1729 - x13598; x352, x13430); x13426, x13605; -
-            0.2275 * x12094, x13436); self.invariants[3], fma_sum!(2.0 * fma_sum!(x1715 -
-            x13610; x352, x13433); - 0.30333333333333334 * x12022, x13436;
-            0.39999999999999925, x13430); self.invariants[2], fma_sum!(2.0 * fma_sum!(-
-            x13619; x642, x13426); 0.39999999999999925, x13433); x3470,
-            fma_sum!(0.39999999999999925 * x13426; 2.0, x13436); 0.39999999999999925,
-            x13437; 6.593406593406593 * x517, self.invariants[14]; 2.0 * self
-            .invariants[13], x13469); x13380, fma_sum!(2.0 * fma_sum!(fma_sum!(fma_sum!(-
-            (self.invariants[14] * x13486); - self.invariants[13], x13491); - self
-            .invariants[15], x13476); self.invariants[5], fma_sum!(q[9] * x13390; q[8],
-            x13387; q[7], x13433; q[6], x13430); self.invariants[2], fma_sum!(q[8] *
-            x13399; q[6], x13436)); 4.0, fma_sum!(- (u[5] * self.invariants[12]); self
-            .invariants[11], x13380); - 0.00084 * x12056, x13497; - 0.00042 * x12074,
-            x13502; - 0.00114 * x12090, x13507; 0.4, fma_sum!(x12164 * x13411; x12112,
-            x13454); 0.18200000000000002 * (self.invariants[8] * x12015), x13941 -
-            x13782; self.invariants[7], fma_sum!(fma_sum!(- 0.2275 * (q[7] * x12094); -
-            0.18200000000000002, q[6] * x12015) * x13426; fma_sum!(0.2275 * (q[9] *
-            x12094); 0.18200000000000002, q[8] * x12015), x13384); self.invariants[6],
-            fma_sum!(2.0 * fma_sum!(q[9] * x13387; q[7], x13430); 0.2275 * x12094, x13791
-            - x13801); self.invariants[4], fma_sum!(2.0 * fma_sum!(q[8] * x13390; q[6],
-            x13433); x352, fma_sum!(- 2.0 * x13941; 2.0, x13782)); self.invariants[3],
-            fma_sum!(2.0 * fma_sum!(q[9] * x13399; q[7], x13436); x352, fma_sum!(- 2.0 *
-            x13791; 2.0, x13801))); x13384, fma_sum!(- 4.395604395604395 * (u[6] * self
-            .invariants[12]); x12272, x13384; - 0.00084 * x12155, x13497; - 0.00042 *
-            x12158, x13502; - 0.00114 * x1004, x13507; 0.4, fma_sum!(- (x12112 * x13520);
-            x12107, x13411); self.invariants[8], fma_sum!(x13384 * x13528;
-            0.18200000000000002 * x12015, x13387; 2.0, x13648); self.invariants[7],
-            fma_sum!(2.0 * (x13652 + x13653); x12094, fma_sum!(0.03450416666666667 *
-            x13385; 0.2275, x13387); 0.18200000000000002 * x12015, x13390); self
-            .invariants[6], fma_sum!(2.0 * (- x13663 + x13665); 0.2275 * x12094, x13390;
-            - 0.36400000000000005 * x12015, x13669; 0.30333333333333334 * x12022,
-            x13387); self.invariants[5], fma_sum!(2.0 * (- x13674 - x13676); x13384,
-            x13592; 0.30333333333333334 * x12022, x13390; 0.18200000000000002 * x12015,
-            x13399); self.invariants[4], fma_sum!(2.0 * (x1473 - x352 * x13387 - x13687);
-            x13384, x13605; 0.2275 * x12094, x13399); self.invariants[3], fma_sum!(2.0 *
-            (x1461 - x352 * x13390 - x13697); 0.30333333333333334 * x12022, x13399; -
-            0.39999999999999925, x13387); self.invariants[2], fma_sum!(2.0 * fma_sum!(-
-            x13706; x642, x13384); - 0.39999999999999925, x13390); x3470,
-            fma_sum!(0.39999999999999925 * x13384; - 2.0, x13399); - 0.39999999999999925,
-            x13400; - 6.593406593406593 * x521, self.invariants[14]; - 2.0 * self
-            .invariants[13], x13464); x13511, fma_sum!(2.0 * fma_sum!(- (u[4] * self
-            .invariants[1]); self.invariants[3], x13568; self.invariants[2], x13584; self
-            .invariants[0], x13511; - self.invariants[5], x13535; - self.invariants[4],
-            x13548); 0.4, x13520); x13422, fma_sum!(2.0 * fma_sum!(x13437; self
-            .invariants[3], x13430; self.invariants[2], x13433); x13426,
-            fma_sum!(fma_sum!(- 0.2275 * x12178; 2.0, x3470); - 0.18200000000000002,
-            x12182); 0.4, x13454))); 26.2486478118449 * self.invariants[23], x12014;
-            17.499098541229934 * self.invariants[22], x12093; 2.9165164235383223 * self
-            .invariants[21], x12021; 4.905, fma_sum!(- (fma_sum!(2.0 * fma_sum!(q[6] *
-            self.invariants[2]; q[7], self.invariants[3]); 0.4, x12112) * fma_sum!(- (x95
-            * c2); - s2, x17191)); fma_sum!(0.4; 2.0, self.invariants[0]), x17187;
-            fma_sum!(x12184; - 0.39999999999999925, self.invariants[0]; 0.4, x12107;
-            0.30333333333333334, self.invariants[3] * x12022), x17200; fma_sum!(2.0 * (-
-            (q[9] * self.invariants[3]) - q[8] * self.invariants[2]); - 0.4, x12164),
-            fma_sum!(s3 * x17185; c3, x17198)); 4.03191, fma_sum!(x17187; -
-            0.08999999999999997, x17200); 33.65811, fma_sum!(x100; - 0.261, x17185)
+            0.18275000000000008 * x42; 0.5,
+            fma_sum!(fma_sum!(fma_sum!(0.0010240000000000002 * (x14231 * x14231);
+            0.0006039999999999999, x14182 * x14182) + fma_sum!(0.001024 * (x14186 *
+            x14186); 0.411, fma_sum!(x14198; - 0.08999999999999997, x14186) *
+            fma_sum!(x14198; - 0.08999999999999997, x14186) + x14268 * x14268 +
+            fma_sum!(x14227; 0.08999999999999997, x14231) * fma_sum!(x14227;
+            0.08999999999999997, x14231)) + (fma_sum!(0.005805999999999992 * (x14176 *
+            x14176); 0.1076, x14223 * x14223) + fma_sum!(0.1096 * (x14180 * x14180);
+            3.431, fma_sum!(fma_sum!(x14195; 0.261, x14180) * fma_sum!(x14195; 0.261,
+            x14180) + fma_sum!(x14221; - 0.261, x14223) * fma_sum!(x14221; - 0.261,
+            x14223); 0.038793852415718186 * x42, c1 * c1))); 0.5, fma_sum!(- (x14197 *
+            fma_sum!(2.0 * fma_sum!(x14212; self.head[4], x14199; self.invariants[5],
+            x14205; self.invariants[4], x14208); x14186, fma_sum!(x12599; self
+            .invariants[1], x12592))); u[9], fma_sum!(2.0 * fma_sum!(fma_sum!(fma_sum!(-
+            (self.invariants[5] * x14252); x16695, fma_sum!(4.5 * x18442; 3.0, x18444));
+            fma_sum!(- 3.0 * x13487; x12398, x13654), x14334) + fma_sum!(fma_sum!(- 3.0 *
+            x13471; x12441, x13654) * x14340; fma_sum!(- 3.0 * x13480; x12481, x13654),
+            x14347); self.head[4], fma_sum!(- (x13689 * x14277) - x13646 * x14240;
+            x13627, x14199)); x316, fma_sum!(fma_sum!(fma_sum!(6.0 * (q[6] * x16728); -
+            3.6 * x18466, x18467); q[7], fma_sum!(9.0 * x17238; 9.0, x17240)); 12.0 *
+            self.invariants[16], x18458; x18460, fma_sum!(- 3.6 * x14386; - 3.0,
+            x14387)); self.invariants[17], fma_sum!(2.0 * (x316 * fma_sum!(- 9.0 *
+            x14245; 6.0, x16583)); - 6.0, x16587); - 6.0, x4169 * x14231; self
+            .invariants[10], fma_sum!(x18487; x2786, fma_sum!(3.6 * x14410; - 3.0,
+            x14412)); self.invariants[9], fma_sum!(x18494; x2786, fma_sum!(3.0 * x14430;
+            3.6, x14428)); self.invariants[8], fma_sum!(x18501; x2786, fma_sum!(3.0 *
+            x14444; - 3.6, x1740)); self.invariants[7], fma_sum!(x18508; x2786,
+            fma_sum!(3.6 * x14458; - 3.0, x1726)); self.invariants[6], fma_sum!(x18513;
+            3.0, x18511); x16836, fma_sum!(2.0 * fma_sum!(3.0 * x18516; 9.0, x14292); -
+            18.0, x14292)); u[8], fma_sum!(2.0 * fma_sum!(fma_sum!(fma_sum!(- (self
+            .invariants[4] * x14252); fma_sum!(- 2.0 * x13480; x12481, x13475), x14347);
+            x316, fma_sum!(self.invariants[19] * fma_sum!(2.0 * (q[6] * x14306); 3.0 *
+            q[7], x14320); self.invariants[18], fma_sum!(3.0 * x18442; 2.0, x18444))) +
+            fma_sum!(fma_sum!(- 2.0 * x13487; x12398, x13475) * x14334; fma_sum!(- 2.0 *
+            x13471; x12441, x13475), x14340); self.head[4], fma_sum!(- (x13517 * x14277)
+            - x13466 * x14240; x13450, x14199)); x316, fma_sum!(fma_sum!(6.0 * (q[7] *
+            x16728); - 3.0 * x18467, x18560); 8.0 * self.invariants[15], x18458; x18554,
+            fma_sum!(- 2.6666666666666665 * x14387; - 3.0, x14386)); self.invariants[16],
+            fma_sum!(2.0 * (x316 * fma_sum!(- 6.0 * x14245; 4.0, x16583)); - 4.0,
+            x16587); - 4.0 * x3989, x14231; self.invariants[9], fma_sum!(x18487; x2786,
+            fma_sum!(3.0 * x14410; - 2.6666666666666665, x14412)); self.invariants[8],
+            fma_sum!(x18494; x2786, fma_sum!(3.0 * x14428; 2.6666666666666665, x14430));
+            self.invariants[7], fma_sum!(x18501; x2786, fma_sum!(2.6666666666666665 *
+            x14444; - 3.0, x1740)); self.invariants[6], fma_sum!(x18508; x2786,
+            fma_sum!(3.0 * x14458; - 2.6666666666666665, x1726)); self.invariants[5],
+            fma_sum!(x18513; 2.6666666666666665, x18511); x4317, fma_sum!(2.0 *
+            fma_sum!(6.0 * x14292; 2.0, x18516); - 12.0, x14292)); u[7], fma_sum!(2.0 *
+            (self.invariants[5] * x14211); 2.0, fma_sum!(fma_sum!(fma_sum!(3.0 * x13125;
+            x12398, x13287) * x14334; fma_sum!(3.0 * x13112; x12441, x13287), x14340) +
+            fma_sum!(fma_sum!(3.0 * x13118; x12481, x13287) * x14347; x16695, fma_sum!(-
+            4.5 * x18621; - 3.0, x18623)); self.head[4], fma_sum!(- (x13342 * x14277) -
+            x13298 * x14240; x13291, x14199)); x316, fma_sum!(fma_sum!(fma_sum!(- 6.0 *
+            (q[8] * x16728); - 3.6 * x18466, x18637); q[9], fma_sum!(- 9.0 * x17238; -
+            9.0, x17240)); 12.0 * self.invariants[16], x14208; x18460, fma_sum!(- 3.6 *
+            x14511; - 3.0, x14512)); self.invariants[17], fma_sum!(6.0 * x16484; 2.0,
+            x316 * fma_sum!(9.0 * x14201; - 6.0, x16480)); - 6.0, x4169 * x14186; self
+            .invariants[10], fma_sum!(x14706; x2786, fma_sum!(3.6 * x14524; - 3.0,
+            x14526)); self.invariants[9], fma_sum!(x14718; x2786, fma_sum!(3.0 * x14539;
+            3.6, x14537)); self.invariants[8], fma_sum!(x14722; x2786, fma_sum!(3.0 *
+            x14552; - 3.6, x1488)); self.invariants[7], fma_sum!(x14734; x2786,
+            fma_sum!(3.6 * x14564; - 3.0, x1477)); self.invariants[6], fma_sum!(x18678;
+            3.0, x18676); x16836, fma_sum!(2.0 * fma_sum!(- 3.0 * x18681; - 9.0, x14500);
+            18.0, x14500)); u[6], fma_sum!(2.0 * (self.invariants[4] * x14211); 2.0,
+            fma_sum!(fma_sum!(x316 * fma_sum!(self.invariants[19] * fma_sum!(- 2.0 *
+            (q[8] * x14306); - 3.0 * q[9], x14320); self.invariants[18], fma_sum!(- 3.0 *
+            x18621; - 2.0, x18623)); fma_sum!(2.0 * x13125; x12398, x13095), x14334) +
+            fma_sum!(fma_sum!(2.0 * x13112; x12441, x13095) * x14340; fma_sum!(2.0 *
+            x13118; x12481, x13095), x14347); self.head[4], fma_sum!(- (x13156 * x14277)
+            - x13107 * x14240; x13099, x14199)); x316, fma_sum!(fma_sum!(- 6.0 * (q[9] *
+            x16728); - 3.0 * x18560, x18637); 8.0 * self.invariants[15], x14208; x18554,
+            fma_sum!(- 2.6666666666666665 * x14512; - 3.0, x14511)); self.invariants[16],
+            fma_sum!(4.0 * x16484; 2.0, x316 * fma_sum!(6.0 * x14201; - 4.0, x16480)); -
+            4.0 * x3989, x14186; self.invariants[9], fma_sum!(x14706; x2786, fma_sum!(3.0
+            * x14524; - 2.6666666666666665, x14526)); self.invariants[8],
+            fma_sum!(x14718; x2786, fma_sum!(3.0 * x14537; 2.6666666666666665, x14539));
+            self.invariants[7], fma_sum!(x14722; x2786, fma_sum!(2.6666666666666665 *
+            x14552; - 3.0, x1488)); self.invariants[6], fma_sum!(x14734; x2786,
+            fma_sum!(3.0 * x14564; - 2.6666666666666665, x1477)); self.invariants[5],
+            fma_sum!(x18678; 2.6666666666666665, x18676); x4317, fma_sum!(2.0 *
+            fma_sum!(- 6.0 * x14500; - 2.0, x18681); 12.0, x14500)); u[5], fma_sum!(2.0 *
+            fma_sum!(fma_sum!(fma_sum!(fma_sum!(x12441; x12531, x12542; x12460, x12465) *
+            x14340; 1.0 + x12480 + x12531 * x12531 + x12465 * x12465, x14347);
+            fma_sum!(x12398; x12531, x12558; x12426, x12465), x14334); self.head[4],
+            fma_sum!(- (x12988 * x14277) - x12957 * x14240; x12941, x14199)); self
+            .invariants[16], fma_sum!(8.0 * (x316 * (x14324 - x14323)); 6.0 * self
+            .invariants[0], x14700 - x14935; 2.0, x14327); 4.0 * self.invariants[15],
+            fma_sum!(u[5]; self.invariants[0], x14725 - x14713); - 4.0 * self
+            .invariants[14], x14182; self.invariants[19], u[5] * (x316 * x13841); self
+            .invariants[18], fma_sum!(6.0 * (self.invariants[0] * fma_sum!(q[9] * x14288;
+            q[7], x14298)); u[5], x12369; 2.0, x14306); self.invariants[17],
+            fma_sum!(x316 * fma_sum!(12.0 * x14314; - 12.0, x14308); 4.0 * self
+            .invariants[0], fma_sum!(q[8] * x14288; q[6], x14298); 2.0, x14320)); 2.0 *
+            u[4], fma_sum!(- x15207 - self.invariants[6] * x14409 - self.invariants[5] *
+            x14427 - self.invariants[3] * x14268; u[4], self.invariants[4]; self
+            .invariants[8], x14370; self.invariants[7], x14385); x14231, fma_sum!(2.0 *
+            fma_sum!(fma_sum!(x12426 * x14334; x12460, x14340) + fma_sum!(x12465 *
+            x14347; self.invariants[15], x14298); self.head[4], - (x12560 * x14277) -
+            x12507 * x14240); self.invariants[0], fma_sum!(6.0 * (self.invariants[16] *
+            x14292); - 4.0 * u[8], self.invariants[14]); x12695, x14231; self
+            .invariants[10], fma_sum!(x14231 * x14361; - 0.2 * x12491, x14246; 2.0 *
+            q[9], x14370); self.invariants[9], fma_sum!(2.0 * (x14386 + x14387); x12369,
+            fma_sum!(0.041666666666666664 * (x12679 * x14231); - 0.25, self.invariants[1]
+            * x14246); - 0.2 * x12491, x14249); self.invariants[8], fma_sum!(2.0 * (-
+            x14410 + x14412); self.invariants[1], fma_sum!(- 0.25 * (x12369 * x14249); -
+            0.4 * x12373, x14416; - 0.3333333333333333 * x12381, x14246)); self
+            .invariants[7], fma_sum!(2.0 * (- x14428 - x14430); self.invariants[1],
+            fma_sum!(x14231 * x14436; - 0.3333333333333333 * x12381, x14249; - 0.2 *
+            x12373, x14252)); self.invariants[6], fma_sum!(2.0 * fma_sum!(x1740 - x14444;
+            x359, x14246); self.invariants[1], fma_sum!(x14231 * x14451; - 0.25 * x12369,
+            x14252)); self.invariants[5], fma_sum!(2.0 * fma_sum!(x1726 - x14458; x359,
+            x14249); - 0.3333333333333333 * x12496, x14252; 0.39999999999999925, x14246);
+            self.invariants[4], fma_sum!(2.0 * fma_sum!(- (q[8] * x14268); x659, x14231);
+            0.39999999999999925, x14249); x3546, fma_sum!(0.39999999999999925 * x14231;
+            2.0, x14252); 0.39999999999999925, x14253); x14182, fma_sum!(2.0 *
+            fma_sum!(fma_sum!(- (x12481 * x14347); - self.invariants[17], x14306) +
+            fma_sum!(- (self.invariants[16] * x14320); - self.invariants[15], x14327) +
+            (- (x12398 * x14334) - x12441 * x14340); self.head[4], fma_sum!(x12560 *
+            x14199; x12489, x14240); self.invariants[7], fma_sum!(q[9] * x14208; q[8],
+            x14205; q[7], x14249; q[6], x14246); self.invariants[4], fma_sum!(q[8] *
+            x14211; q[6], x14252)); self.invariants[1], fma_sum!(0.2 * (self
+            .invariants[10] * x12373 * (x14935 - x14700)); self.invariants[9],
+            fma_sum!(fma_sum!(- 0.25 * (q[7] * x12369); - 0.2, q[6] * x12373) * x14231;
+            fma_sum!(0.25 * (q[9] * x12369); 0.2, q[8] * x12373), x14186)); 4.0,
+            fma_sum!(- (u[5] * self.invariants[14]); self.invariants[13], x14182); self
+            .invariants[8], fma_sum!(2.0 * fma_sum!(q[9] * x14205; q[7], x14246); 0.25 *
+            x12494, x14713 - x14725); self.invariants[6], fma_sum!(2.0 * fma_sum!(q[8] *
+            x14208; q[6], x14249); x359, fma_sum!(- 2.0 * x14935; 2.0, x14700)); self
+            .invariants[5], fma_sum!(2.0 * fma_sum!(q[9] * x14211; q[7], x14252); x359,
+            fma_sum!(- 2.0 * x14713; 2.0, x14725))); x14186, fma_sum!(2.0 * fma_sum!(-
+            (x12558 * x14334) - x12542 * x14340 + fma_sum!(- (self.invariants[15] *
+            x14288); - x12531, x14347); self.head[4], fma_sum!(- (x12489 * x14277);
+            x12507, x14199)); self.invariants[0], fma_sum!(- 6.0 * (self.invariants[16] *
+            x14500); - 4.0 * u[6], self.invariants[14]); x12695, x14186; self
+            .invariants[10], fma_sum!(x14186 * x14361; 0.2 * x12491, x14205; 2.0 * q[7],
+            x14370); self.invariants[9], fma_sum!(2.0 * (x14511 + x14512); x12369,
+            fma_sum!(0.041666666666666664 * (x12679 * x14186); 0.25, self.invariants[1] *
+            x14205); 0.2 * x12491, x14208); self.invariants[8], fma_sum!(2.0 * (- x14524
+            + x14526); self.invariants[1], fma_sum!(0.25 * (x12369 * x14208); - 0.4 *
+            x12373, x14530; 0.3333333333333333 * x12381, x14205)); self.invariants[7],
+            fma_sum!(2.0 * (- x14537 - x14539); self.invariants[1], fma_sum!(x14186 *
+            x14436; 0.3333333333333333 * x12381, x14208; 0.2 * x12373, x14211)); self
+            .invariants[6], fma_sum!(2.0 * (x1488 - x359 * x14205 - x14552); self
+            .invariants[1], fma_sum!(x14186 * x14451; 0.25 * x12369, x14211)); self
+            .invariants[5], fma_sum!(2.0 * (x1477 - x359 * x14208 - x14564);
+            0.3333333333333333 * x12496, x14211; - 0.39999999999999925, x14205); self
+            .invariants[4], fma_sum!(2.0 * fma_sum!(- (q[6] * x14268); x659, x14186); -
+            0.39999999999999925, x14208); x3546, fma_sum!(0.39999999999999925 * x14186; -
+            2.0, x14211); - 0.39999999999999925, x14212); x14268, 2.0 * fma_sum!(x15207 -
+            u[4] * self.invariants[3]; self.invariants[5], x14409; self.invariants[4],
+            x14427; self.invariants[2], x14268; - self.invariants[7], x14370; - self
+            .invariants[6], x14385); x14227, fma_sum!(2.0 * fma_sum!(x14253; self
+            .head[4], x14240; self.invariants[5], x14246; self.invariants[4], x14249);
+            x14231, fma_sum!(self.invariants[1] * fma_sum!(- 0.2 * x12588; - 0.25,
+            x12590); 2.0, x3546)))); x316, fma_sum!(x406 * self.invariants[26]; q[4] *
+            q[4], self.invariants[22])); self.invariants[0].powi(4), fma_sum!(self
+            .invariants[25] * x13841; self.invariants[24], x12368; fma_sum!(x3697; 2.0,
+            x315), self.invariants[23]); 4.905, fma_sum!(- (fma_sum!(2.0 * fma_sum!(q[6]
+            * self.invariants[4]; q[7], self.invariants[5]); 2.0, self.head[4] * x12489)
+            * fma_sum!(- (x95 * c2); - s2, x18858)); fma_sum!(2.0 * self.invariants[2];
+            2.0, self.head[4]), x18854; fma_sum!(x12599; - 0.39999999999999925, self
+            .invariants[2]; self.invariants[1], fma_sum!(x12592; 0.3333333333333333, self
+            .invariants[5] * x12381); 2.0, self.head[4] * x12507), x18867; 2.0 * (- (self
+            .head[4] * x12560) - q[9] * self.invariants[5] - q[8] * self.invariants[4]),
+            fma_sum!(s3 * x18852; c3, x18865)); 4.03191, fma_sum!(x18854; -
+            0.08999999999999997, x18867); 33.65811, fma_sum!(x100; - 0.261, x18852)
         );
         e
     }
@@ -5349,343 +5681,354 @@ impl crate::Club<DOF> for Simulator {
         let x95 = fma_sum!(0.8528685319524435; - 0.08682408883346517, c0);
         let (s2, c2) = q[2].sin_cos();
         let (s3, c3) = q[3].sin_cos();
-        let x317 = q[6] * q[6];
-        let x322 = q[7] * q[7];
-        let x325 = q[6] * q[7];
-        let x328 = q[8] * q[8];
-        let x331 = q[9] * q[9];
-        let x333 = q[8] * q[9];
-        let x359 = -q[5];
-        let x379 = q[6] * q[8];
-        let x383 = q[7] * q[9];
-        let x396 = q[5] * q[5];
-        let x399 = -0.5 * x396;
-        let x403 = q[6] * x396;
-        let x404 = q[7] * x396;
-        let x407 = q[5] * q[8];
-        let x408 = q[5] * q[9];
-        let x413 = q[5] * q[6];
-        let x414 = q[5] * q[7];
-        let x417 = q[8] * x396;
-        let x418 = q[9] * x396;
-        let x1001 = fma_sum!(2.1978021978021975 * q[6]; 3.2967032967032965, q[7]);
-        let x1004 = fma_sum!(2.1978021978021975 * q[8]; 3.2967032967032965, q[9]);
-        let x1136 = fma_sum!(- 7.245501750996255 * q[7]; - 4.83033450066417, q[6]);
-        let x1139 = fma_sum!(- 2.1978021978021975; 1.0989010989010988, x396);
-        let x1151 = fma_sum!(- 7.245501750996255 * q[6]; - 10.868252626494384, q[7]);
-        let x1154 = fma_sum!(- 3.2967032967032965; 1.6483516483516483, x396);
-        let x1164 = fma_sum!(- 7.245501750996255 * q[9]; - 4.83033450066417, q[8]);
-        let x1175 = fma_sum!(- 7.245501750996255 * q[8]; - 10.868252626494384, q[9]);
-        let x2006 = fma_sum!(- 2.415167250332085 * q[8]; - 3.6227508754981277, q[9]);
-        let x2101 = fma_sum!(- 3.6227508754981277 * q[8]; - 5.434126313247192, q[9]);
-        let x2478 = fma_sum!(- 2.415167250332085 * q[6]; - 3.6227508754981277, q[7]);
-        let x2484 = fma_sum!(- 3.6227508754981277 * q[6]; - 5.434126313247192, q[7]);
-        let x12031 = 7.245501750996255 * (-(q[7] * q[8]) - q[6] * q[9]);
-        let x12036 = fma_sum!(
-            fma_sum!(0.5 * x12031; - 2.415167250332085, x379); - 5.434126313247192, x383
-        );
-        let x12042 = fma_sum!(x12036; 2.717063156623596 * x383, x396)
-            + fma_sum!(- 0.25 * (x396 * x12031); 1.2075836251660426 * x379, x396);
-        let x12046 = fma_sum!(
-            5.434126313247192 * (q[5] * x322); 7.245501750996255 * q[5], x325
-        ) + fma_sum!(x359; 2.415167250332085 * q[5], x317);
-        let x12047 = x12042 + x12046;
-        let x12055 = fma_sum!(3.2967032967032965 * x414; 2.1978021978021975, x413)
-            + fma_sum!(- 2.1978021978021975 * q[8]; - 3.2967032967032965, q[9]);
-        let x12056 = fma_sum!(1.6483516483516483 * x418; 1.0989010989010988, x417)
-            + x12055;
-        let x12065 = fma_sum!(
-            1.0 + x399; - 2.415167250332085, x317; - 5.434126313247192, x322; x396,
-            fma_sum!(2.717063156623596 * x322; 3.6227508754981277, x325;
-            1.2075836251660426, x317); q[5], x12036; - 7.245501750996255, x325
-        );
-        let x12074 = fma_sum!(1.6483516483516483 * x404; 1.0989010989010988, x403)
-            + fma_sum!(- 2.1978021978021975 * q[6]; - 3.2967032967032965, q[7])
-            + fma_sum!(- 3.2967032967032965 * x408; - 2.1978021978021975, x407);
-        let x12090 = 1.0
+        let x315 = q[6] * q[6];
+        let x316 = self.invariants[0] * self.invariants[0];
+        let x321 = q[7] * q[7];
+        let x329 = q[8] * q[8];
+        let x332 = q[9] * q[9];
+        let x366 = -q[5];
+        let x394 = q[6] * self.invariants[0];
+        let x395 = q[7] * self.invariants[0];
+        let x406 = q[5] * q[5];
+        let x408 = -0.5 * x406;
+        let x535 = q[6] * x316;
+        let x541 = q[8] * x316;
+        let x549 = q[7] * x316;
+        let x558 = q[9] * x316;
+        let x1087 = self.invariants[0] * self.head[0];
+        let x1151 = self.invariants[0] * x406;
+        let x1152 = fma_sum!(x1151; - 2.0, self.invariants[0]);
+        let x1155 = q[5] * self.invariants[0];
+        let x1253 = self.head[2] - self.head[3];
+        let x2704 = u[5] * self.invariants[0];
+        let x2760 = x316 * x406;
+        let x2764 = q[5] * x316;
+        let x2786 = x316 * self.invariants[1];
+        let x3586 = q[6] * q[7];
+        let x3701 = q[8] * q[9];
+        let x12397 = fma_sum!(3.0 * (q[7] * x1155); 2.0 * q[6], x1155)
             + fma_sum!(
-                fma_sum!(7.245501750996255 * (- x333 - x325); 2.415167250332085, - x328 -
-                x317); 5.434126313247192, - x331 - x322
+                - 3.0 * (q[9] * self.invariants[0]); - 2.0, q[8] * self.invariants[0]
             );
-        let x12103 = fma_sum!(
-            - 0.09100000000000001 * (10.868252626494384 * (x322 + x331)); - 0.11375,
-            14.49100350199251 * (x325 + x333)
-        ) + fma_sum!(q[4]; - 0.15166666666666667, 4.83033450066417 * (x317 + x328))
-            + fma_sum!(0.0635 * x12074; 0.0375, x12090);
-        let x12107 = -0.19999999999999962 - fma_sum!(0.91 + x12103; 0.0265, x12056);
-        let x12110 = fma_sum!(fma_sum!(q[6] + q[7]; 0.0375, x1001); 0.0635, x12065);
-        let x12112 = fma_sum!(x12110; 0.0265, x12047);
-        let x12145 = fma_sum!(
-            fma_sum!(- 0.5 * (q[5] * x12031); 2.415167250332085, q[5] * x379);
-            5.434126313247192, q[5] * x383
+        let x12398 = fma_sum!(1.5 * (q[9] * x1151); q[8], x1151) + x12397;
+        let x12403 = 6.0 * (x316 * (-(q[7] * q[8]) - q[6] * q[9]));
+        let x12405 = q[8] * x535;
+        let x12408 = q[7] * x558;
+        let x12410 = fma_sum!(fma_sum!(0.5 * x12403; - 2.0, x12405); - 4.5, x12408);
+        let x12411 = x406 * x558;
+        let x12415 = x406 * x535;
+        let x12418 = fma_sum!(x12410; 2.25 * q[7], x12411)
+            + fma_sum!(- 0.25 * (x406 * x12403); q[8], x12415);
+        let x12420 = q[5] * x535;
+        let x12425 = fma_sum!(4.5 * (x321 * x2764); 6.0 * q[7], x12420)
+            + fma_sum!(x366; 2.0 * x315, x2764);
+        let x12426 = x12418 + x12425;
+        let x12436 = q[9] * x1155;
+        let x12438 = q[8] * x1155;
+        let x12441 = fma_sum!(1.5 * (q[7] * x1151); q[6], x1151)
+            + fma_sum!(- 3.0 * x395; - 2.0, x394)
+            + fma_sum!(- 3.0 * x12436; - 2.0, x12438);
+        let x12458 = q[5] * x12403;
+        let x12460 = fma_sum!(
+            1.0 + x408; x316, fma_sum!(x321 * fma_sum!(- 4.5; 2.25, x406); x315, - 2.0 +
+            x406; q[6], fma_sum!(q[7] * fma_sum!(- 6.0; 3.0, x406); - 2.0, q[5] * q[8]);
+            - 4.5 * q[5], q[7] * q[9]); 0.5, x12458
         );
-        let x12148 = fma_sum!(
-            fma_sum!(- 2.415167250332085 * x328; - 7.245501750996255, x333); -
-            5.434126313247192, x331
-        );
-        let x12149 = x12145 + x12148;
-        let x12155 = fma_sum!(
-            1.0 + x399 + x12149; x396, fma_sum!(2.717063156623596 * x331;
-            3.6227508754981277, x333; 1.2075836251660426, x328)
-        );
-        let x12158 = fma_sum!(q[5] + x12042; q[5], x12148);
-        let x12162 = fma_sum!(fma_sum!(q[8] + q[9]; 0.0375, x1004); 0.0635, x12158);
-        let x12164 = fma_sum!(x12162; 0.0265, x12155);
-        let x12511 = -1.0 + x12145
+        let x12465 = fma_sum!(3.0 * x395; 2.0, x394);
+        let x12481 = 1.0
             + fma_sum!(
-                fma_sum!(2.415167250332085 * x317; 7.245501750996255, x325);
-                5.434126313247192, x322
+                fma_sum!(6.0 * (x316 * (- x3701 - x3586)); 2.0 * x316, - x329 - x315);
+                4.5 * x316, - x332 - x321
             );
-        let x12514 = 0.0635 * (x12036 + x12046);
-        let x12526 = fma_sum!(
-            x359 + fma_sum!(fma_sum!(- 0.5 * x12031; 2.415167250332085, x379);
-            5.434126313247192, x383); q[5], fma_sum!(fma_sum!(2.415167250332085 * x328;
-            7.245501750996255, x333); 5.434126313247192, x331)
+        let x12487 = fma_sum!(
+            fma_sum!(q[6] + q[7]; self.head[0], x12465); self.head[1], x12460
         );
-        let x12529 = 0.0635 * (1.0 + x12149);
+        let x12489 = fma_sum!(x12487; self.head[2], x12426);
+        let x12503 = fma_sum!(
+            q[4] + self.invariants[1]; - 0.1, self.invariants[1] * (9.0 * (x316 * (x321 +
+            x332)))
+        )
+            + fma_sum!(
+                - 0.125 * (self.invariants[1] * (x316 * (12.0 * (x3586 + x3701)))); -
+                0.16666666666666666, self.invariants[1] * (4.0 * (x316 * (x315 + x329)))
+            ) + fma_sum!(self.head[1] * x12441; self.head[0], x12481);
+        let x12507 = -0.19999999999999962 - fma_sum!(x12503; self.head[2], x12398);
+        let x12530 = fma_sum!(2.0 * q[8]; 3.0, q[9]);
+        let x12531 = self.invariants[0] * x12530;
+        let x12540 = fma_sum!(
+            fma_sum!(- 2.0 * (x316 * x329); - 6.0, q[8] * x558); - 4.5, x316 * x332
+        );
+        let x12542 = fma_sum!(q[5] + x12418; q[5], x12540);
         let x12544 = fma_sum!(
-            fma_sum!(x1001; 2.1978021978021975, x407); 3.2967032967032965, x408
+            fma_sum!(q[8] + q[9]; self.head[0], x12531); self.head[1], x12542
         );
-        let x12546 = 0.0635 * x12055;
-        let x12633 = x2006
-            + fma_sum!(1.8113754377490638 * x418; 1.2075836251660426, x417);
-        let x12634 = fma_sum!(7.245501750996255 * x414; 4.83033450066417, x413) + x12633;
-        let x12638 = 0.0635
-            * fma_sum!(
-                x1136; q[5], x2006; x396, fma_sum!(2.415167250332085 * q[6];
-                3.6227508754981277, q[7])
+        let x12549 = q[5] * x558;
+        let x12552 = fma_sum!(
+            fma_sum!(- 0.5 * x12458; 2.0, q[8] * x12420); 4.5, q[7] * x12549
+        );
+        let x12553 = x12540 + x12552;
+        let x12558 = fma_sum!(
+            1.0 + x408 + x12553; x2760, fma_sum!(x329; 2.25, x332; 3.0, x3701)
+        );
+        let x12560 = fma_sum!(x12544; self.head[2], x12558);
+        let x12937 = -1.0 + x12552
+            + fma_sum!(
+                fma_sum!(2.0 * (x315 * x316); 6.0, q[7] * x535); 4.5, x316 * x321
             );
-        let x12643 = fma_sum!(3.6227508754981277 * x408; 2.415167250332085, x407);
-        let x12645 = 0.0635 * x12633;
-        let x12661 = fma_sum!(0.0375 * x1136; 0.0635, x1139)
-            + fma_sum!(- 1.465201465201465 * q[6]; - 1.648351648351648, q[7]);
-        let x12763 = x2101
-            + fma_sum!(2.717063156623596 * x418; 1.8113754377490638, x417);
-        let x12764 = fma_sum!(10.868252626494384 * x414; 7.245501750996255, x413)
-            + x12763;
-        let x12768 = 0.0635
-            * fma_sum!(
-                x1151; q[5], x2101; x396, fma_sum!(3.6227508754981277 * q[6];
-                5.434126313247192, q[7])
-            );
-        let x12773 = fma_sum!(5.434126313247192 * x408; 3.6227508754981277, x407);
-        let x12775 = 0.0635 * x12763;
-        let x12791 = fma_sum!(0.0375 * x1151; 0.0635, x1154)
-            + fma_sum!(- 1.648351648351648 * q[6]; - 1.978021978021978, q[7]);
-        let x12894 = x2478
-            + fma_sum!(1.8113754377490638 * x404; 1.2075836251660426, x403);
-        let x12897 = 0.0635 * (q[5] * x2478);
-        let x12905 = fma_sum!(
-            x1164 + fma_sum!(3.6227508754981277 * x414; 2.415167250332085, x413); x396,
-            fma_sum!(2.415167250332085 * q[8]; 3.6227508754981277, q[9])
+        let x12940 = self.head[1] * (x12410 + x12425);
+        let x12953 = fma_sum!(
+            x366 + fma_sum!(fma_sum!(- 0.5 * x12403; 2.0, x12405); 4.5, x12408); q[5],
+            x316 * fma_sum!(2.0 * x329; 4.5, x332; 6.0, x3701)
         );
-        let x12909 = 0.0635 * fma_sum!(x12894; q[5], x1164);
-        let x12923 = fma_sum!(0.0375 * x1164; - 0.13956043956043954, q[5])
-            + fma_sum!(- 1.465201465201465 * q[8]; - 1.648351648351648, q[9]);
-        let x13019 = x2484
-            + fma_sum!(2.717063156623596 * x404; 1.8113754377490638, x403);
-        let x13022 = 0.0635 * (q[5] * x2484);
-        let x13030 = fma_sum!(
-            x1175 + fma_sum!(5.434126313247192 * x414; 3.6227508754981277, x413); x396,
-            fma_sum!(3.6227508754981277 * q[8]; 5.434126313247192, q[9])
+        let x12956 = self.head[1] * (1.0 + x12553);
+        let x12985 = fma_sum!(fma_sum!(x12465; 2.0, x12438); 3.0, x12436);
+        let x12987 = self.head[1] * x12397;
+        let x13081 = fma_sum!(- 4.0 * x535; - 6.0, x549);
+        let x13084 = 2.0 * x1087;
+        let x13085 = fma_sum!(
+            x13084; self.head[1], fma_sum!(x13081; x316, fma_sum!(x406 * fma_sum!(2.0 *
+            q[6]; 3.0, q[7]); q[5], fma_sum!(- 2.0 * q[8]; - 3.0, q[9])))
         );
-        let x13034 = 0.0635 * fma_sum!(x13019; q[5], x1175);
-        let x13048 = fma_sum!(0.0375 * x1175; - 0.20934065934065935, q[5])
-            + fma_sum!(- 1.648351648351648 * q[8]; - 1.978021978021978, q[9]);
-        let x13374 = fma_sum!(u[2]; 0.17364817766693036, x50);
-        let x13376 = x48 * c2;
-        let x13378 = fma_sum!(- (x52 * s2); 0.17364817766693036, x13376);
-        let x13380 = fma_sum!(c3 * x13374; - s3, x13378);
-        let x13384 = fma_sum!(s3 * x13374; c3, x13378);
-        let x13393 = x48 * s2;
-        let x13398 = -fma_sum!(
-            fma_sum!(0.03472963553338607 * (u[0] * c2); - 0.19696155060244167, x13393);
-            0.6000000000000004, x13378
+        let x13086 = q[5] * x549;
+        let x13091 = x406 * x541;
+        let x13096 = fma_sum!(x13091; 1.5, x12411) + fma_sum!(- 3.0 * x558; - 2.0, x541);
+        let x13097 = fma_sum!(6.0 * x13086; 4.0, x12420) + x13096;
+        let x13102 = q[5] * x541;
+        let x13104 = fma_sum!(3.0 * x12549; 2.0, x13102);
+        let x13106 = self.head[1] * x13096;
+        let x13148 = q[7] * x2786;
+        let x13150 = q[6] * x2786;
+        let x13153 = fma_sum!(self.head[1] * x1152; self.head[0], x13081)
+            + fma_sum!(- 1.5 * x13148; - 1.3333333333333333, x13150);
+        let x13154 = self.head[2] * x1155;
+        let x13274 = fma_sum!(- 9.0 * x549; - 6.0, x535);
+        let x13277 = 3.0 * x1087;
+        let x13278 = fma_sum!(
+            x13277; self.head[1], fma_sum!(x13274; x316, fma_sum!(x406 * fma_sum!(4.5 *
+            q[7]; 3.0, q[6]); q[5], fma_sum!(- 4.5 * q[9]; - 3.0, q[8])))
         );
-        let x13411 = fma_sum!(
-            x13398; x12164, x13380; x12107, x13384; u[9], fma_sum!(x13022; 0.0265,
-            x13019); u[8], fma_sum!(x12897; 0.0265, x12894); u[7],
-            fma_sum!(1.1236263736263736 + x12768; 0.0265, x12764); u[6],
-            fma_sum!(1.0824175824175823 + x12638; 0.0265, x12634); u[5], fma_sum!(x12514;
-            0.0265, x12511)
+        let x13288 = fma_sum!(2.25 * x12411; 1.5, x13091)
+            + fma_sum!(- 4.5 * x558; - 3.0, x541);
+        let x13289 = fma_sum!(9.0 * x13086; 6.0, x12420) + x13288;
+        let x13295 = fma_sum!(4.5 * x12549; 3.0, x13102);
+        let x13297 = self.head[1] * x13288;
+        let x13333 = fma_sum!(- 3.0 * self.invariants[0]; 1.5, x1151);
+        let x13340 = fma_sum!(self.head[1] * x13333; self.head[0], x13274)
+            + fma_sum!(- 1.8 * x13148; - 1.5, x13150);
+        let x13440 = x406 * x549;
+        let x13445 = fma_sum!(- 3.0 * x549; - 2.0, x535);
+        let x13446 = fma_sum!(x12415; 1.5, x13440) + x13445;
+        let x13449 = self.head[1] * (q[5] * x13445);
+        let x13454 = fma_sum!(- 4.0 * x541; - 6.0, x558);
+        let x13458 = fma_sum!(x13084; self.head[1], fma_sum!(x13446; q[5], x13454));
+        let x13464 = fma_sum!(
+            x13454 + fma_sum!(3.0 * x13086; 2.0, x12420); x2760, x12530
         );
-        let x13418 = fma_sum!(- (x52 * c2); - 0.17364817766693036, x13393);
-        let x13420 = fma_sum!(
-            fma_sum!(0.03472963553338607 * (u[0] * s2); 0.19696155060244167, x13376); -
-            0.6000000000000004, x13418
+        let x13507 = self.head[1] * x1155;
+        let x13511 = q[9] * x2786;
+        let x13513 = q[8] * x2786;
+        let x13516 = fma_sum!(- 2.0 * x13507; self.head[0], x13454)
+            + fma_sum!(- 1.5 * x13511; - 1.3333333333333333, x13513);
+        let x13622 = fma_sum!(- 4.5 * x549; - 3.0, x535);
+        let x13623 = fma_sum!(2.25 * x13440; 1.5, x12415) + x13622;
+        let x13626 = self.head[1] * (q[5] * x13622);
+        let x13631 = fma_sum!(- 9.0 * x558; - 6.0, x541);
+        let x13635 = fma_sum!(x13277; self.head[1], fma_sum!(x13623; q[5], x13631));
+        let x13644 = fma_sum!(
+            x13631 + fma_sum!(4.5 * x13086; 3.0, x12420); x2760, fma_sum!(4.5 * q[9];
+            3.0, q[8])
         );
-        let x13422 = fma_sum!(0.19696155060244167 * (x50 * s3); c3, x13420);
-        let x13426 = u[3] - x13418;
-        let x13454 = fma_sum!(
-            x13422 - x12107 * x13426; x12112, x13380; - u[9], fma_sum!(1.1236263736263736
-            + x13034; 0.0265, x13030); - u[8], fma_sum!(1.0824175824175823 + x12909;
-            0.0265, x12905); - u[7], fma_sum!(x12775; 0.0265, x12773); - u[6],
-            fma_sum!(x12645; 0.0265, x12643); - u[5], fma_sum!(x12529; 0.0265, x12526)
+        let x13687 = fma_sum!(- 3.0 * x13507; self.head[0], x13631)
+            + fma_sum!(- 1.8 * x13511; - 1.5, x13513);
+        let x14176 = fma_sum!(u[2]; 0.17364817766693036, x50);
+        let x14178 = x48 * c2;
+        let x14180 = fma_sum!(- (x52 * s2); 0.17364817766693036, x14178);
+        let x14182 = fma_sum!(c3 * x14176; - s3, x14180);
+        let x14186 = fma_sum!(s3 * x14176; c3, x14180);
+        let x14193 = x48 * s2;
+        let x14198 = -fma_sum!(
+            fma_sum!(0.03472963553338607 * (u[0] * c2); - 0.19696155060244167, x14193);
+            0.6000000000000004, x14180
         );
-        let x13471 = fma_sum!(
-            x13426 + fma_sum!(- 3.2967032967032965 * u[9]; 2.1978021978021975, u[5] *
-            q[6]); - 2.1978021978021975, u[8]; 3.2967032967032965, u[5] * q[7]
+        let x14199 = fma_sum!(
+            x14198; x12560, x14182; x12507, x14186; u[9], fma_sum!(x13626; self.head[2],
+            x13623); u[8], fma_sum!(x13449; self.head[2], x13446); u[7], fma_sum!(1.0 +
+            x13278; self.head[2], x13289); u[6], fma_sum!(1.0 + x13085; self.head[2],
+            x13097); u[5], fma_sum!(x12940; self.head[2], x12937)
         );
-        let x13512 = -u[4] + fma_sum!(0.19696155060244167 * (x50 * c3); - s3, x13420);
-        let x13520 = fma_sum!(
-            x13512; - x12112, x13384; - x12164, x13426; - u[9], fma_sum!(x13048; 0.0265,
-            x1154); - u[8], fma_sum!(x12923; 0.0265, x1139); - u[7], fma_sum!(x12791;
-            0.08736263736263736, q[5]); - u[6], fma_sum!(x12661; 0.058241758241758236,
-            q[5]); - u[5], fma_sum!(x12546; 0.0265, x12544)
+        let x14223 = fma_sum!(- (x52 * c2); - 0.17364817766693036, x14193);
+        let x14225 = fma_sum!(
+            fma_sum!(0.03472963553338607 * (u[0] * s2); 0.19696155060244167, x14178); -
+            0.6000000000000004, x14223
         );
-        let x17182 = fma_sum!(0.15038373318043533; 0.492403876506104, c0);
-        let x17185 = fma_sum!(c1 * x17182; - 0.4999999999999999, x61);
-        let x17187 = fma_sum!(0.09999999999999998 * s0; - 0.6000000000000004, x17185);
-        let x17191 = fma_sum!(s1 * x17182; 0.4999999999999999, x66);
-        let x17193 = fma_sum!(- (x95 * c2); - s2, x17191);
-        let x17198 = fma_sum!(- (x95 * s2); c2, x17191);
-        let x17200 = fma_sum!(c3 * x17185; - s3, x17198);
-        let x17204 = fma_sum!(s3 * x17185; c3, x17198);
-        let x17218 = fma_sum!(- (c0 * s1); - 0.9848077530122082, x66);
-        let x17220 = fma_sum!(0.2 * c0; - 0.6000000000000004, x17218);
-        let x17222 = fma_sum!(c0 * c1; - 0.9848077530122082, x61);
-        let x17224 = fma_sum!(- 0.17364817766693036 * (s0 * c2); - s2, x17222);
-        let x17228 = fma_sum!(- 0.17364817766693036 * (s0 * s2); c2, x17222);
-        let x17230 = fma_sum!(c3 * x17218; - s3, x17228);
-        let x17234 = fma_sum!(s3 * x17218; c3, x17228);
-        let x17238 = fma_sum!(- 0.08682408883346517; 0.8528685319524435, c0);
-        let x17241 = fma_sum!(c1 * x17238; - 0.8660254037844388, x61);
-        let x17243 = fma_sum!(0.17320508075688779 * s0; - 0.6000000000000004, x17241);
-        let x17246 = fma_sum!(s1 * x17238; 0.8660254037844388, x66);
-        let x17248 = fma_sum!(- (x83 * c2); - s2, x17246);
-        let x17252 = fma_sum!(- (x83 * s2); c2, x17246);
-        let x17254 = fma_sum!(c3 * x17241; - s3, x17252);
-        let x17258 = fma_sum!(s3 * x17241; c3, x17252);
-        let x17279 = x13380
+        let x14227 = fma_sum!(0.19696155060244167 * (x50 * s3); c3, x14225);
+        let x14231 = u[3] - x14223;
+        let x14240 = fma_sum!(
+            x14227 - x12507 * x14231; x12489, x14182; - u[9], fma_sum!(1.0 + x13635; self
+            .head[2], x13644); - u[8], fma_sum!(1.0 + x13458; self.head[2], x13464); -
+            u[7], fma_sum!(x13297; self.head[2], x13295); - u[6], fma_sum!(x13106; self
+            .head[2], x13104); - u[5], fma_sum!(x12956; self.head[2], x12953)
+        );
+        let x14269 = -u[4] + fma_sum!(0.19696155060244167 * (x50 * c3); - s3, x14225);
+        let x14277 = fma_sum!(
+            x14269; - x12489, x14186; - x12560, x14231; - u[9], fma_sum!(x13687; self
+            .head[2], x13333); - u[8], fma_sum!(x13516; self.head[2], x1152); - u[7],
+            fma_sum!(x13340; 3.0, x13154); - u[6], fma_sum!(x13153; 2.0, x13154); - u[5],
+            fma_sum!(x12987; self.head[2], x12985)
+        );
+        let x14299 = fma_sum!(
+            x14231 + fma_sum!(- 3.0 * (u[9] * self.invariants[0]); 2.0 * q[6], x2704);
+            self.invariants[0], fma_sum!(3.0 * (u[5] * q[7]); - 2.0, u[8])
+        );
+        let x18849 = fma_sum!(0.15038373318043533; 0.492403876506104, c0);
+        let x18852 = fma_sum!(c1 * x18849; - 0.4999999999999999, x61);
+        let x18854 = fma_sum!(0.09999999999999998 * s0; - 0.6000000000000004, x18852);
+        let x18858 = fma_sum!(s1 * x18849; 0.4999999999999999, x66);
+        let x18860 = fma_sum!(- (x95 * c2); - s2, x18858);
+        let x18865 = fma_sum!(- (x95 * s2); c2, x18858);
+        let x18867 = fma_sum!(c3 * x18852; - s3, x18865);
+        let x18871 = fma_sum!(s3 * x18852; c3, x18865);
+        let x18885 = fma_sum!(- (c0 * s1); - 0.9848077530122082, x66);
+        let x18887 = fma_sum!(0.2 * c0; - 0.6000000000000004, x18885);
+        let x18889 = fma_sum!(c0 * c1; - 0.9848077530122082, x61);
+        let x18891 = fma_sum!(- 0.17364817766693036 * (s0 * c2); - s2, x18889);
+        let x18895 = fma_sum!(- 0.17364817766693036 * (s0 * s2); c2, x18889);
+        let x18897 = fma_sum!(c3 * x18885; - s3, x18895);
+        let x18901 = fma_sum!(s3 * x18885; c3, x18895);
+        let x18905 = fma_sum!(- 0.08682408883346517; 0.8528685319524435, c0);
+        let x18908 = fma_sum!(c1 * x18905; - 0.8660254037844388, x61);
+        let x18910 = fma_sum!(0.17320508075688779 * s0; - 0.6000000000000004, x18908);
+        let x18913 = fma_sum!(s1 * x18905; 0.8660254037844388, x66);
+        let x18915 = fma_sum!(- (x83 * c2); - s2, x18913);
+        let x18919 = fma_sum!(- (x83 * s2); c2, x18913);
+        let x18921 = fma_sum!(c3 * x18908; - s3, x18919);
+        let x18925 = fma_sum!(s3 * x18908; c3, x18919);
+        let x18946 = x14182
             - (fma_sum!(
-                0.5 * (10.868252626494384 * fma_sum!(- (u[7] * q[9]); q[7], u[9])); 0.5,
-                7.245501750996255 * (- (- (q[7] * u[8]) - q[6] * u[9]) + (- (u[6] * q[9])
-                - u[7] * q[8]))
+                0.5 * (9.0 * (x316 * fma_sum!(- (u[7] * q[9]); q[7], u[9]))); 0.5, 6.0 *
+                (x316 * (- (- (q[7] * u[8]) - q[6] * u[9]) + (- (u[6] * q[9]) - u[7] *
+                q[8])))
             )
                 + fma_sum!(
-                    u[5]; 0.5, 4.83033450066417 * fma_sum!(- (u[6] * q[8]); q[6], u[8])
+                    u[5]; 0.5, 4.0 * (x316 * fma_sum!(- (u[6] * q[8]); q[6], u[8]))
                 ));
-        let x17282 = x13384
-            - (fma_sum!(2.1978021978021975 * u[6]; 3.2967032967032965, u[5] * q[9])
-                + fma_sum!(3.2967032967032965 * u[7]; 2.1978021978021975, u[5] * q[8]));
-        let x17294 = fma_sum!(x12110; - 0.008500000000000004, x12047);
-        let x17299 = -0.19999999999999962
-            - fma_sum!(0.91 + x12103; - 0.008500000000000004, x12056);
-        let x17302 = fma_sum!(x12162; - 0.008500000000000004, x12155);
-        let x17330 = fma_sum!(
-            x13398; x13380, x17302; x13384, x17299; u[9], fma_sum!(x13022; -
-            0.008500000000000004, x13019); u[8], fma_sum!(x12897; - 0.008500000000000004,
-            x12894); u[7], fma_sum!(1.1236263736263736 + x12768; - 0.008500000000000004,
-            x12764); u[6], fma_sum!(1.0824175824175823 + x12638; - 0.008500000000000004,
-            x12634); u[5], fma_sum!(x12514; - 0.008500000000000004, x12511)
+        let x18949 = x14186
+            - (fma_sum!(2.0 * (u[6] * self.invariants[0]); 3.0 * q[9], x2704)
+                + fma_sum!(3.0 * (u[7] * self.invariants[0]); 2.0 * q[8], x2704));
+        let x18961 = fma_sum!(x12487; x1253, x12426);
+        let x18966 = -0.19999999999999962 - fma_sum!(x12503; x1253, x12398);
+        let x18969 = fma_sum!(x12544; x1253, x12558);
+        let x18997 = fma_sum!(
+            x14198; x14182, x18969; x14186, x18966; u[9], fma_sum!(x13626; x1253,
+            x13623); u[8], fma_sum!(x13449; x1253, x13446); u[7], fma_sum!(1.0 + x13278;
+            x1253, x13289); u[6], fma_sum!(1.0 + x13085; x1253, x13097); u[5],
+            fma_sum!(x12940; x1253, x12937)
         );
-        let x17345 = fma_sum!(
-            x13512; - x13384, x17294; - x13426, x17302; - u[9], fma_sum!(x13048; -
-            0.008500000000000004, x1154); - u[8], fma_sum!(x12923; -
-            0.008500000000000004, x1139); - u[7], fma_sum!(x12791; -
-            0.028021978021978033, q[5]); - u[6], fma_sum!(x12661; - 0.018681318681318688,
-            q[5]); - u[5], fma_sum!(x12546; - 0.008500000000000004, x12544)
+        let x19006 = x1155 * x1253;
+        let x19016 = fma_sum!(
+            x14269; - x14186, x18961; - x14231, x18969; - u[9], fma_sum!(x13687; x1253,
+            x13333); - u[8], fma_sum!(x13516; x1152, x1253); - u[7], fma_sum!(x13340;
+            3.0, x19006); - u[6], fma_sum!(x13153; 2.0, x19006); - u[5], fma_sum!(x12987;
+            x1253, x12985)
         );
-        let x17364 = fma_sum!(
-            x13422; - x13426, x17299; x13380, x17294; - u[9], fma_sum!(1.1236263736263736
-            + x13034; - 0.008500000000000004, x13030); - u[8],
-            fma_sum!(1.0824175824175823 + x12909; - 0.008500000000000004, x12905); -
-            u[7], fma_sum!(x12775; - 0.008500000000000004, x12773); - u[6],
-            fma_sum!(x12645; - 0.008500000000000004, x12643); - u[5], fma_sum!(x12529; -
-            0.008500000000000004, x12526)
+        let x19035 = fma_sum!(
+            x14227; - x14231, x18966; x14182, x18961; - u[9], fma_sum!(1.0 + x13635;
+            x1253, x13644); - u[8], fma_sum!(1.0 + x13458; x1253, x13464); - u[7],
+            fma_sum!(x13297; x1253, x13295); - u[6], fma_sum!(x13106; x1253, x13104); -
+            u[5], fma_sum!(x12956; x1253, x12953)
         );
-        let x17377 = fma_sum!(
-            - 0.11713873783106785 * x1001; - 0.9832549075639546, x12047;
-            0.13960051164212647, x12065
+        let x19051 = fma_sum!(
+            self.head[9] * fma_sum!(0.7660444431189782 * x12460; - 0.6427876096865391,
+            x12465); - self.head[8], x12426
         );
-        let x17382 = fma_sum!(
-            0.9832549075639546 * x12056; - 0.13960051164212647, x12074;
-            0.11713873783106785, x12090
+        let x19058 = fma_sum!(
+            self.head[9] * fma_sum!(- 0.7660444431189782 * x12441; 0.6427876096865391,
+            x12481); self.head[8], x12398
         );
-        let x17386 = fma_sum!(
-            0.11713873783106785 * x1004; 0.9832549075639546, x12155; -
-            0.13960051164212647, x12158
+        let x19065 = fma_sum!(
+            self.head[9] * fma_sum!(- 0.7660444431189782 * x12542; 0.6427876096865391,
+            x12531); self.head[8], x12558
         );
         out.com[0] = fma_sum!(
-            x17220; - x12112, x17224; x12107, x17230; - x12164, x17234
+            x18887; - x12489, x18891; x12507, x18897; - x12560, x18901
         );
         out.com[1] = fma_sum!(
-            x17243; - x12112, x17248; x12107, x17254; - x12164, x17258
+            x18910; - x12489, x18915; x12507, x18921; - x12560, x18925
         );
         out.com[2] = fma_sum!(
-            x17187; - x12112, x17193; x12107, x17200; - x12164, x17204
+            x18854; - x12489, x18860; x12507, x18867; - x12560, x18871
         );
         out.com_velocity[0] = fma_sum!(
-            - (x13411 * x17224); x13520, x17230; x13454, x17234
+            - (x14199 * x18891); x14277, x18897; x14240, x18901
         );
         out.com_velocity[1] = fma_sum!(
-            - (x13411 * x17248); x13520, x17254; x13454, x17258
+            - (x14199 * x18915); x14277, x18921; x14240, x18925
         );
         out.com_velocity[2] = fma_sum!(
-            - (x13411 * x17193); x13520, x17200; x13454, x17204
+            - (x14199 * x18860); x14277, x18867; x14240, x18871
         );
         out.angular_velocity[0] = fma_sum!(
-            - (x13471 * x17224); x17230, x17279; x17234, x17282
+            - (x14299 * x18891); x18897, x18946; x18901, x18949
         );
         out.angular_velocity[1] = fma_sum!(
-            - (x13471 * x17248); x17254, x17279; x17258, x17282
+            - (x14299 * x18915); x18921, x18946; x18925, x18949
         );
         out.angular_velocity[2] = fma_sum!(
-            - (x13471 * x17193); x17200, x17279; x17204, x17282
+            - (x14299 * x18860); x18867, x18946; x18871, x18949
         );
         out.face_centre[0] = fma_sum!(
-            x17220; - x17224, x17294; x17230, x17299; - x17234, x17302
+            x18887; - x18891, x18961; x18897, x18966; - x18901, x18969
         );
         out.face_centre[1] = fma_sum!(
-            x17243; - x17248, x17294; x17254, x17299; - x17258, x17302
+            x18910; - x18915, x18961; x18921, x18966; - x18925, x18969
         );
         out.face_centre[2] = fma_sum!(
-            x17187; - x17193, x17294; x17200, x17299; - x17204, x17302
+            x18854; - x18860, x18961; x18867, x18966; - x18871, x18969
         );
         out.face_centre_velocity[0] = fma_sum!(
-            - (x17224 * x17330); x17230, x17345; x17234, x17364
+            - (x18891 * x18997); x18897, x19016; x18901, x19035
         );
         out.face_centre_velocity[1] = fma_sum!(
-            - (x17248 * x17330); x17254, x17345; x17258, x17364
+            - (x18915 * x18997); x18921, x19016; x18925, x19035
         );
         out.face_centre_velocity[2] = fma_sum!(
-            - (x17193 * x17330); x17200, x17345; x17204, x17364
+            - (x18860 * x18997); x18867, x19016; x18871, x19035
         );
         out.face_normal[0] = fma_sum!(
-            - (x17224 * x17377); x17230, x17382; x17234, x17386
+            - (x18891 * x19051); x18897, x19058; x18901, x19065
         );
         out.face_normal[1] = fma_sum!(
-            - (x17248 * x17377); x17254, x17382; x17258, x17386
+            - (x18915 * x19051); x18921, x19058; x18925, x19065
         );
         out.face_normal[2] = fma_sum!(
-            - (x17193 * x17377); x17200, x17382; x17204, x17386
+            - (x18860 * x19051); x18867, x19058; x18871, x19065
         );
         out.orientation[0][0] = fma_sum!(
-            - (x1001 * x17224); - x12090, x17230; - x1004, x17234
+            - (x12465 * x18891); - x12481, x18897; - x12531, x18901
         );
         out.orientation[0][1] = fma_sum!(
-            - (x12065 * x17224); - x12074, x17230; - x12158, x17234
+            - (x12460 * x18891); - x12441, x18897; - x12542, x18901
         );
         out.orientation[0][2] = fma_sum!(
-            - (x12047 * x17224); - x12056, x17230; - x12155, x17234
+            - (x12426 * x18891); - x12398, x18897; - x12558, x18901
         );
         out.orientation[1][0] = fma_sum!(
-            - (x1001 * x17248); - x12090, x17254; - x1004, x17258
+            - (x12465 * x18915); - x12481, x18921; - x12531, x18925
         );
         out.orientation[1][1] = fma_sum!(
-            - (x12065 * x17248); - x12074, x17254; - x12158, x17258
+            - (x12460 * x18915); - x12441, x18921; - x12542, x18925
         );
         out.orientation[1][2] = fma_sum!(
-            - (x12047 * x17248); - x12056, x17254; - x12155, x17258
+            - (x12426 * x18915); - x12398, x18921; - x12558, x18925
         );
         out.orientation[2][0] = fma_sum!(
-            - (x1001 * x17193); - x12090, x17200; - x1004, x17204
+            - (x12465 * x18860); - x12481, x18867; - x12531, x18871
         );
         out.orientation[2][1] = fma_sum!(
-            - (x12065 * x17193); - x12074, x17200; - x12158, x17204
+            - (x12460 * x18860); - x12441, x18867; - x12542, x18871
         );
         out.orientation[2][2] = fma_sum!(
-            - (x12047 * x17193); - x12056, x17200; - x12155, x17204
+            - (x12426 * x18860); - x12398, x18867; - x12558, x18871
         );
     }
     fn tip_deflection(&self, q: &[f64; DOF]) -> f64 {

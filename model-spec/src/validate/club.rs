@@ -10,6 +10,10 @@ use crate::model::*;
 use std::collections::HashSet;
 use std::path::Path;
 
+/// A club's length: the rules limit a club to 48 in (1.219 m, Rules of Golf, Equipment Rules
+/// part 2, 1b), putters aside; the range leaves room for long-drive and junior clubs.
+const CLUB_LENGTH_M: (f64, f64) = (0.3, 1.6);
+
 /// Largest shape-function exponent accepted: beyond it the monomial basis is numerically
 /// useless (its Gram matrix is hopelessly ill-conditioned in double precision).
 const MAX_EXPONENT: u32 = 12;
@@ -44,30 +48,7 @@ impl Validator<'_> {
                 ));
             }
         };
-        let h = &c.clubhead;
-        within(f, "$.club.clubhead.mass_kg", h.mass_kg, BODY_MASS_KG, "kg", "a body's mass")?;
-        position(f, "$.club.clubhead.com_m", h.com_m)?;
-        let inertia_path = "$.club.clubhead.principal_inertia_kgm2";
-        principal_inertia(f, inertia_path, h.principal_inertia_kgm2)?;
-        // A clubhead is a solid: the ball's impact turns it about every axis.
-        for (k, &moment) in h.principal_inertia_kgm2.iter().enumerate() {
-            positive(f, &format!("{inertia_path}[{k}]"), moment, "clubhead principal inertia")?;
-        }
-        // The CG sits behind the face (or on it, for a test body whose face is not used).
-        let depth_path = "$.club.clubhead.face_centre_depth_m";
-        finite(f, depth_path, &[h.face_centre_depth_m])?;
-        if h.face_centre_depth_m < 0.0 {
-            return Err(err(f, depth_path, "the CG cannot lie in front of the face"));
-        }
-        within(f, depth_path, h.face_centre_depth_m, (0.0, MAX_POSITION_M), "m", "an offset")?;
-        finite(f, "$.club.clubhead.static_loft_deg", &[h.static_loft_deg])?;
-        if !(0.0..90.0).contains(&h.static_loft_deg) {
-            return Err(err(
-                f,
-                "$.club.clubhead.static_loft_deg",
-                "static loft must lie in [0°, 90°)",
-            ));
-        }
+        let clubhead = clubhead(f, "$.club.clubhead", &c.clubhead)?;
         Ok(Club {
             held_by,
             grip: c.grip_m,
@@ -77,13 +58,7 @@ impl Validator<'_> {
             basis: c.shaft.basis.clone(),
             foreshortening: c.shaft.foreshortening,
             shaft_file: shaft_path,
-            clubhead: Clubhead {
-                mass: h.mass_kg,
-                com: h.com_m,
-                principal_inertia: h.principal_inertia_kgm2,
-                face_centre_depth: h.face_centre_depth_m,
-                static_loft: h.static_loft_deg.to_radians(),
-            },
+            clubhead,
         })
     }
 
@@ -130,4 +105,44 @@ impl Validator<'_> {
         }
         Ok(())
     }
+}
+
+/// The clubhead at `path` in `file`.
+fn clubhead(f: &Path, path: &str, h: &ClubheadSpec) -> Result<Clubhead, SpecError> {
+    within(f, &format!("{path}.mass_kg"), h.mass_kg, BODY_MASS_KG, "kg", "a body's mass")?;
+    position(f, &format!("{path}.com_m"), h.com_m)?;
+    let inertia_path = format!("{path}.principal_inertia_kgm2");
+    principal_inertia(f, &inertia_path, h.principal_inertia_kgm2)?;
+    // A clubhead is a solid: the ball's impact turns it about every axis.
+    for (k, &moment) in h.principal_inertia_kgm2.iter().enumerate() {
+        positive(f, &format!("{inertia_path}[{k}]"), moment, "clubhead principal inertia")?;
+    }
+    // The CG sits behind the face (or on it, for a test body whose face is not used).
+    let depth_path = format!("{path}.face_centre_depth_m");
+    finite(f, &depth_path, &[h.face_centre_depth_m])?;
+    if h.face_centre_depth_m < 0.0 {
+        return Err(err(f, depth_path, "the CG cannot lie in front of the face"));
+    }
+    within(f, &depth_path, h.face_centre_depth_m, (0.0, MAX_POSITION_M), "m", "an offset")?;
+    let loft_path = format!("{path}.static_loft_deg");
+    finite(f, &loft_path, &[h.static_loft_deg])?;
+    if !(0.0..90.0).contains(&h.static_loft_deg) {
+        return Err(err(f, loft_path, "static loft must lie in [0°, 90°)"));
+    }
+    Ok(Clubhead {
+        mass: h.mass_kg,
+        com: h.com_m,
+        principal_inertia: h.principal_inertia_kgm2,
+        face_centre_depth: h.face_centre_depth_m,
+        static_loft: h.static_loft_deg.to_radians(),
+    })
+}
+
+/// A club file's change, validated as a model's club is; `f` names it in errors.
+pub(super) fn club_change(f: &Path, raw: &ClubFile) -> Result<ClubChange, SpecError> {
+    if let Some(length) = raw.length_m {
+        within(f, "$.length_m", length, CLUB_LENGTH_M, "m", "a club's length")?;
+    }
+    let clubhead = raw.clubhead.as_ref().map(|h| clubhead(f, "$.clubhead", h)).transpose()?;
+    Ok(ClubChange { length: raw.length_m, clubhead })
 }

@@ -18,8 +18,8 @@ mod shaft;
 mod structure;
 
 use crate::SpecError;
-use crate::file::ModelFile;
-use crate::model::Model;
+use crate::file::{ClubFile, ModelFile};
+use crate::model::{ClubChange, Model};
 use crate::shaft::{Shaft, ShaftFile};
 use std::path::Path;
 
@@ -48,6 +48,18 @@ fn read(path: &Path) -> Result<String, SpecError> {
 pub fn parse_model(text: &str, file: &Path) -> Result<Model, SpecError> {
     let raw: ModelFile = deserialize(text, file)?;
     Validator { file }.model(&raw)
+}
+
+/// Reads, parses and validates a club file.
+pub fn load_club(path: &Path) -> Result<ClubChange, SpecError> {
+    let text = read(path)?;
+    parse_club(&text, path)
+}
+
+/// Parses and validates club-file text; `file` names it in errors.
+pub fn parse_club(text: &str, file: &Path) -> Result<ClubChange, SpecError> {
+    let raw: ClubFile = deserialize(text, file)?;
+    club::club_change(file, &raw)
 }
 
 /// Parses and validates shaft text; `file` names it in errors.

@@ -87,21 +87,6 @@ pub enum StudyError {
         /// Given.
         found: usize,
     },
-    /// A shaft flown by the parametric simulator has another length than it was generated for.
-    #[error(
-        "{}: $.length_m: shaft `{shaft}` is {length} m long; a shaft flies without a rebuild on \
-         the parametric simulator, generated for {} m",
-        file.display(),
-        generated::models::golfer_parametric::LENGTH
-    )]
-    UnsupportedShaft {
-        /// The shaft file.
-        file: std::path::PathBuf,
-        /// The shaft's name.
-        shaft: String,
-        /// Its length (m).
-        length: f64,
-    },
     /// The optimiser found no timing that reaches the ball within the deflection limit.
     #[error("no feasible swing found after {evaluations} evaluations")]
     NoFeasibleSwing {

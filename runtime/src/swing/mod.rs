@@ -220,7 +220,12 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
     pub fn new(simulator: S, model: &Model) -> Result<Self, SwingError> {
         const { assert!(M == 2 * N, "the swing's state holds q and q̇: M must be 2N") };
         let (_, objective) = swing_sections(model)?;
-        if S::MECHANICS_FINGERPRINT.is_some_and(|f| f != model.mechanics_fingerprint()) {
+        let compiled_in = if S::CLUBHEAD_AT_RUN_TIME {
+            model.fingerprint_without_clubhead()
+        } else {
+            model.mechanics_fingerprint()
+        };
+        if S::MECHANICS_FINGERPRINT.is_some_and(|f| f != compiled_in) {
             return Err(SwingError::StaleSimulator {
                 model: model.name.clone(),
                 file: model.file.display().to_string(),

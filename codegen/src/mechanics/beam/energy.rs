@@ -1,7 +1,7 @@
 //! The club's energies as matrices: the generalized inertia 𝕄(η) and the momenta from the
 //! kinetic energy, the stiffness matrix from the strain energy.
 
-use super::invariants::ShaftData;
+use super::invariants::ClubData;
 use super::kinematics::{Coordinates, Deformation};
 use super::polynomial::XiPoly;
 use crate::expr::{Arena, Id, Symbol};
@@ -57,15 +57,14 @@ pub(super) fn inertia(
 /// ½ ηᵀ K η, so K is its Hessian in η. `fields` are [s, φ, v, w].
 pub(super) fn stiffness(
     a: &mut Arena,
-    data: &mut ShaftData,
-    length: f64,
+    data: &mut ClubData,
     fields: &[XiPoly; 4],
     deformation: &Deformation,
     coords: &Coordinates,
 ) -> Vec<Vec<Id>> {
     let [s, phi, _, _] = fields;
     let [dv, dw] = &deformation.slopes;
-    let inv_l = a.constant(1.0 / length);
+    let inv_l = data.inverse_length(a);
     let ds = s.derivative(a).scale(a, inv_l);
     let dphi = phi.derivative(a).scale(a, inv_l);
     let ddv = dv.derivative(a).scale(a, inv_l);

@@ -3,6 +3,7 @@
 //! clubhead on the tip section.
 
 use super::super::vector::{self, M3, V3};
+use super::invariants::ClubData;
 use super::polynomial::{V3p, XiPoly, cmat_vec, cross, pmat_mul, second_order_exp, skew, vadd};
 use crate::expr::{Arena, Id, Symbol};
 use model_spec::{BasisSpec, Club};
@@ -76,12 +77,12 @@ impl Deformation {
     pub(super) fn new(
         a: &mut Arena,
         club: &Club,
+        data: &mut ClubData,
         fields: &[XiPoly; 4],
         coords: &mut Coordinates,
     ) -> Self {
-        let length = club.shaft.length;
         let [s, phi, v, w] = fields;
-        let inv_l = a.constant(1.0 / length);
+        let inv_l = data.inverse_length(a);
         let dv = v.derivative(a).scale(a, inv_l);
         let dw = w.derivative(a).scale(a, inv_l);
         let mut axial = s.clone();
@@ -91,11 +92,11 @@ impl Deformation {
                 let b2 = dw.mul(a, &dw);
                 a2.add(a, &b2)
             };
-            let k = a.constant(-0.5 * length);
+            let k = data.length_times(a, -0.5);
             let shortening = slope2.antiderivative(a).scale(a, k);
             axial = axial.add(a, &shortening);
         }
-        let lxi = XiPoly(vec![a.zero(), a.constant(length)]);
+        let lxi = XiPoly(vec![a.zero(), data.length_times(a, 1.0)]);
         let rho: V3p = [lxi.add(a, &axial), v.clone(), w.clone()];
         let zero_p = XiPoly::zero(a);
         let m1 = a.constant(-1.0);
@@ -197,19 +198,17 @@ impl Tip {
     /// grip point `grip_origin` in H coordinates.
     pub(super) fn new(
         a: &mut Arena,
-        club: &Club,
+        data: &mut ClubData,
         deformation: &Deformation,
         grip: [[f64; 3]; 3],
         grip_origin: [f64; 3],
         speeds: &FrameSpeeds,
         coords: &mut Coordinates,
     ) -> Self {
-        let h = &club.clubhead;
         let tip = |a: &mut Arena, x: &V3p| x.clone().map(|c| c.at_tip(a));
         let rot_tip = deformation.rotation.clone().map(|row| row.map(|e| e.at_tip(a)));
         let rho_tip = tip(a, &deformation.rho);
-        let section_point = |a: &mut Arena, offset: [f64; 3], coords: &mut Coordinates| {
-            let off = vector::constant(a, offset);
+        let section_point = |a: &mut Arena, off: V3, coords: &mut Coordinates| {
             let r_off = vector::mat_vec(a, &rot_tip, off);
             let rel = vector::add(a, rho_tip, r_off);
             let g = vector::constant_matrix(a, grip);
@@ -219,8 +218,9 @@ impl Tip {
             let rate = g_rel.map(|c| coords.rate(a, c));
             (pos, rate)
         };
-        let (com, com_rate) = section_point(a, h.com, coords);
-        let face_offset = [h.com[0], h.com[1], h.com[2] - h.face_centre_depth];
+        let com_offset = data.head_com(a);
+        let (com, com_rate) = section_point(a, com_offset, coords);
+        let face_offset = data.face_centre(a);
         let (face_centre, face_centre_rate) = section_point(a, face_offset, coords);
         let head_velocity = {
             let (v, w) = (speeds.v_vec(), speeds.w_vec());
@@ -238,10 +238,10 @@ impl Tip {
         };
         let kinetic2 = {
             let vv = vector::dot(a, head_velocity, head_velocity);
-            let mut terms = vec![a.scale(h.mass, vv)];
+            let mut terms = vec![data.head_mass_times(a, vv)];
             for k in 0..3 {
                 let sq = a.mul(&[head_omega_section[k], head_omega_section[k]]);
-                terms.push(a.scale(h.principal_inertia[k], sq));
+                terms.push(data.head_inertia_times(a, k, sq));
             }
             a.add(&terms)
         };

@@ -16,7 +16,7 @@ mod invariants;
 mod kinematics;
 mod polynomial;
 
-pub use invariants::{ParametricInput, ShaftData};
+pub use invariants::{ClubData, HeadParameter, ParametricInput, RunTimeInputs};
 pub use polynomial::XiPoly;
 
 use super::vector::{self, M3, V3};
@@ -94,14 +94,14 @@ pub struct BeamOptions {
 pub fn flexible_club(
     a: &mut Arena,
     club: &Club,
-    data: &mut ShaftData,
+    data: &mut ClubData,
     grip: [[f64; 3]; 3],
     grip_origin: [f64; 3],
     first_coordinate: usize,
 ) -> FlexibleClub {
     let names = club.basis.coordinate_names();
     let (mut coords, fields) = Coordinates::new(a, &club.basis, first_coordinate);
-    let deformation = Deformation::new(a, club, &fields, &mut coords);
+    let deformation = Deformation::new(a, club, data, &fields, &mut coords);
     let speeds = FrameSpeeds::new(a);
 
     // Twice the kinetic energy: the shaft's translation and its sections' rotation,
@@ -110,16 +110,16 @@ pub fn flexible_club(
     let t_shaft = data.integrate(a, &translation, ShaftWeight::MassPerLength);
     let rotation = kinematics::rotation_density(a, &deformation, &grip, &speeds);
     let t_sections = data.integrate(a, &rotation, ShaftWeight::RotaryInertiaPerLength);
-    let tip = Tip::new(a, club, &deformation, grip, grip_origin, &speeds, &mut coords);
+    let tip = Tip::new(a, data, &deformation, grip, grip_origin, &speeds, &mut coords);
     let kinetic2 = a.add(&[t_shaft, t_sections, tip.kinetic2]);
 
     // 𝕄 = Hessian of T = ½ (kinetic2) in y = (v, ω, η̇).
     let y: Vec<Symbol> =
         speeds.symbols().into_iter().chain(coords.pairs.iter().map(|(_, u)| u.0)).collect();
     let inertia = energy::inertia(a, kinetic2, &y, &coords);
-    let stiffness = energy::stiffness(a, data, club.shaft.length, &fields, &deformation, &coords);
+    let stiffness = energy::stiffness(a, data, &fields, &deformation, &coords);
     let damping = data.invariant(a, Invariant::Damping);
-    let head = head_kinematics(a, club, grip, &tip);
+    let head = head_kinematics(a, club, data, grip, &tip);
     let tip_deflection = {
         let v2 = a.mul(&[tip.rho[1], tip.rho[1]]);
         let w2 = a.mul(&[tip.rho[2], tip.rho[2]]);
@@ -142,13 +142,17 @@ pub fn flexible_club(
 }
 
 /// The clubhead's kinematics in H coordinates from the tip's in grip coordinates.
-fn head_kinematics(a: &mut Arena, club: &Club, grip: [[f64; 3]; 3], tip: &Tip) -> HeadKinematics {
+fn head_kinematics(
+    a: &mut Arena,
+    club: &Club,
+    data: &mut ClubData,
+    grip: [[f64; 3]; 3],
+    tip: &Tip,
+) -> HeadKinematics {
     let section_axes = super::club::section_frame(club);
-    let to_section = |n: [f64; 3]| section_axes.map(|e| e[0] * n[0] + e[1] * n[1] + e[2] * n[2]);
-    let normal_section = to_section(super::club::face_normal(club));
     let g = vector::constant_matrix(a, grip);
     let head_frame = vector::mat_mul(a, &g, &tip.rotation);
-    let n = vector::constant(a, normal_section);
+    let n = data.face_normal_section(a, section_axes);
     let face_normal = vector::mat_vec(a, &head_frame, n);
     let omega_rel = vector::mat_vec(a, &g, tip.omega_rel);
     HeadKinematics {

@@ -1,7 +1,7 @@
 //! The club in the tree: the beam of [`beam`](super::super::beam) clamped in its holder's
 //! frame, its inertia forces on the holder, its own equations, and the clubhead's motion in N.
 
-use super::super::beam::{self, FlexibleClub, ShaftData};
+use super::super::beam::{self, ClubData, FlexibleClub};
 use super::super::club;
 use super::super::vector::{self, M3, V3};
 use super::ClubheadExprs;
@@ -23,7 +23,7 @@ impl HeldClub {
         c: &model_spec::Club,
         links: &[Link],
         body_link: &[Option<usize>],
-        data: &mut ShaftData,
+        data: &mut ClubData,
         first_coordinate: usize,
     ) -> Self {
         let frame = body_link[c.held_by];

@@ -68,11 +68,12 @@ pub struct Equations {
     pub clubhead: Option<ClubheadExprs>,
     /// Distance of the shaft tip from the undeformed shaft line, if the model has a club.
     pub tip_deflection: Option<Id>,
-    /// Inputs of a parametric simulator (empty when the shaft's data are folded in).
+    /// Shaft inputs of a parametric simulator (empty when the club's data are folded in).
     pub invariants: Vec<beam::ParametricInput>,
-    /// The shaft length, if the model has a club.
-    pub shaft_length: Option<f64>,
-    /// [`Model::mechanics_fingerprint`] of the model derived.
+    /// Clubhead inputs of a parametric simulator (empty when the club's data are folded in).
+    pub head_inputs: Vec<beam::HeadParameter>,
+    /// [`Model::mechanics_fingerprint`] of the model derived, or for a parametric simulator
+    /// [`Model::fingerprint_without_clubhead`].
     pub mechanics_fingerprint: u64,
     /// The folded-in shaft's name and [`model_spec::Shaft::fingerprint`] (`None` for a
     /// parametric simulator or a model without a club).
@@ -87,8 +88,8 @@ pub struct Equations {
 pub fn derive(model: &Model, options: BeamOptions) -> Equations {
     let n = model.joint_dof();
     let mut data = match (&model.club, options.parametric) {
-        (Some(c), false) => beam::ShaftData::Folded(&c.shaft),
-        _ => beam::ShaftData::Parametric(Vec::new()),
+        (Some(c), false) => beam::ClubData::Folded(c),
+        _ => beam::ClubData::Parametric(beam::RunTimeInputs::default()),
     };
     let mut arena = Arena::new();
     let mut q: Vec<(Symbol, Id)> = (0..n).map(|i| arena.symbol(&format!("q{i}"))).collect();
@@ -173,20 +174,28 @@ pub fn derive(model: &Model, options: BeamOptions) -> Equations {
         energy,
         clubhead,
         tip_deflection,
-        shaft_length: model.club.as_ref().map(|c| c.shaft.length),
-        mechanics_fingerprint: model.mechanics_fingerprint(),
+        mechanics_fingerprint: match &data {
+            beam::ClubData::Folded(_) => model.mechanics_fingerprint(),
+            beam::ClubData::Parametric(_) => model.fingerprint_without_clubhead(),
+        },
         shaft: match &data {
-            beam::ShaftData::Folded(shaft) => Some((shaft.name.clone(), shaft.fingerprint())),
-            beam::ShaftData::Parametric(_) => None,
+            beam::ClubData::Folded(club) => {
+                Some((club.shaft.name.clone(), club.shaft.fingerprint()))
+            }
+            beam::ClubData::Parametric(_) => None,
         },
         foreshortening: model
             .club
             .as_ref()
             .filter(|c| c.basis != model_spec::BasisSpec::rigid())
             .map(|c| c.foreshortening),
-        invariants: match data {
-            beam::ShaftData::Folded(_) => Vec::new(),
-            beam::ShaftData::Parametric(list) => list,
+        invariants: match &data {
+            beam::ClubData::Folded(_) => Vec::new(),
+            beam::ClubData::Parametric(inputs) => inputs.shaft.clone(),
+        },
+        head_inputs: match data {
+            beam::ClubData::Folded(_) => Vec::new(),
+            beam::ClubData::Parametric(inputs) => inputs.head,
         },
     }
 }

@@ -6,6 +6,7 @@ use runtime::objective::{Goal, MAX_LATERAL_WEIGHT};
 use runtime::optimize::{NelderMeadOptions, Optimizer};
 use std::path::PathBuf;
 
+use crate::club::ClubArgs;
 use crate::failure::Failure;
 use crate::{ball, compare, design, fit, flight, optimize, shaft, simulate, sweep};
 
@@ -63,8 +64,8 @@ pub struct StudyArgs {
     /// separated by commas. Default: the four flexible shafts, as in the paper.
     #[arg(long, value_delimiter = ',')]
     pub shaft: Vec<String>,
-    /// Shaft files to fly besides `--shaft`'s (`compare` only): any shaft of the parametric
-    /// simulator's length (0.91 m), its section properties read at run time.
+    /// Shaft files to fly besides `--shaft`'s (`compare` only), their length and section
+    /// properties read at run time.
     #[arg(long, value_delimiter = ',')]
     pub shaft_file: Vec<PathBuf>,
     /// Model file.
@@ -81,6 +82,8 @@ pub struct StudyArgs {
     pub goal: GoalArgs,
     #[command(flatten)]
     pub search: SearchArgs,
+    #[command(flatten)]
+    pub club: ClubArgs,
 }
 
 /// What the optimisation maximises.
@@ -203,8 +206,8 @@ pub struct Common {
     /// (`.json`) flown by the parametric simulator without a rebuild.
     #[arg(long, default_value = "blue")]
     pub shaft: String,
-    /// A shaft file to fly instead of `--shaft`: any shaft of the parametric simulator's
-    /// length (0.91 m), its section properties read at run time.
+    /// A shaft file to fly instead of `--shaft`, its length and section properties read at
+    /// run time.
     #[arg(long, conflicts_with = "shaft")]
     pub shaft_file: Option<PathBuf>,
     /// Model file (default: the workspace's model-spec/models/golfer.json).
@@ -217,6 +220,8 @@ pub struct Common {
     /// `torques`, `trajectory`, each PNG and SVG) into this directory, as `compare` does.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub club: ClubArgs,
 }
 
 /// A flag that must be a finite number.

@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use std::time::{Duration, Instant};
 
 use crate::args::StudyArgs;
-use crate::execute::{Run, execute_all, parse_shafts};
+use crate::execute::{Run, execute_all, parse_shafts, with_club};
 use crate::failure::Failure;
 use crate::model::{default_start, swing_model};
 use crate::output::Output;
@@ -21,10 +21,12 @@ pub struct CompareArgs {
 }
 
 pub fn run(args: CompareArgs) -> Result<(), Failure> {
-    let CompareArgs { study: StudyArgs { shaft, shaft_file, model, out, json, goal, search } } =
-        args;
+    let CompareArgs {
+        study: StudyArgs { shaft, shaft_file, model, out, json, goal, search, club },
+    } = args;
     let shafts = parse_shafts(&shaft, &shaft_file)?;
     let model = swing_model(model.as_deref())?;
+    let shafts = with_club(shafts, &model, &club.change(&model)?)?;
     let job = Job::Optimize {
         start: default_start(&model, "optimise it with `optimize --start FILE`")?,
         optimizer: search.optimizer()?,

@@ -1,6 +1,7 @@
 //! Running a job on the simulators a command names, with a progress bar per simulator.
 
 use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
+use model_spec::ClubChange;
 use runtime::objective::Goal;
 use runtime::simulator::{Job, Outcome, Simulator, parametric, run_each};
 use runtime::study::{Progress, check_start};
@@ -107,11 +108,12 @@ pub fn execute_all(
 }
 
 /// A shaft to fly: a compiled simulator by name, or a shaft file flown by the parametric
-/// simulator (without a rebuild).
+/// simulator (without a rebuild), with the model's club or with another length and clubhead.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Shaft {
     Named(Simulator),
     File(PathBuf),
+    Club { shaft: PathBuf, change: ClubChange },
 }
 
 impl Shaft {
@@ -119,21 +121,27 @@ impl Shaft {
     pub fn simulator(&self) -> Simulator {
         match self {
             Shaft::Named(s) => *s,
-            Shaft::File(_) => Simulator::Parametric,
+            Shaft::File(_) | Shaft::Club { .. } => Simulator::Parametric,
         }
     }
 
-    /// The model it flies with: `model`, or for a shaft file `model` with that shaft, refused
-    /// (naming the file) when it cannot be read or has another length than the parametric
-    /// simulator's.
+    /// The model it flies with: `model`, or for a shaft file `model` with that shaft (and the
+    /// club's change), refused (naming the file) when it cannot be read.
     pub fn model(&self, model: &model_spec::Model) -> Result<model_spec::Model, Failure> {
-        let Shaft::File(path) = self else { return Ok(model.clone()) };
+        let (path, change) = match self {
+            Shaft::Named(_) => return Ok(model.clone()),
+            Shaft::File(path) => (path, None),
+            Shaft::Club { shaft, change } => (shaft, Some(change)),
+        };
         let shaft = model_spec::load_shaft(path)
             .map_err(|e| Failure::Input(crate::failure::one_line(&e.to_string())))?;
         let mut model = model.clone();
         if let Some(club) = model.club.as_mut() {
             club.shaft = shaft;
             club.shaft_file = path.clone();
+            if let Some(change) = change {
+                change.apply(club);
+            }
         }
         parametric(&model).map_err(study_failure)?;
         Ok(model)
@@ -143,7 +151,9 @@ impl Shaft {
     fn label(&self, model: &model_spec::Model) -> String {
         match self {
             Shaft::Named(s) => s.name().to_owned(),
-            Shaft::File(_) => model.club.as_ref().map_or("parametric", |c| &c.shaft.name).into(),
+            Shaft::File(_) | Shaft::Club { .. } => {
+                model.club.as_ref().map_or("parametric", |c| &c.shaft.name).into()
+            }
         }
     }
 }
@@ -173,4 +183,44 @@ pub fn parse_shafts(names: &[String], files: &[PathBuf]) -> Result<Vec<Shaft>, F
         }
     }
     Ok(list)
+}
+
+/// `shafts` flown with the club `change`: on the parametric simulator, the compiled ones from
+/// the shaft files they were generated from (beside the model's). The rigid club's clubhead is
+/// compiled in, so it cannot take another.
+pub fn with_club(
+    shafts: Vec<Shaft>,
+    model: &model_spec::Model,
+    change: &ClubChange,
+) -> Result<Vec<Shaft>, Failure> {
+    if change.is_empty() {
+        return Ok(shafts);
+    }
+    let Some(club) = &model.club else {
+        return Err(Failure::Input("the model has no club to change".into()));
+    };
+    shafts
+        .into_iter()
+        .map(|s| {
+            let shaft = match s {
+                Shaft::Named(Simulator::Rigid) => {
+                    return Err(Failure::Input(
+                        "the rigid club's length and clubhead are compiled in: a club file or \
+                         the club flags fly the flexible shafts and shaft files"
+                            .into(),
+                    ));
+                }
+                Shaft::Named(Simulator::Parametric) => club.shaft_file.clone(),
+                Shaft::Named(s) => club.shaft_file.with_file_name(format!("{}.json", s.name())),
+                Shaft::File(path) | Shaft::Club { shaft: path, .. } => path,
+            };
+            Ok(Shaft::Club { shaft, change: change.clone() })
+        })
+        .collect()
+}
+
+/// The one shaft of a list made from one.
+pub fn one(shafts: Vec<Shaft>) -> Shaft {
+    let [shaft] = shafts.try_into().unwrap_or_else(|_| unreachable!("one shaft in, one out"));
+    shaft
 }

@@ -30,9 +30,9 @@ pub fn swing_failure(e: SwingError) -> Failure {
 pub fn study_failure(e: StudyError) -> Failure {
     match e {
         StudyError::Swing(e) => swing_failure(e),
-        StudyError::NoDefaultStart { .. }
-        | StudyError::InvalidStart { .. }
-        | StudyError::UnsupportedShaft { .. } => Failure::Input(e.to_string()),
+        StudyError::NoDefaultStart { .. } | StudyError::InvalidStart { .. } => {
+            Failure::Input(e.to_string())
+        }
         StudyError::NoFeasibleSwing { .. } | StudyError::Impact(_) | StudyError::Flight(_) => {
             Failure::Run(e.to_string())
         }
@@ -42,7 +42,6 @@ pub fn study_failure(e: StudyError) -> Failure {
 pub fn design_failure(e: DesignError) -> Failure {
     match e {
         DesignError::Study(e) => study_failure(e),
-        DesignError::UnsupportedShaft { .. } => Failure::Input(e.to_string()),
         other => Failure::Run(other.to_string()),
     }
 }

@@ -28,7 +28,7 @@ pub struct FitArgs {
 pub fn run(args: FitArgs) -> Result<(), Failure> {
     let FitArgs {
         strength,
-        study: StudyArgs { shaft, shaft_file, model, out, json, goal, search },
+        study: StudyArgs { shaft, shaft_file, model, out, json, goal, search, club },
     } = args;
     let shafts = parse_shafts(&shaft, &shaft_file)?;
     if shafts.iter().any(|s| matches!(s, Shaft::File(_))) {
@@ -36,6 +36,11 @@ pub fn run(args: FitArgs) -> Result<(), Failure> {
             "fit ranks the compiled shafts (green, orange, red, blue, rigid); fly a shaft file \
              with `compare --shaft-file`"
                 .into(),
+        ));
+    }
+    if club.given() {
+        return Err(Failure::Input(
+            "fit ranks the compiled clubs; fly another club with `compare --club-file`".into(),
         ));
     }
     let model = swing_model(model.as_deref())?;

@@ -18,6 +18,7 @@ macro_rules! say {
 
 mod args;
 mod ball;
+mod club;
 mod compare;
 mod design;
 mod execute;

@@ -5,7 +5,7 @@ use serde_json::json;
 use std::path::{Path, PathBuf};
 
 use crate::args::{Common, GoalArgs, SearchArgs};
-use crate::execute::{Shaft, execute, parse_shaft};
+use crate::execute::{Shaft, execute, one, parse_shaft, with_club};
 use crate::failure::Failure;
 use crate::model::{default_start, read_timings, swing_model};
 use crate::output::{Output, StagedFile};
@@ -48,6 +48,7 @@ pub fn run(args: OptimizeArgs) -> Result<(), Failure> {
         None => parse_shaft(&common.shaft)?,
     };
     let model = swing_model(common.model.as_deref())?;
+    let shaft = one(with_club(vec![shaft], &model, &common.club.change(&model)?)?);
     let start = match start {
         Some(path) => read_timings(&path, &model)?,
         None => default_start(&model, "give `--start FILE`")?,

@@ -4,7 +4,7 @@ use runtime::simulator::Job;
 use std::path::PathBuf;
 
 use crate::args::Common;
-use crate::execute::{Shaft, execute, parse_shaft};
+use crate::execute::{Shaft, execute, one, parse_shaft, with_club};
 use crate::failure::Failure;
 use crate::model::{read_timings, swing_model};
 use crate::output::Output;
@@ -28,6 +28,7 @@ pub fn run(args: SimulateArgs) -> Result<(), Failure> {
         None => parse_shaft(&common.shaft)?,
     };
     let model = swing_model(common.model.as_deref())?;
+    let shaft = one(with_club(vec![shaft], &model, &common.club.change(&model)?)?);
     let timings = read_timings(&timings, &model)?;
     let output = common.out.as_deref().map(Output::prepare).transpose()?;
     let [run] = execute(&[shaft], &model, Job::Simulate(timings), common.json)?;
