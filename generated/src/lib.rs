@@ -42,6 +42,10 @@ pub trait Multibody<const N: usize> {
     /// switch, which they compile in); `None` without shape functions or for hand-written
     /// equations.
     const FORESHORTENING: Option<bool> = None;
+    /// For a flexible shaft, whether its equations take the sections' rotary inertia along
+    /// the grip axes instead of the deformed sections' frame (the model's switch, compiled
+    /// in); `None` without shape functions or for hand-written equations.
+    const SECTION_INERTIA_IN_GRIP_AXES: Option<bool> = None;
     /// The shaft folded into the equations: its name and `model_spec::Shaft::fingerprint`,
     /// so that a run can refuse a shaft file edited since; `None` for a parametric simulator,
     /// one without a club, or hand-written equations.

@@ -256,6 +256,25 @@ pub struct ShaftRef {
     /// the centrifugal stiffening (on by default; off only to show why it matters).
     #[serde(default = "default_true")]
     pub foreshortening: bool,
+    /// The frame of the sections' rotary inertia ρ·diag(2I, I, I).
+    #[serde(default)]
+    pub section_inertia: SectionInertia,
+}
+
+/// The frame in which a shaft section's rotary inertia ρ·diag(2I, I, I) acts.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum SectionInertia {
+    /// The deformed section's own frame, as the model reference has it (sec. 4).
+    #[default]
+    SectionFrame,
+    /// The undeformed grip axes: the sections' angular velocity is not rotated into their
+    /// bent frame. Their rotary inertia is about 1e-6 of the club's about the grip: for the
+    /// golfer with the blue shaft this changes M and f by 2e-6 of a row, and what the user
+    /// reads by at most 1e-9 s, 9e-7 m/s, 5e-5° and 0.15 mm of carry (measured on its
+    /// optima), while the section frame's rotation makes the emitted arithmetic five times
+    /// larger.
+    GripAxes,
 }
 
 fn default_true() -> bool {

@@ -25,7 +25,7 @@ pub use error::SpecError;
 pub use file::{
     AerodynamicsSpec, BallSpec, BasisSpec, BodySpec, ClubFile, ClubSpec, ClubheadSpec, DriveSpec,
     FrameSpec, InitialStateSpec, JointKind, JointSpec, ModelFile, MotionSpec, ObjectiveSpec,
-    ObjectiveWeights, ShaftRef, TorqueGeneratorSpec,
+    ObjectiveWeights, SectionInertia, ShaftRef, TorqueGeneratorSpec,
 };
 pub use model::{
     Aerodynamics, Ball, Body, Club, ClubChange, Clubhead, Drive, InitialState, Joint, Model,

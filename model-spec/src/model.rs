@@ -1,7 +1,7 @@
 //! The validated model: names resolved to indices, axes normalised, joints ordered so that
 //! every parent comes before its children.
 
-use crate::{BasisSpec, Shaft};
+use crate::{BasisSpec, SectionInertia, Shaft};
 use shaft_invariants::HeadProperties;
 use std::path::PathBuf;
 
@@ -110,6 +110,8 @@ pub struct Club {
     pub basis: BasisSpec,
     /// Whether the axial displacement keeps its foreshortening term.
     pub foreshortening: bool,
+    /// The frame of the sections' rotary inertia.
+    pub section_inertia: SectionInertia,
     /// The clubhead.
     pub clubhead: Clubhead,
 }

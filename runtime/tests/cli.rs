@@ -739,10 +739,15 @@ fn a_model_edited_since_generation_is_refused() {
         dir.model("basis.json", |m| m["club"]["shaft"]["basis"]["bend_toe"] = Value::from(vec![2]));
     let args = ["simulate", "--shaft", "blue", "--model", arg(&model), "--timings", arg(&timings)];
     fails(&dir, &args, 2, &[arg(&model), "shaft basis", "cargo xtask gen"]);
-    // …and its foreshortening switch.
+    // …and its foreshortening and section-inertia switches.
+    let model = dir.model("frame.json", |m| {
+        m["club"]["shaft"]["section_inertia"] = Value::from("section_frame")
+    });
+    let args = ["simulate", "--shaft", "blue", "--model", arg(&model), "--timings", arg(&timings)];
+    fails(&dir, &args, 2, &[arg(&model), "shaft switches", "cargo xtask gen"]);
     let model = dir.model("switch.json", |m| m["club"]["shaft"]["foreshortening"] = false.into());
     let args = ["simulate", "--shaft", "blue", "--model", arg(&model), "--timings", arg(&timings)];
-    fails(&dir, &args, 2, &[arg(&model), "foreshortening", "cargo xtask gen"]);
+    fails(&dir, &args, 2, &[arg(&model), "shaft switches", "cargo xtask gen"]);
     let args = ["simulate", "--shaft", "rigid", "--model", arg(&model), "--timings", arg(&timings)];
     succeeds(&dir, &args);
 }

@@ -102,6 +102,7 @@ fn clamped_model(shaft: Shaft, basis: BasisSpec, head: Clubhead) -> Model {
             shaft,
             basis,
             foreshortening: true,
+            section_inertia: model_spec::SectionInertia::SectionFrame,
             clubhead: head,
             shaft_file: model_path("shafts/blue.json"),
         }),

@@ -1,7 +1,7 @@
 //! What `cargo xtask gen` generates: one simulator module per target.
 
 use codegen::emit::EmittedModel;
-use model_spec::BasisSpec;
+use model_spec::{BasisSpec, SectionInertia};
 use std::path::{Path, PathBuf};
 
 /// One generated simulator.
@@ -22,6 +22,8 @@ pub struct Target {
     pub parametric: bool,
     /// `false` switches the model's foreshortening term off (only to show what it does).
     pub foreshortening: bool,
+    /// The frame of the sections' rotary inertia replacing the model's.
+    pub section_inertia: Option<SectionInertia>,
 }
 
 /// Every target, in output order.
@@ -36,6 +38,7 @@ pub fn all() -> Vec<Target> {
             foreshortening: true,
             shaft: None,
             basis: None,
+            section_inertia: None,
         },
         Target {
             module: "golfer_rigid",
@@ -46,6 +49,7 @@ pub fn all() -> Vec<Target> {
             foreshortening: true,
             shaft: None,
             basis: None,
+            section_inertia: None,
         },
         Target {
             module: "golfer_green",
@@ -56,6 +60,7 @@ pub fn all() -> Vec<Target> {
             foreshortening: true,
             shaft: Some("model-spec/models/shafts/green.json"),
             basis: None,
+            section_inertia: None,
         },
         Target {
             module: "golfer_orange",
@@ -66,6 +71,7 @@ pub fn all() -> Vec<Target> {
             foreshortening: true,
             shaft: Some("model-spec/models/shafts/orange.json"),
             basis: None,
+            section_inertia: None,
         },
         Target {
             module: "golfer_red",
@@ -76,6 +82,7 @@ pub fn all() -> Vec<Target> {
             foreshortening: true,
             shaft: Some("model-spec/models/shafts/red.json"),
             basis: None,
+            section_inertia: None,
         },
         Target {
             module: "golfer_blue",
@@ -86,6 +93,7 @@ pub fn all() -> Vec<Target> {
             foreshortening: true,
             shaft: Some("model-spec/models/shafts/blue.json"),
             basis: None,
+            section_inertia: None,
         },
         Target {
             module: "golfer_parametric",
@@ -96,6 +104,24 @@ pub fn all() -> Vec<Target> {
             foreshortening: true,
             shaft: None,
             basis: None,
+            section_inertia: None,
+        },
+        Target {
+            module: "golfer_section_frame",
+            model: "model-spec/models/golfer.json",
+            title: "Golfer with the blue shaft, one shape function per field and the sections' \
+                    rotary inertia in their deformed frame (check of the grip-axes switch)",
+            rigid_club: false,
+            parametric: false,
+            foreshortening: true,
+            shaft: None,
+            basis: Some(BasisSpec {
+                stretch: vec![1],
+                twist: vec![1],
+                bend_toe: vec![2],
+                bend_face: vec![2],
+            }),
+            section_inertia: Some(SectionInertia::SectionFrame),
         },
         Target {
             module: "cantilever_uniform",
@@ -106,6 +132,7 @@ pub fn all() -> Vec<Target> {
             foreshortening: true,
             shaft: None,
             basis: None,
+            section_inertia: None,
         },
         Target {
             module: "cantilever_blue_cubic",
@@ -121,6 +148,7 @@ pub fn all() -> Vec<Target> {
                 bend_toe: vec![2, 3],
                 bend_face: vec![],
             }),
+            section_inertia: None,
         },
         Target {
             module: "cantilever_blue_fine",
@@ -136,6 +164,7 @@ pub fn all() -> Vec<Target> {
                 bend_toe: vec![2, 3, 4, 5, 6, 7, 8],
                 bend_face: vec![],
             }),
+            section_inertia: None,
         },
         Target {
             module: "spinup",
@@ -146,6 +175,7 @@ pub fn all() -> Vec<Target> {
             foreshortening: true,
             shaft: None,
             basis: None,
+            section_inertia: None,
         },
         Target {
             module: "spinup_no_foreshortening",
@@ -156,6 +186,7 @@ pub fn all() -> Vec<Target> {
             foreshortening: false,
             shaft: None,
             basis: None,
+            section_inertia: None,
         },
     ]
 }
@@ -171,6 +202,9 @@ pub fn emit(root: &Path, target: &Target) -> Result<EmittedModel, Box<dyn std::e
             club.basis = BasisSpec::rigid();
         }
         club.foreshortening &= target.foreshortening;
+        if let Some(frame) = target.section_inertia {
+            club.section_inertia = frame;
+        }
         if let Some(shaft) = target.shaft {
             club.shaft = model_spec::load_shaft(&root.join(shaft))?;
         }

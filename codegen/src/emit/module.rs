@@ -129,6 +129,20 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
         ),
         None => (TokenStream::new(), TokenStream::new()),
     };
+    let (section_item, section_const) = match eq.section_inertia_in_grip_axes {
+        Some(grip_axes) => (
+            quote! {
+                /// Whether the sections' rotary inertia is taken along the grip axes (the
+                /// model's switch).
+                pub const SECTION_INERTIA_IN_GRIP_AXES: bool = #grip_axes;
+            },
+            quote! {
+                const SECTION_INERTIA_IN_GRIP_AXES: Option<bool> =
+                    Some(SECTION_INERTIA_IN_GRIP_AXES);
+            },
+        ),
+        None => (TokenStream::new(), TokenStream::new()),
+    };
     let (shaft_item, shaft_const) = match &eq.shaft {
         Some((name, fingerprint)) => {
             let fingerprint = Literal::u64_suffixed(*fingerprint);
@@ -170,6 +184,8 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
 
         #foreshortening_item
 
+        #section_item
+
         #shaft_item
 
         #simulator
@@ -177,6 +193,7 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
         impl crate::Multibody<DOF> for Simulator {
             const MECHANICS_FINGERPRINT: Option<u64> = Some(MECHANICS_FINGERPRINT);
             #foreshortening_const
+            #section_const
             #shaft_const
             #head_const
 

@@ -30,6 +30,9 @@ pub const COORDINATES: [&str; DOF] = [
 pub const MECHANICS_FINGERPRINT: u64 = 14165043990680642558u64;
 /// Whether the shaft keeps the foreshortening term (the model's switch).
 pub const FORESHORTENING: bool = true;
+/// Whether the sections' rotary inertia is taken along the grip axes (the
+/// model's switch).
+pub const SECTION_INERTIA_IN_GRIP_AXES: bool = true;
 /// The folded-in shaft: its name and `Shaft::fingerprint` of its file.
 pub const SHAFT: (&str, u64) = ("green", 1748967155704521230u64);
 /// The simulator: equations of motion M(q) q̈ = f(q, q̇, τ).
@@ -38,6 +41,9 @@ pub struct Simulator;
 impl crate::Multibody<DOF> for Simulator {
     const MECHANICS_FINGERPRINT: Option<u64> = Some(MECHANICS_FINGERPRINT);
     const FORESHORTENING: Option<bool> = Some(FORESHORTENING);
+    const SECTION_INERTIA_IN_GRIP_AXES: Option<bool> = Some(
+        SECTION_INERTIA_IN_GRIP_AXES,
+    );
     const SHAFT: Option<(&'static str, u64)> = Some(SHAFT);
     fn coordinates(&self) -> [&'static str; DOF] {
         COORDINATES

@@ -30,6 +30,9 @@ pub const COORDINATES: [&str; DOF] = [
 pub const MECHANICS_FINGERPRINT: u64 = 15478713145383398055u64;
 /// Whether the shaft keeps the foreshortening term (the model's switch).
 pub const FORESHORTENING: bool = true;
+/// Whether the sections' rotary inertia is taken along the grip axes (the
+/// model's switch).
+pub const SECTION_INERTIA_IN_GRIP_AXES: bool = true;
 /// The shaft's run-time inputs, in order.
 pub const INVARIANTS: [crate::Invariant; 28] = [
     crate::Invariant::InverseLength,
@@ -93,6 +96,9 @@ impl Simulator {
 impl crate::Multibody<DOF> for Simulator {
     const MECHANICS_FINGERPRINT: Option<u64> = Some(MECHANICS_FINGERPRINT);
     const FORESHORTENING: Option<bool> = Some(FORESHORTENING);
+    const SECTION_INERTIA_IN_GRIP_AXES: Option<bool> = Some(
+        SECTION_INERTIA_IN_GRIP_AXES,
+    );
     const CLUBHEAD_AT_RUN_TIME: bool = true;
     fn coordinates(&self) -> [&'static str; DOF] {
         COORDINATES

@@ -15,6 +15,8 @@ pub mod golfer_blue;
 #[rustfmt::skip]
 pub mod golfer_parametric;
 #[rustfmt::skip]
+pub mod golfer_section_frame;
+#[rustfmt::skip]
 pub mod cantilever_uniform;
 #[rustfmt::skip]
 pub mod cantilever_blue_cubic;

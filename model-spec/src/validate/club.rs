@@ -57,6 +57,7 @@ impl Validator<'_> {
             shaft,
             basis: c.shaft.basis.clone(),
             foreshortening: c.shaft.foreshortening,
+            section_inertia: c.shaft.section_inertia,
             shaft_file: shaft_path,
             clubhead,
         })

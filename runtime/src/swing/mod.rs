@@ -74,11 +74,11 @@ pub enum SwingError {
     #[error("integration failed: {0}")]
     Integration(#[from] IntegrateError<DynamicsError>),
     /// The model's mechanics (bodies, joints, gravity, club geometry, and a flexible
-    /// simulator's shaft basis and foreshortening switch) are not those the simulator was
+    /// simulator's shaft basis and its switches) are not those the simulator was
     /// generated from: flying it would silently use the old equations.
     #[error(
         "model `{model}` ({file}) has other bodies, joints, gravity, club geometry or shaft \
-         basis (or foreshortening switch) than the simulators were generated from: run \
+         basis (or shaft switches) than the simulators were generated from: run \
          `cargo xtask gen` to fly it"
     )]
     StaleSimulator {
@@ -248,12 +248,14 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
             });
         }
         // A flexible simulator compiles in the model's basis (its shaft coordinates name it)
-        // and foreshortening switch.
+        // and its foreshortening and section-inertia switches.
         let shaft_coordinates = &simulator.coordinates()[joints..];
         let club = model.club.as_ref();
         let basis = club.map(|c| c.basis.coordinate_names()).unwrap_or_default();
         let switch = club.map(|c| c.foreshortening);
-        let stale_switch = S::FORESHORTENING.is_some_and(|keep| Some(keep) != switch);
+        let grip_axes = club.map(|c| c.section_inertia == model_spec::SectionInertia::GripAxes);
+        let stale_switch = S::FORESHORTENING.is_some_and(|keep| Some(keep) != switch)
+            || S::SECTION_INERTIA_IN_GRIP_AXES.is_some_and(|g| Some(g) != grip_axes);
         if !shaft_coordinates.is_empty() && (shaft_coordinates != basis.as_slice() || stale_switch)
         {
             return Err(SwingError::StaleSimulator {

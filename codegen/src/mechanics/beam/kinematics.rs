@@ -6,7 +6,7 @@ use super::super::vector::{self, M3, V3};
 use super::invariants::ClubData;
 use super::polynomial::{V3p, XiPoly, cmat_vec, cross, pmat_mul, second_order_exp, skew, vadd};
 use crate::expr::{Arena, Id, Symbol};
-use model_spec::{BasisSpec, Club};
+use model_spec::{BasisSpec, Club, SectionInertia};
 use std::collections::HashMap;
 
 /// The flexible coordinates and their rates, with derivative caches.
@@ -282,19 +282,32 @@ pub(super) fn translation_density(
 }
 
 /// Twice the sections' rotary kinetic energy per ρI, 2ω₁² + ω₂² + ω₃², with the section's
-/// angular velocity ω_s = Gᵀω + ω_rel taken along the grip axes. Rotating J = ρ·diag(2I, I, I)
-/// into the deformed section frame changes this term only by O(ε·ρI), ~1e-7 of the club's
-/// inertia for the shafts here, while it would multiply the emitted code fivefold; the
-/// clubhead, whose inertia matters, uses the full second-order tip rotation ([`Tip`]).
+/// angular velocity ω_g = Gᵀω + ω_rel in grip axes rotated into the deformed section's frame,
+/// ω_s = Rᵀ ω_g, as the clubhead's ([`Tip`]) and the model reference have it; or, with
+/// [`SectionInertia::GripAxes`], taken along the grip axes. The rotation changes this term
+/// only by O(ε·ρI), parts in 1e6 of the club's inertia for the shafts here, while it
+/// multiplies the emitted arithmetic about fivefold.
 pub(super) fn rotation_density(
     a: &mut Arena,
     deformation: &Deformation,
     grip: &[[f64; 3]; 3],
     speeds: &FrameSpeeds,
+    frame: SectionInertia,
 ) -> XiPoly {
-    let omega_section = {
+    let omega_grip = {
         let w_grip = cmat_vec(a, &grip_transpose(grip), &speeds.w_poly());
         vadd(a, &w_grip, &deformation.omega_rel)
+    };
+    let omega_section = match frame {
+        SectionInertia::GripAxes => omega_grip,
+        SectionInertia::SectionFrame => {
+            let r = &deformation.rotation;
+            [0, 1, 2].map(|k| {
+                let terms: Vec<XiPoly> = (0..3).map(|m| r[m][k].mul(a, &omega_grip[m])).collect();
+                let s = terms[0].add(a, &terms[1]);
+                s.add(a, &terms[2])
+            })
+        }
     };
     let sq: Vec<XiPoly> = omega_section.iter().map(|c| c.mul(a, c)).collect();
     let two = a.constant(2.0);

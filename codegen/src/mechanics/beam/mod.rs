@@ -108,7 +108,8 @@ pub fn flexible_club(
     // integrated along it, and the clubhead on the tip.
     let translation = kinematics::translation_density(a, &deformation, &grip, grip_origin, &speeds);
     let t_shaft = data.integrate(a, &translation, ShaftWeight::MassPerLength);
-    let rotation = kinematics::rotation_density(a, &deformation, &grip, &speeds);
+    let rotation =
+        kinematics::rotation_density(a, &deformation, &grip, &speeds, club.section_inertia);
     let t_sections = data.integrate(a, &rotation, ShaftWeight::RotaryInertiaPerLength);
     let tip = Tip::new(a, data, &deformation, grip, grip_origin, &speeds, &mut coords);
     let kinetic2 = a.add(&[t_shaft, t_sections, tip.kinetic2]);

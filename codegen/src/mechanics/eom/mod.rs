@@ -80,6 +80,9 @@ pub struct Equations {
     pub shaft: Option<(String, u64)>,
     /// Whether the shaft keeps the foreshortening term, for a club with shape functions.
     pub foreshortening: Option<bool>,
+    /// Whether the sections' rotary inertia is taken along the grip axes, for a club with
+    /// shape functions.
+    pub section_inertia_in_grip_axes: Option<bool>,
 }
 
 /// Derives M and f of a validated model. The club, if any, is the flexible shaft of
@@ -189,6 +192,11 @@ pub fn derive(model: &Model, options: BeamOptions) -> Equations {
             .as_ref()
             .filter(|c| c.basis != model_spec::BasisSpec::rigid())
             .map(|c| c.foreshortening),
+        section_inertia_in_grip_axes: model
+            .club
+            .as_ref()
+            .filter(|c| c.basis != model_spec::BasisSpec::rigid())
+            .map(|c| c.section_inertia == model_spec::SectionInertia::GripAxes),
         invariants: match &data {
             beam::ClubData::Folded(_) => Vec::new(),
             beam::ClubData::Parametric(inputs) => inputs.shaft.clone(),
