@@ -8,7 +8,7 @@
 use model_spec::Model;
 use thiserror::Error;
 
-use crate::simulator::{Outcome, Simulator};
+use crate::simulator::Outcome;
 
 /// The largest strength factor: three times the model's golfer (Tm of the paper's Table 2,
 /// which swings at 46 m/s). Measured with the rigid club: at twice the strength the optimised
@@ -73,11 +73,11 @@ pub fn with_strengths(model: &Model, strengths: &[f64]) -> Result<Model, FitErro
 
 /// The shaft whose feasible outcome scores highest (the optimisation's goal), the first of
 /// equals in the given order; `None` when no outcome is feasible.
-pub fn best_shaft<'a>(outcomes: impl IntoIterator<Item = &'a Outcome>) -> Option<Simulator> {
-    let mut best: Option<(f64, Simulator)> = None;
+pub fn best_shaft<'a>(outcomes: impl IntoIterator<Item = &'a Outcome>) -> Option<&'a str> {
+    let mut best: Option<(f64, &str)> = None;
     for o in outcomes {
         if o.objective.feasible && o.score.is_finite() && best.is_none_or(|(b, _)| o.score > b) {
-            best = Some((o.score, o.simulator));
+            best = Some((o.score, &o.shaft));
         }
     }
     best.map(|(_, shaft)| shaft)

@@ -78,16 +78,28 @@ struct Panel {
 const TIME: &str = "time (s)";
 
 /// The colour a shaft is drawn in: its name's, black for the rigid club.
-fn shaft_colour(shaft: Simulator) -> RGBColor {
-    match shaft {
+fn shaft_colour(o: &Outcome, outcomes: &[&Outcome]) -> RGBColor {
+    match o.simulator {
         Simulator::Green => RGBColor(0, 150, 0),
         Simulator::Orange => RGBColor(240, 140, 0),
         Simulator::Red => RGBColor(210, 0, 0),
         Simulator::Blue => RGBColor(0, 70, 220),
         Simulator::Rigid => BLACK,
-        Simulator::Parametric => RGBColor(120, 0, 160),
+        // Shaft files and run-time clubs: one colour each, in the order flown.
+        Simulator::Parametric => {
+            let k = outcomes
+                .iter()
+                .filter(|p| p.simulator == Simulator::Parametric)
+                .position(|p| p.shaft == o.shaft)
+                .unwrap_or(0);
+            RUN_TIME_PALETTE[k % RUN_TIME_PALETTE.len()]
+        }
     }
 }
+
+/// Colours of the shafts flown by the parametric simulator, apart from the compiled ones'.
+const RUN_TIME_PALETTE: [RGBColor; 4] =
+    [RGBColor(120, 0, 160), RGBColor(0, 160, 170), RGBColor(150, 90, 30), RGBColor(230, 0, 140)];
 
 /// Colours of the lines within one shaft's panels.
 const PALETTE: [RGBColor; 4] =
@@ -124,7 +136,7 @@ fn trajectory_panels(outcomes: &[&Outcome]) -> Vec<Panel> {
             .iter()
             .map(|o| Line {
                 label: o.shaft.clone(),
-                colour: shaft_colour(o.simulator),
+                colour: shaft_colour(o, outcomes),
                 points: o.ball.flight.trajectory.iter().map(|(_, p)| (p[0], p[k])).collect(),
             })
             .collect(),
@@ -177,8 +189,7 @@ pub fn write_fit_plot(
     dir: &Path,
 ) -> Result<[PathBuf; 2], PlotError> {
     register_embedded_font()?;
-    let shafts: Vec<Simulator> =
-        golfers.first().map(|(_, o)| o.iter().map(|o| o.simulator).collect()).unwrap_or_default();
+    let shafts: &[&Outcome] = golfers.first().map_or(&[], |(_, o)| o.as_slice());
     let panel = |caption: &str, y_label: &'static str, value: &dyn Fn(&Outcome) -> f64| Panel {
         caption: caption.to_owned(),
         x_label: "strength (factor on every Tm)",
@@ -186,13 +197,13 @@ pub fn write_fit_plot(
         lines: shafts
             .iter()
             .map(|&shaft| Line {
-                label: shaft.name().to_owned(),
-                colour: shaft_colour(shaft),
+                label: shaft.shaft.clone(),
+                colour: shaft_colour(shaft, shafts),
                 points: {
                     let mut points: Vec<(f64, f64)> = golfers
                         .iter()
                         .filter_map(|(strength, outcomes)| {
-                            let o = outcomes.iter().find(|o| o.simulator == shaft)?;
+                            let o = outcomes.iter().find(|o| o.shaft == shaft.shaft)?;
                             Some((*strength, value(o)))
                         })
                         .collect();
@@ -289,7 +300,7 @@ fn overlay_panels(outcomes: &[&Outcome]) -> Result<Vec<Panel>, PlotError> {
             let Some(i) = outcome.coordinates.iter().position(|c| *c == name) else { continue };
             lines.push(Line {
                 label: outcome.shaft.clone(),
-                colour: shaft_colour(outcome.simulator),
+                colour: shaft_colour(outcome, outcomes),
                 points: series.times.iter().zip(&series.torques).map(|(&t, r)| (t, r[i])).collect(),
             });
         }

@@ -135,5 +135,5 @@ fn bad_club_figures_are_refused() {
         &swingsim(&["simulate", "--timings", t, "--shaft", "rigid", "--length-m", "1.0"]),
         &["rigid"],
     );
-    refused(&swingsim(&["fit", "--length-m", "1.0"]), &["--club-file"]);
+    refused(&swingsim(&["fit", "--shaft", "rigid", "--length-m", "1.0"]), &["rigid"]);
 }

@@ -70,19 +70,19 @@ fn a_stronger_golfer_swings_faster_and_the_best_shaft_is_the_best_feasible_one()
     // and of equal scores the first.
     let as_shaft = |o: &runtime::simulator::Outcome, shaft: Simulator, score: f64| {
         let mut o = o.clone();
-        (o.simulator, o.score) = (shaft, score);
+        (o.simulator, o.shaft, o.score) = (shaft, shaft.name().to_owned(), score);
         o
     };
     let (low, high) =
         (as_shaft(&weak, Simulator::Blue, 40.0), as_shaft(&strong, Simulator::Red, 45.0));
     let infeasible_high = as_shaft(&whipped, Simulator::Green, 50.0);
-    assert_eq!(best_shaft([&low, &high]), Some(Simulator::Red));
-    assert_eq!(best_shaft([&high, &low]), Some(Simulator::Red));
-    assert_eq!(best_shaft([&infeasible_high, &low]), Some(Simulator::Blue));
-    assert_eq!(best_shaft([&low, &infeasible_high, &high]), Some(Simulator::Red));
+    assert_eq!(best_shaft([&low, &high]), Some("red"));
+    assert_eq!(best_shaft([&high, &low]), Some("red"));
+    assert_eq!(best_shaft([&infeasible_high, &low]), Some("blue"));
+    assert_eq!(best_shaft([&low, &infeasible_high, &high]), Some("red"));
     let tie = as_shaft(&strong, Simulator::Orange, 45.0);
-    assert_eq!(best_shaft([&tie, &high]), Some(Simulator::Orange));
-    assert_eq!(best_shaft([&high, &tie]), Some(Simulator::Red));
+    assert_eq!(best_shaft([&tie, &high]), Some("orange"));
+    assert_eq!(best_shaft([&high, &tie]), Some("red"));
 }
 
 #[test]

@@ -100,6 +100,58 @@ fn a_shaft_file_that_cannot_fly_is_refused() {
     let blue = shafts().join("blue.json");
     let blue = blue.to_str().expect("UTF-8");
     refused(&swingsim(&["compare", "--shaft", "blue", "--shaft-file", blue]), &["`blue`"]);
-    refused(&swingsim(&["fit", "--shaft-file", blue]), &["compare --shaft-file"]);
+    refused(&swingsim(&["fit", "--shaft", "blue", "--shaft-file", blue]), &["`blue`"]);
     refused(&swingsim(&["optimize", "--shaft", "missing.json"]), &["missing.json"]);
+}
+
+/// A copy of the green shaft named `mine`, in `dir`.
+fn my_shaft(dir: &Path) -> PathBuf {
+    let mut shaft: Value = serde_json::from_str(
+        &std::fs::read_to_string(shafts().join("green.json")).expect("read a shaft"),
+    )
+    .expect("JSON");
+    shaft["name"] = Value::from("mine");
+    let mine = dir.join("mine.json");
+    std::fs::write(&mine, shaft.to_string()).expect("write the shaft");
+    mine
+}
+
+#[test]
+fn fit_ranks_a_shaft_file_beside_the_compiled_shafts() {
+    let dir = scratch("fit");
+    let mine = my_shaft(&dir);
+    let out = dir.join("out");
+    let quick =
+        ["--optimizer", "nelder-mead", "--restarts", "0", "--tol-x-s", "1", "--tol-fun", "100"];
+    let args = [
+        &["fit", "--strength", "1.0", "--shaft", "rigid", "--shaft-file"][..],
+        &[mine.to_str().expect("UTF-8"), "--out", out.to_str().expect("UTF-8")],
+        &quick,
+    ]
+    .concat();
+    let output = swingsim(&args);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let table = String::from_utf8(output.stdout).expect("UTF-8");
+    assert!(table.lines().any(|l| l.starts_with("1         mine ")), "{table}");
+    let fit: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("fit.json")).expect("read"))
+            .expect("JSON");
+    let rows = fit[0]["shafts"].as_array().expect("one row per shaft");
+    let labels: Vec<&str> = rows.iter().map(|r| r["shaft"].as_str().expect("a label")).collect();
+    assert_eq!(labels, ["rigid", "mine"]);
+    let best = fit[0]["best_shaft"].as_str().expect("a best shaft");
+    assert!(labels.contains(&best), "{best}");
+}
+
+#[test]
+fn a_design_starts_from_the_shaft_file() {
+    let dir = scratch("design");
+    let mine = my_shaft(&dir);
+    let mine = mine.to_str().expect("UTF-8");
+    // The base is the file's shaft, so its name is taken.
+    refused(
+        &swingsim(&["design", "--shaft-file", mine, "--name", "mine"]),
+        &["--name `mine`", "the model's shaft"],
+    );
+    refused(&swingsim(&["design", "--shaft-file", "missing.json"]), &["missing.json"]);
 }

@@ -60,12 +60,12 @@ pub enum Command {
 #[derive(clap::Args)]
 pub struct StudyArgs {
     /// Shafts: green, orange, red, blue, rigid, or shaft files (`.json`, flown by the
-    /// parametric simulator without a rebuild; `compare` only), repeating the flag or
-    /// separated by commas. Default: the four flexible shafts, as in the paper.
+    /// parametric simulator without a rebuild), repeating the flag or separated by commas.
+    /// Default: the four flexible shafts, as in the paper.
     #[arg(long, value_delimiter = ',')]
     pub shaft: Vec<String>,
-    /// Shaft files to fly besides `--shaft`'s (`compare` only), their length and section
-    /// properties read at run time.
+    /// Shaft files to fly besides `--shaft`'s, their length and section properties read at
+    /// run time.
     #[arg(long, value_delimiter = ',')]
     pub shaft_file: Vec<PathBuf>,
     /// Model file.

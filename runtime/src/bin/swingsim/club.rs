@@ -48,11 +48,6 @@ const FLAGS: [(&str, &str); 6] = [
 ];
 
 impl ClubArgs {
-    /// Whether a club file or a club flag is given.
-    pub fn given(&self) -> bool {
-        self.club_file.is_some() || self.length_m.is_some() || self.head_flags()
-    }
-
     fn head_flags(&self) -> bool {
         self.head_mass_kg.is_some()
             || self.head_com_m.is_some()

@@ -72,7 +72,7 @@ fn print_table(runs: &[Run]) {
     }
     say!("{header}");
     for run in runs {
-        let mut line = format!("{:<8}", run.outcome.simulator.name());
+        let mut line = format!("{:<8}", run.outcome.shaft);
         for (key, _, digits) in columns {
             let mut v = run.report.get(key).and_then(Value::as_f64).unwrap_or(f64::NAN);
             if key == "initial_tip_deflection_m" {

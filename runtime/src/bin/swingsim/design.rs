@@ -10,6 +10,8 @@ use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
 use crate::args::{GoalArgs, GoalName, SearchArgs};
+use crate::club::ClubArgs;
+use crate::execute::Shaft;
 use crate::failure::{Failure, design_failure, study_failure};
 use crate::model::{default_start, read_timings, swing_model};
 use crate::output::Output;
@@ -35,6 +37,11 @@ pub struct DesignArgs {
     /// Model file.
     #[arg(long)]
     model: Option<PathBuf>,
+    /// The shaft to start the design from (default: the model's).
+    #[arg(long)]
+    shaft_file: Option<PathBuf>,
+    #[command(flatten)]
+    club: ClubArgs,
     /// Output directory (created if missing).
     #[arg(long, default_value = "out")]
     out: PathBuf,
@@ -44,7 +51,18 @@ pub struct DesignArgs {
 }
 
 pub fn run(args: DesignArgs) -> Result<(), Failure> {
-    let DesignArgs { strength, timings, lateral_weight, name, search, model, out, json } = args;
+    let DesignArgs {
+        strength,
+        timings,
+        lateral_weight,
+        name,
+        search,
+        model,
+        shaft_file,
+        club,
+        out,
+        json,
+    } = args;
     let goal = GoalArgs { objective: GoalName::Carry, lateral_weight }.goal()?;
     let options = search.nelder_mead()?;
     let optimizer = search.timings_optimizer()?;
@@ -61,6 +79,15 @@ pub fn run(args: DesignArgs) -> Result<(), Failure> {
         return Err(Failure::Input(format!("--name `{name}` is taken by the report design.json")));
     }
     let model = swing_model(model.as_deref())?;
+    let change = club.change(&model)?;
+    let model = match (shaft_file, model.club.as_ref()) {
+        (None, _) if change.is_empty() => model,
+        (file, Some(c)) => {
+            let shaft = file.unwrap_or_else(|| c.shaft_file.clone());
+            Shaft::Club { shaft, change }.model(&model)?
+        }
+        (_, None) => unreachable!("a swing model has a club"),
+    };
     let golfer =
         runtime::fit::with_strength(&model, strength).map_err(|e| Failure::Input(e.to_string()))?;
     let timings = match timings {

@@ -3,13 +3,13 @@
 
 use runtime::objective::Goal;
 use runtime::optimize::Optimizer;
-use runtime::simulator::{Job, Outcome, Simulator};
+use runtime::simulator::{Job, Outcome};
 use runtime::study::DEFAULT_START;
 use serde_json::{Value, json};
 use std::path::Path;
 
 use crate::args::StudyArgs;
-use crate::execute::{Shaft, execute_all, parse_shafts};
+use crate::execute::{Shaft, execute_all, parse_shafts, with_club};
 use crate::failure::Failure;
 use crate::model::{default_start, swing_model};
 use crate::output::Output;
@@ -31,19 +31,8 @@ pub fn run(args: FitArgs) -> Result<(), Failure> {
         study: StudyArgs { shaft, shaft_file, model, out, json, goal, search, club },
     } = args;
     let shafts = parse_shafts(&shaft, &shaft_file)?;
-    if shafts.iter().any(|s| matches!(s, Shaft::File(_))) {
-        return Err(Failure::Input(
-            "fit ranks the compiled shafts (green, orange, red, blue, rigid); fly a shaft file \
-             with `compare --shaft-file`"
-                .into(),
-        ));
-    }
-    if club.given() {
-        return Err(Failure::Input(
-            "fit ranks the compiled clubs; fly another club with `compare --club-file`".into(),
-        ));
-    }
     let model = swing_model(model.as_deref())?;
+    let shafts = with_club(shafts, &model, &club.change(&model)?)?;
     default_start(&model, "optimise it with `optimize --start FILE`")?;
     fit(&strength, &shafts, &model, goal.goal()?, search.optimizer()?, &out, json)?;
     Ok(())
@@ -79,7 +68,7 @@ fn fit(
             let best = runtime::fit::best_shaft(runs.iter().map(|r| &r.outcome));
             json!({
                 "strength": strength,
-                "best_shaft": best.map(Simulator::name),
+                "best_shaft": best,
                 "shafts": runs.iter().map(|r| r.report.to_json()).collect::<Vec<_>>(),
             })
         })
@@ -116,11 +105,11 @@ fn fit(
     for ((strength, runs), r) in results.iter().zip(&report) {
         for run in runs {
             let o = &run.outcome;
-            let best = r["best_shaft"].as_str() == Some(o.simulator.name());
+            let best = r["best_shaft"].as_str() == Some(o.shaft.as_str());
             say!(
                 "{:<9} {:<8} {:>10.2} {:>10.2} {:>10.1} {:>10.2} {:>9}{}",
                 strength,
-                o.simulator.name(),
+                o.shaft,
                 o.metrics.speed,
                 o.score,
                 o.ball.flight.carry_m,
