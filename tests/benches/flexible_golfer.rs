@@ -1,5 +1,7 @@
 //! One evaluation of M and f of the flexible-shaft golfer (10 DOF): emitted straight-line
-//! code against the hand implementation (quadrature at run time), in the same run.
+//! code with the blue shaft folded in, the parametric simulator taking the blue shaft and the
+//! model's clubhead at run time, and the hand implementation (quadrature at run time), in the
+//! same run.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use generated::Multibody;
@@ -28,9 +30,20 @@ fn bench(c: &mut Criterion) {
             black_box((&m, &f));
         })
     });
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models/golfer.json");
+    let model = model_spec::load_model(&path).unwrap();
+    group.bench_function("parametric", |b| {
+        let club = model.club.as_ref().unwrap();
+        let sim = runtime::simulator::parametric_with(club, &club.shaft);
+        let mut m = [[0.0; DOF]; DOF];
+        let mut f = [0.0; DOF];
+        b.iter(|| {
+            sim.dynamics(black_box(&q), black_box(&u), black_box(&tau), &mut m, &mut f);
+            black_box((&m, &f));
+        })
+    });
     group.bench_function("hand", |b| {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models/golfer.json");
-        let mut hand = HandModel::new(&model_spec::load_model(&path).unwrap());
+        let mut hand = HandModel::new(&model);
         let mut m = DMatrix::zeros(DOF, DOF);
         let mut f = DVector::zeros(DOF);
         b.iter(|| {
