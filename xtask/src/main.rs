@@ -272,7 +272,7 @@ mod tests {
         let _ = std::fs::remove_dir_all(&scratch);
         copy_tree(&root.join("model-spec/models"), &scratch.join("model-spec/models"));
         copy_tree(&root.join("generated/src"), &scratch.join("generated/src"));
-        for schema in ["model.schema.json", "shaft.schema.json"] {
+        for schema in ["model.schema.json", "shaft.schema.json", "club.schema.json"] {
             std::fs::copy(
                 root.join("model-spec").join(schema),
                 scratch.join("model-spec").join(schema),
@@ -308,10 +308,11 @@ mod tests {
 
         change_a_golfer_body(&scratch);
         let stale = generate(&scratch, true).unwrap();
-        let golfers: Vec<String> = ["rigid", "green", "orange", "red", "blue", "parametric"]
-            .iter()
-            .map(|s| format!("generated/src/models/golfer_{s}.rs"))
-            .collect();
+        let golfers: Vec<String> =
+            ["rigid", "green", "orange", "red", "blue", "parametric", "section_frame"]
+                .iter()
+                .map(|s| format!("generated/src/models/golfer_{s}.rs"))
+                .collect();
         assert_eq!(stale, golfers);
         std::fs::remove_dir_all(&scratch).unwrap();
     }

@@ -242,10 +242,12 @@ pub fn module_list() -> String {
 pub fn schemas(root: &Path) -> Vec<(PathBuf, String)> {
     let model = schemars::schema_for!(model_spec::ModelFile);
     let shaft = schemars::schema_for!(model_spec::ShaftFile);
+    let club = schemars::schema_for!(model_spec::ClubFile);
     let pretty =
         |s: &schemars::Schema| serde_json::to_string_pretty(s).expect("schemas serialise") + "\n";
     vec![
         (root.join("model-spec/model.schema.json"), pretty(&model)),
         (root.join("model-spec/shaft.schema.json"), pretty(&shaft)),
+        (root.join("model-spec/club.schema.json"), pretty(&club)),
     ]
 }
