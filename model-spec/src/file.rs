@@ -26,6 +26,9 @@ pub struct ModelFile {
     /// Muscle torque generators, one per driven coordinate.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub torque_generators: Vec<TorqueGeneratorSpec>,
+    /// The generators' force–velocity factor (paper eq. 2).
+    #[serde(default)]
+    pub force_velocity: ForceVelocitySpec,
     /// Weights and bands of the swing objective (paper eq. 3).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub objective: Option<ObjectiveSpec>,
@@ -379,6 +382,63 @@ pub struct ClubheadSpec {
     /// Where the values come from.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub source: Option<String>,
+}
+
+/// The force–velocity factor f(ω) of every torque generator: its law and its eccentric cap.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ForceVelocitySpec {
+    /// The law (default `hill`).
+    #[serde(default)]
+    pub law: ForceVelocityLaw,
+    /// The largest factor in eccentric motion (ω < 0), a number from 1 to 2 (default 1.5), or
+    /// `"none"`: the law unbounded up to its pole, where the swing then fails.
+    #[serde(default)]
+    pub eccentric_plateau: EccentricPlateau,
+}
+
+impl Default for ForceVelocitySpec {
+    fn default() -> Self {
+        Self { law: ForceVelocityLaw::Hill, eccentric_plateau: EccentricPlateau::default() }
+    }
+}
+
+/// The force–velocity law of eq. 2.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ForceVelocityLaw {
+    /// Hill's (ωmax − ω)/(ωmax + Γω): 1 at rest, 0 at ωmax (the model reference's reading of
+    /// the paper's misprinted eq. 2).
+    #[default]
+    Hill,
+    /// The magnitude of eq. 2 as printed, (ωmax − ω)/(ω + Γωmax): 1/Γ at rest, 0 at ωmax.
+    PrintedMagnitude,
+}
+
+/// The eccentric cap on the force–velocity factor.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(untagged)]
+pub enum EccentricPlateau {
+    /// The largest factor.
+    Factor(f64),
+    /// No cap.
+    Unbounded(NoPlateau),
+}
+
+impl Default for EccentricPlateau {
+    /// 1.5: an eccentric muscle resists with about 1.5 times its isometric torque, the
+    /// conventional Hill-model value.
+    fn default() -> Self {
+        EccentricPlateau::Factor(1.5)
+    }
+}
+
+/// `"none"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum NoPlateau {
+    /// No cap.
+    None,
 }
 
 /// A muscle torque generator (paper eq. 1–2, Table 2) acting on one coordinate.

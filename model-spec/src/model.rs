@@ -1,7 +1,7 @@
 //! The validated model: names resolved to indices, axes normalised, joints ordered so that
 //! every parent comes before its children.
 
-use crate::{BasisSpec, SectionInertia, Shaft};
+use crate::{BasisSpec, ForceVelocityLaw, SectionInertia, Shaft};
 use shaft_invariants::HeadProperties;
 use std::path::PathBuf;
 
@@ -133,6 +133,10 @@ pub struct TorqueGenerator {
     pub gamma: f64,
     /// ωmax (rad/s).
     pub max_velocity: f64,
+    /// The force–velocity law.
+    pub law: ForceVelocityLaw,
+    /// The eccentric cap on the factor; `None`: unbounded.
+    pub eccentric_plateau: Option<f64>,
 }
 
 /// Objective weights and bands, angles in degrees as in the paper's eq. 3.

@@ -13,7 +13,9 @@
 //! error. We use the Hill form `f(ω) = (ωmax − ω)/(ωmax + Γω)`, zero above ωmax (the muscle cannot
 //! shorten faster), and capped at 1.5 in eccentric motion (ω < 0), where the formula would grow
 //! without bound towards its pole at ω = −ωmax/Γ. The cap is reached continuously at
-//! ω = −ωmax·0.5/(1 + 1.5Γ) ([`TorqueGenerator::plateau_rate`]).
+//! ω = −ωmax·0.5/(1 + 1.5Γ) ([`TorqueGenerator::plateau_rate`]). A model may choose the printed
+//! form's magnitude `(ωmax − ω)/(ω + Γωmax)` instead, another cap, or none (its
+//! `force_velocity`), to test readings of the paper.
 //!
 //! Both factors are continuous, so the torque is continuous in t and ω; its derivatives jump at
 //! t_on and t_off (listed by [`switch_times`] so an integrator can stop there) and at the rates
@@ -25,6 +27,7 @@
 //! non-finite values with a [`MuscleError`]; an optimiser that proposes such timings has to treat
 //! the error as an infeasible point.
 
+use model_spec::ForceVelocityLaw;
 use thiserror::Error;
 
 /// The eccentric cap on the force–velocity factor: an eccentric muscle resists with at most 1.5
@@ -102,6 +105,8 @@ pub struct TorqueGenerator {
     deactivation_time: f64,
     gamma: f64,
     max_velocity: f64,
+    law: ForceVelocityLaw,
+    eccentric_plateau: Option<f64>,
 }
 
 impl From<&model_spec::TorqueGenerator> for TorqueGenerator {
@@ -115,6 +120,8 @@ impl From<&model_spec::TorqueGenerator> for TorqueGenerator {
             deactivation_time: spec.deactivation_time,
             gamma: spec.gamma,
             max_velocity: spec.max_velocity,
+            law: spec.law,
+            eccentric_plateau: spec.eccentric_plateau,
         }
     }
 }
@@ -142,30 +149,46 @@ impl TorqueGenerator {
                 - ramp(t - timing.off, self.deactivation_time))
     }
 
-    /// The force–velocity factor f(ω) (dimensionless): 1 at rest, 0 at and above ωmax,
-    /// [`ECCENTRIC_CAP`] at and below [`plateau_rate`](Self::plateau_rate).
+    /// The force–velocity factor f(ω) (dimensionless): for Hill's law 1 at rest, 0 at and
+    /// above ωmax, the eccentric cap ([`ECCENTRIC_CAP`] by default) at and below
+    /// [`plateau_rate`](Self::plateau_rate).
     ///
     /// A NaN rate gives NaN, so that a broken state is noticed by the integrator instead of
-    /// being hidden behind a clamp.
+    /// being hidden behind a clamp. Without a cap, the factor past the law's pole is infinite.
     pub fn force_velocity(&self, omega: f64) -> f64 {
-        if omega > self.max_velocity {
+        let (w, g) = (self.max_velocity, self.gamma);
+        let denominator = match self.law {
+            ForceVelocityLaw::Hill => w + g * omega,
+            ForceVelocityLaw::PrintedMagnitude => omega + g * w,
+        };
+        if omega > w {
             0.0
-        } else if omega <= self.plateau_rate() {
-            // Also covers the pole ωmax + Γω = 0 and beyond, where min(formula, cap) is the cap.
-            ECCENTRIC_CAP
+        } else if let Some(cap) = self.eccentric_plateau {
+            // Also covers the pole and beyond, where min(formula, cap) is the cap.
+            if omega <= self.plateau_rate() { cap } else { (w - omega) / denominator }
+        } else if denominator > 0.0 {
+            (w - omega) / denominator
         } else {
-            (self.max_velocity - omega) / (self.max_velocity + self.gamma * omega)
+            f64::INFINITY
         }
     }
 
-    /// The eccentric rate at which the Hill formula reaches the cap,
-    /// ω = −ωmax·(cap − 1)/(1 + cap·Γ) (−2.73 rad/s for Table 2's ωmax = 30, Γ = 3).
+    /// The eccentric rate at which the law reaches the cap: for Hill's law
+    /// ω = −ωmax·(cap − 1)/(1 + cap·Γ) (−2.73 rad/s for Table 2's ωmax = 30, Γ = 3), for the
+    /// printed form ω = ωmax(1 − cap·Γ)/(1 + cap); without a cap, the law's pole.
     pub fn plateau_rate(&self) -> f64 {
-        -self.max_velocity * (ECCENTRIC_CAP - 1.0) / (1.0 + ECCENTRIC_CAP * self.gamma)
+        let (w, g) = (self.max_velocity, self.gamma);
+        match (self.law, self.eccentric_plateau) {
+            (ForceVelocityLaw::Hill, Some(cap)) => -w * (cap - 1.0) / (1.0 + cap * g),
+            (ForceVelocityLaw::PrintedMagnitude, Some(cap)) => w * (1.0 - cap * g) / (1.0 + cap),
+            (ForceVelocityLaw::Hill, None) => -w / g,
+            (ForceVelocityLaw::PrintedMagnitude, None) => -g * w,
+        }
     }
 
-    /// The rates at which f(ω) has a kink, ascending: the plateau start and ωmax. A caller may
-    /// watch `ω − kink` as event functions if it wants the integrator to stop there too.
+    /// The rates at which f(ω) has a kink, ascending: the plateau start (or the pole) and
+    /// ωmax. A caller may watch `ω − kink` as event functions if it wants the integrator to
+    /// stop there too.
     pub fn velocity_kinks(&self) -> [f64; 2] {
         [self.plateau_rate(), self.max_velocity]
     }

@@ -15,6 +15,8 @@ fn torso_spec(coordinate: usize) -> model_spec::TorqueGenerator {
         deactivation_time: 0.04,
         gamma: 3.0,
         max_velocity: 30.0,
+        law: model_spec::ForceVelocityLaw::Hill,
+        eccentric_plateau: Some(ECCENTRIC_CAP),
     }
 }
 
@@ -169,4 +171,39 @@ fn switch_times_are_sorted_and_unique() {
         Timing::new(0.05, 0.2).unwrap(),
     ];
     assert_eq!(switch_times(&timings), vec![0.0, 0.05, 0.1, 0.2, 0.3]);
+}
+
+/// The readings of eq. 2 a model may choose: the printed form's magnitude is 1/Γ at rest, 0 at
+/// ωmax and reaches its cap continuously at ωmax(1 − cΓ)/(1 + c); Hill's law reaches another
+/// cap continuously; without a cap Hill's law grows to its pole at −ωmax/Γ.
+#[test]
+fn other_readings_of_the_force_velocity_factor() {
+    let reading = |law, eccentric_plateau| {
+        TorqueGenerator::from(&model_spec::TorqueGenerator {
+            law,
+            eccentric_plateau,
+            ..torso_spec(0)
+        })
+    };
+    let printed = reading(model_spec::ForceVelocityLaw::PrintedMagnitude, Some(1.5));
+    assert!((printed.force_velocity(0.0) - 1.0 / 3.0).abs() < FACTOR_TOL);
+    assert_eq!(printed.force_velocity(30.0), 0.0);
+    // (30 − 10)/(10 + 90) at ω = 10 rad/s.
+    assert!((printed.force_velocity(10.0) - 0.2).abs() < FACTOR_TOL);
+    let start = printed.plateau_rate();
+    assert!((start - 30.0 * (1.0 - 4.5) / 2.5).abs() < 1e-12, "{start}");
+    assert!((printed.force_velocity(start + 1e-9) - 1.5).abs() < 1e-9);
+    assert_eq!(printed.force_velocity(start - 1.0), 1.5);
+
+    let strong = reading(model_spec::ForceVelocityLaw::Hill, Some(1.8));
+    let start = strong.plateau_rate();
+    assert!((start + 30.0 * 0.8 / (1.0 + 5.4)).abs() < 1e-12, "{start}");
+    assert!((strong.force_velocity(start + 1e-9) - 1.8).abs() < 1e-9);
+    assert_eq!(strong.force_velocity(-20.0), 1.8);
+
+    let unbounded = reading(model_spec::ForceVelocityLaw::Hill, None);
+    // (30 + 5)/(30 − 15) at ω = −5 rad/s, past the default cap's start.
+    assert!((unbounded.force_velocity(-5.0) - 35.0 / 15.0).abs() < FACTOR_TOL);
+    assert_eq!(unbounded.force_velocity(-10.0), f64::INFINITY);
+    assert_eq!(unbounded.plateau_rate(), -10.0);
 }

@@ -37,7 +37,7 @@ impl Validator<'_> {
         let toe_axis = unit(f, "$.club.toe_axis", c.toe_axis)?;
         perpendicular(f, "$.club.toe_axis", toe_axis, shaft_axis)?;
         self.basis(&c.shaft.basis)?;
-        let shaft_path = self.file.parent().unwrap_or(Path::new(".")).join(&c.shaft.file);
+        let shaft_path = self.anchor.parent().unwrap_or(Path::new(".")).join(&c.shaft.file);
         let shaft = match std::fs::read_to_string(&shaft_path) {
             Ok(text) => parse_shaft(&text, &shaft_path)?,
             Err(e) => {

@@ -18,6 +18,16 @@ impl Validator<'_> {
         let mut generator_names = HashSet::new();
         let mut driven = HashSet::new();
         let mut torque_generators = Vec::new();
+        let eccentric_plateau = match raw.force_velocity.eccentric_plateau {
+            EccentricPlateau::Factor(cap) => {
+                // Eccentric muscle holds 1.5–1.8 times its isometric force (Katz 1939; Joyce,
+                // Rack & Westbury 1969); below 1 the cap would bite at rest.
+                let what = "an eccentric cap on the force–velocity factor";
+                within(f, "$.force_velocity.eccentric_plateau", cap, (1.0, 2.0), "", what)?;
+                Some(cap)
+            }
+            EccentricPlateau::Unbounded(_) => None,
+        };
         for (i, g) in raw.torque_generators.iter().enumerate() {
             let p = format!("$.torque_generators[{i}]");
             name(f, &format!("{p}.name"), &g.name)?;
@@ -69,6 +79,8 @@ impl Validator<'_> {
                 deactivation_time: g.deactivation_time_s,
                 gamma: g.gamma,
                 max_velocity: g.max_velocity_radps,
+                law: raw.force_velocity.law,
+                eccentric_plateau,
             });
         }
         Ok((torque_generators, driven))

@@ -16,6 +16,7 @@ mod json;
 mod objective;
 mod shaft;
 mod structure;
+mod variant;
 
 use crate::SpecError;
 use crate::file::{ClubFile, ModelFile};
@@ -45,9 +46,17 @@ fn read(path: &Path) -> Result<String, SpecError> {
 }
 
 /// Parses and validates model text; `file` names it in errors and anchors the shaft path.
+/// A model that `extends` another is that model with its own members merged in
+/// ([`variant`]).
 pub fn parse_model(text: &str, file: &Path) -> Result<Model, SpecError> {
-    let raw: ModelFile = deserialize(text, file)?;
-    Validator { file }.model(&raw)
+    let value: serde_json::Value = deserialize(text, file)?;
+    if value.get(variant::EXTENDS).is_none() {
+        let raw: ModelFile = deserialize(text, file)?;
+        return Validator { file, anchor: file }.model(&raw);
+    }
+    let (merged, anchor) = variant::resolve(value, file)?;
+    let raw: ModelFile = variant::from_value(merged, file)?;
+    Validator { file, anchor: &anchor }.model(&raw)
 }
 
 /// Reads, parses and validates a club file.
@@ -68,7 +77,9 @@ pub fn parse_shaft(text: &str, file: &Path) -> Result<Shaft, SpecError> {
     validate_shaft(&raw, file)
 }
 
-/// Checks a model file; `file` names it in every error.
+/// Checks a model file; `file` names it in every error, and the paths inside it are
+/// relative to `anchor`'s directory (the file itself, or for a variant the model it extends).
 struct Validator<'a> {
     file: &'a Path,
+    anchor: &'a Path,
 }
