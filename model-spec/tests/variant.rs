@@ -80,3 +80,24 @@ fn a_wrong_member_names_the_variant_and_the_path() {
     assert!(e.to_string().contains("v.json"), "{e}");
     assert_eq!(e.path(), "$.objective.attack_band_deg", "{e}");
 }
+
+/// Every shipped variant and club file of the reproduction study loads, and the model
+/// variants keep the golfer's mechanics, so the compiled simulators fly them.
+#[test]
+fn the_shipped_variants_load() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/variants");
+    let base = model_spec::load_model(&golfer()).unwrap().mechanics_fingerprint();
+    let mut count = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let name = path.file_name().unwrap().to_str().unwrap().to_owned();
+        if name.starts_with("club_") {
+            model_spec::load_club(&path).unwrap_or_else(|e| panic!("{e}"));
+        } else {
+            let model = model_spec::load_model(&path).unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!(model.mechanics_fingerprint(), base, "{name}");
+        }
+        count += 1;
+    }
+    assert!(count >= 13, "{count} files");
+}
