@@ -1,6 +1,9 @@
-//! A shaft file flown without a rebuild: the parametric simulator with the file's shaft flies
-//! the compiled simulator's swing, results are labelled with the file's shaft, and a shaft it
-//! cannot fly is refused naming the file.
+//! Your own club without a rebuild. A shaft file: the parametric simulator with the file's
+//! shaft flies the compiled simulator's swing, results are labelled with the file's shaft, and
+//! a shaft it cannot fly is refused naming the file. A club file or the club flags put another
+//! length and clubhead on any flexible shaft: the model's own club this way flies the compiled
+//! simulator's swing, another one changes what the mechanics say it must, and bad figures are
+//! refused naming the club file's JSON path or the flag.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -10,6 +13,10 @@ use serde_json::Value;
 fn shafts() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models/shafts")
 }
+
+/// A search that stops at once: these tests check labels and files, not optima.
+const QUICK: [&str; 8] =
+    ["--optimizer", "nelder-mead", "--restarts", "0", "--tol-x-s", "1", "--tol-fun", "100"];
 
 fn swingsim(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_swingsim")).args(args).output().expect("run swingsim")
@@ -67,21 +74,13 @@ fn the_blue_file_flies_the_compiled_blue_swing() {
 #[test]
 fn a_compared_file_is_labelled_with_its_shaft() {
     let dir = scratch("compare");
-    let mut shaft: Value = serde_json::from_str(
-        &std::fs::read_to_string(shafts().join("green.json")).expect("read a shaft"),
-    )
-    .expect("JSON");
-    shaft["name"] = Value::from("mine");
-    let mine = dir.join("mine.json");
-    std::fs::write(&mine, shaft.to_string()).expect("write the shaft");
+    let mine = my_shaft(&dir);
     let out = dir.join("out");
-    let quick =
-        ["--optimizer", "nelder-mead", "--restarts", "0", "--tol-x-s", "1", "--tol-fun", "100"];
     let output = swingsim(
         &[
             &["compare", "--shaft", "rigid", "--shaft-file", mine.to_str().expect("UTF-8")][..],
             &["--out", out.to_str().expect("UTF-8")],
-            &quick,
+            &QUICK,
         ]
         .concat(),
     );
@@ -121,12 +120,10 @@ fn fit_ranks_a_shaft_file_beside_the_compiled_shafts() {
     let dir = scratch("fit");
     let mine = my_shaft(&dir);
     let out = dir.join("out");
-    let quick =
-        ["--optimizer", "nelder-mead", "--restarts", "0", "--tol-x-s", "1", "--tol-fun", "100"];
     let args = [
         &["fit", "--strength", "1.0", "--shaft", "rigid", "--shaft-file"][..],
         &[mine.to_str().expect("UTF-8"), "--out", out.to_str().expect("UTF-8")],
-        &quick,
+        &QUICK,
     ]
     .concat();
     let output = swingsim(&args);
@@ -154,4 +151,108 @@ fn a_design_starts_from_the_shaft_file() {
         &["--name `mine`", "the model's shaft"],
     );
     refused(&swingsim(&["design", "--shaft-file", "missing.json"]), &["missing.json"]);
+}
+
+const TIMINGS: &str = "[0.0136, 0.373, 0.0324, 0.2348, 0.0787, 0.0791, 0.0, 0.0068]";
+
+fn write(dir: &Path, name: &str, text: &str) -> String {
+    let path = dir.join(name);
+    std::fs::write(&path, text).expect("write a scratch file");
+    path.to_str().expect("UTF-8").to_owned()
+}
+
+/// The model's clubhead, as its file gives it.
+fn model_clubhead() -> Value {
+    let model = Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models/golfer.json");
+    let model: Value =
+        serde_json::from_str(&std::fs::read_to_string(model).expect("read the model"))
+            .expect("JSON");
+    model["club"]["clubhead"].clone()
+}
+
+fn simulate(timings: &str, extra: &[&str]) -> Value {
+    json(&swingsim(&[&["simulate", "--timings", timings, "--json"][..], extra].concat()))
+}
+
+/// The model's own length and clubhead, given at run time, fly the compiled blue swing: every
+/// number reported agrees to 1e-9 relative (the run-time inputs reorder a few products;
+/// measured 2e-12).
+#[test]
+fn the_models_club_at_run_time_flies_the_compiled_swing() {
+    let dir = scratch("same");
+    let timings = write(&dir, "timings.json", TIMINGS);
+    let club = serde_json::json!({ "length_m": 0.91, "clubhead": model_clubhead() });
+    let club = write(&dir, "club.json", &club.to_string());
+    let compiled = simulate(&timings, &["--shaft", "blue"]);
+    let run_time = simulate(&timings, &["--shaft", "blue", "--club-file", &club]);
+    let (compiled, run_time) = (compiled.as_object().unwrap(), run_time.as_object().unwrap());
+    let mut compared = 0;
+    for (key, a) in compiled {
+        let b = &run_time[key];
+        match (a.as_f64(), b.as_f64()) {
+            (Some(a), Some(b)) if key != "swing_rhs_evaluations" && key != "rhs_evaluations" => {
+                assert!((a - b).abs() <= 1e-9 * a.abs().max(1e-9), "{key}: {a} against {b}");
+                compared += 1;
+            }
+            _ => {}
+        }
+    }
+    assert!(compared >= 24, "only {compared} numbers compared");
+    assert_eq!(run_time["shaft"], "blue");
+}
+
+/// A heavier clubhead on the same swing: the golfer's torques move more mass, so the head
+/// arrives later and slower; the ball leaves a heavier head faster for the same head speed,
+/// but not by enough to undo the lost speed here. Each figure is a flag.
+#[test]
+fn a_heavier_head_is_slower() {
+    let dir = scratch("heavy");
+    let timings = write(&dir, "timings.json", TIMINGS);
+    let base = simulate(&timings, &["--shaft", "orange"]);
+    let heavy = simulate(&timings, &["--shaft", "orange", "--head-mass-kg", "0.22"]);
+    let speed = |v: &Value| v["clubhead_speed_mps"].as_f64().unwrap();
+    let time = |v: &Value| v["impact_time_s"].as_f64().unwrap();
+    assert!(speed(&heavy) < speed(&base), "{} against {}", speed(&heavy), speed(&base));
+    assert!(time(&heavy) > time(&base), "{} against {}", time(&heavy), time(&base));
+    assert_eq!(heavy["shaft"], "orange");
+}
+
+/// More loft on the same swing: the dynamic loft at impact grows by the static loft's change
+/// to within what the shaft's own bending changes between the two swings.
+#[test]
+fn the_loft_flag_adds_to_the_dynamic_loft() {
+    let dir = scratch("loft");
+    let timings = write(&dir, "timings.json", TIMINGS);
+    let base = simulate(&timings, &["--shaft", "blue"]);
+    let lofted = simulate(&timings, &["--shaft", "blue", "--loft-deg", "12.5"]);
+    let loft = |v: &Value| v["dynamic_loft_deg"].as_f64().unwrap();
+    let added = loft(&lofted) - loft(&base);
+    assert!((added - 2.0).abs() < 0.05, "added {added}°");
+}
+
+#[test]
+fn bad_club_figures_are_refused() {
+    let dir = scratch("bad");
+    let timings = write(&dir, "timings.json", TIMINGS);
+    let t = timings.as_str();
+    let long = write(&dir, "long.json", r#"{"length_m": 3}"#);
+    refused(&swingsim(&["simulate", "--timings", t, "--club-file", &long]), &[&long, "$.length_m"]);
+    let unknown = write(&dir, "unknown.json", r#"{"lenght_m": 1.1}"#);
+    refused(&swingsim(&["simulate", "--timings", t, "--club-file", &unknown]), &["lenght_m"]);
+    let mut head = model_clubhead();
+    head["principal_inertia_kgm2"] = serde_json::json!([1e-4, 1e-4, 5e-4]);
+    let lopsided =
+        write(&dir, "lopsided.json", &serde_json::json!({ "clubhead": head }).to_string());
+    refused(
+        &swingsim(&["simulate", "--timings", t, "--club-file", &lopsided]),
+        &["$.clubhead.principal_inertia_kgm2"],
+    );
+    refused(&swingsim(&["simulate", "--timings", t, "--loft-deg", "95"]), &["--loft-deg"]);
+    refused(&swingsim(&["simulate", "--timings", t, "--head-mass-kg", "-1"]), &["--head-mass-kg"]);
+    refused(&swingsim(&["simulate", "--timings", t, "--length-m", "nan"]), &["--length-m"]);
+    refused(
+        &swingsim(&["simulate", "--timings", t, "--shaft", "rigid", "--length-m", "1.0"]),
+        &["rigid"],
+    );
+    refused(&swingsim(&["fit", "--shaft", "rigid", "--length-m", "1.0"]), &["rigid"]);
 }
