@@ -20,3 +20,17 @@ impl Lcg {
         (0..n).map(|_| scale * self.next()).collect()
     }
 }
+
+/// A random state of a golfer with four joints and then a flexible shaft: joints anywhere and
+/// fast, deformations of a realistic size (tip deflections of centimetres).
+pub fn golfer_state<const N: usize>(rng: &mut rand::rngs::StdRng) -> ([f64; N], [f64; N]) {
+    use rand::Rng;
+    let mut q = [0.0; N];
+    let mut u = [0.0; N];
+    for i in 0..N {
+        let (amp, rate) = if i < 4 { (3.2, 20.0) } else { (0.02, 1.0) };
+        q[i] = rng.random_range(-amp..amp);
+        u[i] = rng.random_range(-rate..rate);
+    }
+    (q, u)
+}

@@ -6,24 +6,13 @@ use generated::{Club, ClubheadState, Multibody};
 use nalgebra::SMatrix;
 use rand::{Rng, SeedableRng, rngs::StdRng};
 use runtime::dynamics::StateSpace;
-
-/// Joint angles, then small deformations of a realistic size (tip deflection of centimetres).
-fn random_state(rng: &mut StdRng) -> ([f64; DOF], [f64; DOF]) {
-    let mut q = [0.0; DOF];
-    let mut u = [0.0; DOF];
-    for i in 0..DOF {
-        let (amp, rate) = if i < 4 { (3.2, 20.0) } else { (0.02, 1.0) };
-        q[i] = rng.random_range(-amp..amp);
-        u[i] = rng.random_range(-rate..rate);
-    }
-    (q, u)
-}
+use swing_tests::random::golfer_state;
 
 #[test]
 fn mass_matrix_is_symmetric_positive_definite() {
     let mut rng = StdRng::seed_from_u64(5);
     for _ in 0..500 {
-        let (q, _) = random_state(&mut rng);
+        let (q, _) = golfer_state::<DOF>(&mut rng);
         let mut m = [[0.0; DOF]; DOF];
         Simulator.mass_matrix(&q, &mut m);
         let m = SMatrix::<f64, DOF, DOF>::from_fn(|r, c| m[r][c]);
@@ -67,7 +56,7 @@ fn undeformed_shaft_moves_like_the_rigid_club() {
     use generated::models::golfer_rigid::Simulator as Rigid;
     let mut rng = StdRng::seed_from_u64(9);
     for _ in 0..100 {
-        let (q, u) = random_state(&mut rng);
+        let (q, u) = golfer_state::<DOF>(&mut rng);
         let mut qf = [0.0; DOF];
         let mut uf = [0.0; DOF];
         qf[..4].copy_from_slice(&q[..4]);

@@ -7,6 +7,7 @@ use generated::{Club, ClubheadState, Multibody};
 use rand::{Rng, SeedableRng, rngs::StdRng};
 use std::path::Path;
 use swing_tests::RowDiscrepancy;
+use swing_tests::random::golfer_state;
 
 const DOF: usize = golfer_blue::DOF;
 
@@ -27,18 +28,6 @@ fn simulator(
     golfer_parametric::Simulator::new(&shaft.properties(), &head.properties())
 }
 
-/// A random state: joints anywhere, the shaft's coordinates small.
-fn random_state(rng: &mut StdRng) -> ([f64; DOF], [f64; DOF]) {
-    let mut q = [0.0; DOF];
-    let mut u = [0.0; DOF];
-    for i in 0..DOF {
-        let (amp, rate) = if i < 4 { (3.2, 20.0) } else { (0.02, 1.0) };
-        q[i] = rng.random_range(-amp..amp);
-        u[i] = rng.random_range(-rate..rate);
-    }
-    (q, u)
-}
-
 #[test]
 fn run_time_shaft_data_reproduce_the_folded_simulator() {
     let sim = simulator(&blue(), &club().clubhead);
@@ -47,7 +36,7 @@ fn run_time_shaft_data_reproduce_the_folded_simulator() {
     let (mut wm, mut wf, mut wn) =
         (RowDiscrepancy::new(DOF), RowDiscrepancy::new(DOF), RowDiscrepancy::new(1));
     for _ in 0..200 {
-        let (q, u) = random_state(&mut rng);
+        let (q, u) = golfer_state(&mut rng);
         let tau: [f64; DOF] = std::array::from_fn(|_| rng.random_range(-100.0..100.0));
         let (mut m, mut f) = ([[0.0; DOF]; DOF], [0.0; DOF]);
         let (mut mb, mut fb) = ([[0.0; DOF]; DOF], [0.0; DOF]);
@@ -113,7 +102,7 @@ fn the_head_enters_the_energy_as_a_rigid_body() {
     let (base, changed) = (simulator(&blue(), &club.clubhead), simulator(&blue(), &heavy));
     let mut rng = StdRng::seed_from_u64(5);
     for _ in 0..50 {
-        let (q, u) = random_state(&mut rng);
+        let (q, u) = golfer_state(&mut rng);
         let mut head = ClubheadState::default();
         base.clubhead(&q, &u, &mut head);
         let v2: f64 = head.com_velocity.iter().map(|v| v * v).sum();
