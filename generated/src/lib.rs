@@ -97,5 +97,27 @@ pub trait Club<const N: usize>: Multibody<N> {
     fn tip_deflection(&self, q: &[f64; N]) -> f64;
 }
 
+/// Where the golfer and the club are, in N (m): what a picture of the swing draws.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Pose {
+    /// Joint centres, in the order of [`Skeleton::JOINTS`].
+    pub joints: Vec<[f64; 3]>,
+    /// The shaft's centroid line at equally spaced stations ξ = x/L from the grip (ξ = 0)
+    /// to the tip (ξ = 1), deformed by the flexible coordinates.
+    pub shaft: Vec<[f64; 3]>,
+    /// Where the same stations would be on the undeformed shaft in the same grip frame:
+    /// `shaft[k] − shaft_undeformed[k]` is the deflection of station k.
+    pub shaft_undeformed: Vec<[f64; 3]>,
+}
+
+/// A model with a club whose pose can be drawn: the joint centres and the shaft's centreline
+/// from q.
+pub trait Skeleton<const N: usize>: Club<N> {
+    /// Names of the model's joints, in the order of [`Pose::joints`].
+    const JOINTS: &'static [&'static str];
+    /// The pose at `q`.
+    fn pose(&self, q: &[f64; N]) -> Pose;
+}
+
 // What a parametric simulator takes at run time, defined once with the generator.
 pub use shaft_invariants::{Invariant, ShaftProperties, ShaftWeight};

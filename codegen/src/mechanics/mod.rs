@@ -10,7 +10,7 @@ mod eom;
 pub mod vector;
 
 pub use beam::BeamOptions;
-pub use eom::{ClubheadExprs, Equations, derive};
+pub use eom::{ClubheadExprs, Equations, PoseExprs, derive};
 
 /// A rigid body's inertial data in N at the address pose.
 #[derive(Debug, Clone, PartialEq)]

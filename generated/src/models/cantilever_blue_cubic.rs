@@ -9,6 +9,7 @@
  - `energy`: 151 ops (11 add, 60 mul, 76 fma, 0 div, 4 powi, 0 trig, 0 sqrt), 27 statements
  - `clubhead`: 69 ops (7 add, 33 mul, 28 fma, 0 div, 0 powi, 1 trig, 0 sqrt), 51 statements
  - `tip_deflection`: 3 ops (1 add, 0 mul, 0 fma, 0 div, 1 powi, 0 trig, 1 sqrt), 1 statements
+ - `pose`: 93 ops (1 add, 52 mul, 39 fma, 0 div, 0 powi, 1 trig, 0 sqrt), 83 statements
 */
 #![allow(clippy::all, unused_variables)]
 /// Number of generalized coordinates.
@@ -695,5 +696,131 @@ impl crate::Club<DOF> for Simulator {
         let d;
         d = (q[2] + q[3]).powi(2).sqrt();
         d
+    }
+}
+impl crate::Skeleton<DOF> for Simulator {
+    const JOINTS: &'static [&'static str] = &["lock"];
+    fn pose(&self, q: &[f64; DOF]) -> crate::Pose {
+        let mut joints = [[0.0; 3]; 1];
+        let mut shaft = [[0.0; 3]; 11];
+        let mut shaft_undeformed = [[0.0; 3]; 11];
+        let (s0, c0) = q[0].sin_cos();
+        let x25 = q[2] * q[2];
+        let x30 = q[3] * q[3];
+        let x33 = q[2] * q[3];
+        let x3176 = fma_sum!(
+            0.09100000000000001; - 0.0007326007326007326, x25; - 0.000009890109890109895,
+            x30; - 0.0001648351648351649, x33
+        );
+        let x3180 = fma_sum!(
+            0.18200000000000002; - 0.005860805860805861, x25; - 0.00031648351648351665,
+            x30; - 0.0026373626373626382, x33
+        );
+        let x3184 = fma_sum!(
+            0.273; - 0.019780219780219776, x25; - 0.002403296703296703, x30; -
+            0.013351648351648348, x33
+        );
+        let x3188 = fma_sum!(
+            0.36400000000000005; - 0.046886446886446886, x25; - 0.010127472527472533,
+            x30; - 0.04219780219780221, x33
+        );
+        let x3192 = fma_sum!(
+            0.455; - 0.09157509157509156, x25; - 0.030906593406593404, x30; -
+            0.103021978021978, x33
+        );
+        let x3196 = fma_sum!(
+            0.546; - 0.1582417582417582, x25; - 0.0769054945054945, x30; -
+            0.21362637362637357, x33
+        );
+        let x3200 = fma_sum!(
+            0.637; - 0.25128205128205117, x25; - 0.16622307692307686, x30; -
+            0.3957692307692306, x33
+        );
+        let x3204 = fma_sum!(
+            0.7280000000000001; - 0.3750915750915751, x25; - 0.32407912087912105, x30; -
+            0.6751648351648354, x33
+        );
+        let x3208 = fma_sum!(
+            0.8190000000000001; - 0.5340659340659341, x25; - 0.5840010989010991, x30; -
+            1.0814835164835166, x33
+        );
+        let x3212 = fma_sum!(
+            0.91; - 0.7326007326007324, x25; - 0.9890109890109889, x30; -
+            1.648351648351648, x33
+        );
+        joints[0][0] = 0.0;
+        joints[0][1] = 0.0;
+        joints[0][2] = 0.0;
+        shaft[0][0] = 0.0;
+        shaft[0][1] = 0.0;
+        shaft[0][2] = 0.0;
+        shaft[1][0] = c0 * x3176;
+        shaft[1][1] = fma_sum!(0.010000000000000002 * q[2]; 0.0010000000000000002, q[3]);
+        shaft[1][2] = -(s0 * x3176);
+        shaft[2][0] = c0 * x3180;
+        shaft[2][1] = fma_sum!(0.04000000000000001 * q[2]; 0.008000000000000002, q[3]);
+        shaft[2][2] = -(s0 * x3180);
+        shaft[3][0] = c0 * x3184;
+        shaft[3][1] = fma_sum!(0.09 * q[2]; 0.027, q[3]);
+        shaft[3][2] = -(s0 * x3184);
+        shaft[4][0] = c0 * x3188;
+        shaft[4][1] = fma_sum!(0.16000000000000003 * q[2]; 0.06400000000000002, q[3]);
+        shaft[4][2] = -(s0 * x3188);
+        shaft[5][0] = c0 * x3192;
+        shaft[5][1] = fma_sum!(0.25 * q[2]; 0.125, q[3]);
+        shaft[5][2] = -(s0 * x3192);
+        shaft[6][0] = c0 * x3196;
+        shaft[6][1] = fma_sum!(0.36 * q[2]; 0.216, q[3]);
+        shaft[6][2] = -(s0 * x3196);
+        shaft[7][0] = c0 * x3200;
+        shaft[7][1] = fma_sum!(0.48999999999999994 * q[2]; 0.3429999999999999, q[3]);
+        shaft[7][2] = -(s0 * x3200);
+        shaft[8][0] = c0 * x3204;
+        shaft[8][1] = fma_sum!(0.6400000000000001 * q[2]; 0.5120000000000001, q[3]);
+        shaft[8][2] = -(s0 * x3204);
+        shaft[9][0] = c0 * x3208;
+        shaft[9][1] = fma_sum!(0.81 * q[2]; 0.7290000000000001, q[3]);
+        shaft[9][2] = -(s0 * x3208);
+        shaft[10][0] = c0 * x3212;
+        shaft[10][1] = q[2] + q[3];
+        shaft[10][2] = -(s0 * x3212);
+        shaft_undeformed[0][0] = 0.0;
+        shaft_undeformed[0][1] = 0.0;
+        shaft_undeformed[0][2] = 0.0;
+        shaft_undeformed[1][0] = 0.09100000000000001 * c0;
+        shaft_undeformed[1][1] = 0.0;
+        shaft_undeformed[1][2] = -0.09100000000000001 * s0;
+        shaft_undeformed[2][0] = 0.18200000000000002 * c0;
+        shaft_undeformed[2][1] = 0.0;
+        shaft_undeformed[2][2] = -0.18200000000000002 * s0;
+        shaft_undeformed[3][0] = 0.273 * c0;
+        shaft_undeformed[3][1] = 0.0;
+        shaft_undeformed[3][2] = -0.273 * s0;
+        shaft_undeformed[4][0] = 0.36400000000000005 * c0;
+        shaft_undeformed[4][1] = 0.0;
+        shaft_undeformed[4][2] = -0.36400000000000005 * s0;
+        shaft_undeformed[5][0] = 0.455 * c0;
+        shaft_undeformed[5][1] = 0.0;
+        shaft_undeformed[5][2] = -0.455 * s0;
+        shaft_undeformed[6][0] = 0.546 * c0;
+        shaft_undeformed[6][1] = 0.0;
+        shaft_undeformed[6][2] = -0.546 * s0;
+        shaft_undeformed[7][0] = 0.637 * c0;
+        shaft_undeformed[7][1] = 0.0;
+        shaft_undeformed[7][2] = -0.637 * s0;
+        shaft_undeformed[8][0] = 0.7280000000000001 * c0;
+        shaft_undeformed[8][1] = 0.0;
+        shaft_undeformed[8][2] = -0.7280000000000001 * s0;
+        shaft_undeformed[9][0] = 0.8190000000000001 * c0;
+        shaft_undeformed[9][1] = 0.0;
+        shaft_undeformed[9][2] = -0.8190000000000001 * s0;
+        shaft_undeformed[10][0] = 0.91 * c0;
+        shaft_undeformed[10][1] = 0.0;
+        shaft_undeformed[10][2] = -0.91 * s0;
+        crate::Pose {
+            joints: joints.to_vec(),
+            shaft: shaft.to_vec(),
+            shaft_undeformed: shaft_undeformed.to_vec(),
+        }
     }
 }

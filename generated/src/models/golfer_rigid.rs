@@ -9,6 +9,7 @@
  - `energy`: 105 ops (10 add, 44 mul, 44 fma, 0 div, 3 powi, 4 trig, 0 sqrt), 26 statements
  - `clubhead`: 139 ops (4 add, 53 mul, 78 fma, 0 div, 0 powi, 4 trig, 0 sqrt), 80 statements
  - `tip_deflection`: 0 ops (0 add, 0 mul, 0 fma, 0 div, 0 powi, 0 trig, 0 sqrt), 1 statements
+ - `pose`: 74 ops (0 add, 18 mul, 52 fma, 0 div, 0 powi, 4 trig, 0 sqrt), 128 statements
 */
 #![allow(clippy::all, unused_variables)]
 /// Number of generalized coordinates.
@@ -608,5 +609,157 @@ impl crate::Club<DOF> for Simulator {
         let d;
         d = 0.0;
         d
+    }
+}
+impl crate::Skeleton<DOF> for Simulator {
+    const JOINTS: &'static [&'static str] = &["torso", "shoulder", "wrist"];
+    fn pose(&self, q: &[f64; DOF]) -> crate::Pose {
+        let mut joints = [[0.0; 3]; 3];
+        let mut shaft = [[0.0; 3]; 11];
+        let mut shaft_undeformed = [[0.0; 3]; 11];
+        let (s0, c0) = q[0].sin_cos();
+        let (s1, c1) = q[1].sin_cos();
+        let x61 = s0 * s1;
+        let x66 = s0 * c1;
+        let x96 = 0.2 * c0;
+        let x98 = 0.17320508075688779 * s0;
+        let x100 = 0.09999999999999998 * s0;
+        let (s2, c2) = q[2].sin_cos();
+        let (s3, c3) = q[3].sin_cos();
+        let x1450 = fma_sum!(- (c0 * s1); - 0.9848077530122082, x66);
+        let x1452 = fma_sum!(x96; - 0.6000000000000004, x1450);
+        let x1454 = fma_sum!(- 0.08682408883346517; 0.8528685319524435, c0);
+        let x1457 = fma_sum!(c1 * x1454; - 0.8660254037844388, x61);
+        let x1459 = fma_sum!(x98; - 0.6000000000000004, x1457);
+        let x1461 = fma_sum!(0.15038373318043533; 0.492403876506104, c0);
+        let x1464 = fma_sum!(c1 * x1461; - 0.4999999999999999, x61);
+        let x1466 = fma_sum!(x100; - 0.6000000000000004, x1464);
+        let x1473 = fma_sum!(
+            c3 * x1450; - s3, fma_sum!(- 0.17364817766693036 * (s0 * s2); c2, fma_sum!(c0
+            * c1; - 0.9848077530122082, x61))
+        );
+        let x1475 = fma_sum!(x1452; - 0.19999999999999962, x1473);
+        let x1483 = fma_sum!(
+            c3 * x1457; - s3, fma_sum!(- (fma_sum!(- 0.492403876506104; -
+            0.15038373318043533, c0) * s2); c2, fma_sum!(s1 * x1454; 0.8660254037844388,
+            x66))
+        );
+        let x1485 = fma_sum!(x1459; - 0.19999999999999962, x1483);
+        let x1493 = fma_sum!(
+            c3 * x1464; - s3, fma_sum!(- (fma_sum!(0.8528685319524435; -
+            0.08682408883346517, c0) * s2); c2, fma_sum!(s1 * x1461; 0.4999999999999999,
+            x66))
+        );
+        let x1495 = fma_sum!(x1466; - 0.19999999999999962, x1493);
+        let x1497 = fma_sum!(x1452; - 0.29099999999999965, x1473);
+        let x1499 = fma_sum!(x1459; - 0.29099999999999965, x1483);
+        let x1501 = fma_sum!(x1466; - 0.29099999999999965, x1493);
+        let x1503 = fma_sum!(x1452; - 0.3819999999999997, x1473);
+        let x1505 = fma_sum!(x1459; - 0.3819999999999997, x1483);
+        let x1507 = fma_sum!(x1466; - 0.3819999999999997, x1493);
+        let x1509 = fma_sum!(x1452; - 0.47299999999999964, x1473);
+        let x1511 = fma_sum!(x1459; - 0.47299999999999964, x1483);
+        let x1513 = fma_sum!(x1466; - 0.47299999999999964, x1493);
+        let x1515 = fma_sum!(x1452; - 0.5639999999999996, x1473);
+        let x1517 = fma_sum!(x1459; - 0.5639999999999996, x1483);
+        let x1519 = fma_sum!(x1466; - 0.5639999999999996, x1493);
+        let x1521 = fma_sum!(x1452; - 0.6549999999999996, x1473);
+        let x1523 = fma_sum!(x1459; - 0.6549999999999996, x1483);
+        let x1525 = fma_sum!(x1466; - 0.6549999999999996, x1493);
+        let x1527 = fma_sum!(x1452; - 0.7459999999999997, x1473);
+        let x1529 = fma_sum!(x1459; - 0.7459999999999997, x1483);
+        let x1531 = fma_sum!(x1466; - 0.7459999999999997, x1493);
+        let x1533 = fma_sum!(x1452; - 0.8369999999999996, x1473);
+        let x1535 = fma_sum!(x1459; - 0.8369999999999996, x1483);
+        let x1537 = fma_sum!(x1466; - 0.8369999999999996, x1493);
+        let x1539 = fma_sum!(x1452; - 0.9279999999999997, x1473);
+        let x1541 = fma_sum!(x1459; - 0.9279999999999997, x1483);
+        let x1543 = fma_sum!(x1466; - 0.9279999999999997, x1493);
+        let x1545 = fma_sum!(x1452; - 1.0189999999999997, x1473);
+        let x1547 = fma_sum!(x1459; - 1.0189999999999997, x1483);
+        let x1549 = fma_sum!(x1466; - 1.0189999999999997, x1493);
+        let x1551 = fma_sum!(x1452; - 1.1099999999999997, x1473);
+        let x1553 = fma_sum!(x1459; - 1.1099999999999997, x1483);
+        let x1555 = fma_sum!(x1466; - 1.1099999999999997, x1493);
+        joints[0][0] = 0.0;
+        joints[0][1] = 0.0;
+        joints[0][2] = 0.0;
+        joints[1][0] = x96;
+        joints[1][1] = x98;
+        joints[1][2] = x100;
+        joints[2][0] = x1452;
+        joints[2][1] = x1459;
+        joints[2][2] = x1466;
+        shaft[0][0] = x1475;
+        shaft[0][1] = x1485;
+        shaft[0][2] = x1495;
+        shaft[1][0] = x1497;
+        shaft[1][1] = x1499;
+        shaft[1][2] = x1501;
+        shaft[2][0] = x1503;
+        shaft[2][1] = x1505;
+        shaft[2][2] = x1507;
+        shaft[3][0] = x1509;
+        shaft[3][1] = x1511;
+        shaft[3][2] = x1513;
+        shaft[4][0] = x1515;
+        shaft[4][1] = x1517;
+        shaft[4][2] = x1519;
+        shaft[5][0] = x1521;
+        shaft[5][1] = x1523;
+        shaft[5][2] = x1525;
+        shaft[6][0] = x1527;
+        shaft[6][1] = x1529;
+        shaft[6][2] = x1531;
+        shaft[7][0] = x1533;
+        shaft[7][1] = x1535;
+        shaft[7][2] = x1537;
+        shaft[8][0] = x1539;
+        shaft[8][1] = x1541;
+        shaft[8][2] = x1543;
+        shaft[9][0] = x1545;
+        shaft[9][1] = x1547;
+        shaft[9][2] = x1549;
+        shaft[10][0] = x1551;
+        shaft[10][1] = x1553;
+        shaft[10][2] = x1555;
+        shaft_undeformed[0][0] = x1475;
+        shaft_undeformed[0][1] = x1485;
+        shaft_undeformed[0][2] = x1495;
+        shaft_undeformed[1][0] = x1497;
+        shaft_undeformed[1][1] = x1499;
+        shaft_undeformed[1][2] = x1501;
+        shaft_undeformed[2][0] = x1503;
+        shaft_undeformed[2][1] = x1505;
+        shaft_undeformed[2][2] = x1507;
+        shaft_undeformed[3][0] = x1509;
+        shaft_undeformed[3][1] = x1511;
+        shaft_undeformed[3][2] = x1513;
+        shaft_undeformed[4][0] = x1515;
+        shaft_undeformed[4][1] = x1517;
+        shaft_undeformed[4][2] = x1519;
+        shaft_undeformed[5][0] = x1521;
+        shaft_undeformed[5][1] = x1523;
+        shaft_undeformed[5][2] = x1525;
+        shaft_undeformed[6][0] = x1527;
+        shaft_undeformed[6][1] = x1529;
+        shaft_undeformed[6][2] = x1531;
+        shaft_undeformed[7][0] = x1533;
+        shaft_undeformed[7][1] = x1535;
+        shaft_undeformed[7][2] = x1537;
+        shaft_undeformed[8][0] = x1539;
+        shaft_undeformed[8][1] = x1541;
+        shaft_undeformed[8][2] = x1543;
+        shaft_undeformed[9][0] = x1545;
+        shaft_undeformed[9][1] = x1547;
+        shaft_undeformed[9][2] = x1549;
+        shaft_undeformed[10][0] = x1551;
+        shaft_undeformed[10][1] = x1553;
+        shaft_undeformed[10][2] = x1555;
+        crate::Pose {
+            joints: joints.to_vec(),
+            shaft: shaft.to_vec(),
+            shaft_undeformed: shaft_undeformed.to_vec(),
+        }
     }
 }

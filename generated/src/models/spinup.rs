@@ -9,6 +9,7 @@
  - `energy`: 363 ops (22 add, 125 mul, 214 fma, 0 div, 2 powi, 0 trig, 0 sqrt), 65 statements
  - `clubhead`: 63 ops (8 add, 18 mul, 36 fma, 0 div, 0 powi, 1 trig, 0 sqrt), 48 statements
  - `tip_deflection`: 4 ops (2 add, 0 mul, 0 fma, 0 div, 1 powi, 0 trig, 1 sqrt), 1 statements
+ - `pose`: 175 ops (6 add, 71 mul, 97 fma, 0 div, 0 powi, 1 trig, 0 sqrt), 94 statements
 */
 #![allow(clippy::all, unused_variables)]
 /// Number of generalized coordinates.
@@ -1460,5 +1461,170 @@ impl crate::Club<DOF> for Simulator {
         let d;
         d = (q[3] + q[4] + q[5]).powi(2).sqrt();
         d
+    }
+}
+impl crate::Skeleton<DOF> for Simulator {
+    const JOINTS: &'static [&'static str] = &["hub"];
+    fn pose(&self, q: &[f64; DOF]) -> crate::Pose {
+        let mut joints = [[0.0; 3]; 1];
+        let mut shaft = [[0.0; 3]; 11];
+        let mut shaft_undeformed = [[0.0; 3]; 11];
+        let (s0, c0) = q[0].sin_cos();
+        let x32 = q[3] * q[3];
+        let x44 = q[5] * q[5];
+        let x51 = fma_sum!(
+            0.09000000000000002 * (q[4] * q[4]); 0.16000000000000003 * q[3], q[5]
+        );
+        let x79 = 10.0 + q[1];
+        let x609 = q[3] + q[4] + q[5];
+        let x5254 = fma_sum!(
+            0.010000000000000002 * q[3]; 0.0010000000000000002, q[4];
+            0.00010000000000000005, q[5]
+        );
+        let x5276 = fma_sum!(
+            0.04000000000000001 * q[3]; 0.008000000000000002, q[4];
+            0.0016000000000000007, q[5]
+        );
+        let x5300 = fma_sum!(0.09 * q[3]; 0.027, q[4]; 0.0081, q[5]);
+        let x5320 = fma_sum!(
+            0.16000000000000003 * q[3]; 0.06400000000000002, q[4]; 0.02560000000000001,
+            q[5]
+        );
+        let x5342 = fma_sum!(0.25 * q[3]; 0.125, q[4]; 0.0625, q[5]);
+        let x5367 = fma_sum!(0.36 * q[3]; 0.216, q[4]; 0.1296, q[5]);
+        let x5391 = fma_sum!(
+            0.48999999999999994 * q[3]; 0.3429999999999999, q[4]; 0.24009999999999992,
+            q[5]
+        );
+        let x5414 = fma_sum!(
+            0.6400000000000001 * q[3]; 0.5120000000000001, q[4]; 0.4096000000000002, q[5]
+        );
+        let x5439 = fma_sum!(
+            0.81 * q[3]; 0.7290000000000001, q[4]; 0.6561000000000001, q[5]
+        );
+        let x5526 = fma_sum!(
+            0.1 * x79; 0.010000000000000002, q[2]; - 0.0000666666666666667, x32; -
+            0.000010000000000000006, x51; - 0.000000011428571428571439, x44; q[4],
+            fma_sum!(- 0.00000020000000000000015 * q[5]; - 0.000015000000000000009, q[3])
+        );
+        let x5535 = fma_sum!(
+            0.2 * x79; 0.04000000000000001, q[2]; - 0.0005333333333333336, x32; -
+            0.0003200000000000002, x51; - 0.0000014628571428571442, x44; q[4], fma_sum!(-
+            0.00001280000000000001 * q[5]; - 0.00024000000000000014, q[3])
+        );
+        let x5544 = fma_sum!(
+            0.3 * x79; 0.09, q[2]; - 0.0018000000000000004, x32; - 0.00243, x51; -
+            0.000024994285714285715, x44; q[4], fma_sum!(- 0.00014580000000000002 * q[5];
+            - 0.0012150000000000002, q[3])
+        );
+        let x5553 = fma_sum!(
+            0.4 * x79; 0.16000000000000003, q[2]; - 0.004266666666666669, x32; -
+            0.010240000000000006, x51; - 0.00018724571428571445, x44; q[4], fma_sum!(-
+            0.0008192000000000006 * q[5]; - 0.0038400000000000023, q[3])
+        );
+        let x5562 = fma_sum!(
+            0.5 * x79; 0.25, q[2]; - 0.008333333333333335, x32; - 0.03125, x51; -
+            0.0008928571428571429, x44; q[4], fma_sum!(- 0.0031250000000000006 * q[5]; -
+            0.009375000000000001, q[3])
+        );
+        let x5571 = fma_sum!(
+            0.6 * x79; 0.36, q[2]; - 0.014400000000000003, x32; - 0.07776, x51; -
+            0.0031992685714285715, x44; q[4], fma_sum!(- 0.009331200000000001 * q[5]; -
+            0.019440000000000002, q[3])
+        );
+        let x5580 = fma_sum!(
+            0.7 * x79; 0.48999999999999994, q[2]; - 0.022866666666666667, x32; -
+            0.16806999999999994, x51; - 0.009411919999999995, x44; q[4], fma_sum!(-
+            0.023529799999999993 * q[5]; - 0.03601499999999999, q[3])
+        );
+        let x5589 = fma_sum!(
+            0.8 * x79; 0.6400000000000001, q[2]; - 0.03413333333333335, x32; -
+            0.3276800000000002, x51; - 0.02396745142857145, x44; q[4], fma_sum!(-
+            0.05242880000000004 * q[5]; - 0.061440000000000036, q[3])
+        );
+        let x5598 = fma_sum!(
+            0.9 * x79; 0.81, q[2]; - 0.04860000000000002, x32; - 0.5904900000000002, x51;
+            - 0.05466250285714288, x44; q[4], fma_sum!(- 0.10628820000000005 * q[5]; -
+            0.09841500000000003, q[3])
+        );
+        let x5605 = fma_sum!(
+            10.0 + q[1] + q[2] - x51; - 0.06666666666666668, x32; - 0.1142857142857143,
+            x44; q[4], fma_sum!(- 0.15000000000000002 * q[3]; - 0.20000000000000004,
+            q[5])
+        );
+        joints[0][0] = 0.0;
+        joints[0][1] = 0.0;
+        joints[0][2] = 0.0;
+        shaft[0][0] = 0.0;
+        shaft[0][1] = 0.0;
+        shaft[0][2] = 0.0;
+        shaft[1][0] = fma_sum!(- (s0 * x5254); c0, x5526);
+        shaft[1][1] = fma_sum!(c0 * x5254; s0, x5526);
+        shaft[1][2] = 0.0;
+        shaft[2][0] = fma_sum!(- (s0 * x5276); c0, x5535);
+        shaft[2][1] = fma_sum!(c0 * x5276; s0, x5535);
+        shaft[2][2] = 0.0;
+        shaft[3][0] = fma_sum!(- (s0 * x5300); c0, x5544);
+        shaft[3][1] = fma_sum!(c0 * x5300; s0, x5544);
+        shaft[3][2] = 0.0;
+        shaft[4][0] = fma_sum!(- (s0 * x5320); c0, x5553);
+        shaft[4][1] = fma_sum!(c0 * x5320; s0, x5553);
+        shaft[4][2] = 0.0;
+        shaft[5][0] = fma_sum!(- (s0 * x5342); c0, x5562);
+        shaft[5][1] = fma_sum!(c0 * x5342; s0, x5562);
+        shaft[5][2] = 0.0;
+        shaft[6][0] = fma_sum!(- (s0 * x5367); c0, x5571);
+        shaft[6][1] = fma_sum!(c0 * x5367; s0, x5571);
+        shaft[6][2] = 0.0;
+        shaft[7][0] = fma_sum!(- (s0 * x5391); c0, x5580);
+        shaft[7][1] = fma_sum!(c0 * x5391; s0, x5580);
+        shaft[7][2] = 0.0;
+        shaft[8][0] = fma_sum!(- (s0 * x5414); c0, x5589);
+        shaft[8][1] = fma_sum!(c0 * x5414; s0, x5589);
+        shaft[8][2] = 0.0;
+        shaft[9][0] = fma_sum!(- (s0 * x5439); c0, x5598);
+        shaft[9][1] = fma_sum!(c0 * x5439; s0, x5598);
+        shaft[9][2] = 0.0;
+        shaft[10][0] = fma_sum!(- (s0 * x609); c0, x5605);
+        shaft[10][1] = fma_sum!(c0 * x609; s0, x5605);
+        shaft[10][2] = 0.0;
+        shaft_undeformed[0][0] = 0.0;
+        shaft_undeformed[0][1] = 0.0;
+        shaft_undeformed[0][2] = 0.0;
+        shaft_undeformed[1][0] = c0;
+        shaft_undeformed[1][1] = s0;
+        shaft_undeformed[1][2] = 0.0;
+        shaft_undeformed[2][0] = 2.0 * c0;
+        shaft_undeformed[2][1] = 2.0 * s0;
+        shaft_undeformed[2][2] = 0.0;
+        shaft_undeformed[3][0] = 3.0 * c0;
+        shaft_undeformed[3][1] = 3.0 * s0;
+        shaft_undeformed[3][2] = 0.0;
+        shaft_undeformed[4][0] = 4.0 * c0;
+        shaft_undeformed[4][1] = 4.0 * s0;
+        shaft_undeformed[4][2] = 0.0;
+        shaft_undeformed[5][0] = 5.0 * c0;
+        shaft_undeformed[5][1] = 5.0 * s0;
+        shaft_undeformed[5][2] = 0.0;
+        shaft_undeformed[6][0] = 6.0 * c0;
+        shaft_undeformed[6][1] = 6.0 * s0;
+        shaft_undeformed[6][2] = 0.0;
+        shaft_undeformed[7][0] = 7.0 * c0;
+        shaft_undeformed[7][1] = 7.0 * s0;
+        shaft_undeformed[7][2] = 0.0;
+        shaft_undeformed[8][0] = 8.0 * c0;
+        shaft_undeformed[8][1] = 8.0 * s0;
+        shaft_undeformed[8][2] = 0.0;
+        shaft_undeformed[9][0] = 9.0 * c0;
+        shaft_undeformed[9][1] = 9.0 * s0;
+        shaft_undeformed[9][2] = 0.0;
+        shaft_undeformed[10][0] = 10.0 * c0;
+        shaft_undeformed[10][1] = 10.0 * s0;
+        shaft_undeformed[10][2] = 0.0;
+        crate::Pose {
+            joints: joints.to_vec(),
+            shaft: shaft.to_vec(),
+            shaft_undeformed: shaft_undeformed.to_vec(),
+        }
     }
 }

@@ -9,6 +9,7 @@
  - `energy`: 117 ops (15 add, 35 mul, 67 fma, 0 div, 0 powi, 0 trig, 0 sqrt), 19 statements
  - `clubhead`: 46 ops (8 add, 15 mul, 22 fma, 0 div, 0 powi, 1 trig, 0 sqrt), 43 statements
  - `tip_deflection`: 4 ops (2 add, 0 mul, 0 fma, 0 div, 1 powi, 0 trig, 1 sqrt), 1 statements
+ - `pose`: 109 ops (5 add, 56 mul, 47 fma, 0 div, 0 powi, 1 trig, 0 sqrt), 91 statements
 */
 #![allow(clippy::all, unused_variables)]
 /// Number of generalized coordinates.
@@ -413,5 +414,125 @@ impl crate::Club<DOF> for Simulator {
         let d;
         d = (q[3] + q[4] + q[5]).powi(2).sqrt();
         d
+    }
+}
+impl crate::Skeleton<DOF> for Simulator {
+    const JOINTS: &'static [&'static str] = &["hub"];
+    fn pose(&self, q: &[f64; DOF]) -> crate::Pose {
+        let mut joints = [[0.0; 3]; 1];
+        let mut shaft = [[0.0; 3]; 11];
+        let mut shaft_undeformed = [[0.0; 3]; 11];
+        let (s0, c0) = q[0].sin_cos();
+        let x33 = 10.0 + q[1];
+        let x292 = 10.0 + q[1] + q[2];
+        let x293 = q[3] + q[4] + q[5];
+        let x1671 = fma_sum!(0.1 * x33; 0.010000000000000002, q[2]);
+        let x1677 = fma_sum!(
+            0.010000000000000002 * q[3]; 0.0010000000000000002, q[4];
+            0.00010000000000000005, q[5]
+        );
+        let x1680 = fma_sum!(0.2 * x33; 0.04000000000000001, q[2]);
+        let x1686 = fma_sum!(
+            0.04000000000000001 * q[3]; 0.008000000000000002, q[4];
+            0.0016000000000000007, q[5]
+        );
+        let x1691 = fma_sum!(0.3 * x33; 0.09, q[2]);
+        let x1697 = fma_sum!(0.09 * q[3]; 0.027, q[4]; 0.0081, q[5]);
+        let x1700 = fma_sum!(0.4 * x33; 0.16000000000000003, q[2]);
+        let x1706 = fma_sum!(
+            0.16000000000000003 * q[3]; 0.06400000000000002, q[4]; 0.02560000000000001,
+            q[5]
+        );
+        let x1710 = fma_sum!(0.5 * x33; 0.25, q[2]);
+        let x1716 = fma_sum!(0.25 * q[3]; 0.125, q[4]; 0.0625, q[5]);
+        let x1722 = fma_sum!(0.6 * x33; 0.36, q[2]);
+        let x1728 = fma_sum!(0.36 * q[3]; 0.216, q[4]; 0.1296, q[5]);
+        let x1733 = fma_sum!(0.7 * x33; 0.48999999999999994, q[2]);
+        let x1739 = fma_sum!(
+            0.48999999999999994 * q[3]; 0.3429999999999999, q[4]; 0.24009999999999992,
+            q[5]
+        );
+        let x1744 = fma_sum!(0.8 * x33; 0.6400000000000001, q[2]);
+        let x1750 = fma_sum!(
+            0.6400000000000001 * q[3]; 0.5120000000000001, q[4]; 0.4096000000000002, q[5]
+        );
+        let x1756 = fma_sum!(0.9 * x33; 0.81, q[2]);
+        let x1762 = fma_sum!(
+            0.81 * q[3]; 0.7290000000000001, q[4]; 0.6561000000000001, q[5]
+        );
+        joints[0][0] = 0.0;
+        joints[0][1] = 0.0;
+        joints[0][2] = 0.0;
+        shaft[0][0] = 0.0;
+        shaft[0][1] = 0.0;
+        shaft[0][2] = 0.0;
+        shaft[1][0] = fma_sum!(c0 * x1671; - s0, x1677);
+        shaft[1][1] = fma_sum!(s0 * x1671; c0, x1677);
+        shaft[1][2] = 0.0;
+        shaft[2][0] = fma_sum!(c0 * x1680; - s0, x1686);
+        shaft[2][1] = fma_sum!(s0 * x1680; c0, x1686);
+        shaft[2][2] = 0.0;
+        shaft[3][0] = fma_sum!(c0 * x1691; - s0, x1697);
+        shaft[3][1] = fma_sum!(s0 * x1691; c0, x1697);
+        shaft[3][2] = 0.0;
+        shaft[4][0] = fma_sum!(c0 * x1700; - s0, x1706);
+        shaft[4][1] = fma_sum!(s0 * x1700; c0, x1706);
+        shaft[4][2] = 0.0;
+        shaft[5][0] = fma_sum!(c0 * x1710; - s0, x1716);
+        shaft[5][1] = fma_sum!(s0 * x1710; c0, x1716);
+        shaft[5][2] = 0.0;
+        shaft[6][0] = fma_sum!(c0 * x1722; - s0, x1728);
+        shaft[6][1] = fma_sum!(s0 * x1722; c0, x1728);
+        shaft[6][2] = 0.0;
+        shaft[7][0] = fma_sum!(c0 * x1733; - s0, x1739);
+        shaft[7][1] = fma_sum!(s0 * x1733; c0, x1739);
+        shaft[7][2] = 0.0;
+        shaft[8][0] = fma_sum!(c0 * x1744; - s0, x1750);
+        shaft[8][1] = fma_sum!(s0 * x1744; c0, x1750);
+        shaft[8][2] = 0.0;
+        shaft[9][0] = fma_sum!(c0 * x1756; - s0, x1762);
+        shaft[9][1] = fma_sum!(s0 * x1756; c0, x1762);
+        shaft[9][2] = 0.0;
+        shaft[10][0] = fma_sum!(c0 * x292; - s0, x293);
+        shaft[10][1] = fma_sum!(s0 * x292; c0, x293);
+        shaft[10][2] = 0.0;
+        shaft_undeformed[0][0] = 0.0;
+        shaft_undeformed[0][1] = 0.0;
+        shaft_undeformed[0][2] = 0.0;
+        shaft_undeformed[1][0] = c0;
+        shaft_undeformed[1][1] = s0;
+        shaft_undeformed[1][2] = 0.0;
+        shaft_undeformed[2][0] = 2.0 * c0;
+        shaft_undeformed[2][1] = 2.0 * s0;
+        shaft_undeformed[2][2] = 0.0;
+        shaft_undeformed[3][0] = 3.0 * c0;
+        shaft_undeformed[3][1] = 3.0 * s0;
+        shaft_undeformed[3][2] = 0.0;
+        shaft_undeformed[4][0] = 4.0 * c0;
+        shaft_undeformed[4][1] = 4.0 * s0;
+        shaft_undeformed[4][2] = 0.0;
+        shaft_undeformed[5][0] = 5.0 * c0;
+        shaft_undeformed[5][1] = 5.0 * s0;
+        shaft_undeformed[5][2] = 0.0;
+        shaft_undeformed[6][0] = 6.0 * c0;
+        shaft_undeformed[6][1] = 6.0 * s0;
+        shaft_undeformed[6][2] = 0.0;
+        shaft_undeformed[7][0] = 7.0 * c0;
+        shaft_undeformed[7][1] = 7.0 * s0;
+        shaft_undeformed[7][2] = 0.0;
+        shaft_undeformed[8][0] = 8.0 * c0;
+        shaft_undeformed[8][1] = 8.0 * s0;
+        shaft_undeformed[8][2] = 0.0;
+        shaft_undeformed[9][0] = 9.0 * c0;
+        shaft_undeformed[9][1] = 9.0 * s0;
+        shaft_undeformed[9][2] = 0.0;
+        shaft_undeformed[10][0] = 10.0 * c0;
+        shaft_undeformed[10][1] = 10.0 * s0;
+        shaft_undeformed[10][2] = 0.0;
+        crate::Pose {
+            joints: joints.to_vec(),
+            shaft: shaft.to_vec(),
+            shaft_undeformed: shaft_undeformed.to_vec(),
+        }
     }
 }

@@ -65,7 +65,13 @@ pub struct FlexibleClub {
     pub head: HeadKinematics,
     /// Distance of the tip centroid from the undeformed shaft line.
     pub tip_deflection: Id,
+    /// The centroid line, for drawing.
+    pub line: ShaftLine,
 }
+
+/// Stations at which the shaft's centreline is emitted for drawing: enough for the cubic to
+/// quintic fields of the bases here to read as a smooth curve.
+pub const SHAFT_STATIONS: usize = 11;
 
 impl FlexibleClub {
     /// The club's mass, first moment h and inertia about H's origin, read off 𝕄: its
@@ -138,6 +144,43 @@ pub fn flexible_club(
         damping,
         head,
         tip_deflection,
+        line: ShaftLine {
+            rho: deformation.rho.clone(),
+            grip,
+            grip_origin,
+            length: club.shaft.length,
+        },
+    }
+}
+
+/// The shaft's centroid line, kept as its fields: its stations' expressions are built only
+/// when asked for (by the emitter, in a copy of the arena), so that the equations' arena is
+/// the same with or without them.
+pub struct ShaftLine {
+    rho: [XiPoly; 3],
+    grip: [[f64; 3]; 3],
+    grip_origin: [f64; 3],
+    length: f64,
+}
+
+impl ShaftLine {
+    /// The centroids of [`SHAFT_STATIONS`] stations ξ = k/(SHAFT_STATIONS − 1), grip first,
+    /// deformed and undeformed, in H coordinates: the grip point plus the grip basis applied
+    /// to ρ(ξ), or to (Lξ, 0, 0).
+    pub fn stations(&self, a: &mut Arena) -> (Vec<V3>, Vec<V3>) {
+        let g = vector::constant_matrix(a, self.grip);
+        let o = vector::constant(a, self.grip_origin);
+        let (mut deformed, mut undeformed) = (Vec::new(), Vec::new());
+        for k in 0..SHAFT_STATIONS {
+            let xi = k as f64 / (SHAFT_STATIONS - 1) as f64;
+            let rho = [0, 1, 2].map(|i| self.rho[i].at(a, xi));
+            let g_rho = vector::mat_vec(a, &g, rho);
+            deformed.push(vector::add(a, o, g_rho));
+            let straight = vector::constant(a, [self.length * xi, 0.0, 0.0]);
+            let g_straight = vector::mat_vec(a, &g, straight);
+            undeformed.push(vector::add(a, o, g_straight));
+        }
+        (deformed, undeformed)
     }
 }
 

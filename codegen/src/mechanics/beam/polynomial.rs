@@ -66,6 +66,13 @@ impl XiPoly {
         a.add(&self.0)
     }
 
+    /// Value at ξ: Σ cₖ ξᵏ.
+    pub(super) fn at(&self, a: &mut Arena, xi: f64) -> Id {
+        let terms: Vec<Id> =
+            self.0.iter().enumerate().map(|(k, &c)| a.scale(xi.powi(k as i32), c)).collect();
+        a.add(&terms)
+    }
+
     /// Time derivative through the flexible coordinates: Σ ∂/∂ηᵢ η̇ᵢ, coefficient-wise.
     pub(super) fn rate(&self, a: &mut Arena, beam: &mut Coordinates) -> XiPoly {
         XiPoly(self.0.iter().map(|&c| beam.rate(a, c)).collect())

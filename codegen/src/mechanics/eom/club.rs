@@ -4,8 +4,8 @@
 use super::super::beam::{self, FlexibleClub, ShaftData};
 use super::super::club;
 use super::super::vector::{self, M3, V3};
-use super::ClubheadExprs;
 use super::links::{FrameMotion, Link, frame_at_address, into_basis, snap, snap_matrix};
+use super::{ClubheadExprs, PoseExprs};
 use crate::expr::{Arena, Id, Symbol};
 use std::collections::HashMap;
 
@@ -175,4 +175,25 @@ pub(super) fn clubhead_exprs(a: &mut Arena, fm: &FrameMotion, fc: &FlexibleClub)
         face_normal: vector::mat_vec(a, &fm.world, h.face_normal),
         orientation,
     }
+}
+
+/// The joint centres (each joint's first link origin, which every axis of the joint shares)
+/// and the club's line in its holding frame.
+pub(super) fn pose_exprs(
+    model: &model_spec::Model,
+    links: &[Link],
+    fm: FrameMotion,
+    fc: FlexibleClub,
+) -> PoseExprs {
+    let mut first_link = 0;
+    let joints = model
+        .joints
+        .iter()
+        .map(|joint| {
+            let centre = links[first_link].origin;
+            first_link += joint.axes.len();
+            (joint.name.clone(), centre)
+        })
+        .collect();
+    PoseExprs { joints, world: fm.world, origin: fm.origin, line: fc.line }
 }

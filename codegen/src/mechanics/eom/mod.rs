@@ -46,6 +46,38 @@ pub struct ClubheadExprs {
     pub orientation: M3,
 }
 
+/// Where the golfer and the club are, in N: what a picture of the swing draws. The joint
+/// centres are nodes of the equations' arena; the shaft's stations are built on request
+/// ([`shaft`](Self::shaft)), so that the equations' arena is the same without them.
+pub struct PoseExprs {
+    /// Each joint's name and centre, in the model's joint order.
+    pub joints: Vec<(String, V3)>,
+    /// The world rotation of the frame holding the club.
+    world: M3,
+    /// The world position of its origin.
+    origin: V3,
+    /// The shaft's centroid line in that frame.
+    line: beam::ShaftLine,
+}
+
+impl PoseExprs {
+    /// The shaft's centroid at [`beam::SHAFT_STATIONS`] stations, grip first, deformed and
+    /// undeformed, in N.
+    pub fn shaft(&self, a: &mut Arena) -> (Vec<V3>, Vec<V3>) {
+        let (deformed, undeformed) = self.line.stations(a);
+        let mut in_world = |points: Vec<V3>| -> Vec<V3> {
+            points
+                .into_iter()
+                .map(|p| {
+                    let wp = vector::mat_vec(a, &self.world, p);
+                    vector::add(a, self.origin, wp)
+                })
+                .collect()
+        };
+        (in_world(deformed), in_world(undeformed))
+    }
+}
+
 /// The derived equations of motion, as nodes of one arena.
 pub struct Equations {
     /// All expressions.
@@ -68,6 +100,8 @@ pub struct Equations {
     pub clubhead: Option<ClubheadExprs>,
     /// Distance of the shaft tip from the undeformed shaft line, if the model has a club.
     pub tip_deflection: Option<Id>,
+    /// The joint centres and the shaft's centreline, if the model has a club.
+    pub pose: Option<PoseExprs>,
     /// Inputs of a parametric simulator (empty when the shaft's data are folded in).
     pub invariants: Vec<beam::ParametricInput>,
     /// The shaft length, if the model has a club.
@@ -154,12 +188,14 @@ pub fn derive(model: &Model, options: BeamOptions) -> Equations {
     let mass_matrix = composite::mass_matrix(a, &links, &composite, held.as_ref(), n, dof);
 
     let energy = a.add(&energy_terms);
-    let (clubhead, tip_deflection) = match &held {
+    let (clubhead, tip_deflection, pose) = match held {
         Some(held) => {
             let fm = held.frame_motion(a, &links, model.gravity);
-            (Some(club::clubhead_exprs(a, &fm, &held.club)), Some(held.club.tip_deflection))
+            let head = club::clubhead_exprs(a, &fm, &held.club);
+            let tip = held.club.tip_deflection;
+            (Some(head), Some(tip), Some(club::pose_exprs(model, &links, fm, held.club)))
         }
-        None => (None, None),
+        None => (None, None, None),
     };
 
     Equations {
@@ -173,6 +209,7 @@ pub fn derive(model: &Model, options: BeamOptions) -> Equations {
         energy,
         clubhead,
         tip_deflection,
+        pose,
         shaft_length: model.club.as_ref().map(|c| c.shaft.length),
         mechanics_fingerprint: model.mechanics_fingerprint(),
         shaft: match &data {
