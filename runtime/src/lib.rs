@@ -16,6 +16,7 @@ pub mod metrics;
 pub mod muscle;
 pub mod objective;
 pub mod optimize;
+pub mod page;
 pub mod plot;
 pub mod simulator;
 pub mod spec_sheet;

@@ -212,7 +212,7 @@ pub fn write_fit_plot(
 }
 
 /// Registers the embedded font once per process.
-fn register_embedded_font() -> Result<(), PlotError> {
+pub(crate) fn register_embedded_font() -> Result<(), PlotError> {
     static REGISTERED: OnceLock<bool> = OnceLock::new();
     let ok = *REGISTERED.get_or_init(|| {
         register_font("sans-serif", FontStyle::Normal, epaint_default_fonts::HACK_REGULAR).is_ok()

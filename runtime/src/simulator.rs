@@ -10,7 +10,7 @@ use std::time::{Duration, Instant};
 use generated::models::{
     golfer_blue, golfer_green, golfer_orange, golfer_parametric, golfer_red, golfer_rigid,
 };
-use generated::{Club, ClubheadState};
+use generated::{ClubheadState, Pose, Skeleton};
 use model_spec::Model;
 use rayon::prelude::*;
 use thiserror::Error;
@@ -126,6 +126,8 @@ pub struct Series {
     pub clubhead: Vec<ClubheadState>,
     /// Shaft tip deflection from the undeformed line (m).
     pub tip_deflection: Vec<f64>,
+    /// The joint centres and the shaft's centroid line, for drawing the swing.
+    pub pose: Vec<Pose>,
 }
 
 /// One simulator's swing, flown or optimised, with its ball: everything the CLI reports,
@@ -266,7 +268,7 @@ struct Run<'a> {
 
 impl Run<'_> {
     /// The job on `club`'s study of the model.
-    fn on<S: Club<N> + Sync, const N: usize, const M: usize>(
+    fn on<S: Skeleton<N> + Sync, const N: usize, const M: usize>(
         self,
         club: S,
     ) -> Result<Outcome, StudyError> {
@@ -331,8 +333,8 @@ impl Run<'_> {
     }
 }
 
-/// `t` with the clubhead and the tip deflection evaluated at every sample.
-fn series<S: Club<N>, const N: usize>(simulator: &S, t: &Trajectory<N>) -> Series {
+/// `t` with the clubhead, the tip deflection and the pose evaluated at every sample.
+fn series<S: Skeleton<N>, const N: usize>(simulator: &S, t: &Trajectory<N>) -> Series {
     let clubhead =
         t.q.iter()
             .zip(&t.u)
@@ -349,5 +351,6 @@ fn series<S: Club<N>, const N: usize>(simulator: &S, t: &Trajectory<N>) -> Serie
         torques: t.torques.iter().map(|x| x.to_vec()).collect(),
         clubhead,
         tip_deflection: t.q.iter().map(|q| simulator.tip_deflection(q)).collect(),
+        pose: t.q.iter().map(|q| simulator.pose(q)).collect(),
     }
 }

@@ -34,7 +34,7 @@ pub fn run(args: CompareArgs) -> Result<(), Failure> {
     let clock = Instant::now();
     let runs = execute_all(&shafts, &model, job, json)?;
     let wall = clock.elapsed();
-    let results = write_results(output, &runs)?;
+    let results = write_results(output, &runs, &model)?;
     if json {
         for r in &results {
             say!("{r}");

@@ -58,7 +58,7 @@ pub fn run(args: OptimizeArgs) -> Result<(), Failure> {
     let text = json!({ "timings": run.report.get("timings") }).to_string() + "\n";
     let saved = save.map(|path| StagedFile::write(&path, &text)).transpose()?;
     if let Some(output) = output {
-        write_results(output, std::slice::from_ref(&run))?;
+        write_results(output, std::slice::from_ref(&run), &model)?;
     }
     // Last: a run whose directory fails leaves no timings either.
     if let Some(saved) = saved {

@@ -1,6 +1,7 @@
 //! A swing as the CLI reports it: named fields (the table, `--json` and `results.json`), the
 //! time series as CSV, and the files `compare`, `fit` and `--out` write.
 
+use runtime::page::{self, Golfer, PageError};
 use runtime::simulator::Outcome;
 use serde_json::{Value, json};
 use std::fmt::Write as _;
@@ -111,9 +112,14 @@ fn timeseries_csv(o: &Outcome) -> String {
     csv
 }
 
-/// Writes `results.json`, each shaft's time series and the plots of `runs` into `output` and
-/// moves them into place; returns the JSON objects written.
-pub fn write_results(output: Output, runs: &[Run]) -> Result<Vec<Value>, Failure> {
+/// Writes `results.json`, each shaft's time series, the plots of `runs`, the swing page, its
+/// filmstrip and GIF into `output` and moves them into place; returns the JSON objects
+/// written. `model` is the golfer the runs swung.
+pub fn write_results(
+    output: Output,
+    runs: &[Run],
+    model: &model_spec::Model,
+) -> Result<Vec<Value>, Failure> {
     let results: Vec<Value> = runs.iter().map(|r| r.report.to_json()).collect();
     output.write(
         "results.json",
@@ -126,6 +132,7 @@ pub fn write_results(output: Output, runs: &[Run]) -> Result<Vec<Value>, Failure
     let outcomes: Vec<&Outcome> = runs.iter().map(|r| &r.outcome).collect();
     runtime::plot::write_plots(&outcomes, output.staging())
         .map_err(|e| Failure::Run(format!("plots: {e}")))?;
+    write_swing(&output, &outcomes, model)?;
     output.commit()?;
     Ok(results)
 }
@@ -143,4 +150,18 @@ pub fn print_swing(run: &Run, json: bool) {
             other => say!("{k:<22} {other:>10}"),
         }
     }
+}
+
+/// `swing.html`, `swing_frames.{png,svg}` and `swing.gif` of `outcomes`.
+fn write_swing(
+    output: &Output,
+    outcomes: &[&Outcome],
+    model: &model_spec::Model,
+) -> Result<(), Failure> {
+    let failure = |e: PageError| Failure::Run(format!("swing page: {e}"));
+    let scene = page::scene(outcomes, &Golfer::of(model)).map_err(failure)?;
+    let names: Vec<&str> = outcomes.iter().map(|o| o.shaft.as_str()).collect();
+    output.write("swing.html", &page::page(&scene, &format!("{} swing", names.join(", "))))?;
+    page::write_filmstrip(output.staging(), outcomes).map_err(failure)?;
+    page::write_gif(&output.staging().join("swing.gif"), outcomes).map_err(failure)
 }

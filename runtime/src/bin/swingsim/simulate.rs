@@ -32,7 +32,7 @@ pub fn run(args: SimulateArgs) -> Result<(), Failure> {
     let output = common.out.as_deref().map(Output::prepare).transpose()?;
     let [run] = execute(&[shaft], &model, Job::Simulate(timings), common.json)?;
     if let Some(output) = output {
-        write_results(output, std::slice::from_ref(&run))?;
+        write_results(output, std::slice::from_ref(&run), &model)?;
     }
     print_swing(&run, common.json);
     Ok(())
