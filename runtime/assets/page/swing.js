@@ -248,9 +248,9 @@ scene.shafts.forEach((shaft, k) => {
 // from behind the golfer along the target line (−X), from above down Z.
 const focus = new THREE.Vector3(...scene.focus);
 const presets = {
-  'face-on': [0, -4.2, 0.2],
-  'down-the-line': [-4.2, -0.2, 0.4],
-  above: [0.001, -0.3, 4.5],
+  'face-on': [0, -6.5, 0.3],
+  'down-the-line': [-6.5, -0.3, 0.6],
+  above: [0.001, -0.4, 7],
 };
 function preset(name) {
   const [x, y, z] = presets[name];
@@ -263,12 +263,24 @@ for (const name of Object.keys(presets)) {
   $(`camera-${name}`).addEventListener('click', () => preset(name));
 }
 
-// Time, playback and bend.
+// Time, playback and bend. The scrubber gives three quarters of its travel to the swing
+// (about a quarter of a second) and the last quarter to the ball's flight (seconds).
 const scrubber = $('scrubber');
-scrubber.min = String(start);
-scrubber.max = String(end);
-scrubber.step = 'any';
-scrubber.value = String(start);
+const SWING_STEPS = 3000;
+const STEPS = 4000;
+scrubber.min = '0';
+scrubber.max = String(STEPS);
+scrubber.step = '1';
+function toTime(v) {
+  if (v === SWING_STEPS) return lastImpact;
+  if (v < SWING_STEPS) return start + ((lastImpact - start) * v) / SWING_STEPS;
+  return lastImpact + ((end - lastImpact) * (v - SWING_STEPS)) / (STEPS - SWING_STEPS);
+}
+function toValue(t) {
+  if (t <= lastImpact) return Math.round((SWING_STEPS * (t - start)) / (lastImpact - start || 1));
+  return SWING_STEPS + Math.round(((STEPS - SWING_STEPS) * (t - lastImpact)) / (end - lastImpact || 1));
+}
+scrubber.value = '0';
 let time = start;
 let playing = false;
 let last = null;
@@ -287,12 +299,12 @@ function draw() {
 
 function setTime(t) {
   time = Math.min(end, Math.max(start, t));
-  scrubber.value = String(time);
+  scrubber.value = String(toValue(time));
   draw();
 }
 
 scrubber.addEventListener('input', () => {
-  time = Number(scrubber.value);
+  time = toTime(Number(scrubber.value));
   draw();
 });
 $('bend').addEventListener('input', draw);
@@ -338,6 +350,8 @@ window.swingPage = {
   start,
   end,
   impacts: scene.shafts.map((s) => s.impact_time_s),
+  // The scrubber's position for time t.
+  scrubberValue: toValue,
   setTime,
   preset,
   // The canvas box (pixels, origin top left) around the joints and shaft stations now shown.

@@ -228,12 +228,11 @@ pub fn scene(outcomes: &[&Outcome], golfer: &Golfer) -> Result<Value, PageError>
         .enumerate()
         .map(|(k, o)| shaft_scene(o, golfer, k))
         .collect::<Result<Vec<_>, _>>()?;
-    // The ground is where the first ball rests; the camera looks at the middle of the first
-    // golfer's address pose (its first sample).
+    // The ground is where the first ball rests; the camera looks at the middle of all the
+    // first golfer's poses.
     let first = outcomes[0].series.as_ref().expect("checked");
     let start = shafts[0]["ball"]["start"].as_array().and_then(|s| s[2].as_f64()).unwrap_or(0.0);
-    let pose = &first.pose[0];
-    let mut points = pose.joints.iter().chain(&pose.shaft);
+    let mut points = first.pose.iter().flat_map(|p| p.joints.iter().chain(&p.shaft));
     let mut low = *points.next().expect("checked: stations");
     let mut high = low;
     for p in points {
