@@ -292,8 +292,10 @@ fn a_single_swing_writes_what_compare_writes() {
         Command::new(env!("CARGO_BIN_EXE_swingsim")).args(args).output().expect("run swingsim");
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
     let mut expected: Vec<String> =
-        ["results.json", "rigid_timeseries.csv"].map(String::from).into();
-    for plot in ["rigid_swing", "torques", "trajectory"] {
+        ["results.json", "rigid_timeseries.csv", "swing.html", "swing.gif"]
+            .map(String::from)
+            .into();
+    for plot in ["rigid_swing", "torques", "trajectory", "swing_frames"] {
         expected.extend([format!("{plot}.png"), format!("{plot}.svg")]);
     }
     expected.sort();
