@@ -9,10 +9,14 @@ use serde_json::{Value, json};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
+use runtime::simulator::{Job, Outcome, Simulator, run_simulator};
+
 use crate::args::{GoalArgs, GoalName, SearchArgs};
+use crate::execute::SAMPLE_INTERVAL;
 use crate::failure::{Failure, design_failure, study_failure};
 use crate::model::{default_start, read_timings, swing_model};
 use crate::output::Output;
+use crate::report::write_swing;
 
 /// The flags of `swingsim design`.
 #[derive(clap::Args)]
@@ -108,7 +112,12 @@ fn design_shaft(
         "design.json",
         &(serde_json::to_string_pretty(&report).expect("JSON values serialise") + "\n"),
     )?;
-    plot_stiffness(&output, base, &d.file, name)?;
+    let designed = plot_stiffness(&output, base, &d.file, name)?;
+    let swings = [base.clone(), designed]
+        .map(|shaft| recorded_swing(golfer, shaft, &timings))
+        .into_iter()
+        .collect::<Result<Vec<_>, _>>()?;
+    write_swing(&output, &swings.iter().collect::<Vec<_>>(), golfer)?;
     let shaft_file = output.target(&format!("{name}.json"));
     output.commit()?;
     if json {
@@ -172,13 +181,28 @@ fn design_row(label: &str, e: &ParametricEvaluation, changes: [f64; 3]) -> Value
     })
 }
 
-/// `design.{png,svg}`: EI along the shaft before and after.
+/// The swing of `timings` with `shaft`, recorded for the swing page.
+fn recorded_swing(
+    golfer: &model_spec::Model,
+    shaft: model_spec::Shaft,
+    timings: &[f64],
+) -> Result<Outcome, Failure> {
+    let mut model = golfer.clone();
+    if let Some(club) = model.club.as_mut() {
+        club.shaft = shaft;
+    }
+    let job = Job::Simulate(timings.to_vec());
+    run_simulator(Simulator::Parametric, &model, &job, Some(SAMPLE_INTERVAL), &mut |_| {})
+        .map_err(study_failure)
+}
+
+/// `design.{png,svg}`: EI along the shaft before and after; returns the designed shaft.
 fn plot_stiffness(
     output: &Output,
     base: &model_spec::Shaft,
     file: &model_spec::ShaftFile,
     name: &str,
-) -> Result<(), Failure> {
+) -> Result<model_spec::Shaft, Failure> {
     let designed = runtime::design::validated(file).map_err(|e| Failure::Run(e.to_string()))?;
     let ei = |s: &model_spec::Shaft| -> Vec<(f64, f64)> {
         (0..=100)
@@ -198,7 +222,7 @@ fn plot_stiffness(
         &[(base.name.as_str(), &before), (name, &after)],
     )
     .map_err(|e| Failure::Run(format!("plots: {e}")))?;
-    Ok(())
+    Ok(designed)
 }
 
 /// The report's two rows as a table.

@@ -20,7 +20,7 @@ pub struct Run {
 
 /// Sampling interval of the recorded trajectory (s): 1 ms resolves a 0.25 s swing in 250
 /// samples, fine enough for plots of angles, rates and torques.
-const SAMPLE_INTERVAL: f64 = 1e-3;
+pub const SAMPLE_INTERVAL: f64 = 1e-3;
 
 /// Runs `job` on every shaft, in parallel, with a progress bar per shaft on stderr (hidden when
 /// stderr is not a terminal or the output is JSON). The first failure, in the order of

@@ -153,7 +153,7 @@ pub fn print_swing(run: &Run, json: bool) {
 }
 
 /// `swing.html`, `swing_frames.{png,svg}` and `swing.gif` of `outcomes`.
-fn write_swing(
+pub fn write_swing(
     output: &Output,
     outcomes: &[&Outcome],
     model: &model_spec::Model,
