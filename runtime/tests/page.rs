@@ -4,7 +4,10 @@
 use std::path::Path;
 
 use runtime::page::{self, Golfer, PageError};
-use runtime::simulator::{Job, Outcome, Simulator, run_simulator};
+use runtime::simulator::{Job, Outcome, Series, Simulator, run_simulator};
+
+/// An edit of a recorded trajectory.
+type Edit<'a> = &'a dyn Fn(&mut Series);
 use serde_json::Value;
 
 fn golfer() -> model_spec::Model {
@@ -64,7 +67,7 @@ fn a_trajectory_that_cannot_be_drawn_is_refused() {
     let model = golfer();
     let g = Golfer::of(&model);
     let o = swing(&model);
-    let edited = |edit: &dyn Fn(&mut runtime::simulator::Series)| {
+    let edited = |edit: Edit| {
         let mut o = o.clone();
         edit(o.series.as_mut().expect("recorded"));
         page::scene(&[&o], &g).map(|_| ()).unwrap_err()
@@ -73,9 +76,9 @@ fn a_trajectory_that_cannot_be_drawn_is_refused() {
     none.series = None;
     assert!(matches!(page::scene(&[&none], &g), Err(PageError::NoTrajectory { .. })));
     assert!(matches!(page::scene(&[], &g), Err(PageError::NoSwing)));
-    let empty = edited(&|s| *s = runtime::simulator::Series::default());
+    let empty = edited(&|s| *s = Series::default());
     assert!(matches!(empty, PageError::EmptyTrajectory { .. }), "{empty}");
-    let cases: [(&str, &dyn Fn(&mut runtime::simulator::Series)); 5] = [
+    let cases: [(&str, Edit); 5] = [
         ("pose rows", &|s| {
             s.pose.pop();
         }),

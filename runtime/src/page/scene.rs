@@ -95,7 +95,11 @@ fn check(series: &Series, golfer: &Golfer, shaft: &str, dof: usize) -> Result<()
             return Err(malformed(format!("{len} {name} rows for {n} times")));
         }
     }
-    if let Some(w) = series.times.windows(2).position(|w| !(w[1] > w[0])) {
+    if let Some(w) = series
+        .times
+        .windows(2)
+        .position(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
+    {
         return Err(malformed(format!("times not increasing at sample {}", w + 1)));
     }
     for (i, pose) in series.pose.iter().enumerate() {
