@@ -93,6 +93,6 @@ fn a_trajectory_that_cannot_be_drawn_is_refused() {
         let e = edited(edit);
         assert!(matches!(e, PageError::Malformed { .. }) && e.to_string().contains(what), "{e}");
     }
-    let filmstrip = page::write_filmstrip(Path::new("/nonexistent"), &[&none]).unwrap_err();
+    let filmstrip = page::write_filmstrip(Path::new("/nonexistent"), &[&none], 0.02).unwrap_err();
     assert!(matches!(filmstrip, PageError::NoTrajectory { .. }), "{filmstrip}");
 }

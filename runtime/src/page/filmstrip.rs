@@ -17,8 +17,9 @@ const INSTANTS: usize = 8;
 /// Pixels of one panel.
 const PANEL: (u32, u32) = (200, 230);
 
-/// Metres shown across a panel (the chain and club at address span about 2.2 m).
-const SPAN_M: f64 = 3.0;
+/// Metres shown across a panel (the chain and club at address span about 2.2 m, the whole swing
+/// about 2.6 m).
+const SPAN_M: f64 = 3.4;
 
 /// A view: which axes of N go right and up on the page.
 #[derive(Clone, Copy)]
@@ -77,13 +78,21 @@ fn recorded<'a>(outcomes: &[&'a Outcome]) -> Result<Vec<(&'a Outcome, &'a Series
         .collect()
 }
 
-/// What one panel draws: each swing's pose and clubhead CM at one instant.
+/// What one panel draws: each swing's pose and clubhead CM at one instant, and the ball
+/// and the ground.
 struct Frame<'a> {
     poses: Vec<(&'a Pose, [f64; 3], RGBColor)>,
+    ball: [f64; 3],
     label: String,
 }
 
-fn frame_at<'a>(swings: &[(&'a Outcome, &'a Series)], t: f64) -> Frame<'a> {
+/// Where the first swing's ball rests: on the face at the impact, a radius along its normal.
+fn ball(series: &Series, radius: f64) -> [f64; 3] {
+    let h = series.clubhead.last().expect("checked non-empty");
+    std::array::from_fn(|i| h.face_centre[i] + radius * h.face_normal[i])
+}
+
+fn frame_at<'a>(swings: &[(&'a Outcome, &'a Series)], t: f64, ball: [f64; 3]) -> Frame<'a> {
     let poses = swings
         .iter()
         .enumerate()
@@ -92,7 +101,7 @@ fn frame_at<'a>(swings: &[(&'a Outcome, &'a Series)], t: f64) -> Frame<'a> {
             (&s.pose[i], s.clubhead[i].com, rgb(super::scene::colour(&o.shaft, k)))
         })
         .collect();
-    Frame { poses, label: format!("t = {t:.3} s") }
+    Frame { poses, ball, label: format!("t = {t:.3} s") }
 }
 
 /// Draws one panel: the body segments in grey, the shaft in each swing's colour through its
@@ -102,6 +111,7 @@ fn panel<DB: DrawingBackend>(
     frame: &Frame,
     view: View,
     centre: (f64, f64),
+    radius: f64,
 ) -> Result<(), String> {
     let text = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
     let (w, h) = area.dim_in_pixel();
@@ -114,6 +124,13 @@ fn panel<DB: DrawingBackend>(
         )
     };
     area.fill(&WHITE).map_err(text)?;
+    let ball = to_px(frame.ball);
+    let ground = ball.1 + (radius * scale).round() as i32;
+    let turf = RGBColor(0x6f, 0x9a, 0x60);
+    area.draw(&PathElement::new(vec![(0, ground), (w as i32, ground)], turf.stroke_width(1)))
+        .map_err(text)?;
+    area.draw(&Circle::new(ball, (radius * scale).max(2.0) as i32, BLACK.stroke_width(1)))
+        .map_err(text)?;
     let body = RGBColor(0x9a, 0x86, 0x6e);
     // Segment by segment: a thick polyline's joins spike at sharp corners.
     let segments = |points: &[(i32, i32)], style: ShapeStyle| -> Result<(), String> {
@@ -152,6 +169,7 @@ fn centre(series: &Series, view: View) -> (f64, f64) {
 fn filmstrip<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     swings: &[(&Outcome, &Series)],
+    radius: f64,
 ) -> Result<(), String> {
     let text = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
     root.fill(&WHITE).map_err(text)?;
@@ -163,19 +181,23 @@ fn filmstrip<DB: DrawingBackend>(
     for (row, view) in rows.iter().zip([View::FaceOn, View::DownTheLine]) {
         let c = centre(first, view);
         for (area, &t) in row.split_evenly((1, INSTANTS)).iter().zip(&instants) {
-            let mut frame = frame_at(swings, t);
+            let mut frame = frame_at(swings, t, ball(first, radius));
             if t == instants[0] {
                 frame.label = format!("{} {}", view.name(), frame.label);
             }
-            panel(area, &frame, view, c)?;
+            panel(area, &frame, view, c, radius)?;
         }
     }
     root.present().map_err(text)
 }
 
 /// Writes `swing_frames.png` and `swing_frames.svg` into `dir`: the swings of `outcomes`
-/// overlaid, each in its colour.
-pub fn write_filmstrip(dir: &Path, outcomes: &[&Outcome]) -> Result<[PathBuf; 2], PageError> {
+/// overlaid, each in its colour, with a ball of `ball_radius_m` (m).
+pub fn write_filmstrip(
+    dir: &Path,
+    outcomes: &[&Outcome],
+    ball_radius_m: f64,
+) -> Result<[PathBuf; 2], PageError> {
     crate::plot::register_embedded_font().map_err(|e| PageError::Draw {
         path: dir.join("swing_frames.png"),
         message: e.to_string(),
@@ -187,13 +209,13 @@ pub fn write_filmstrip(dir: &Path, outcomes: &[&Outcome]) -> Result<[PathBuf; 2]
         |path: &Path, message: String| PageError::Draw { path: path.to_owned(), message };
     {
         let root = BitMapBackend::new(&png, size).into_drawing_area();
-        filmstrip(&root, &swings).map_err(|e| draw_error(&png, e))?;
+        filmstrip(&root, &swings, ball_radius_m).map_err(|e| draw_error(&png, e))?;
     }
     let svg = dir.join("swing_frames.svg");
     let mut text = String::new();
     {
         let root = SVGBackend::with_string(&mut text, size).into_drawing_area();
-        filmstrip(&root, &swings).map_err(|e| draw_error(&svg, e))?;
+        filmstrip(&root, &swings, ball_radius_m).map_err(|e| draw_error(&svg, e))?;
     }
     std::fs::write(&svg, text).map_err(|source| PageError::Io { path: svg.clone(), source })?;
     Ok([png, svg])
@@ -207,8 +229,8 @@ const GIF_HOLD: usize = 12;
 const GIF_DELAY_CS: u16 = 5;
 
 /// Writes an animated GIF of the first of `outcomes` (with the others overlaid) to `path`,
-/// face-on and down the line side by side.
-pub fn write_gif(path: &Path, outcomes: &[&Outcome]) -> Result<(), PageError> {
+/// face-on and down the line side by side, with a ball of `ball_radius_m` (m).
+pub fn write_gif(path: &Path, outcomes: &[&Outcome], ball_radius_m: f64) -> Result<(), PageError> {
     crate::plot::register_embedded_font()
         .map_err(|e| PageError::Draw { path: path.to_owned(), message: e.to_string() })?;
     let swings = recorded(outcomes)?;
@@ -230,9 +252,10 @@ pub fn write_gif(path: &Path, outcomes: &[&Outcome]) -> Result<(), PageError> {
                 for (area, view) in
                     root.split_evenly((1, 2)).iter().zip([View::FaceOn, View::DownTheLine])
                 {
-                    let mut frame = frame_at(&swings, t);
+                    let mut frame = frame_at(&swings, t, ball(first, ball_radius_m));
                     frame.label = format!("{} {}", view.name(), frame.label);
-                    panel(area, &frame, view, centre(first, view)).map_err(draw_error)?;
+                    panel(area, &frame, view, centre(first, view), ball_radius_m)
+                        .map_err(draw_error)?;
                 }
                 root.present().map_err(text).map_err(draw_error)?;
             }

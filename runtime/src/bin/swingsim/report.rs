@@ -159,9 +159,11 @@ pub fn write_swing(
     model: &model_spec::Model,
 ) -> Result<(), Failure> {
     let failure = |e: PageError| Failure::Run(format!("swing page: {e}"));
-    let scene = page::scene(outcomes, &Golfer::of(model)).map_err(failure)?;
+    let golfer = Golfer::of(model);
+    let scene = page::scene(outcomes, &golfer).map_err(failure)?;
     let names: Vec<&str> = outcomes.iter().map(|o| o.shaft.as_str()).collect();
     output.write("swing.html", &page::page(&scene, &format!("{} swing", names.join(", "))))?;
-    page::write_filmstrip(output.staging(), outcomes).map_err(failure)?;
-    page::write_gif(&output.staging().join("swing.gif"), outcomes).map_err(failure)
+    page::write_filmstrip(output.staging(), outcomes, golfer.ball_radius_m).map_err(failure)?;
+    let gif = output.staging().join("swing.gif");
+    page::write_gif(&gif, outcomes, golfer.ball_radius_m).map_err(failure)
 }
