@@ -17,8 +17,7 @@ const INSTANTS: usize = 8;
 /// Pixels of one panel.
 const PANEL: (u32, u32) = (200, 230);
 
-/// Metres shown across a panel (the chain and club at address span about 2.2 m, the whole swing
-/// about 2.6 m).
+/// Metres shown across a panel: the whole swing spans about 2.6 m.
 const SPAN_M: f64 = 3.4;
 
 /// A view: which axes of N go right and up on the page.

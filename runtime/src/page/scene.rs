@@ -9,8 +9,8 @@ use super::PageError;
 use crate::metrics::heading;
 use crate::simulator::{Outcome, Series};
 
-/// The most samples of one swing the page embeds: the page stays under about 1 MB per shaft.
-/// A 1 ms record of a 0.25 s swing has about 250.
+/// The most samples of one swing the page embeds: at about 1.3 kB each (measured), under
+/// 2 MB per shaft. A 1 ms record of a 0.4 s swing has about 400.
 const MAX_SAMPLES: usize = 1500;
 
 /// The most points of one ball flight the page embeds (a flight is drawn as a line).
@@ -158,6 +158,7 @@ fn shaft_scene(o: &Outcome, golfer: &Golfer, k: usize) -> Result<Value, PageErro
     let torques = |i: usize| {
         json!(golfer.generators.iter().map(|g| series.torques[i][g.coordinate]).collect::<Vec<_>>())
     };
+    let face_angle = |i: usize| json!(heading(&series.clubhead[i].face_normal).to_degrees());
     let last = *series.times.last().expect("checked non-empty");
     let ball = ball_scene(o, golfer)?;
     Ok(json!({
@@ -173,7 +174,7 @@ fn shaft_scene(o: &Outcome, golfer: &Golfer, k: usize) -> Result<Value, PageErro
         "readouts": {
             "speed_mps": pick(&speed),
             "tip_deflection_m": pick(&|i| json!(series.tip_deflection[i])),
-            "face_angle_deg": pick(&|i| json!(heading(&series.clubhead[i].face_normal).to_degrees())),
+            "face_angle_deg": pick(&face_angle),
             "torques_nm": pick(&torques),
         },
         "ball": ball,
@@ -245,6 +246,8 @@ pub fn scene(outcomes: &[&Outcome], golfer: &Golfer) -> Result<Value, PageError>
             high[i] = high[i].max(p[i]);
         }
     }
+    let digits: serde_json::Map<String, Value> =
+        READOUT_DIGITS.iter().map(|(k, d)| (k.to_string(), json!(d))).collect();
     let focus: [f64; 3] = std::array::from_fn(|i| round(0.5 * (low[i] + high[i])));
     Ok(json!({
         "background": "#dfe9f3",
@@ -252,7 +255,7 @@ pub fn scene(outcomes: &[&Outcome], golfer: &Golfer) -> Result<Value, PageError>
         "ball_radius_m": golfer.ball_radius_m,
         "joints": golfer.joints,
         "generators": golfer.generators.iter().map(|g| &g.name).collect::<Vec<_>>(),
-        "readout_digits": READOUT_DIGITS.iter().map(|(k, d)| (k.to_string(), json!(d))).collect::<serde_json::Map<_, _>>(),
+        "readout_digits": digits,
         "focus": focus,
         "shafts": shafts,
     }))
