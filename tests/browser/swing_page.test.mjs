@@ -3,7 +3,7 @@
 // the impact it shows the impact readouts of results.json as printed.
 //
 // Usage: node swing_page.test.mjs OUT_DIR [SCREENSHOT.png]
-// OUT_DIR holds swing.html and results.json (`swingsim simulate|optimize --out OUT_DIR`).
+// OUT_DIR holds swing.html and results.json (`swingsim simulate|optimize|compare --out`).
 import { chromium } from 'playwright-core';
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
@@ -91,32 +91,44 @@ try {
   const sky = await count({ left: 0, top: 0, right: first.width, bottom: 20 });
   assert.ok(sky.inside < 0.05 * sky.area, `the sky is drawn on: ${sky.inside} of ${sky.area}`);
 
-  // The scrubber to the impact changes the frame and shows the impact readouts.
-  const impact = await page.evaluate(() => window.swingPage.impacts[0]);
-  await page.evaluate((t) => {
-    const s = document.getElementById('scrubber');
-    s.value = String(window.swingPage.scrubberValue(t));
-    s.dispatchEvent(new Event('input'));
-  }, impact);
-  const later = await count(region);
-  assert.notEqual(later.hash, first.hash, 'the frame did not change');
-  const r = results[0];
+  // The scrubber to each shaft's impact changes the frame and shows that shaft's impact
+  // readouts as results.json has them, to the digits the page prints.
+  const impacts = await page.evaluate(() => window.swingPage.impacts);
+  assert.equal(impacts.length, results.length, 'one swing on the page per result');
   const digits = await page.evaluate(() => JSON.parse(document.getElementById('swing-scene').textContent).readout_digits);
-  const shown = await page.evaluate((name) => {
-    const row = document.getElementById(`readout-${name}`);
-    return Object.fromEntries([...row.querySelectorAll('td')].map((td) => [td.dataset.readout, td.textContent]));
-  }, r.shaft);
-  const expect = {
-    t: r.impact_time_s.toFixed(digits.t),
-    speed: r.clubhead_speed_mps.toFixed(digits.speed),
-    face: r.face_angle_deg.toFixed(digits.face),
-  };
-  for (const [key, value] of Object.entries(expect)) {
-    assert.equal(shown[key], value, `${key} at impact: page ${shown[key]}, results.json ${value}`);
+  for (const [k, r] of results.entries()) {
+    await page.evaluate((t) => {
+      const s = document.getElementById('scrubber');
+      s.value = String(window.swingPage.scrubberValue(t));
+      s.dispatchEvent(new Event('input'));
+    }, impacts[k]);
+    const later = await count(region);
+    assert.notEqual(later.hash, first.hash, 'the frame did not change');
+    const shown = await page.evaluate((name) => {
+      const row = document.getElementById(`readout-${name}`);
+      return Object.fromEntries([...row.querySelectorAll('td')].map((td) => [td.dataset.readout, td.textContent]));
+    }, r.shaft);
+    const expect = {
+      t: r.impact_time_s.toFixed(digits.t),
+      speed: r.clubhead_speed_mps.toFixed(digits.speed),
+      face: r.face_angle_deg.toFixed(digits.face),
+    };
+    for (const [key, value] of Object.entries(expect)) {
+      assert.equal(shown[key], value, `${r.shaft}: ${key} at impact: page ${shown[key]}, results.json ${value}`);
+    }
+    // The tip deflection at the impact is at most the swing's largest.
+    assert.ok(Number(shown.tip) <= 1e3 * r.max_tip_deflection_m + 0.05, `${r.shaft}: tip ${shown.tip} mm`);
+    console.log(`${r.shaft}: impact readouts match results.json: ${JSON.stringify(shown)}`);
   }
-  // The tip deflection at the impact is at most the swing's largest.
-  assert.ok(Number(shown.tip) <= 1e3 * r.max_tip_deflection_m + 0.05, `tip ${shown.tip} mm`);
-  console.log(`impact readouts match results.json: ${JSON.stringify(shown)}`);
+  // Each shaft's toggle hides its swing and its readouts.
+  if (results.length > 1) {
+    const before = await count(region);
+    const name = results[results.length - 1].shaft;
+    await page.click(`#toggle-${name}`);
+    assert.equal(await page.isHidden(`#readout-${name}`), true, `${name}'s readouts still shown`);
+    assert.notEqual((await count(region)).hash, before.hash, `hiding ${name} did not change the frame`);
+    await page.click(`#toggle-${name}`);
+  }
 
   // Bend exaggeration and camera presets redraw without errors.
   await page.evaluate(() => {

@@ -271,10 +271,14 @@ const STEPS = 4000;
 scrubber.min = '0';
 scrubber.max = String(STEPS);
 scrubber.step = '1';
+const impacts = scene.shafts.map((s) => s.impact_time_s);
+// A step of the scrubber within half a step of a shaft's impact is that impact, so that
+// every impact can be scrubbed to.
 function toTime(v) {
-  if (v === SWING_STEPS) return lastImpact;
-  if (v < SWING_STEPS) return start + ((lastImpact - start) * v) / SWING_STEPS;
-  return lastImpact + ((end - lastImpact) * (v - SWING_STEPS)) / (STEPS - SWING_STEPS);
+  if (v > SWING_STEPS) return lastImpact + ((end - lastImpact) * (v - SWING_STEPS)) / (STEPS - SWING_STEPS);
+  const t = start + ((lastImpact - start) * v) / SWING_STEPS;
+  const half = (lastImpact - start) / SWING_STEPS / 2;
+  return impacts.find((impact) => Math.abs(t - impact) <= half) ?? t;
 }
 function toValue(t) {
   if (t <= lastImpact) return Math.round((SWING_STEPS * (t - start)) / (lastImpact - start || 1));
@@ -349,7 +353,7 @@ requestAnimationFrame(frame);
 window.swingPage = {
   start,
   end,
-  impacts: scene.shafts.map((s) => s.impact_time_s),
+  impacts,
   // The scrubber's position for time t.
   scrubberValue: toValue,
   setTime,

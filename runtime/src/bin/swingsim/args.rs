@@ -29,14 +29,16 @@ pub enum Command {
     /// best swing. `rhs_evaluations` then counts the whole optimisation.
     Optimize(optimize::OptimizeArgs),
     /// Optimise the shafts (in parallel), print a results table like the paper's and write
-    /// `results.json`, `<shaft>_timeseries.csv` and the plots (`<shaft>_swing`, `torques`,
-    /// `trajectory`, each PNG and SVG) into the output directory.
+    /// `results.json`, `<shaft>_timeseries.csv`, the plots (`<shaft>_swing`, `torques`,
+    /// `trajectory`, each PNG and SVG) and the swing (`swing.html`, `swing_frames.{png,svg}`,
+    /// `swing.gif`) into the output directory.
     Compare(compare::CompareArgs),
     /// Design a shaft for one golfer's carry: optimise the timings on the model's shaft (or
     /// take them from a file), then the modulus changes at the butt, middle and tip (±50 % of
     /// the mean, mass unchanged) with those timings. Writes the shaft file `<name>.json` (a
-    /// valid shaft file: `cargo xtask check` reads it), `design.json` with both swings and
-    /// `design.{png,svg}` into the output directory. The compiled simulators fly only the
+    /// valid shaft file: `cargo xtask check` reads it), `design.json` with both swings,
+    /// `design.{png,svg}` and both swings drawn (`swing.html`, `swing_frames.{png,svg}`,
+    /// `swing.gif`) into the output directory. The compiled simulators fly only the
     /// four shafts they were generated for: to fly the design by name, generate a simulator
     /// for it.
     Design(design::DesignArgs),
@@ -213,8 +215,9 @@ pub struct Common {
     /// Print the result as JSON on stdout.
     #[arg(long)]
     pub json: bool,
-    /// Also write `results.json`, `<shaft>_timeseries.csv` and the plots (`<shaft>_swing`,
-    /// `torques`, `trajectory`, each PNG and SVG) into this directory, as `compare` does.
+    /// Also write `results.json`, `<shaft>_timeseries.csv`, the plots (`<shaft>_swing`,
+    /// `torques`, `trajectory`, each PNG and SVG) and the swing (`swing.html`,
+    /// `swing_frames.{png,svg}`, `swing.gif`) into this directory, as `compare` does.
     #[arg(long)]
     pub out: Option<PathBuf>,
 }
