@@ -3,7 +3,7 @@
 use super::{OpCount, Output, reduce::reduce, straight_line};
 use crate::expr::{Arena, Id, Symbol};
 use crate::mechanics::vector::V3;
-use crate::mechanics::{ClubheadExprs, Equations};
+use crate::mechanics::{ClubheadExprs, Equations, PoseExprs};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 use shaft_invariants::{HeadInput, Invariant};
@@ -107,6 +107,10 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
             let tip = value(eq.tip_deflection.expect("a club has a tip"));
             club_impl(arena, &inputs, c, &value, tip, &mut stats)
         }
+    };
+    let skeleton = match &eq.pose {
+        None => TokenStream::new(),
+        Some(p) => skeleton_impl(eq, p, &inputs, &mut stats),
     };
 
     let mut header = format!(
@@ -230,6 +234,8 @@ pub fn module(eq: &Equations, origin: &str, title: &str) -> Result<EmittedModel,
         }
 
         #clubhead
+
+        #skeleton
     };
     let file: syn::File = syn::parse2(tokens)?;
     Ok(EmittedModel { source: prettyplease::unparse(&file), functions })
@@ -277,6 +283,71 @@ fn club_impl(
                 let d;
                 #tip_body
                 d
+            }
+        }
+    }
+}
+
+/// `impl Skeleton for Simulator`: the joint centres and the shaft's centreline, built and
+/// reduced in a copy of the arena of their own, so that the other functions are emitted as
+/// without them.
+fn skeleton_impl(
+    eq: &Equations,
+    p: &PoseExprs,
+    inputs: &dyn Fn(Symbol) -> TokenStream,
+    stats: &mut dyn FnMut(&'static str, OpCount),
+) -> TokenStream {
+    let idx = Literal::usize_unsuffixed;
+    let mut arena = eq.arena.clone();
+    let (shaft, shaft_undeformed) = p.shaft(&mut arena);
+    let places: Vec<(TokenStream, V3)> = p
+        .joints
+        .iter()
+        .enumerate()
+        .map(|(k, (_, v))| {
+            let k = idx(k);
+            (quote!(joints[#k]), *v)
+        })
+        .chain(shaft.iter().enumerate().map(|(k, v)| {
+            let k = idx(k);
+            (quote!(shaft[#k]), *v)
+        }))
+        .chain(shaft_undeformed.iter().enumerate().map(|(k, v)| {
+            let k = idx(k);
+            (quote!(shaft_undeformed[#k]), *v)
+        }))
+        .collect();
+    let roots: Vec<Id> = places.iter().flat_map(|(_, v)| *v).collect();
+    let reduced = reduce(&mut arena, &roots);
+    let outputs: Vec<Output> = places
+        .iter()
+        .flat_map(|(place, _)| {
+            (0..3).map(move |d| {
+                let d = idx(d);
+                quote!(#place[#d])
+            })
+        })
+        .zip(reduced)
+        .map(|(target, value)| Output { target, value })
+        .collect();
+    let (body, ops) = straight_line(&arena, inputs, &outputs);
+    stats("pose", ops);
+    let (joints, stations) = (idx(p.joints.len()), idx(shaft.len()));
+    let names = p.joints.iter().map(|(name, _)| Literal::string(name));
+    quote! {
+        impl crate::Skeleton<DOF> for Simulator {
+            const JOINTS: &'static [&'static str] = &[#(#names),*];
+
+            fn pose(&self, q: &[f64; DOF]) -> crate::Pose {
+                let mut joints = [[0.0; 3]; #joints];
+                let mut shaft = [[0.0; 3]; #stations];
+                let mut shaft_undeformed = [[0.0; 3]; #stations];
+                #body
+                crate::Pose {
+                    joints: joints.to_vec(),
+                    shaft: shaft.to_vec(),
+                    shaft_undeformed: shaft_undeformed.to_vec(),
+                }
             }
         }
     }

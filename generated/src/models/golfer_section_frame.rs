@@ -9,6 +9,7 @@
  - `energy`: 1076 ops (67 add, 466 mul, 537 fma, 0 div, 2 powi, 4 trig, 0 sqrt), 212 statements
  - `clubhead`: 339 ops (30 add, 117 mul, 188 fma, 0 div, 0 powi, 4 trig, 0 sqrt), 136 statements
  - `tip_deflection`: 4 ops (1 add, 2 mul, 0 fma, 0 div, 0 powi, 0 trig, 1 sqrt), 1 statements
+ - `pose`: 191 ops (19 add, 43 mul, 125 fma, 0 div, 0 powi, 4 trig, 0 sqrt), 121 statements
 */
 #![allow(clippy::all, unused_variables)]
 /// Number of generalized coordinates.
@@ -5542,5 +5543,150 @@ impl crate::Club<DOF> for Simulator {
         let d;
         d = (q[6] * q[6] + q[7] * q[7]).sqrt();
         d
+    }
+}
+impl crate::Skeleton<DOF> for Simulator {
+    const JOINTS: &'static [&'static str] = &["torso", "shoulder", "wrist"];
+    fn pose(&self, q: &[f64; DOF]) -> crate::Pose {
+        let mut joints = [[0.0; 3]; 3];
+        let mut shaft = [[0.0; 3]; 11];
+        let mut shaft_undeformed = [[0.0; 3]; 11];
+        let (s0, c0) = q[0].sin_cos();
+        let (s1, c1) = q[1].sin_cos();
+        let x61 = s0 * s1;
+        let x66 = s0 * c1;
+        let x83 = fma_sum!(- 0.492403876506104; - 0.15038373318043533, c0);
+        let x95 = fma_sum!(0.8528685319524435; - 0.08682408883346517, c0);
+        let x96 = 0.2 * c0;
+        let x98 = 0.17320508075688779 * s0;
+        let x100 = 0.09999999999999998 * s0;
+        let (s2, c2) = q[2].sin_cos();
+        let (s3, c3) = q[3].sin_cos();
+        let x320 = 0.91 + q[4];
+        let x13616 = fma_sum!(- (c0 * s1); - 0.9848077530122082, x66);
+        let x13618 = fma_sum!(x96; - 0.6000000000000004, x13616);
+        let x13620 = fma_sum!(- 0.08682408883346517; 0.8528685319524435, c0);
+        let x13623 = fma_sum!(c1 * x13620; - 0.8660254037844388, x61);
+        let x13625 = fma_sum!(x98; - 0.6000000000000004, x13623);
+        let x13627 = fma_sum!(0.15038373318043533; 0.492403876506104, c0);
+        let x13630 = fma_sum!(c1 * x13627; - 0.4999999999999999, x61);
+        let x13632 = fma_sum!(x100; - 0.6000000000000004, x13630);
+        let x13635 = fma_sum!(c0 * c1; - 0.9848077530122082, x61);
+        let x13637 = fma_sum!(- 0.17364817766693036 * (s0 * s2); c2, x13635);
+        let x13639 = fma_sum!(c3 * x13616; - s3, x13637);
+        let x13641 = fma_sum!(x13618; - 0.19999999999999962, x13639);
+        let x13645 = fma_sum!(s1 * x13620; 0.8660254037844388, x66);
+        let x13647 = fma_sum!(- (x83 * s2); c2, x13645);
+        let x13649 = fma_sum!(c3 * x13623; - s3, x13647);
+        let x13651 = fma_sum!(x13625; - 0.19999999999999962, x13649);
+        let x13655 = fma_sum!(s1 * x13627; 0.4999999999999999, x66);
+        let x13657 = fma_sum!(- (x95 * s2); c2, x13655);
+        let x13659 = fma_sum!(c3 * x13630; - s3, x13657);
+        let x13661 = fma_sum!(x13632; - 0.19999999999999962, x13659);
+        let x13671 = -(q[6] * fma_sum!(- 0.17364817766693036 * (s0 * c2); - s2, x13635))
+            - q[7] * fma_sum!(s3 * x13616; c3, x13637);
+        let x13673 = 4.83033450066417 * (q[6] * q[6] + q[7] * q[7]);
+        let x13677 = -0.19999999999999962
+            - fma_sum!(0.1 * x320; - 0.0001516666666666667, x13673);
+        let x13689 = -(q[6] * fma_sum!(- (x83 * c2); - s2, x13645))
+            - q[7] * fma_sum!(s3 * x13623; c3, x13647);
+        let x13702 = -(q[6] * fma_sum!(- (x95 * c2); - s2, x13655))
+            - q[7] * fma_sum!(s3 * x13630; c3, x13657);
+        let x13710 = -0.19999999999999962
+            - fma_sum!(0.2 * x320; - 0.0012133333333333336, x13673);
+        let x13723 = -0.19999999999999962 - fma_sum!(0.3 * x320; - 0.004095, x13673);
+        let x13736 = -0.19999999999999962
+            - fma_sum!(0.4 * x320; - 0.009706666666666669, x13673);
+        let x13749 = -0.19999999999999962
+            - fma_sum!(0.5 * x320; - 0.018958333333333334, x13673);
+        let x13762 = -0.19999999999999962 - fma_sum!(0.6 * x320; - 0.03276, x13673);
+        let x13775 = -0.19999999999999962
+            - fma_sum!(0.7 * x320; - 0.052021666666666654, x13673);
+        let x13788 = -0.19999999999999962
+            - fma_sum!(0.8 * x320; - 0.07765333333333335, x13673);
+        let x13801 = -0.19999999999999962
+            - fma_sum!(0.9 * x320; - 0.11056500000000002, x13673);
+        let x13813 = -0.19999999999999962
+            - fma_sum!(0.91 + q[4]; - 0.15166666666666667, x13673);
+        joints[0][0] = 0.0;
+        joints[0][1] = 0.0;
+        joints[0][2] = 0.0;
+        joints[1][0] = x96;
+        joints[1][1] = x98;
+        joints[1][2] = x100;
+        joints[2][0] = x13618;
+        joints[2][1] = x13625;
+        joints[2][2] = x13632;
+        shaft[0][0] = x13641;
+        shaft[0][1] = x13651;
+        shaft[0][2] = x13661;
+        shaft[1][0] = fma_sum!(x13618; 0.010000000000000002, x13671; x13639, x13677);
+        shaft[1][1] = fma_sum!(x13625; 0.010000000000000002, x13689; x13649, x13677);
+        shaft[1][2] = fma_sum!(x13632; 0.010000000000000002, x13702; x13659, x13677);
+        shaft[2][0] = fma_sum!(x13618; 0.04000000000000001, x13671; x13639, x13710);
+        shaft[2][1] = fma_sum!(x13625; 0.04000000000000001, x13689; x13649, x13710);
+        shaft[2][2] = fma_sum!(x13632; 0.04000000000000001, x13702; x13659, x13710);
+        shaft[3][0] = fma_sum!(x13618; 0.09, x13671; x13639, x13723);
+        shaft[3][1] = fma_sum!(x13625; 0.09, x13689; x13649, x13723);
+        shaft[3][2] = fma_sum!(x13632; 0.09, x13702; x13659, x13723);
+        shaft[4][0] = fma_sum!(x13618; 0.16000000000000003, x13671; x13639, x13736);
+        shaft[4][1] = fma_sum!(x13625; 0.16000000000000003, x13689; x13649, x13736);
+        shaft[4][2] = fma_sum!(x13632; 0.16000000000000003, x13702; x13659, x13736);
+        shaft[5][0] = fma_sum!(x13618; 0.25, x13671; x13639, x13749);
+        shaft[5][1] = fma_sum!(x13625; 0.25, x13689; x13649, x13749);
+        shaft[5][2] = fma_sum!(x13632; 0.25, x13702; x13659, x13749);
+        shaft[6][0] = fma_sum!(x13618; 0.36, x13671; x13639, x13762);
+        shaft[6][1] = fma_sum!(x13625; 0.36, x13689; x13649, x13762);
+        shaft[6][2] = fma_sum!(x13632; 0.36, x13702; x13659, x13762);
+        shaft[7][0] = fma_sum!(x13618; 0.48999999999999994, x13671; x13639, x13775);
+        shaft[7][1] = fma_sum!(x13625; 0.48999999999999994, x13689; x13649, x13775);
+        shaft[7][2] = fma_sum!(x13632; 0.48999999999999994, x13702; x13659, x13775);
+        shaft[8][0] = fma_sum!(x13618; 0.6400000000000001, x13671; x13639, x13788);
+        shaft[8][1] = fma_sum!(x13625; 0.6400000000000001, x13689; x13649, x13788);
+        shaft[8][2] = fma_sum!(x13632; 0.6400000000000001, x13702; x13659, x13788);
+        shaft[9][0] = fma_sum!(x13618; 0.81, x13671; x13639, x13801);
+        shaft[9][1] = fma_sum!(x13625; 0.81, x13689; x13649, x13801);
+        shaft[9][2] = fma_sum!(x13632; 0.81, x13702; x13659, x13801);
+        shaft[10][0] = fma_sum!(x13618 + x13671; x13639, x13813);
+        shaft[10][1] = fma_sum!(x13625 + x13689; x13649, x13813);
+        shaft[10][2] = fma_sum!(x13632 + x13702; x13659, x13813);
+        shaft_undeformed[0][0] = x13641;
+        shaft_undeformed[0][1] = x13651;
+        shaft_undeformed[0][2] = x13661;
+        shaft_undeformed[1][0] = fma_sum!(x13618; - 0.29099999999999965, x13639);
+        shaft_undeformed[1][1] = fma_sum!(x13625; - 0.29099999999999965, x13649);
+        shaft_undeformed[1][2] = fma_sum!(x13632; - 0.29099999999999965, x13659);
+        shaft_undeformed[2][0] = fma_sum!(x13618; - 0.3819999999999997, x13639);
+        shaft_undeformed[2][1] = fma_sum!(x13625; - 0.3819999999999997, x13649);
+        shaft_undeformed[2][2] = fma_sum!(x13632; - 0.3819999999999997, x13659);
+        shaft_undeformed[3][0] = fma_sum!(x13618; - 0.47299999999999964, x13639);
+        shaft_undeformed[3][1] = fma_sum!(x13625; - 0.47299999999999964, x13649);
+        shaft_undeformed[3][2] = fma_sum!(x13632; - 0.47299999999999964, x13659);
+        shaft_undeformed[4][0] = fma_sum!(x13618; - 0.5639999999999996, x13639);
+        shaft_undeformed[4][1] = fma_sum!(x13625; - 0.5639999999999996, x13649);
+        shaft_undeformed[4][2] = fma_sum!(x13632; - 0.5639999999999996, x13659);
+        shaft_undeformed[5][0] = fma_sum!(x13618; - 0.6549999999999996, x13639);
+        shaft_undeformed[5][1] = fma_sum!(x13625; - 0.6549999999999996, x13649);
+        shaft_undeformed[5][2] = fma_sum!(x13632; - 0.6549999999999996, x13659);
+        shaft_undeformed[6][0] = fma_sum!(x13618; - 0.7459999999999997, x13639);
+        shaft_undeformed[6][1] = fma_sum!(x13625; - 0.7459999999999997, x13649);
+        shaft_undeformed[6][2] = fma_sum!(x13632; - 0.7459999999999997, x13659);
+        shaft_undeformed[7][0] = fma_sum!(x13618; - 0.8369999999999996, x13639);
+        shaft_undeformed[7][1] = fma_sum!(x13625; - 0.8369999999999996, x13649);
+        shaft_undeformed[7][2] = fma_sum!(x13632; - 0.8369999999999996, x13659);
+        shaft_undeformed[8][0] = fma_sum!(x13618; - 0.9279999999999997, x13639);
+        shaft_undeformed[8][1] = fma_sum!(x13625; - 0.9279999999999997, x13649);
+        shaft_undeformed[8][2] = fma_sum!(x13632; - 0.9279999999999997, x13659);
+        shaft_undeformed[9][0] = fma_sum!(x13618; - 1.0189999999999997, x13639);
+        shaft_undeformed[9][1] = fma_sum!(x13625; - 1.0189999999999997, x13649);
+        shaft_undeformed[9][2] = fma_sum!(x13632; - 1.0189999999999997, x13659);
+        shaft_undeformed[10][0] = fma_sum!(x13618; - 1.1099999999999997, x13639);
+        shaft_undeformed[10][1] = fma_sum!(x13625; - 1.1099999999999997, x13649);
+        shaft_undeformed[10][2] = fma_sum!(x13632; - 1.1099999999999997, x13659);
+        crate::Pose {
+            joints: joints.to_vec(),
+            shaft: shaft.to_vec(),
+            shaft_undeformed: shaft_undeformed.to_vec(),
+        }
     }
 }
