@@ -5,6 +5,7 @@
 
 pub mod ball;
 pub mod clubhead;
+pub mod command;
 pub mod constrained;
 pub mod design;
 pub mod drive;
@@ -17,8 +18,10 @@ pub mod muscle;
 pub mod objective;
 pub mod optimize;
 pub mod plot;
+pub mod report;
 pub mod simulator;
 pub mod spec_sheet;
 pub mod study;
+pub mod sweep;
 pub mod swing;
 pub mod timings;

@@ -1,12 +1,11 @@
-//! The command line: the commands, the flag groups they share, and the checks on single
-//! flags that name the flag in their message.
+//! The command line: the commands and the flag groups they share.
 
 use clap::{Parser, Subcommand};
-use runtime::objective::{Goal, MAX_LATERAL_WEIGHT};
+use runtime::command::{self, Failure, Search};
+use runtime::objective::Goal;
 use runtime::optimize::{NelderMeadOptions, Optimizer};
 use std::path::PathBuf;
 
-use crate::failure::Failure;
 use crate::{ball, compare, design, fit, flight, optimize, shaft, simulate, sweep};
 
 /// Predictive golf-swing simulation with flexible shafts.
@@ -105,17 +104,11 @@ pub enum GoalName {
 
 impl GoalArgs {
     pub fn goal(&self) -> Result<Goal, Failure> {
-        if !(0.0..=MAX_LATERAL_WEIGHT).contains(&self.lateral_weight) {
-            return Err(Failure::Input(format!(
-                "--lateral-weight must lie within [0, {MAX_LATERAL_WEIGHT}] (above, a miss-hit \
-                 that leaves the ball near the tee beats every drive off line), got {:?}",
-                self.lateral_weight
-            )));
-        }
-        Ok(match self.objective {
-            GoalName::Clubhead => Goal::Clubhead,
-            GoalName::Carry => Goal::Carry { lateral_weight: self.lateral_weight },
-        })
+        let name = match self.objective {
+            GoalName::Clubhead => command::GoalName::Clubhead,
+            GoalName::Carry => command::GoalName::Carry,
+        };
+        command::goal(name, self.lateral_weight)
     }
 }
 
@@ -151,48 +144,34 @@ pub enum OptimizerName {
 }
 
 impl SearchArgs {
+    fn search(&self) -> Search {
+        Search {
+            optimizer: match self.optimizer {
+                OptimizerName::Cobyla => command::OptimizerName::Cobyla,
+                OptimizerName::NelderMead => command::OptimizerName::NelderMead,
+            },
+            restarts: self.restarts,
+            tol_x_s: self.tol_x_s,
+            tol_fun: self.tol_fun,
+        }
+    }
+
     /// Nelder–Mead's settings: the flags given, fminsearch's defaults and five restarts
     /// otherwise.
     pub fn nelder_mead(&self) -> Result<NelderMeadOptions, Failure> {
-        let defaults = NelderMeadOptions::default();
-        let tol_x = self.tol_x_s.unwrap_or(defaults.tol_x);
-        let tol_fun = self.tol_fun.unwrap_or(defaults.tol_fun);
-        for (name, value) in [("tol-x-s", tol_x), ("tol-fun", tol_fun)] {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(Failure::Input(format!("--{name} must be positive and finite")));
-            }
-        }
-        Ok(NelderMeadOptions {
-            tol_x,
-            tol_fun,
-            max_restarts: self.restarts.unwrap_or(defaults.max_restarts),
-            ..defaults
-        })
+        self.search().nelder_mead()
     }
 
     /// The timings' optimiser. Nelder–Mead's flags are refused with COBYLA, which they would
     /// not change.
     pub fn optimizer(&self) -> Result<Optimizer, Failure> {
-        let nelder_mead = self.nelder_mead()?;
-        let given = self.restarts.is_some() || self.tol_x_s.is_some() || self.tol_fun.is_some();
-        match self.optimizer {
-            OptimizerName::NelderMead => Ok(Optimizer::NelderMead(nelder_mead)),
-            OptimizerName::Cobyla if given => Err(Failure::Input(
-                "--restarts, --tol-x-s and --tol-fun set Nelder–Mead's search: add \
-                 `--optimizer nelder-mead`"
-                    .into(),
-            )),
-            OptimizerName::Cobyla => Ok(Optimizer::default()),
-        }
+        self.search().optimizer()
     }
 
     /// The timings' optimiser of `design`, whose Nelder–Mead flags set the profile's search
     /// ([`nelder_mead`](Self::nelder_mead)) whichever optimiser flies the timings.
     pub fn timings_optimizer(&self) -> Result<Optimizer, Failure> {
-        Ok(match self.optimizer {
-            OptimizerName::NelderMead => Optimizer::NelderMead(self.nelder_mead()?),
-            OptimizerName::Cobyla => Optimizer::default(),
-        })
+        self.search().timings_optimizer()
     }
 }
 
@@ -217,39 +196,4 @@ pub struct Common {
     /// `torques`, `trajectory`, each PNG and SVG) into this directory, as `compare` does.
     #[arg(long)]
     pub out: Option<PathBuf>,
-}
-
-/// A flag that must be a finite number.
-pub fn finite(name: &str, v: f64) -> Result<f64, Failure> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(Failure::Input(format!("--{name} must be a finite number")))
-    }
-}
-
-/// Slowest speed for `ball` and `flight` (m/s): below, a ball hardly leaves the face (a long
-/// putt starts at about 2 m/s) and its spin ratio has no meaning.
-const MIN_SPEED_MPS: f64 = 0.1;
-
-/// A speed flag within [`MIN_SPEED_MPS`, `max`]; `why` says why not faster.
-pub fn speed_within(name: &str, value: f64, max: f64, why: &str) -> Result<f64, Failure> {
-    if (MIN_SPEED_MPS..=max).contains(&finite(name, value)?) {
-        Ok(value)
-    } else {
-        Err(Failure::Input(format!(
-            "--{name} must lie within [{MIN_SPEED_MPS}, {max}] m/s (above: {why}), got {value:?}"
-        )))
-    }
-}
-
-/// An angle flag (degrees) within a quarter turn of the target line, in radians: beyond it
-/// the face or the ball looks backwards. Checked here so that the message names the flag and
-/// its unit.
-pub fn angle(name: &str, value: f64) -> Result<f64, Failure> {
-    if finite(name, value)?.abs() < 90.0 {
-        Ok(value.to_radians())
-    } else {
-        Err(Failure::Input(format!("--{name} must be strictly between -90 and 90 (degrees)")))
-    }
 }

@@ -1,15 +1,14 @@
 //! `swingsim compare`: the simulators optimised in parallel, a results table like the
 //! paper's, and the work each took.
 
+use runtime::command::{Failure, Run, default_start, parse_shafts, swing_model};
 use runtime::simulator::Job;
 use serde_json::Value;
 use std::fmt::Write as _;
 use std::time::{Duration, Instant};
 
 use crate::args::StudyArgs;
-use crate::execute::{Run, execute_all, parse_shafts};
-use crate::failure::Failure;
-use crate::model::{default_start, swing_model};
+use crate::execute::execute_all;
 use crate::output::Output;
 use crate::report::write_results;
 

@@ -1,6 +1,9 @@
 //! `swingsim design`: a shaft's bend profile designed for one golfer's carry.
 
 use indicatif::ProgressBar;
+use runtime::command::{
+    Failure, default_start, design_failure, read_timings, study_failure, swing_model,
+};
 use runtime::design::{Design, ParametricEvaluation, base_shaft, design, parametric_study};
 use runtime::objective::Goal;
 use runtime::optimize::{NelderMeadOptions, Optimizer};
@@ -10,8 +13,6 @@ use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
 use crate::args::{GoalArgs, GoalName, SearchArgs};
-use crate::failure::{Failure, design_failure, study_failure};
-use crate::model::{default_start, read_timings, swing_model};
 use crate::output::Output;
 
 /// The flags of `swingsim design`.

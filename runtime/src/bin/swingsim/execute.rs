@@ -1,26 +1,11 @@
 //! Running a job on the simulators a command names, with a progress bar per simulator.
 
 use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
+use runtime::command::{Failure, Run, Shaft, prepare};
 use runtime::objective::Goal;
-use runtime::simulator::{Job, Outcome, Simulator, parametric, run_each};
-use runtime::study::{Progress, check_start};
+use runtime::simulator::Job;
+use runtime::study::Progress;
 use std::io::IsTerminal;
-use std::path::PathBuf;
-use std::time::Duration;
-
-use crate::failure::{Failure, study_failure};
-use crate::report::{SwingReport, report_of};
-
-/// One shaft's run: the outcome, its report and the wall time.
-pub struct Run {
-    pub outcome: Outcome,
-    pub report: SwingReport,
-    pub wall_time: Duration,
-}
-
-/// Sampling interval of the recorded trajectory (s): 1 ms resolves a 0.25 s swing in 250
-/// samples, fine enough for plots of angles, rates and torques.
-const SAMPLE_INTERVAL: f64 = 1e-3;
 
 /// Runs `job` on every shaft, in parallel, with a progress bar per shaft on stderr (hidden when
 /// stderr is not a terminal or the output is JSON). The first failure, in the order of
@@ -41,17 +26,7 @@ pub fn execute_all(
     job: Job,
     json: bool,
 ) -> Result<Vec<Run>, Failure> {
-    if let Job::Optimize { start, .. } = &job {
-        check_start(model.torque_generators.len(), start).map_err(study_failure)?;
-    }
-    let models = shafts.iter().map(|s| s.model(model)).collect::<Result<Vec<_>, _>>()?;
-    let labels: Vec<String> = models.iter().zip(shafts).map(|(m, s)| s.label(m)).collect();
-    if let Some(twice) = labels.iter().enumerate().find(|(k, l)| labels[..*k].contains(l)) {
-        return Err(Failure::Input(format!(
-            "two shafts are named `{}`: their results would overwrite each other",
-            twice.1
-        )));
-    }
+    let prepared = prepare(shafts, model, &job)?;
     let bars = MultiProgress::with_draw_target(if json || !std::io::stderr().is_terminal() {
         ProgressDrawTarget::hidden()
     } else {
@@ -65,10 +40,10 @@ pub fn execute_all(
         Job::Optimize { goal: Goal::Carry { .. }, .. } => "m (carry score)",
         _ => "m/s (M)",
     };
-    let shaft_bars: Vec<ProgressBar> = shafts
+    let shaft_bars: Vec<ProgressBar> = prepared
+        .labels()
         .iter()
-        .zip(&labels)
-        .map(|(_, label)| {
+        .map(|label| {
             let bar = bars.add(ProgressBar::new_spinner());
             bar.set_style(style.clone());
             bar.set_prefix(label.clone());
@@ -84,93 +59,9 @@ pub fn execute_all(
             bar.set_message("no feasible swing yet");
         }
     };
-    let entries: Vec<(Simulator, &model_spec::Model)> =
-        shafts.iter().zip(&models).map(|(s, m)| (s.simulator(), m)).collect();
-    let runs = run_each(&entries, &job, Some(SAMPLE_INTERVAL), &progress);
+    let runs = prepared.run(&job, &progress);
     for bar in &shaft_bars {
         bar.finish_and_clear();
     }
-    runs.into_iter()
-        .zip(&labels)
-        .map(|(run, label)| {
-            let outcome = run.result.map_err(|e| {
-                let failure = study_failure(e);
-                match failure {
-                    Failure::Input(m) => Failure::Input(format!("{label}: {m}")),
-                    Failure::Run(m) => Failure::Run(format!("{label}: {m}")),
-                }
-            })?;
-            let report = report_of(&outcome);
-            Ok(Run { outcome, report, wall_time: run.wall_time })
-        })
-        .collect()
-}
-
-/// A shaft to fly: a compiled simulator by name, or a shaft file flown by the parametric
-/// simulator (without a rebuild).
-#[derive(Debug, Clone, PartialEq)]
-pub enum Shaft {
-    Named(Simulator),
-    File(PathBuf),
-}
-
-impl Shaft {
-    /// The simulator that flies it.
-    pub fn simulator(&self) -> Simulator {
-        match self {
-            Shaft::Named(s) => *s,
-            Shaft::File(_) => Simulator::Parametric,
-        }
-    }
-
-    /// The model it flies with: `model`, or for a shaft file `model` with that shaft, refused
-    /// (naming the file) when it cannot be read or has another length than the parametric
-    /// simulator's.
-    pub fn model(&self, model: &model_spec::Model) -> Result<model_spec::Model, Failure> {
-        let Shaft::File(path) = self else { return Ok(model.clone()) };
-        let shaft = model_spec::load_shaft(path)
-            .map_err(|e| Failure::Input(crate::failure::one_line(&e.to_string())))?;
-        let mut model = model.clone();
-        if let Some(club) = model.club.as_mut() {
-            club.shaft = shaft;
-            club.shaft_file = path.clone();
-        }
-        parametric(&model).map_err(study_failure)?;
-        Ok(model)
-    }
-
-    /// What its results are labelled with: the simulator's name, or the file's shaft.
-    fn label(&self, model: &model_spec::Model) -> String {
-        match self {
-            Shaft::Named(s) => s.name().to_owned(),
-            Shaft::File(_) => model.club.as_ref().map_or("parametric", |c| &c.shaft.name).into(),
-        }
-    }
-}
-
-/// A shaft named on the command line: a simulator's name, or a shaft file (a `.json` path).
-pub fn parse_shaft(name: &str) -> Result<Shaft, Failure> {
-    if name.ends_with(".json") {
-        return Ok(Shaft::File(PathBuf::from(name)));
-    }
-    Simulator::from_name(name).map(Shaft::Named).map_err(|e| {
-        Failure::Input(format!("{e}, or a shaft file (`.json`) to fly without a rebuild"))
-    })
-}
-
-/// The shafts named on the command line (`--shaft` names and files, then `--shaft-file`
-/// files), in order and without repeats; the four flexible shafts when none is named.
-pub fn parse_shafts(names: &[String], files: &[PathBuf]) -> Result<Vec<Shaft>, Failure> {
-    if names.is_empty() && files.is_empty() {
-        return Ok(Simulator::FLEXIBLE.map(Shaft::Named).to_vec());
-    }
-    let mut list = Vec::new();
-    let given = names.iter().map(|n| parse_shaft(n));
-    for s in given.chain(files.iter().map(|f| Ok(Shaft::File(f.clone())))) {
-        let s = s?;
-        if !list.contains(&s) {
-            list.push(s);
-        }
-    }
-    Ok(list)
+    runs
 }

@@ -1,6 +1,7 @@
 //! `swingsim fit`: golfers of other strengths, every simulator optimised for each, and each
 //! golfer's best shaft.
 
+use runtime::command::{Failure, Shaft, default_start, parse_shafts, swing_model};
 use runtime::objective::Goal;
 use runtime::optimize::Optimizer;
 use runtime::simulator::{Job, Outcome, Simulator};
@@ -9,9 +10,7 @@ use serde_json::{Value, json};
 use std::path::Path;
 
 use crate::args::StudyArgs;
-use crate::execute::{Shaft, execute_all, parse_shafts};
-use crate::failure::Failure;
-use crate::model::{default_start, swing_model};
+use crate::execute::execute_all;
 use crate::output::Output;
 
 /// The flags of `swingsim fit`.
@@ -62,10 +61,8 @@ fn fit(
     let job = Job::Optimize { start: DEFAULT_START.to_vec(), optimizer, goal };
     let mut results = Vec::new();
     for (golfer, &strength) in golfers.iter().zip(strengths) {
-        let runs = execute_all(shafts, golfer, job.clone(), json).map_err(|f| match f {
-            Failure::Input(m) => Failure::Input(format!("strength {strength}: {m}")),
-            Failure::Run(m) => Failure::Run(format!("strength {strength}: {m}")),
-        })?;
+        let runs = execute_all(shafts, golfer, job.clone(), json)
+            .map_err(|f| f.within(&format!("strength {strength}")))?;
         results.push((strength, runs));
     }
     let report: Vec<Value> = results

@@ -21,10 +21,8 @@ mod ball;
 mod compare;
 mod design;
 mod execute;
-mod failure;
 mod fit;
 mod flight;
-mod model;
 mod optimize;
 mod output;
 mod report;
@@ -33,7 +31,7 @@ mod simulate;
 mod sweep;
 
 use args::{Cli, Command};
-use failure::{Failure, one_line};
+use runtime::command::{Failure, one_line, visible};
 
 fn stdout_failed(e: std::io::Error) -> ! {
     eprintln!("error: cannot write the results to stdout: {e}");
@@ -56,13 +54,13 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    let (message, code) = match run(cli.command) {
-        Ok(()) => return ExitCode::SUCCESS,
-        Err(Failure::Input(m)) => (m, 2),
-        Err(Failure::Run(m)) => (m, 1),
-    };
-    eprintln!("error: {}", visible(&message));
-    ExitCode::from(code)
+    match run(cli.command) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(failure) => {
+            eprintln!("error: {}", visible(failure.message()));
+            ExitCode::from(if failure.is_input() { 2 } else { 1 })
+        }
+    }
 }
 
 fn run(command: Command) -> Result<(), Failure> {
@@ -77,20 +75,6 @@ fn run(command: Command) -> Result<(), Failure> {
         Command::Shaft(args) => shaft::run(args),
         Command::Sweep(args) => sweep::run(args),
     }
-}
-
-/// The message with control characters escaped (a newline in a file name or a model's name
-/// would break the one-line report).
-fn visible(message: &str) -> String {
-    let mut out = String::with_capacity(message.len());
-    for c in message.chars() {
-        if c.is_control() {
-            out.extend(c.escape_default());
-        } else {
-            out.push(c);
-        }
-    }
-    out
 }
 
 /// A command-line usage error as one line, like every other error: clap's message and tips

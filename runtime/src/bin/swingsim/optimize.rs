@@ -1,13 +1,12 @@
 //! `swingsim optimize`: one simulator's timings optimised, and the `--save` file they go to.
 
+use runtime::command::{Failure, Shaft, default_start, parse_shaft, read_timings, swing_model};
 use runtime::simulator::Job;
 use serde_json::json;
 use std::path::{Path, PathBuf};
 
 use crate::args::{Common, GoalArgs, SearchArgs};
-use crate::execute::{Shaft, execute, parse_shaft};
-use crate::failure::Failure;
-use crate::model::{default_start, read_timings, swing_model};
+use crate::execute::execute;
 use crate::output::{Output, StagedFile};
 use crate::report::{print_swing, write_results};
 

@@ -9,7 +9,7 @@ use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
-use crate::failure::Failure;
+use runtime::command::Failure;
 
 /// What the interrupt handler removes: the uncommitted output directory's staging directory
 /// and the directories the run created, and a staged `--save` file.

@@ -1,11 +1,11 @@
 //! `swingsim shaft`: a shaft's spec sheet, the figures shaft makers list, computed from its
 //! model on the common rigs (see `runtime::spec_sheet`).
 
+use runtime::command::{Failure, one_line};
 use runtime::spec_sheet::{BeamProfile, SpecSheet, SpecSheetError, spec_sheet};
 use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
 
-use crate::failure::{Failure, one_line};
 use crate::output::{Output, StagedFile};
 
 /// The flags of `swingsim shaft`.

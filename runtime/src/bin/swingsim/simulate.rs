@@ -1,12 +1,11 @@
 //! `swingsim simulate`: one swing with given timings.
 
+use runtime::command::{Failure, Shaft, parse_shaft, read_timings, swing_model};
 use runtime::simulator::Job;
 use std::path::PathBuf;
 
 use crate::args::Common;
-use crate::execute::{Shaft, execute, parse_shaft};
-use crate::failure::Failure;
-use crate::model::{read_timings, swing_model};
+use crate::execute::execute;
 use crate::output::Output;
 use crate::report::{print_swing, write_results};
 

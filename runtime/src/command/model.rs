@@ -2,10 +2,10 @@
 //! flight, a club, an objective and generators for a swing, and timings files for its
 //! generators.
 
-use runtime::swing::swing_sections;
 use std::path::{Path, PathBuf};
 
-use crate::failure::{Failure, one_line};
+use super::failure::{Failure, model_failure};
+use crate::swing::swing_sections;
 
 /// The model file: the one given, else the workspace's golfer (named relative to the current
 /// directory when that is the workspace, as in the README's commands). A `model-spec` in some
@@ -24,7 +24,7 @@ pub fn model_path(path: Option<&Path>) -> PathBuf {
 }
 
 fn load_model(path: Option<&Path>) -> Result<model_spec::Model, Failure> {
-    model_spec::load_model(&model_path(path)).map_err(|e| Failure::Input(one_line(&e.to_string())))
+    Ok(model_spec::load_model(&model_path(path))?)
 }
 
 /// A model to fly a ball in: its gravity must pull down, or the ball never comes back to the
@@ -34,12 +34,17 @@ pub fn flight_model(path: Option<&Path>) -> Result<model_spec::Model, Failure> {
     if model.gravity[2] < 0.0 {
         Ok(model)
     } else {
-        Err(Failure::Input(format!(
-            "{}: $.gravity_mps2: a ball's flight needs gravity with a downward (negative Z) \
-             component, got {:?}",
-            model_path(path).display(),
-            model.gravity
-        )))
+        let file = model_path(path);
+        Err(Failure::Model {
+            message: format!(
+                "{}: $.gravity_mps2: a ball's flight needs gravity with a downward (negative Z) \
+                 component, got {:?}",
+                file.display(),
+                model.gravity
+            ),
+            file,
+            path: "$.gravity_mps2".into(),
+        })
     }
 }
 
@@ -48,17 +53,17 @@ pub fn flight_model(path: Option<&Path>) -> Result<model_spec::Model, Failure> {
 pub fn swing_model(path: Option<&Path>) -> Result<model_spec::Model, Failure> {
     // Every swing ends in a ball's flight.
     let model = flight_model(path)?;
-    swing_sections(&model).map_err(|e| Failure::Input(e.to_string()))?;
+    swing_sections(&model).map_err(|e| model_failure(&e, e.to_string()))?;
     Ok(model)
 }
 
 /// The default start's timings for `model`; `remedy` says how to give others.
 pub fn default_start(model: &model_spec::Model, remedy: &str) -> Result<Vec<f64>, Failure> {
-    runtime::study::default_start(model)
+    crate::study::default_start(model)
         .map_err(|e| Failure::Input(format!("{e}: {remedy} (two timings per generator)")))
 }
 
 /// The timings in the file at `path` for `model`'s generators.
 pub fn read_timings(path: &Path, model: &model_spec::Model) -> Result<Vec<f64>, Failure> {
-    runtime::timings::read_timings(path, model).map_err(|e| Failure::Input(e.to_string()))
+    crate::timings::read_timings(path, model).map_err(|e| Failure::Input(e.to_string()))
 }
