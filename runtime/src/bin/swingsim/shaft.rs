@@ -1,8 +1,8 @@
 //! `swingsim shaft`: a shaft's spec sheet, the figures shaft makers list, computed from its
 //! model on the common rigs (see `runtime::spec_sheet`).
 
-use runtime::command::{Failure, one_line};
-use runtime::spec_sheet::{BeamProfile, SpecSheet, SpecSheetError, spec_sheet};
+use runtime::command::{Failure, one_line, shaft_path, spec_figures};
+use runtime::spec_sheet::BeamProfile;
 use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
 
@@ -40,9 +40,6 @@ pub struct ShaftArgs {
     out: Option<PathBuf>,
 }
 
-/// The shafts shipped in `model-spec/models/shafts`.
-const SHIPPED: [&str; 4] = ["green", "orange", "red", "blue"];
-
 const METRES_PER_INCH: f64 = 0.0254;
 
 pub fn run(args: ShaftArgs) -> Result<(), Failure> {
@@ -56,22 +53,15 @@ pub fn run(args: ShaftArgs) -> Result<(), Failure> {
                 "--length-m and --save are for a bend profile (a .csv file)".into(),
             ));
         }
-        let shaft =
-            model_spec::load_shaft(&path).map_err(|e| Failure::Input(one_line(&e.to_string())))?;
+        let shaft = model_spec::load_shaft(&path)?;
         (shaft, None)
     };
-    let sheet = spec_sheet(&shaft).map_err(|e| match e {
-        SpecSheetError::TooShort { .. } => {
-            Failure::Input(format!("{}: $.length_m: {e}", path.display()))
-        }
-        other => Failure::Input(format!("{}: $.properties: {other}", path.display())),
-    })?;
+    let mut figures = spec_figures(&shaft, &path)?;
     if let Some(dir) = &args.out {
         let output = Output::prepare(dir)?;
         plot_profile(&output, &BeamProfile::of(&shaft), &shaft.name)?;
         output.commit()?;
     }
-    let mut figures = figures(&shaft.name, &sheet);
     if let Some(report) = &fit {
         figures["fit"] = fit_figures(report);
     }
@@ -144,54 +134,6 @@ fn print_fit(r: &model_spec::FitReport) {
     ] {
         say!("  {label:<16} worst {:.2} % at {:.3} m (line {})", 100.0 * e.max_rel, e.x_m, e.line);
     }
-}
-
-/// A shipped shaft's file for its name, else the argument as a file.
-fn shaft_path(arg: &str) -> Result<PathBuf, Failure> {
-    if SHIPPED.contains(&arg) {
-        let workspace = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-        // Canonical when it can be, so that the table names the file without a detour.
-        let workspace = workspace.canonicalize().unwrap_or(workspace);
-        return Ok(workspace.join(format!("model-spec/models/shafts/{arg}.json")));
-    }
-    let path = PathBuf::from(arg);
-    if !path.exists() && path.extension().is_none() && path.components().count() == 1 {
-        return Err(Failure::Input(format!(
-            "`{arg}` is neither a shipped shaft ({}) nor a file",
-            SHIPPED.join(", ")
-        )));
-    }
-    Ok(path)
-}
-
-/// The figures as the JSON object, SI with the industry's units alongside.
-fn figures(name: &str, s: &SpecSheet) -> Value {
-    let [butt, mid, tip] = s.ei_nm2;
-    let [butt_x, mid_x, tip_x] = s.ei_stations_m;
-    let from_tip = s.length_m - s.bend_point.from_butt_m;
-    json!({
-        "name": name,
-        "length_m": s.length_m,
-        "mass_kg": s.mass_kg,
-        "balance_point_from_butt_m": s.balance_point_m,
-        "balance_point_from_tip_pct": 100.0 * (1.0 - s.balance_point_m / s.length_m),
-        "ei_butt_nm2": butt,
-        "ei_butt_station_from_butt_m": butt_x,
-        "ei_mid_nm2": mid,
-        "ei_mid_station_from_butt_m": mid_x,
-        "ei_tip_nm2": tip,
-        "ei_tip_station_from_butt_m": tip_x,
-        "clamp_length_m": s.clamp_length_m,
-        "tip_mass_kg": s.tip_mass_kg,
-        "frequency_hz": s.frequency_hz,
-        "frequency_cpm": 60.0 * s.frequency_hz,
-        "torque_test_nm": s.torque_test_nm,
-        "torque_span_m": s.length_m - s.clamp_length_m,
-        "torque_deg": s.twist_rad.to_degrees(),
-        "bend_point_from_tip_m": from_tip,
-        "bend_point_from_tip_pct": 100.0 * from_tip / s.length_m,
-        "buckling_load_n": s.bend_point.critical_load_n,
-    })
 }
 
 fn print_sheet(f: &Value, path: &Path) {
