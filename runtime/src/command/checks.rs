@@ -8,7 +8,7 @@ use crate::objective::{Goal, MAX_LATERAL_WEIGHT};
 use crate::optimize::{NelderMeadOptions, Optimizer};
 
 /// A setting that must be a finite number.
-pub fn finite(name: &str, v: f64) -> Result<f64, Failure> {
+pub(super) fn finite(name: &str, v: f64) -> Result<f64, Failure> {
     if v.is_finite() {
         Ok(v)
     } else {
@@ -21,7 +21,7 @@ pub fn finite(name: &str, v: f64) -> Result<f64, Failure> {
 const MIN_SPEED_MPS: f64 = 0.1;
 
 /// A speed within [`MIN_SPEED_MPS`, `max`]; `why` says why not faster.
-pub fn speed_within(name: &str, value: f64, max: f64, why: &str) -> Result<f64, Failure> {
+pub(super) fn speed_within(name: &str, value: f64, max: f64, why: &str) -> Result<f64, Failure> {
     if (MIN_SPEED_MPS..=max).contains(&finite(name, value)?) {
         Ok(value)
     } else {
@@ -33,7 +33,7 @@ pub fn speed_within(name: &str, value: f64, max: f64, why: &str) -> Result<f64, 
 
 /// An angle (degrees) within a quarter turn of the target line, in radians: beyond it the
 /// face or the ball looks backwards.
-pub fn angle(name: &str, value: f64) -> Result<f64, Failure> {
+pub(super) fn angle(name: &str, value: f64) -> Result<f64, Failure> {
     if finite(name, value)?.abs() < 90.0 {
         Ok(value.to_radians())
     } else {
@@ -136,18 +136,4 @@ impl Search {
             OptimizerName::Cobyla => Optimizer::default(),
         })
     }
-}
-
-/// The message with control characters escaped (a newline in a file name or a model's name
-/// would break a one-line report).
-pub fn visible(message: &str) -> String {
-    let mut out = String::with_capacity(message.len());
-    for c in message.chars() {
-        if c.is_control() {
-            out.extend(c.escape_default());
-        } else {
-            out.push(c);
-        }
-    }
-    out
 }

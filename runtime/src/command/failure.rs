@@ -136,3 +136,17 @@ pub fn design_failure(e: DesignError) -> Failure {
 pub fn one_line(message: &str) -> String {
     message.split_whitespace().collect::<Vec<_>>().join(" ")
 }
+
+/// The message with control characters escaped (a newline in a file name or a model's name
+/// would break a one-line report).
+pub fn visible(message: &str) -> String {
+    let mut out = String::with_capacity(message.len());
+    for c in message.chars() {
+        if c.is_control() {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}

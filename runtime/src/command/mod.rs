@@ -10,8 +10,8 @@ mod shafts;
 mod spec;
 
 pub use ball::{LaunchConditions, Strike, fly_ball, strike_ball};
-pub use checks::{GoalName, OptimizerName, Search, angle, finite, goal, speed_within, visible};
-pub use failure::{Failure, design_failure, one_line, study_failure, swing_failure};
+pub use checks::{GoalName, OptimizerName, Search, goal};
+pub use failure::{Failure, design_failure, one_line, study_failure, swing_failure, visible};
 pub use model::{default_start, flight_model, model_path, read_timings, swing_model};
-pub use shafts::{Prepared, Run, SAMPLE_INTERVAL, Shaft, parse_shaft, parse_shafts, prepare};
-pub use spec::{SHIPPED, shaft_path, spec_figures};
+pub use shafts::{Prepared, Run, Shaft, parse_shaft, parse_shafts, prepare};
+pub use spec::{shaft_path, spec_figures};

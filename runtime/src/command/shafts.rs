@@ -21,7 +21,7 @@ pub struct Run {
 
 /// Sampling interval of the recorded trajectory (s): 1 ms resolves a 0.25 s swing in 250
 /// samples, fine enough for plots of angles, rates and torques.
-pub const SAMPLE_INTERVAL: f64 = 1e-3;
+const SAMPLE_INTERVAL: f64 = 1e-3;
 
 /// A job's shafts, checked and ready to fly: each one's simulator, model and label.
 pub struct Prepared {

@@ -8,7 +8,7 @@ use super::failure::Failure;
 use crate::spec_sheet::{SpecSheet, SpecSheetError, spec_sheet};
 
 /// The shafts shipped in `model-spec/models/shafts`.
-pub const SHIPPED: [&str; 4] = ["green", "orange", "red", "blue"];
+const SHIPPED: [&str; 4] = ["green", "orange", "red", "blue"];
 
 /// The spec sheet's figures of `shaft`, read from the file at `path` (which errors name).
 pub fn spec_figures(shaft: &model_spec::Shaft, path: &Path) -> Result<Value, Failure> {
