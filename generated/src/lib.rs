@@ -42,10 +42,17 @@ pub trait Multibody<const N: usize> {
     /// switch, which they compile in); `None` without shape functions or for hand-written
     /// equations.
     const FORESHORTENING: Option<bool> = None;
+    /// For a flexible shaft, whether its equations take the sections' rotary inertia along
+    /// the grip axes instead of the deformed sections' frame (the model's switch, compiled
+    /// in); `None` without shape functions or for hand-written equations.
+    const SECTION_INERTIA_IN_GRIP_AXES: Option<bool> = None;
     /// The shaft folded into the equations: its name and `model_spec::Shaft::fingerprint`,
     /// so that a run can refuse a shaft file edited since; `None` for a parametric simulator,
     /// one without a club, or hand-written equations.
     const SHAFT: Option<(&'static str, u64)> = None;
+    /// Whether the clubhead is a run-time input (a parametric simulator): the simulator's
+    /// `MECHANICS_FINGERPRINT` is then `model_spec::Model::fingerprint_without_clubhead`.
+    const CLUBHEAD_AT_RUN_TIME: bool = false;
     /// Names of the generalized coordinates, in state order.
     fn coordinates(&self) -> [&'static str; N];
     /// The symmetric positive-definite mass matrix M(q).
@@ -98,4 +105,4 @@ pub trait Club<const N: usize>: Multibody<N> {
 }
 
 // What a parametric simulator takes at run time, defined once with the generator.
-pub use shaft_invariants::{Invariant, ShaftProperties, ShaftWeight};
+pub use shaft_invariants::{HeadInput, HeadProperties, Invariant, ShaftProperties, ShaftWeight};

@@ -256,6 +256,25 @@ pub struct ShaftRef {
     /// the centrifugal stiffening (on by default; off only to show why it matters).
     #[serde(default = "default_true")]
     pub foreshortening: bool,
+    /// The frame of the sections' rotary inertia ρ·diag(2I, I, I).
+    #[serde(default)]
+    pub section_inertia: SectionInertia,
+}
+
+/// The frame in which a shaft section's rotary inertia ρ·diag(2I, I, I) acts.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum SectionInertia {
+    /// The deformed section's own frame, as the model reference has it (sec. 4).
+    #[default]
+    SectionFrame,
+    /// The undeformed grip axes: the sections' angular velocity is not rotated into their
+    /// bent frame. Their rotary inertia is about 1e-6 of the club's about the grip: for the
+    /// golfer with the blue shaft this changes M and f by 2e-6 of a row, and what the user
+    /// reads by at most 1e-9 s, 9e-7 m/s, 5e-5° and 0.15 mm of carry (measured on its
+    /// optima), while the section frame's rotation makes the emitted arithmetic five times
+    /// larger.
+    GripAxes,
 }
 
 fn default_true() -> bool {
@@ -323,6 +342,23 @@ impl BasisSpec {
             .flat_map(|(field, exps)| exps.iter().map(move |k| format!("shaft_{field}_{k}")))
             .collect()
     }
+}
+
+/// A club file: a club's length and clubhead to fly with a model's golfer and any shaft, on
+/// the parametric simulator, without a rebuild. What it leaves out stays the model's.
+#[derive(Debug, Clone, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ClubFile {
+    /// The shaft's length from the grip to the tip (m). The shaft's property polynomials are
+    /// in ξ = x/L, so another length stretches its profile evenly.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub length_m: Option<f64>,
+    /// The clubhead.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clubhead: Option<ClubheadSpec>,
+    /// Where the values come from.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub source: Option<String>,
 }
 
 /// The clubhead, fixed to the tip section frame (e1 along the shaft, e2 toward the toe,

@@ -9,12 +9,12 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use runtime::command::{
-    Failure, GoalName, LaunchConditions, OptimizerName, Search, Shaft, Strike, default_start,
-    fly_ball, goal, model_path, parse_shaft, parse_shafts, prepare, read_timings as timings_file,
-    shaft_path, spec_figures, strike_ball, swing_model, visible,
+    Failure, GoalName, LaunchConditions, OptimizerName, Search, Strike, default_start, fly_ball,
+    goal, model_path, parse_shaft, parse_shafts, prepare, read_timings as timings_file, shaft_path,
+    spec_figures, strike_ball, swing_model, visible,
 };
 use runtime::report::{SwingReport, clubhead_speed};
-use runtime::simulator::{Job, Outcome, Simulator};
+use runtime::simulator::{Job, Outcome};
 use runtime::sweep::{JobEntry, finished, read_jobs, run_job};
 use serde_json::Value;
 use std::path::PathBuf;
@@ -297,13 +297,6 @@ fn fit<'py>(
     let golfers = py
         .detach(|| {
             let shafts = parse_shafts(&shafts, &[])?;
-            if shafts.iter().any(|s| matches!(s, Shaft::File(_))) {
-                return Err(Failure::Input(
-                    "fit ranks the compiled shafts (green, orange, red, blue, rigid); fly a \
-                     shaft file with `compare(shaft_files=…)`"
-                        .into(),
-                ));
-            }
             let model = swing_model(model.as_deref())?;
             let job =
                 settings.job(default_start(&model, "optimise it with `optimize(start=…)`")?)?;
@@ -329,7 +322,7 @@ fn fit<'py>(
         let best = runtime::fit::best_shaft(runs.iter().map(|r| &r.outcome));
         let dict = PyDict::new(py);
         dict.set_item("strength", *strength)?;
-        dict.set_item("best_shaft", best.map(Simulator::name))?;
+        dict.set_item("best_shaft", best)?;
         let swings = PyList::empty(py);
         for run in runs {
             swings.append(swing_dict(py, &run.report, &run.outcome)?)?;

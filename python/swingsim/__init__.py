@@ -206,9 +206,9 @@ def fit(
     tol_x_s: Optional[float] = None,
     tol_fun: Optional[float] = None,
 ) -> List[Dict[str, Any]]:
-    """Golfers of other strengths (every Tm scaled by each factor, 0.25 to 3): every compiled
-    shaft optimised for every golfer, as `swingsim fit`'s `fit.json`: per golfer its
-    `strength`, `best_shaft` and `shafts` (one swing dict each)."""
+    """Golfers of other strengths (every Tm scaled by each factor, 0.25 to 3): every shaft (a
+    simulator's name or a shaft file) optimised for every golfer, as `swingsim fit`'s
+    `fit.json`: per golfer its `strength`, `best_shaft` and `shafts` (one swing dict each)."""
     golfers = _native.fit(
         _floats("strengths", strengths),
         _names("shafts", shafts),

@@ -8,7 +8,7 @@ use crate::objective::{Goal, MAX_LATERAL_WEIGHT};
 use crate::optimize::{NelderMeadOptions, Optimizer};
 
 /// A setting that must be a finite number.
-pub(super) fn finite(name: &str, v: f64) -> Result<f64, Failure> {
+pub fn finite(name: &str, v: f64) -> Result<f64, Failure> {
     if v.is_finite() {
         Ok(v)
     } else {

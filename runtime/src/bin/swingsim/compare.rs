@@ -1,7 +1,7 @@
 //! `swingsim compare`: the simulators optimised in parallel, a results table like the
 //! paper's, and the work each took.
 
-use runtime::command::{Failure, Run, default_start, parse_shafts, swing_model};
+use runtime::command::{Failure, Run, default_start, parse_shafts, swing_model, with_club};
 use runtime::simulator::Job;
 use serde_json::Value;
 use std::fmt::Write as _;
@@ -20,10 +20,12 @@ pub struct CompareArgs {
 }
 
 pub fn run(args: CompareArgs) -> Result<(), Failure> {
-    let CompareArgs { study: StudyArgs { shaft, shaft_file, model, out, json, goal, search } } =
-        args;
+    let CompareArgs {
+        study: StudyArgs { shaft, shaft_file, model, out, json, goal, search, club },
+    } = args;
     let shafts = parse_shafts(&shaft, &shaft_file)?;
     let model = swing_model(model.as_deref())?;
+    let shafts = with_club(shafts, &model, &club.change(&model)?)?;
     let job = Job::Optimize {
         start: default_start(&model, "optimise it with `optimize --start FILE`")?,
         optimizer: search.optimizer()?,
@@ -69,7 +71,7 @@ fn print_table(runs: &[Run]) {
     }
     say!("{header}");
     for run in runs {
-        let mut line = format!("{:<8}", run.outcome.simulator.name());
+        let mut line = format!("{:<8}", run.outcome.shaft);
         for (key, _, digits) in columns {
             let mut v = run.report.get(key).and_then(Value::as_f64).unwrap_or(f64::NAN);
             if key == "initial_tip_deflection_m" {

@@ -1,10 +1,10 @@
 //! `swingsim fit`: golfers of other strengths, every simulator optimised for each, and each
 //! golfer's best shaft.
 
-use runtime::command::{Failure, Shaft, default_start, parse_shafts, swing_model};
+use runtime::command::{Failure, Shaft, default_start, parse_shafts, swing_model, with_club};
 use runtime::objective::Goal;
 use runtime::optimize::Optimizer;
-use runtime::simulator::{Job, Outcome, Simulator};
+use runtime::simulator::{Job, Outcome};
 use runtime::study::DEFAULT_START;
 use serde_json::{Value, json};
 use std::path::Path;
@@ -27,17 +27,11 @@ pub struct FitArgs {
 pub fn run(args: FitArgs) -> Result<(), Failure> {
     let FitArgs {
         strength,
-        study: StudyArgs { shaft, shaft_file, model, out, json, goal, search },
+        study: StudyArgs { shaft, shaft_file, model, out, json, goal, search, club },
     } = args;
     let shafts = parse_shafts(&shaft, &shaft_file)?;
-    if shafts.iter().any(|s| matches!(s, Shaft::File(_))) {
-        return Err(Failure::Input(
-            "fit ranks the compiled shafts (green, orange, red, blue, rigid); fly a shaft file \
-             with `compare --shaft-file`"
-                .into(),
-        ));
-    }
     let model = swing_model(model.as_deref())?;
+    let shafts = with_club(shafts, &model, &club.change(&model)?)?;
     default_start(&model, "optimise it with `optimize --start FILE`")?;
     fit(&strength, &shafts, &model, goal.goal()?, search.optimizer()?, &out, json)?;
     Ok(())
@@ -71,7 +65,7 @@ fn fit(
             let best = runtime::fit::best_shaft(runs.iter().map(|r| &r.outcome));
             json!({
                 "strength": strength,
-                "best_shaft": best.map(Simulator::name),
+                "best_shaft": best,
                 "shafts": runs.iter().map(|r| r.report.to_json()).collect::<Vec<_>>(),
             })
         })
@@ -108,11 +102,11 @@ fn fit(
     for ((strength, runs), r) in results.iter().zip(&report) {
         for run in runs {
             let o = &run.outcome;
-            let best = r["best_shaft"].as_str() == Some(o.simulator.name());
+            let best = r["best_shaft"].as_str() == Some(o.shaft.as_str());
             say!(
                 "{:<9} {:<8} {:>10.2} {:>10.2} {:>10.1} {:>10.2} {:>9}{}",
                 strength,
-                o.simulator.name(),
+                o.shaft,
                 o.metrics.speed,
                 o.score,
                 o.ball.flight.carry_m,

@@ -1,6 +1,8 @@
 //! `swingsim optimize`: one simulator's timings optimised, and the `--save` file they go to.
 
-use runtime::command::{Failure, Shaft, default_start, parse_shaft, read_timings, swing_model};
+use runtime::command::{
+    Failure, Shaft, default_start, one, parse_shaft, read_timings, swing_model, with_club,
+};
 use runtime::simulator::Job;
 use serde_json::json;
 use std::path::{Path, PathBuf};
@@ -47,6 +49,7 @@ pub fn run(args: OptimizeArgs) -> Result<(), Failure> {
         None => parse_shaft(&common.shaft)?,
     };
     let model = swing_model(common.model.as_deref())?;
+    let shaft = one(with_club(vec![shaft], &model, &common.club.change(&model)?)?);
     let start = match start {
         Some(path) => read_timings(&path, &model)?,
         None => default_start(&model, "give `--start FILE`")?,

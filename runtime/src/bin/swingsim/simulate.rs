@@ -1,6 +1,6 @@
 //! `swingsim simulate`: one swing with given timings.
 
-use runtime::command::{Failure, Shaft, parse_shaft, read_timings, swing_model};
+use runtime::command::{Failure, Shaft, one, parse_shaft, read_timings, swing_model, with_club};
 use runtime::simulator::Job;
 use std::path::PathBuf;
 
@@ -27,6 +27,7 @@ pub fn run(args: SimulateArgs) -> Result<(), Failure> {
         None => parse_shaft(&common.shaft)?,
     };
     let model = swing_model(common.model.as_deref())?;
+    let shaft = one(with_club(vec![shaft], &model, &common.club.change(&model)?)?);
     let timings = read_timings(&timings, &model)?;
     let output = common.out.as_deref().map(Output::prepare).transpose()?;
     let [run] = execute(&[shaft], &model, Job::Simulate(timings), common.json)?;
