@@ -17,6 +17,7 @@ pub mod metrics;
 pub mod muscle;
 pub mod objective;
 pub mod optimize;
+pub mod page;
 pub mod plot;
 pub mod report;
 pub mod simulator;

@@ -9,6 +9,7 @@
  - `energy`: 1230 ops (119 add, 596 mul, 510 fma, 0 div, 1 powi, 4 trig, 0 sqrt), 259 statements
  - `clubhead`: 590 ops (65 add, 239 mul, 282 fma, 0 div, 0 powi, 4 trig, 0 sqrt), 194 statements
  - `tip_deflection`: 6 ops (3 add, 0 mul, 0 fma, 0 div, 2 powi, 0 trig, 1 sqrt), 1 statements
+ - `pose`: 300 ops (16 add, 74 mul, 206 fma, 0 div, 0 powi, 4 trig, 0 sqrt), 157 statements
 */
 #![allow(clippy::all, unused_variables)]
 /// Number of generalized coordinates.
@@ -6041,5 +6042,276 @@ impl crate::Club<DOF> for Simulator {
         let d;
         d = ((q[6] + q[7]).powi(2) + (q[8] + q[9]).powi(2)).sqrt();
         d
+    }
+}
+impl crate::Skeleton<DOF> for Simulator {
+    const JOINTS: &'static [&'static str] = &["torso", "shoulder", "wrist"];
+    fn pose(&self, q: &[f64; DOF]) -> crate::Pose {
+        let mut joints = [[0.0; 3]; 3];
+        let mut shaft = [[0.0; 3]; 11];
+        let mut shaft_undeformed = [[0.0; 3]; 11];
+        let (s0, c0) = q[0].sin_cos();
+        let (s1, c1) = q[1].sin_cos();
+        let x61 = s0 * s1;
+        let x66 = s0 * c1;
+        let x83 = fma_sum!(- 0.492403876506104; - 0.15038373318043533, c0);
+        let x95 = fma_sum!(0.8528685319524435; - 0.08682408883346517, c0);
+        let x96 = 0.2 * c0;
+        let x98 = 0.17320508075688779 * s0;
+        let x100 = 0.09999999999999998 * s0;
+        let (s2, c2) = q[2].sin_cos();
+        let (s3, c3) = q[3].sin_cos();
+        let x316 = self.invariants[0] * self.invariants[0];
+        let x359 = q[4] + self.invariants[1];
+        let x1018 = q[6] + q[7];
+        let x1019 = q[8] + q[9];
+        let x12380 = fma_sum!(0.010000000000000002 * q[6]; 0.0010000000000000002, q[7]);
+        let x12383 = fma_sum!(0.010000000000000002 * q[8]; 0.0010000000000000002, q[9]);
+        let x12389 = fma_sum!(- 0.19999999999999962; - 0.1, self.invariants[1]);
+        let x12403 = fma_sum!(0.04000000000000001 * q[6]; 0.008000000000000002, q[7]);
+        let x12406 = fma_sum!(0.04000000000000001 * q[8]; 0.008000000000000002, q[9]);
+        let x12412 = fma_sum!(- 0.19999999999999962; - 0.2, self.invariants[1]);
+        let x12428 = fma_sum!(0.09 * q[6]; 0.027, q[7]);
+        let x12431 = fma_sum!(0.09 * q[8]; 0.027, q[9]);
+        let x12438 = fma_sum!(- 0.19999999999999962; - 0.3, self.invariants[1]);
+        let x12453 = fma_sum!(0.16000000000000003 * q[6]; 0.06400000000000002, q[7]);
+        let x12456 = fma_sum!(0.16000000000000003 * q[8]; 0.06400000000000002, q[9]);
+        let x12462 = fma_sum!(- 0.19999999999999962; - 0.4, self.invariants[1]);
+        let x12474 = fma_sum!(0.25 * q[6]; 0.125, q[7]);
+        let x12477 = fma_sum!(0.25 * q[8]; 0.125, q[9]);
+        let x12482 = fma_sum!(- 0.19999999999999962; - 0.5, self.invariants[1]);
+        let x12497 = fma_sum!(0.36 * q[6]; 0.216, q[7]);
+        let x12500 = fma_sum!(0.36 * q[8]; 0.216, q[9]);
+        let x12507 = fma_sum!(- 0.19999999999999962; - 0.6, self.invariants[1]);
+        let x12523 = fma_sum!(0.48999999999999994 * q[6]; 0.3429999999999999, q[7]);
+        let x12526 = fma_sum!(0.48999999999999994 * q[8]; 0.3429999999999999, q[9]);
+        let x12533 = fma_sum!(- 0.19999999999999962; - 0.7, self.invariants[1]);
+        let x12549 = fma_sum!(0.6400000000000001 * q[6]; 0.5120000000000001, q[7]);
+        let x12552 = fma_sum!(0.6400000000000001 * q[8]; 0.5120000000000001, q[9]);
+        let x12559 = fma_sum!(- 0.19999999999999962; - 0.8, self.invariants[1]);
+        let x12574 = fma_sum!(0.81 * q[6]; 0.7290000000000001, q[7]);
+        let x12577 = fma_sum!(0.81 * q[8]; 0.7290000000000001, q[9]);
+        let x12584 = fma_sum!(- 0.19999999999999962; - 0.9, self.invariants[1]);
+        let x12589 = -0.19999999999999962 - self.invariants[1];
+        let x12868 = fma_sum!(- (c0 * s1); - 0.9848077530122082, x66);
+        let x12870 = fma_sum!(x96; - 0.6000000000000004, x12868);
+        let x12872 = fma_sum!(- 0.08682408883346517; 0.8528685319524435, c0);
+        let x12875 = fma_sum!(c1 * x12872; - 0.8660254037844388, x61);
+        let x12877 = fma_sum!(x98; - 0.6000000000000004, x12875);
+        let x12879 = fma_sum!(0.15038373318043533; 0.492403876506104, c0);
+        let x12882 = fma_sum!(c1 * x12879; - 0.4999999999999999, x61);
+        let x12884 = fma_sum!(x100; - 0.6000000000000004, x12882);
+        let x12887 = fma_sum!(c0 * c1; - 0.9848077530122082, x61);
+        let x12889 = fma_sum!(- 0.17364817766693036 * (s0 * s2); c2, x12887);
+        let x12891 = fma_sum!(c3 * x12868; - s3, x12889);
+        let x12893 = fma_sum!(x12870; - 0.19999999999999962, x12891);
+        let x12897 = fma_sum!(s1 * x12872; 0.8660254037844388, x66);
+        let x12899 = fma_sum!(- (x83 * s2); c2, x12897);
+        let x12901 = fma_sum!(c3 * x12875; - s3, x12899);
+        let x12903 = fma_sum!(x12877; - 0.19999999999999962, x12901);
+        let x12907 = fma_sum!(s1 * x12879; 0.4999999999999999, x66);
+        let x12909 = fma_sum!(- (x95 * s2); c2, x12907);
+        let x12911 = fma_sum!(c3 * x12882; - s3, x12909);
+        let x12913 = fma_sum!(x12884; - 0.19999999999999962, x12911);
+        let x12915 = fma_sum!(- 0.17364817766693036 * (s0 * c2); - s2, x12887);
+        let x12918 = 9.0 * (x316 * (q[7] * q[7] + q[9] * q[9]));
+        let x12921 = 12.0 * (x316 * fma_sum!(q[6] * q[7]; q[8], q[9]));
+        let x12924 = 4.0 * (x316 * (q[6] * q[6] + q[8] * q[8]));
+        let x12930 = -0.19999999999999962
+            - fma_sum!(
+                0.1 * x359; self.invariants[1], fma_sum!(- 0.0000010000000000000006 *
+                x12918; - 0.000012500000000000006, x12921; - 0.0001666666666666667,
+                x12924)
+            );
+        let x12934 = fma_sum!(s3 * x12868; c3, x12889);
+        let x12938 = fma_sum!(- (x83 * c2); - s2, x12897);
+        let x12943 = fma_sum!(s3 * x12875; c3, x12899);
+        let x12947 = fma_sum!(- (x95 * c2); - s2, x12907);
+        let x12952 = fma_sum!(s3 * x12882; c3, x12909);
+        let x12963 = -0.19999999999999962
+            - fma_sum!(
+                0.2 * x359; self.invariants[1], fma_sum!(- 0.00003200000000000002 *
+                x12918; - 0.0002000000000000001, x12921; - 0.0013333333333333335, x12924)
+            );
+        let x12983 = -0.19999999999999962
+            - fma_sum!(
+                0.3 * x359; self.invariants[1], fma_sum!(- 0.000243 * x12918; -
+                0.0010125, x12921; - 0.0045, x12924)
+            );
+        let x13003 = -0.19999999999999962
+            - fma_sum!(
+                0.4 * x359; self.invariants[1], fma_sum!(- 0.0010240000000000006 *
+                x12918; - 0.0032000000000000015, x12921; - 0.010666666666666668, x12924)
+            );
+        let x13023 = -0.19999999999999962
+            - fma_sum!(
+                0.5 * x359; self.invariants[1], fma_sum!(- 0.003125 * x12918; -
+                0.0078125, x12921; - 0.020833333333333332, x12924)
+            );
+        let x13043 = -0.19999999999999962
+            - fma_sum!(
+                0.6 * x359; self.invariants[1], fma_sum!(- 0.007776 * x12918; - 0.0162,
+                x12921; - 0.036, x12924)
+            );
+        let x13063 = -0.19999999999999962
+            - fma_sum!(
+                0.7 * x359; self.invariants[1], fma_sum!(- 0.016806999999999996 * x12918;
+                - 0.03001249999999999, x12921; - 0.05716666666666665, x12924)
+            );
+        let x13083 = -0.19999999999999962
+            - fma_sum!(
+                0.8 * x359; self.invariants[1], fma_sum!(- 0.03276800000000002 * x12918;
+                - 0.05120000000000002, x12921; - 0.08533333333333334, x12924)
+            );
+        let x13103 = -0.19999999999999962
+            - fma_sum!(
+                0.9 * x359; self.invariants[1], fma_sum!(- 0.05904900000000002 * x12918;
+                - 0.08201250000000002, x12921; - 0.12150000000000001, x12924)
+            );
+        let x13123 = -0.19999999999999962
+            - fma_sum!(
+                x359; self.invariants[1], fma_sum!(- 0.1 * x12918; - 0.125, x12921; -
+                0.16666666666666666, x12924)
+            );
+        joints[0][0] = 0.0;
+        joints[0][1] = 0.0;
+        joints[0][2] = 0.0;
+        joints[1][0] = x96;
+        joints[1][1] = x98;
+        joints[1][2] = x100;
+        joints[2][0] = x12870;
+        joints[2][1] = x12877;
+        joints[2][2] = x12884;
+        shaft[0][0] = x12893;
+        shaft[0][1] = x12903;
+        shaft[0][2] = x12913;
+        shaft[1][0] = fma_sum!(
+            x12870; - x12380, x12915; x12891, x12930; - x12383, x12934
+        );
+        shaft[1][1] = fma_sum!(
+            x12877; - x12380, x12938; x12901, x12930; - x12383, x12943
+        );
+        shaft[1][2] = fma_sum!(
+            x12884; - x12380, x12947; x12911, x12930; - x12383, x12952
+        );
+        shaft[2][0] = fma_sum!(
+            x12870; - x12403, x12915; x12891, x12963; - x12406, x12934
+        );
+        shaft[2][1] = fma_sum!(
+            x12877; - x12403, x12938; x12901, x12963; - x12406, x12943
+        );
+        shaft[2][2] = fma_sum!(
+            x12884; - x12403, x12947; x12911, x12963; - x12406, x12952
+        );
+        shaft[3][0] = fma_sum!(
+            x12870; - x12428, x12915; x12891, x12983; - x12431, x12934
+        );
+        shaft[3][1] = fma_sum!(
+            x12877; - x12428, x12938; x12901, x12983; - x12431, x12943
+        );
+        shaft[3][2] = fma_sum!(
+            x12884; - x12428, x12947; x12911, x12983; - x12431, x12952
+        );
+        shaft[4][0] = fma_sum!(
+            x12870; - x12453, x12915; x12891, x13003; - x12456, x12934
+        );
+        shaft[4][1] = fma_sum!(
+            x12877; - x12453, x12938; x12901, x13003; - x12456, x12943
+        );
+        shaft[4][2] = fma_sum!(
+            x12884; - x12453, x12947; x12911, x13003; - x12456, x12952
+        );
+        shaft[5][0] = fma_sum!(
+            x12870; - x12474, x12915; x12891, x13023; - x12477, x12934
+        );
+        shaft[5][1] = fma_sum!(
+            x12877; - x12474, x12938; x12901, x13023; - x12477, x12943
+        );
+        shaft[5][2] = fma_sum!(
+            x12884; - x12474, x12947; x12911, x13023; - x12477, x12952
+        );
+        shaft[6][0] = fma_sum!(
+            x12870; - x12497, x12915; x12891, x13043; - x12500, x12934
+        );
+        shaft[6][1] = fma_sum!(
+            x12877; - x12497, x12938; x12901, x13043; - x12500, x12943
+        );
+        shaft[6][2] = fma_sum!(
+            x12884; - x12497, x12947; x12911, x13043; - x12500, x12952
+        );
+        shaft[7][0] = fma_sum!(
+            x12870; - x12523, x12915; x12891, x13063; - x12526, x12934
+        );
+        shaft[7][1] = fma_sum!(
+            x12877; - x12523, x12938; x12901, x13063; - x12526, x12943
+        );
+        shaft[7][2] = fma_sum!(
+            x12884; - x12523, x12947; x12911, x13063; - x12526, x12952
+        );
+        shaft[8][0] = fma_sum!(
+            x12870; - x12549, x12915; x12891, x13083; - x12552, x12934
+        );
+        shaft[8][1] = fma_sum!(
+            x12877; - x12549, x12938; x12901, x13083; - x12552, x12943
+        );
+        shaft[8][2] = fma_sum!(
+            x12884; - x12549, x12947; x12911, x13083; - x12552, x12952
+        );
+        shaft[9][0] = fma_sum!(
+            x12870; - x12574, x12915; x12891, x13103; - x12577, x12934
+        );
+        shaft[9][1] = fma_sum!(
+            x12877; - x12574, x12938; x12901, x13103; - x12577, x12943
+        );
+        shaft[9][2] = fma_sum!(
+            x12884; - x12574, x12947; x12911, x13103; - x12577, x12952
+        );
+        shaft[10][0] = fma_sum!(
+            x12870; - x1018, x12915; x12891, x13123; - x1019, x12934
+        );
+        shaft[10][1] = fma_sum!(
+            x12877; - x1018, x12938; x12901, x13123; - x1019, x12943
+        );
+        shaft[10][2] = fma_sum!(
+            x12884; - x1018, x12947; x12911, x13123; - x1019, x12952
+        );
+        shaft_undeformed[0][0] = x12893;
+        shaft_undeformed[0][1] = x12903;
+        shaft_undeformed[0][2] = x12913;
+        shaft_undeformed[1][0] = fma_sum!(x12870; x12389, x12891);
+        shaft_undeformed[1][1] = fma_sum!(x12877; x12389, x12901);
+        shaft_undeformed[1][2] = fma_sum!(x12884; x12389, x12911);
+        shaft_undeformed[2][0] = fma_sum!(x12870; x12412, x12891);
+        shaft_undeformed[2][1] = fma_sum!(x12877; x12412, x12901);
+        shaft_undeformed[2][2] = fma_sum!(x12884; x12412, x12911);
+        shaft_undeformed[3][0] = fma_sum!(x12870; x12438, x12891);
+        shaft_undeformed[3][1] = fma_sum!(x12877; x12438, x12901);
+        shaft_undeformed[3][2] = fma_sum!(x12884; x12438, x12911);
+        shaft_undeformed[4][0] = fma_sum!(x12870; x12462, x12891);
+        shaft_undeformed[4][1] = fma_sum!(x12877; x12462, x12901);
+        shaft_undeformed[4][2] = fma_sum!(x12884; x12462, x12911);
+        shaft_undeformed[5][0] = fma_sum!(x12870; x12482, x12891);
+        shaft_undeformed[5][1] = fma_sum!(x12877; x12482, x12901);
+        shaft_undeformed[5][2] = fma_sum!(x12884; x12482, x12911);
+        shaft_undeformed[6][0] = fma_sum!(x12870; x12507, x12891);
+        shaft_undeformed[6][1] = fma_sum!(x12877; x12507, x12901);
+        shaft_undeformed[6][2] = fma_sum!(x12884; x12507, x12911);
+        shaft_undeformed[7][0] = fma_sum!(x12870; x12533, x12891);
+        shaft_undeformed[7][1] = fma_sum!(x12877; x12533, x12901);
+        shaft_undeformed[7][2] = fma_sum!(x12884; x12533, x12911);
+        shaft_undeformed[8][0] = fma_sum!(x12870; x12559, x12891);
+        shaft_undeformed[8][1] = fma_sum!(x12877; x12559, x12901);
+        shaft_undeformed[8][2] = fma_sum!(x12884; x12559, x12911);
+        shaft_undeformed[9][0] = fma_sum!(x12870; x12584, x12891);
+        shaft_undeformed[9][1] = fma_sum!(x12877; x12584, x12901);
+        shaft_undeformed[9][2] = fma_sum!(x12884; x12584, x12911);
+        shaft_undeformed[10][0] = fma_sum!(x12870; x12589, x12891);
+        shaft_undeformed[10][1] = fma_sum!(x12877; x12589, x12901);
+        shaft_undeformed[10][2] = fma_sum!(x12884; x12589, x12911);
+        crate::Pose {
+            joints: joints.to_vec(),
+            shaft: shaft.to_vec(),
+            shaft_undeformed: shaft_undeformed.to_vec(),
+        }
     }
 }

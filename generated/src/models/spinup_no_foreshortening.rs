@@ -9,6 +9,7 @@
  - `energy`: 117 ops (15 add, 35 mul, 67 fma, 0 div, 0 powi, 0 trig, 0 sqrt), 19 statements
  - `clubhead`: 46 ops (8 add, 15 mul, 22 fma, 0 div, 0 powi, 1 trig, 0 sqrt), 43 statements
  - `tip_deflection`: 4 ops (2 add, 0 mul, 0 fma, 0 div, 1 powi, 0 trig, 1 sqrt), 1 statements
+ - `pose`: 109 ops (5 add, 56 mul, 47 fma, 0 div, 0 powi, 1 trig, 0 sqrt), 91 statements
 */
 #![allow(clippy::all, unused_variables)]
 /// Number of generalized coordinates.
@@ -423,5 +424,125 @@ impl crate::Club<DOF> for Simulator {
         let d;
         d = (q[3] + q[4] + q[5]).powi(2).sqrt();
         d
+    }
+}
+impl crate::Skeleton<DOF> for Simulator {
+    const JOINTS: &'static [&'static str] = &["hub"];
+    fn pose(&self, q: &[f64; DOF]) -> crate::Pose {
+        let mut joints = [[0.0; 3]; 1];
+        let mut shaft = [[0.0; 3]; 11];
+        let mut shaft_undeformed = [[0.0; 3]; 11];
+        let (s0, c0) = q[0].sin_cos();
+        let x33 = 10.0 + q[1];
+        let x529 = 10.0 + q[1] + q[2];
+        let x530 = q[3] + q[4] + q[5];
+        let x3338 = fma_sum!(0.1 * x33; 0.010000000000000002, q[2]);
+        let x3344 = fma_sum!(
+            0.010000000000000002 * q[3]; 0.0010000000000000002, q[4];
+            0.00010000000000000005, q[5]
+        );
+        let x3347 = fma_sum!(0.2 * x33; 0.04000000000000001, q[2]);
+        let x3351 = fma_sum!(
+            0.04000000000000001 * q[3]; 0.008000000000000002, q[4];
+            0.0016000000000000007, q[5]
+        );
+        let x3356 = fma_sum!(0.3 * x33; 0.09, q[2]);
+        let x3362 = fma_sum!(0.09 * q[3]; 0.027, q[4]; 0.0081, q[5]);
+        let x3365 = fma_sum!(0.4 * x33; 0.16000000000000003, q[2]);
+        let x3369 = fma_sum!(
+            0.16000000000000003 * q[3]; 0.06400000000000002, q[4]; 0.02560000000000001,
+            q[5]
+        );
+        let x3372 = fma_sum!(0.5 * x33; 0.25, q[2]);
+        let x3378 = fma_sum!(0.25 * q[3]; 0.125, q[4]; 0.0625, q[5]);
+        let x3384 = fma_sum!(0.6 * x33; 0.36, q[2]);
+        let x3390 = fma_sum!(0.36 * q[3]; 0.216, q[4]; 0.1296, q[5]);
+        let x3395 = fma_sum!(0.7 * x33; 0.48999999999999994, q[2]);
+        let x3401 = fma_sum!(
+            0.48999999999999994 * q[3]; 0.3429999999999999, q[4]; 0.24009999999999992,
+            q[5]
+        );
+        let x3405 = fma_sum!(0.8 * x33; 0.6400000000000001, q[2]);
+        let x3411 = fma_sum!(
+            0.6400000000000001 * q[3]; 0.5120000000000001, q[4]; 0.4096000000000002, q[5]
+        );
+        let x3417 = fma_sum!(0.9 * x33; 0.81, q[2]);
+        let x3423 = fma_sum!(
+            0.81 * q[3]; 0.7290000000000001, q[4]; 0.6561000000000001, q[5]
+        );
+        joints[0][0] = 0.0;
+        joints[0][1] = 0.0;
+        joints[0][2] = 0.0;
+        shaft[0][0] = 0.0;
+        shaft[0][1] = 0.0;
+        shaft[0][2] = 0.0;
+        shaft[1][0] = fma_sum!(c0 * x3338; - s0, x3344);
+        shaft[1][1] = fma_sum!(s0 * x3338; c0, x3344);
+        shaft[1][2] = 0.0;
+        shaft[2][0] = fma_sum!(c0 * x3347; - s0, x3351);
+        shaft[2][1] = fma_sum!(s0 * x3347; c0, x3351);
+        shaft[2][2] = 0.0;
+        shaft[3][0] = fma_sum!(c0 * x3356; - s0, x3362);
+        shaft[3][1] = fma_sum!(s0 * x3356; c0, x3362);
+        shaft[3][2] = 0.0;
+        shaft[4][0] = fma_sum!(c0 * x3365; - s0, x3369);
+        shaft[4][1] = fma_sum!(s0 * x3365; c0, x3369);
+        shaft[4][2] = 0.0;
+        shaft[5][0] = fma_sum!(c0 * x3372; - s0, x3378);
+        shaft[5][1] = fma_sum!(s0 * x3372; c0, x3378);
+        shaft[5][2] = 0.0;
+        shaft[6][0] = fma_sum!(c0 * x3384; - s0, x3390);
+        shaft[6][1] = fma_sum!(s0 * x3384; c0, x3390);
+        shaft[6][2] = 0.0;
+        shaft[7][0] = fma_sum!(c0 * x3395; - s0, x3401);
+        shaft[7][1] = fma_sum!(s0 * x3395; c0, x3401);
+        shaft[7][2] = 0.0;
+        shaft[8][0] = fma_sum!(c0 * x3405; - s0, x3411);
+        shaft[8][1] = fma_sum!(s0 * x3405; c0, x3411);
+        shaft[8][2] = 0.0;
+        shaft[9][0] = fma_sum!(c0 * x3417; - s0, x3423);
+        shaft[9][1] = fma_sum!(s0 * x3417; c0, x3423);
+        shaft[9][2] = 0.0;
+        shaft[10][0] = fma_sum!(c0 * x529; - s0, x530);
+        shaft[10][1] = fma_sum!(s0 * x529; c0, x530);
+        shaft[10][2] = 0.0;
+        shaft_undeformed[0][0] = 0.0;
+        shaft_undeformed[0][1] = 0.0;
+        shaft_undeformed[0][2] = 0.0;
+        shaft_undeformed[1][0] = c0;
+        shaft_undeformed[1][1] = s0;
+        shaft_undeformed[1][2] = 0.0;
+        shaft_undeformed[2][0] = 2.0 * c0;
+        shaft_undeformed[2][1] = 2.0 * s0;
+        shaft_undeformed[2][2] = 0.0;
+        shaft_undeformed[3][0] = 3.0 * c0;
+        shaft_undeformed[3][1] = 3.0 * s0;
+        shaft_undeformed[3][2] = 0.0;
+        shaft_undeformed[4][0] = 4.0 * c0;
+        shaft_undeformed[4][1] = 4.0 * s0;
+        shaft_undeformed[4][2] = 0.0;
+        shaft_undeformed[5][0] = 5.0 * c0;
+        shaft_undeformed[5][1] = 5.0 * s0;
+        shaft_undeformed[5][2] = 0.0;
+        shaft_undeformed[6][0] = 6.0 * c0;
+        shaft_undeformed[6][1] = 6.0 * s0;
+        shaft_undeformed[6][2] = 0.0;
+        shaft_undeformed[7][0] = 7.0 * c0;
+        shaft_undeformed[7][1] = 7.0 * s0;
+        shaft_undeformed[7][2] = 0.0;
+        shaft_undeformed[8][0] = 8.0 * c0;
+        shaft_undeformed[8][1] = 8.0 * s0;
+        shaft_undeformed[8][2] = 0.0;
+        shaft_undeformed[9][0] = 9.0 * c0;
+        shaft_undeformed[9][1] = 9.0 * s0;
+        shaft_undeformed[9][2] = 0.0;
+        shaft_undeformed[10][0] = 10.0 * c0;
+        shaft_undeformed[10][1] = 10.0 * s0;
+        shaft_undeformed[10][2] = 0.0;
+        crate::Pose {
+            joints: joints.to_vec(),
+            shaft: shaft.to_vec(),
+            shaft_undeformed: shaft_undeformed.to_vec(),
+        }
     }
 }

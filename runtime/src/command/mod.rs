@@ -13,5 +13,7 @@ pub use ball::{LaunchConditions, Strike, fly_ball, strike_ball};
 pub use checks::{GoalName, OptimizerName, Search, finite, goal};
 pub use failure::{Failure, design_failure, one_line, study_failure, swing_failure, visible};
 pub use model::{default_start, flight_model, model_path, read_timings, swing_model};
-pub use shafts::{Prepared, Run, Shaft, one, parse_shaft, parse_shafts, prepare, with_club};
+pub use shafts::{
+    Prepared, Run, SAMPLE_INTERVAL, Shaft, one, parse_shaft, parse_shafts, prepare, with_club,
+};
 pub use spec::{shaft_path, spec_figures};
