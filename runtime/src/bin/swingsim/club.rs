@@ -3,10 +3,8 @@
 //! length and the clubhead at run time.
 
 use model_spec::{ClubChange, ClubFile, ClubheadSpec, SpecError};
+use runtime::command::{Failure, finite, one_line};
 use std::path::{Path, PathBuf};
-
-use crate::args::finite;
-use crate::failure::{Failure, one_line};
 
 /// The club's flags, shared by `simulate`, `optimize` and `compare`.
 #[derive(clap::Args)]

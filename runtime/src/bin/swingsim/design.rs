@@ -1,6 +1,10 @@
 //! `swingsim design`: a shaft's bend profile designed for one golfer's carry.
 
 use indicatif::ProgressBar;
+use runtime::command::{
+    Failure, SAMPLE_INTERVAL, Shaft, default_start, design_failure, read_timings, study_failure,
+    swing_model,
+};
 use runtime::design::{Design, ParametricEvaluation, base_shaft, design, parametric_study};
 use runtime::objective::Goal;
 use runtime::optimize::{NelderMeadOptions, Optimizer};
@@ -13,9 +17,6 @@ use runtime::simulator::{Job, Outcome, Simulator, run_simulator};
 
 use crate::args::{GoalArgs, GoalName, SearchArgs};
 use crate::club::ClubArgs;
-use crate::execute::{SAMPLE_INTERVAL, Shaft};
-use crate::failure::{Failure, design_failure, study_failure};
-use crate::model::{default_start, read_timings, swing_model};
 use crate::output::Output;
 use crate::report::write_swing;
 

@@ -1,13 +1,14 @@
 //! `swingsim optimize`: one simulator's timings optimised, and the `--save` file they go to.
 
+use runtime::command::{
+    Failure, Shaft, default_start, one, parse_shaft, read_timings, swing_model, with_club,
+};
 use runtime::simulator::Job;
 use serde_json::json;
 use std::path::{Path, PathBuf};
 
 use crate::args::{Common, GoalArgs, SearchArgs};
-use crate::execute::{Shaft, execute, one, parse_shaft, with_club};
-use crate::failure::Failure;
-use crate::model::{default_start, read_timings, swing_model};
+use crate::execute::execute;
 use crate::output::{Output, StagedFile};
 use crate::report::{print_swing, write_results};
 
