@@ -82,7 +82,8 @@ fn a_wrong_member_names_the_variant_and_the_path() {
 }
 
 /// Every shipped variant and club file of the reproduction study loads, and the model
-/// variants keep the golfer's mechanics, so the compiled simulators fly them.
+/// variants keep the golfer's mechanics, so the compiled simulators fly them; but the hand
+/// moved onto the arm, which changes the bodies.
 #[test]
 fn the_shipped_variants_load() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/variants");
@@ -95,7 +96,8 @@ fn the_shipped_variants_load() {
             model_spec::load_club(&path).unwrap_or_else(|e| panic!("{e}"));
         } else {
             let model = model_spec::load_model(&path).unwrap_or_else(|e| panic!("{e}"));
-            assert_eq!(model.mechanics_fingerprint(), base, "{name}");
+            let same = model.mechanics_fingerprint() == base;
+            assert_eq!(same, name != "hand_on_arm.json", "{name}");
         }
         count += 1;
     }
