@@ -82,8 +82,8 @@ fn a_wrong_member_names_the_variant_and_the_path() {
 }
 
 /// Every shipped variant and club file of the reproduction study loads, and the model
-/// variants keep the golfer's mechanics, so the compiled simulators fly them; but the hand
-/// moved onto the arm, which changes the bodies.
+/// variants keep the golfer's mechanics, so the compiled simulators fly them; but those with
+/// the hand moved onto the arm, which changes the bodies.
 #[test]
 fn the_shipped_variants_load() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/variants");
@@ -97,7 +97,7 @@ fn the_shipped_variants_load() {
         } else {
             let model = model_spec::load_model(&path).unwrap_or_else(|e| panic!("{e}"));
             let same = model.mechanics_fingerprint() == base;
-            assert_eq!(same, name != "hand_on_arm.json", "{name}");
+            assert_eq!(same, !name.contains("hand_on_arm"), "{name}");
         }
         count += 1;
     }
