@@ -170,7 +170,8 @@ def test_the_gil_is_released_while_rust_computes():
 
     def work():
         span["start"] = time.monotonic()
-        swingsim.optimize("rigid")
+        # The blue shaft's optimisation: a second or more, long enough to count ticks in.
+        swingsim.optimize("blue")
         span["end"] = time.monotonic()
 
     thread = threading.Thread(target=work)
