@@ -38,6 +38,6 @@ pub use profile::{
 };
 pub use shaft::{Shaft, ShaftFile, ShaftProperty, ShaftPropertySet};
 pub use validate::{
-    load_club, load_model, load_shaft, parse_club, parse_model, parse_shaft, within,
+    load_club, load_model, load_shaft, parse_model, parse_shaft, validate_club, within,
     without_byte_order_mark,
 };

@@ -59,16 +59,17 @@ pub fn parse_model(text: &str, file: &Path) -> Result<Model, SpecError> {
     Validator { file, anchor: &anchor }.model(&raw)
 }
 
-/// Reads, parses and validates a club file.
-pub fn load_club(path: &Path) -> Result<ClubChange, SpecError> {
+/// Reads, parses and validates a club file: its figures as written, and the change they make.
+pub fn load_club(path: &Path) -> Result<(ClubFile, ClubChange), SpecError> {
     let text = read(path)?;
-    parse_club(&text, path)
+    let raw: ClubFile = deserialize(&text, path)?;
+    let change = club::club_change(path, &raw)?;
+    Ok((raw, change))
 }
 
-/// Parses and validates club-file text; `file` names it in errors.
-pub fn parse_club(text: &str, file: &Path) -> Result<ClubChange, SpecError> {
-    let raw: ClubFile = deserialize(text, file)?;
-    club::club_change(file, &raw)
+/// Validates a club file's figures; `file` names them in errors.
+pub fn validate_club(raw: &ClubFile, file: &Path) -> Result<ClubChange, SpecError> {
+    club::club_change(file, raw)
 }
 
 /// Parses and validates shaft text; `file` names it in errors.

@@ -58,16 +58,13 @@ impl ClubArgs {
     pub fn change(&self, model: &model_spec::Model) -> Result<ClubChange, Failure> {
         let spec_error = |e: SpecError| Failure::Input(one_line(&e.to_string()));
         let (mut raw, mut change) = match &self.club_file {
-            Some(path) => {
-                let change = model_spec::load_club(path).map_err(spec_error)?;
-                (raw_club_file(path)?, change)
-            }
+            Some(path) => model_spec::load_club(path).map_err(spec_error)?,
             None => (ClubFile::default(), ClubChange::default()),
         };
         if self.length_m.is_none() && !self.head_flags() {
             return Ok(change);
         }
-        // JSON has no NaN or infinity: checked before the figures become a club file.
+        // Checked here, so that the message names the flag.
         let scalars = [
             ("length-m", self.length_m),
             ("head-mass-kg", self.head_mass_kg),
@@ -100,8 +97,7 @@ impl ClubArgs {
             head.static_loft_deg = self.loft_deg.unwrap_or(head.static_loft_deg);
             raw.clubhead = Some(head);
         }
-        let text = serde_json::to_string(&raw).expect("a club file serialises");
-        let checked = model_spec::parse_club(&text, Path::new("the club flags"))
+        let checked = model_spec::validate_club(&raw, Path::new("the club flags"))
             .map_err(|e| self.flag_error(e))?;
         change.length = checked.length;
         if let Some(flagged) = checked.clubhead {
@@ -137,14 +133,6 @@ impl ClubArgs {
             None => Failure::Input(one_line(&e.to_string())),
         }
     }
-}
-
-/// The club file as written, already validated by [`model_spec::load_club`].
-fn raw_club_file(path: &Path) -> Result<ClubFile, Failure> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Failure::Input(format!("{}: cannot read: {e}", path.display())))?;
-    serde_json::from_str(model_spec::without_byte_order_mark(&text))
-        .map_err(|e| Failure::Input(format!("{}: {e}", path.display())))
 }
 
 fn triple(values: &Option<Vec<f64>>) -> Option<[f64; 3]> {
