@@ -18,8 +18,9 @@ REPO = Path(__file__).resolve().parents[2]
 def _cli_path() -> Path:
     given = os.environ.get("SWINGSIM_CLI")
     if given:
-        return Path(given)
-    targets = [Path(os.environ["CARGO_TARGET_DIR"])] if "CARGO_TARGET_DIR" in os.environ else []
+        # Resolved now: some tests run the command from another directory.
+        return Path(given).resolve()
+    targets = [Path(os.environ["CARGO_TARGET_DIR"]).resolve()] if "CARGO_TARGET_DIR" in os.environ else []
     targets.append(REPO / "target")
     for target in targets:
         for profile in ("release", "debug"):
