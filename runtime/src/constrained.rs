@@ -187,10 +187,13 @@ impl TimingProblem {
 }
 
 /// The settings of the COBYLA search ([`search`]). The defaults are measured on the paper's
-/// golfer: from the distal scan's four best swings, 150 evaluations each with a 20 ms trust
-/// region, then 150 from the best with 5 ms, with candidates solved at ten times the
-/// candidates' usual rtol, find higher optima for every shaft and both goals than the
-/// restarted Nelder–Mead with a sixth to a third of its swings (see README's *Speed*).
+/// golfer: from the distal scan's four best swings (the scan solved at a hundred times the
+/// candidates' usual rtol), 120 evaluations each with a 20 ms trust region, then 80 from the
+/// best with 5 ms, with candidates solved at ten times the usual rtol, find higher optima for
+/// every shaft and both goals than the restarted Nelder–Mead with a seventh to a quarter of
+/// its swings (see README's *Speed*). Two starts instead of four lose three of the ten
+/// optima (rigid 45.33 m/s against Nelder–Mead's 45.70); 100 evaluations per start lose the
+/// rigid club's (45.04).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CobylaOptions {
     /// Starting points, the best of the global phase (flown in parallel).
@@ -213,6 +216,11 @@ pub struct CobylaOptions {
     /// 0.1° in loft on the contract's swings, enough to rank candidates: the optima found are
     /// as high as at 1e-4 (measured both ways), and the best is flown again to the contract.
     pub candidate_rtol_factor: f64,
+    /// The distal scan's swings are solved at this many times the swing's candidate rtol: at
+    /// 100 (rtol 1e-2 with a flexible shaft) a swing takes 2.7 times less time than at 1e-3,
+    /// and the scan picks the same four starts for every shaft and both goals as at 1e-3 (and
+    /// 3e-3), so the optima are the same to the bit: the scan only ranks coarse variants.
+    pub scan_rtol_factor: f64,
     /// How far below the deflection limit candidates are held (m): three times the largest
     /// deflection error of candidates at rtol 1e-3 on the contract's swings (0.086 mm).
     pub deflection_margin_m: f64,
@@ -222,13 +230,14 @@ impl Default for CobylaOptions {
     fn default() -> Self {
         Self {
             starts: 4,
-            start_evaluations: 150,
-            refine_evaluations: 150,
+            start_evaluations: 120,
+            refine_evaluations: 80,
             initial_step_s: 0.02,
             refine_step_s: 0.005,
             slack_step: 0.5,
             tol_fun: 1e-5,
             candidate_rtol_factor: 10.0,
+            scan_rtol_factor: 100.0,
             deflection_margin_m: 2.5e-4,
         }
     }

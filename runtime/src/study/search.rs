@@ -100,14 +100,17 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
             }
             Optimizer::Cobyla(options) => {
                 let candidates = self.swing.search_options();
-                let loose = Options {
-                    rtol: candidates.rtol * options.candidate_rtol_factor,
-                    ..*candidates
+                let at = |factor: f64| Options { rtol: candidates.rtol * factor, ..*candidates };
+                let (scan, loose) =
+                    (at(options.scan_rtol_factor), at(options.candidate_rtol_factor));
+                let fly_at = |options: Options| {
+                    move |x: &[f64]| {
+                        self.swing
+                            .simulate_with(x, &options)
+                            .map(|swing| self.assess_for(goal, swing))
+                    }
                 };
-                let fly = |x: &[f64]| {
-                    self.swing.simulate_with(x, &loose).map(|swing| self.assess_for(goal, swing))
-                };
-                self.cobyla(goal, start, options, &fly, &mut books)
+                self.cobyla(goal, start, options, &fly_at(scan), &fly_at(loose), &mut books)
             }
         };
         if !found.cost.is_finite() {
@@ -206,10 +209,11 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
         goal: Goal,
         start: &[f64],
         options: &CobylaOptions,
+        scan: &(dyn Fn(&[f64]) -> Flown<N> + Sync),
         fly: &(dyn Fn(&[f64]) -> Flown<N> + Sync),
         books: &mut Books<'_>,
     ) -> Found {
-        let scanned = self.scanned(start, Rank::Feasibility, fly, books);
+        let scanned = self.scanned(start, Rank::Feasibility, scan, books);
         let before = books.status.evaluations;
         let starts = best_distinct(scanned, options.starts);
         let problem = TimingProblem::new(
