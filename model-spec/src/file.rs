@@ -262,6 +262,24 @@ pub struct ShaftRef {
     /// The frame of the sections' rotary inertia ρ·diag(2I, I, I).
     #[serde(default)]
     pub section_inertia: SectionInertia,
+    /// How the swing treats the stretch coordinate: integrated, or condensed quasi-statically.
+    #[serde(default)]
+    pub axial: Axial,
+}
+
+/// How a swing treats the shaft's stretch, whose mode (about 900 Hz in the golfer's hands) is
+/// the stiffest of the equations. A setting of the swing, not of the equations: every simulator
+/// flies both.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Axial {
+    /// The stretch is a coordinate like the others, integrated with its inertia and damping.
+    #[default]
+    Dynamic,
+    /// The stretch is solved from the axial row's balance at every evaluation (no axial
+    /// inertia, no stretch rate in the forces), so the stretch and the foreshortening stay in
+    /// the model and its mode leaves it. Needs a stretch basis of one term.
+    QuasiStatic,
 }
 
 /// The frame in which a shaft section's rotary inertia ρ·diag(2I, I, I) acts.

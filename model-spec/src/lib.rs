@@ -23,10 +23,10 @@ mod validate;
 
 pub use error::SpecError;
 pub use file::{
-    AerodynamicsSpec, BallSpec, BasisSpec, BodySpec, ClubFile, ClubSpec, ClubheadSpec, DriveSpec,
-    EccentricPlateau, ForceVelocityLaw, ForceVelocitySpec, FrameSpec, InitialStateSpec, JointKind,
-    JointSpec, ModelFile, MotionSpec, NoPlateau, ObjectiveSpec, ObjectiveWeights, SectionInertia,
-    ShaftRef, TorqueGeneratorSpec,
+    AerodynamicsSpec, Axial, BallSpec, BasisSpec, BodySpec, ClubFile, ClubSpec, ClubheadSpec,
+    DriveSpec, EccentricPlateau, ForceVelocityLaw, ForceVelocitySpec, FrameSpec, InitialStateSpec,
+    JointKind, JointSpec, ModelFile, MotionSpec, NoPlateau, ObjectiveSpec, ObjectiveWeights,
+    SectionInertia, ShaftRef, TorqueGeneratorSpec,
 };
 pub use model::{
     Aerodynamics, Ball, Body, Club, ClubChange, Clubhead, Drive, InitialState, Joint, Model,

@@ -1,7 +1,7 @@
 //! The validated model: names resolved to indices, axes normalised, joints ordered so that
 //! every parent comes before its children.
 
-use crate::{BasisSpec, ForceVelocityLaw, SectionInertia, Shaft};
+use crate::{Axial, BasisSpec, ForceVelocityLaw, SectionInertia, Shaft};
 use shaft_invariants::HeadProperties;
 use std::path::PathBuf;
 
@@ -112,6 +112,8 @@ pub struct Club {
     pub foreshortening: bool,
     /// The frame of the sections' rotary inertia.
     pub section_inertia: SectionInertia,
+    /// How a swing treats the stretch.
+    pub axial: Axial,
     /// The clubhead.
     pub clubhead: Clubhead,
 }

@@ -1,6 +1,6 @@
 //! Every rejection names the JSON path of the offending value.
 
-use model_spec::{SpecError, parse_model, parse_shaft};
+use model_spec::{Axial, SpecError, parse_model, parse_shaft};
 use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
 
@@ -335,6 +335,25 @@ fn foreshortening_is_on_unless_switched_off() {
     v["club"]["shaft"]["foreshortening"] = json!(false);
     let off = parse_model(&v.to_string(), &golfer_path()).unwrap();
     assert!(!off.club.unwrap().foreshortening);
+}
+
+#[test]
+fn the_stretch_is_integrated_unless_condensed_and_condensed_only_with_one_term() {
+    let dynamic = parse_model(&golfer().to_string(), &golfer_path()).unwrap();
+    assert_eq!(dynamic.club.as_ref().unwrap().axial, Axial::Dynamic);
+    let mut v = golfer();
+    v["club"]["shaft"]["axial"] = json!("quasi_static");
+    let condensed = parse_model(&v.to_string(), &golfer_path()).unwrap();
+    assert_eq!(condensed.club.as_ref().unwrap().axial, Axial::QuasiStatic);
+    // A swing setting: the simulators fly it as they are.
+    assert_eq!(condensed.mechanics_fingerprint(), dynamic.mechanics_fingerprint());
+    let e = reject(|v| {
+        v["club"]["shaft"]["axial"] = json!("quasi_static");
+        v["club"]["shaft"]["basis"]["stretch"] = json!([1, 2]);
+    });
+    assert_names(&e, "$.club.shaft.axial", "one term, this one has 2");
+    let e = reject(|v| v["club"]["shaft"]["axial"] = json!("static"));
+    assert_names(&e, "$.club.shaft.axial", "quasi_static");
 }
 
 #[test]

@@ -3,7 +3,8 @@
 //! contract: Rosenbrock–W at rtol 3e-5 for the blue shaft, Dormand–Prince at 1e-7 for the
 //! rigid club), Nelder–Mead's candidates (1e-4; 1e-6) and COBYLA's (1e-3; 1e-5), the blue
 //! shaft on the parametric simulator (its properties read at run time, as a shaft file
-//! flies), and the blue shaft with Dormand–Prince at 1e-4 for the explicit method's ratio in
+//! flies), the blue shaft with its stretch condensed quasi-statically (Dormand–Prince at each
+//! accuracy), and the blue shaft with Dormand–Prince at 1e-4 for the explicit method's ratio in
 //! the same run.
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -50,6 +51,9 @@ fn bench(c: &mut Criterion) {
     let blue = Swing::<_, 10, 20>::new(golfer_blue::Simulator, &model).expect("blue swing");
     let rigid = Swing::<_, 4, 8>::new(golfer_rigid::Simulator, &model).expect("rigid swing");
     accuracies(c, "blue", &blue, &BLUE);
+    // The stretch condensed quasi-statically (`"axial": "quasi_static"`), Dormand–Prince.
+    let condensed = blue.clone().with_quasi_static_stretch(true);
+    accuracies(c, "blue quasi-static", &condensed, &BLUE);
     // The model's shaft (blue) read at run time, as a shaft file flies.
     let simulator = runtime::simulator::parametric(&model).expect("the blue shaft fits");
     let parametric = Swing::<_, 10, 20>::new(simulator, &model).expect("parametric swing");

@@ -66,7 +66,6 @@ impl<S> StateSpace<S> {
         let mut m = [[0.0; N]; N];
         let mut f = [0.0; N];
         self.model.dynamics(q, u, tau, &mut m, &mut f);
-        let not_finite = || DynamicsError::NotFinite { q: q.to_vec(), u: u.to_vec() };
         for &(d, a) in driven {
             for r in 0..N {
                 f[r] -= m[r][d] * a;
@@ -78,21 +77,7 @@ impl<S> StateSpace<S> {
             m[d][d] = 1.0;
             f[d] = a;
         }
-        // The factorization reads M's lower triangle, where a NaN or an infinity reaches a pivot
-        // and fails it, and a non-finite f reaches q̈: so finiteness is checked only on the
-        // way out (10 values, not 110), and a failed pivot is told apart on the cold path.
-        let Some(cholesky) = Cholesky::new(m) else {
-            return Err(if all_finite(&m) && all_finite(std::slice::from_ref(&f)) {
-                DynamicsError::MassMatrixNotPositiveDefinite { q: q.to_vec() }
-            } else {
-                not_finite()
-            });
-        };
-        cholesky.solve(&mut f);
-        if !all_finite(std::slice::from_ref(&f)) {
-            return Err(not_finite());
-        }
-        Ok(f)
+        solve(m, f, q, u)
     }
 
     /// ẏ for the state y = (q, q̇) split in its two halves.
@@ -111,6 +96,96 @@ impl<S> StateSpace<S> {
         *du = self.accelerations(q, u, tau)?;
         Ok(())
     }
+}
+
+/// The shaft's axial stretch condensed quasi-statically: its coordinate s is not integrated but
+/// solved at every evaluation from the axial row of the equations of motion with s̈ = ṡ = 0,
+///
+/// ```text
+/// f_s(q, q̇, τ) − Σ_j M_sj(q) q̈_j = 0,    M_yy q̈_y = f_y  (the other rows, s̈ = 0),
+/// ```
+///
+/// so the stretch under the swing's centrifugal and inertial load, and the foreshortening it
+/// carries, stay in the model while its 900 Hz mode, which bounds an explicit step, leaves it.
+/// One Newton step from s = 0 with the elastic stiffness K_ss: the residual's other
+/// s-dependence (centrifugal and geometric) is (Ω/ω_axial)² ≈ 1e-4 of K_ss, so the step lands
+/// within 1e-4 of the stretch (a few nanometres), and q̈ is evaluated at it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QuasiStaticStretch {
+    /// Index of the stretch coordinate.
+    pub index: usize,
+    /// Its axial stiffness K_ss = −∂f_s/∂s (N/m).
+    pub stiffness: f64,
+}
+
+impl QuasiStaticStretch {
+    /// The stretch and q̈ at (q, q̇) with q_s and q̇_s replaced by the quasi-static stretch and
+    /// zero; q̈_s is 0.
+    pub fn accelerations<S: Multibody<N>, const N: usize>(
+        &self,
+        model: &S,
+        q: &[f64; N],
+        u: &[f64; N],
+        tau: &[f64; N],
+    ) -> Result<(f64, [f64; N]), DynamicsError> {
+        let s = self.index;
+        let (mut q, mut u) = (*q, *u);
+        u[s] = 0.0;
+        q[s] = 0.0;
+        let (residual, _) = self.balance(model, &q, &u, tau)?;
+        q[s] = residual / self.stiffness;
+        let (_, qdd) = self.balance(model, &q, &u, tau)?;
+        Ok((q[s], qdd))
+    }
+
+    /// The axial row's residual f_s − Σ M_sj q̈_j and q̈ with s̈ = 0, at q.
+    fn balance<S: Multibody<N>, const N: usize>(
+        &self,
+        model: &S,
+        q: &[f64; N],
+        u: &[f64; N],
+        tau: &[f64; N],
+    ) -> Result<(f64, [f64; N]), DynamicsError> {
+        let s = self.index;
+        let mut m = [[0.0; N]; N];
+        let mut f = [0.0; N];
+        model.dynamics(q, u, tau, &mut m, &mut f);
+        let (row, f_s) = (m[s], f[s]);
+        for m_r in &mut m {
+            m_r[s] = 0.0;
+        }
+        m[s] = [0.0; N];
+        m[s][s] = 1.0;
+        f[s] = 0.0;
+        let qdd = solve(m, f, q, u)?;
+        let residual = f_s - row.iter().zip(&qdd).map(|(a, b)| a * b).sum::<f64>();
+        Ok((residual, qdd))
+    }
+}
+
+/// q̈ from M q̈ = f by Cholesky, with the failures told apart.
+fn solve<const N: usize>(
+    m: [[f64; N]; N],
+    mut f: [f64; N],
+    q: &[f64; N],
+    u: &[f64; N],
+) -> Result<[f64; N], DynamicsError> {
+    let not_finite = || DynamicsError::NotFinite { q: q.to_vec(), u: u.to_vec() };
+    // The factorization reads M's lower triangle, where a NaN or an infinity reaches a pivot
+    // and fails it, and a non-finite f reaches q̈: so finiteness is checked only on the
+    // way out (10 values, not 110), and a failed pivot is told apart on the cold path.
+    let Some(cholesky) = Cholesky::new(m) else {
+        return Err(if all_finite(&m) && all_finite(std::slice::from_ref(&f)) {
+            DynamicsError::MassMatrixNotPositiveDefinite { q: q.to_vec() }
+        } else {
+            not_finite()
+        });
+    };
+    cholesky.solve(&mut f);
+    if !all_finite(std::slice::from_ref(&f)) {
+        return Err(not_finite());
+    }
+    Ok(f)
 }
 
 /// The linear stiffness and damping of the equations of motion about a state:
@@ -235,8 +310,33 @@ fn all_finite<const N: usize>(rows: &[[f64; N]]) -> bool {
 
 #[cfg(test)]
 mod tests {
-    use super::{DynamicsError, StateSpace};
+    use super::{DynamicsError, QuasiStaticStretch, StateSpace, Stiffness};
     use generated::Multibody;
+    use generated::models::golfer_blue;
+
+    #[test]
+    fn the_quasi_static_stretch_balances_the_axial_row() {
+        // Mid-downswing: the joints turning at 10–25 rad/s load the shaft along its axis.
+        let model = golfer_blue::Simulator;
+        let mut q = [0.0; 10];
+        let mut u = [0.0; 10];
+        q[..4].copy_from_slice(&[0.3, 1.2, 0.2, -1.0]);
+        u[..4].copy_from_slice(&[10.0, 15.0, 5.0, -25.0]);
+        let tau = [50.0, 30.0, 10.0, -5.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let s = 4;
+        assert!(model.coordinates()[s].starts_with("shaft_stretch"));
+        let k = Stiffness::at(&model, &q, &u).k[s][s];
+        let condensed = QuasiStaticStretch { index: s, stiffness: k };
+        let (stretch, qdd) = condensed.accelerations(&model, &q, &u, &tau).unwrap();
+        let (load, _) = condensed.balance(&model, &q, &u, &tau).unwrap();
+        q[s] = stretch;
+        let (residual, again) = condensed.balance(&model, &q, &u, &tau).unwrap();
+        // Pulled outward, by the load over the axial stiffness, and balanced to 1e-4 of it.
+        assert!(stretch > 0.0 && load > 0.0, "stretch {stretch:e} m under {load} N");
+        assert!(residual.abs() < 1e-4 * load, "residual {residual:e} N of {load} N");
+        assert_eq!(qdd[s], 0.0);
+        assert_eq!(qdd, again);
+    }
 
     /// Two coordinates with M = [[2, m01], [m01, m11]] and f = (f0, 1), from q = (m01, m11)
     /// and u = (f0, ·): every entry can be made NaN, infinite or indefinite from outside.

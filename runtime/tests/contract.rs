@@ -282,3 +282,59 @@ fn every_reading_keeps_the_contract_on_thirty_swings() {
     println!("({} swings)", checked.len());
     assert!(failures.is_empty(), "{failures:#?}");
 }
+
+/// The flexible shafts' optima flown with the stretch condensed quasi-statically (the model's
+/// `"axial": "quasi_static"`): tightly, against the tight solve of the integrated stretch (the
+/// condensation's own effect), and as the switch flies them by default.
+fn condensed<S: Club<N> + Sync + Clone, const N: usize, const M: usize>(
+    simulator: S,
+    name: &str,
+) -> Vec<(Checked, Readout)> {
+    let study = Study::<S, N, M>::new(simulator, &model()).expect("the study builds");
+    let tight = Options { rtol: 1e-10, atol: 1e-13, ..Options::default() };
+    let dynamic = study.swing().clone().with_method(Method::DormandPrince).with_options(tight);
+    // As the model's switch sets it.
+    let mut switched = model();
+    switched.club.as_mut().expect("a club").axial = model_spec::Axial::QuasiStatic;
+    let condensed = Swing::<S, N, M>::new(study.swing().simulator().clone(), &switched)
+        .expect("the condensed swing builds");
+    assert_eq!(condensed.method(), Method::DormandPrince);
+    let condensed_tight = condensed.clone().with_options(tight);
+    let optima = OPTIMA.iter().find(|(n, _)| *n == name).expect("an optimum per simulator").1;
+    ["clubhead", "carry"]
+        .iter()
+        .zip(optima)
+        .map(|(goal, t)| {
+            let label = format!("{name} {goal} optimum");
+            let read = |swing: &Swing<S, N, M>| {
+                readout(&study, swing, &t).unwrap_or_else(|| panic!("{label}: infeasible"))
+            };
+            let (default, reference, flown) =
+                (read(&condensed_tight), read(&dynamic), read(&condensed));
+            (Checked { default, reference, label }, flown)
+        })
+        .collect()
+}
+
+#[test]
+fn the_quasi_static_stretch_keeps_the_contract_against_the_integrated_one() {
+    let mut swings = condensed::<_, { golfer_green::DOF }, 20>(golfer_green::Simulator, "green");
+    swings.extend(condensed::<_, { golfer_orange::DOF }, 20>(golfer_orange::Simulator, "orange"));
+    swings.extend(condensed::<_, { golfer_red::DOF }, 20>(golfer_red::Simulator, "red"));
+    swings.extend(condensed::<_, { golfer_blue::DOF }, 20>(golfer_blue::Simulator, "blue"));
+    println!("| what the user reads | condensation (tight) | condensed as flown | bound |");
+    println!("|---|---|---|---|");
+    let mut failures = Vec::new();
+    for (name, bound, read) in METRICS {
+        let worst = |error: &dyn Fn(&(Checked, Readout)) -> f64| {
+            swings.iter().map(error).fold(0.0, |a: f64, b| if b > a || b.is_nan() { b } else { a })
+        };
+        let effect = worst(&|(c, _)| (read(&c.default) - read(&c.reference)).abs());
+        let flown = worst(&|(c, r)| (read(r) - read(&c.reference)).abs());
+        println!("| {name} | {effect:.1e} | {flown:.1e} | {bound:.0e} |");
+        if flown.is_nan() || flown > bound {
+            failures.push(format!("{name}: {flown:.2e} > {bound:.0e}"));
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}

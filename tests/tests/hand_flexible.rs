@@ -103,6 +103,7 @@ fn clamped_model(shaft: Shaft, basis: BasisSpec, head: Clubhead) -> Model {
             basis,
             foreshortening: true,
             section_inertia: model_spec::SectionInertia::SectionFrame,
+            axial: model_spec::Axial::Dynamic,
             clubhead: head,
             shaft_file: model_path("shafts/blue.json"),
         }),

@@ -37,6 +37,16 @@ impl Validator<'_> {
         let toe_axis = unit(f, "$.club.toe_axis", c.toe_axis)?;
         perpendicular(f, "$.club.toe_axis", toe_axis, shaft_axis)?;
         self.basis(&c.shaft.basis)?;
+        if c.shaft.axial == Axial::QuasiStatic && c.shaft.basis.stretch.len() != 1 {
+            return Err(err(
+                f,
+                "$.club.shaft.axial",
+                format!(
+                    "a quasi-static stretch needs a stretch basis of one term, this one has {}",
+                    c.shaft.basis.stretch.len()
+                ),
+            ));
+        }
         let shaft_path = self.anchor.parent().unwrap_or(Path::new(".")).join(&c.shaft.file);
         let shaft = match std::fs::read_to_string(&shaft_path) {
             Ok(text) => parse_shaft(&text, &shaft_path)?,
@@ -58,6 +68,7 @@ impl Validator<'_> {
             basis: c.shaft.basis.clone(),
             foreshortening: c.shaft.foreshortening,
             section_inertia: c.shaft.section_inertia,
+            axial: c.shaft.axial,
             shaft_file: shaft_path,
             clubhead,
         })

@@ -40,7 +40,9 @@ use generated::{Club, ClubheadState};
 use model_spec::{Club as ClubSpec, Model, Objective, SpecError};
 use thiserror::Error;
 
-use crate::dynamics::{DynamicsError, MechanicalJacobian, StateSpace, Stiffness};
+use crate::dynamics::{
+    DynamicsError, MechanicalJacobian, QuasiStaticStretch, StateSpace, Stiffness,
+};
 use crate::equilibrium::{Equilibrium, EquilibriumError, EquilibriumOptions, static_equilibrium};
 use crate::integrate::{Direction, IntegrateError, Options, Recorder, Solver, Stats, Stop};
 use crate::muscle::{MuscleError, MuscleSet, Timing, switch_times};
@@ -197,6 +199,8 @@ pub struct Swing<S, const N: usize, const M: usize> {
     stiffness: Stiffness<N>,
     /// Coordinates from this index on are the shaft's.
     first_shaft_coordinate: usize,
+    /// The stretch condensed quasi-statically, or `None` when it is integrated.
+    quasi_static: Option<QuasiStaticStretch>,
 }
 
 /// The integration method of a swing.
@@ -291,8 +295,10 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
             method,
             stiffness,
             first_shaft_coordinate: joints,
+            quasi_static: None,
         };
-        swing.with_max_time(objective.max_time)
+        let quasi_static = club.is_some_and(|c| c.axial == model_spec::Axial::QuasiStatic);
+        Ok(swing.with_max_time(objective.max_time)?.with_quasi_static_stretch(quasi_static))
     }
 
     /// Replaces the time limit by which impact must happen (s).
@@ -309,6 +315,46 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
     pub fn with_method(mut self, method: Method) -> Self {
         self.method = method;
         self
+    }
+
+    /// Condenses the shaft's stretch quasi-statically ([`QuasiStaticStretch`], the model's
+    /// `"axial": "quasi_static"`) and flies the swing with Dormand–Prince, which the stretch's
+    /// mode no longer bounds; or integrates the stretch again with Rosenbrock–W. A club without
+    /// a stretch coordinate is left as it is.
+    pub fn with_quasi_static_stretch(mut self, on: bool) -> Self {
+        let coordinates = self.simulator().coordinates();
+        let Some(index) = coordinates.iter().position(|c| c.starts_with("shaft_stretch")) else {
+            return self;
+        };
+        self.quasi_static =
+            on.then(|| QuasiStaticStretch { index, stiffness: self.stiffness.k[index][index] });
+        self.method = if on { Method::DormandPrince } else { Method::RosenbrockW };
+        self
+    }
+
+    /// (q, q̇) with the quasi-static stretch and its rate filled in (unchanged when the stretch
+    /// is integrated). The rate is a central difference of the stretch along the flow, over
+    /// ±10 µs: the stretch follows the torques' ramps of milliseconds, so the difference errs
+    /// about 1e-6 relative.
+    fn completed(&self, timings: &[Timing], t: f64, y: &[f64; M]) -> ([f64; N], [f64; N]) {
+        let (mut q, mut u) = split::<N, M>(y);
+        let Some(qs) = self.quasi_static else { return (q, u) };
+        let model = &self.dynamics.model;
+        let stretch = |t: f64, q: &[f64; N], u: &[f64; N]| {
+            qs.accelerations(model, q, u, &self.torques(timings, t, u))
+        };
+        let Ok((s, qdd)) = stretch(t, &q, &u) else { return (q, u) };
+        let h = 1e-5;
+        let shifted = |sign: f64| {
+            let q: [f64; N] = std::array::from_fn(|i| q[i] + sign * h * u[i]);
+            let u: [f64; N] = std::array::from_fn(|i| u[i] + sign * h * qdd[i]);
+            stretch(t + sign * h, &q, &u).map(|(s, _)| s)
+        };
+        if let (Ok(plus), Ok(minus)) = (shifted(1.0), shifted(-1.0)) {
+            u[qs.index] = (plus - minus) / (2.0 * h);
+        }
+        q[qs.index] = s;
+        (q, u)
     }
 
     /// The integration method.
@@ -435,18 +481,28 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
         y0[..N].copy_from_slice(&self.q0);
         y0[N..].copy_from_slice(&self.u0);
 
+        if let Some(qs) = self.quasi_static {
+            y0[qs.index] = 0.0;
+            y0[N + qs.index] = 0.0;
+        }
         let rhs = |t: f64, y: &[f64; M], dy: &mut [f64; M]| -> Result<(), DynamicsError> {
             let (q, u) = split::<N, M>(y);
             let tau = self.torques(&timings, t, &u);
-            let qdd = self.dynamics.accelerations(&q, &u, &tau)?;
+            let qdd = match self.quasi_static {
+                None => self.dynamics.accelerations(&q, &u, &tau)?,
+                Some(qs) => qs.accelerations(&self.dynamics.model, &q, &u, &tau)?.1,
+            };
             dy[..N].copy_from_slice(&u);
+            if let Some(qs) = self.quasi_static {
+                dy[qs.index] = 0.0;
+            }
             dy[N..].copy_from_slice(&qdd);
             Ok(())
         };
         let plane_x = self.address.face_centre[0];
         let simulator = &self.dynamics.model;
-        let impact_plane = move |_t: f64, y: &[f64; M]| -> f64 {
-            let (q, u) = split::<N, M>(y);
+        let impact_plane = |t: f64, y: &[f64; M]| -> f64 {
+            let (q, u) = self.completed(&timings, t, y);
             let mut head = ClubheadState::default();
             simulator.clubhead(&q, &u, &mut head);
             head.face_centre[0] - plane_x
@@ -488,7 +544,7 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
         if solution.stop != (Stop::Event { index: 0 }) {
             return Err(SwingError::NoImpact { max_time_s: self.max_time });
         }
-        let (q, u) = split::<N, M>(&solution.y);
+        let (q, u) = self.completed(&timings, solution.t, &solution.y);
         let mut clubhead = ClubheadState::default();
         self.dynamics.model.clubhead(&q, &u, &mut clubhead);
 
@@ -501,7 +557,7 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
             }
             let mut trajectory = Trajectory::default();
             for (&t, y) in times.iter().zip(&states) {
-                let (q, u) = split::<N, M>(y);
+                let (q, u) = self.completed(&timings, t, y);
                 trajectory.torques.push(self.torques(&timings, t, &u));
                 trajectory.q.push(q);
                 trajectory.u.push(u);
