@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use generated::Pose;
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use rayon::prelude::*;
 
 use super::PageError;
 use crate::simulator::{Outcome, Series};
@@ -237,12 +238,11 @@ pub fn write_gif(path: &Path, outcomes: &[&Outcome], ball_radius_m: f64) -> Resu
     let first = swings[0].1;
     let (t0, t1) = (first.times[0], *first.times.last().expect("checked non-empty"));
     let (w, h) = (2 * PANEL.0 * 3 / 2, PANEL.1 * 3 / 2);
-    let mut bytes = Vec::new();
-    {
-        let mut encoder = gif::Encoder::new(&mut bytes, w as u16, h as u16, &[])
-            .map_err(|e| draw_error(e.to_string()))?;
-        encoder.set_repeat(gif::Repeat::Infinite).map_err(|e| draw_error(e.to_string()))?;
-        for k in 0..GIF_FRAMES + GIF_HOLD {
+    // Frames are drawn and quantised in parallel (the quantiser's learning is most of a GIF's
+    // cost), then encoded in order: the file is the same whatever the thread count.
+    let frames = (0..GIF_FRAMES + GIF_HOLD)
+        .into_par_iter()
+        .map(|k| {
             let t = t0 + (t1 - t0) * (k.min(GIF_FRAMES - 1)) as f64 / (GIF_FRAMES - 1) as f64;
             let mut pixels = vec![0u8; (w * h * 3) as usize];
             {
@@ -258,9 +258,18 @@ pub fn write_gif(path: &Path, outcomes: &[&Outcome], ball_radius_m: f64) -> Resu
                 }
                 root.present().map_err(text).map_err(draw_error)?;
             }
-            let mut frame = gif::Frame::from_rgb_speed(w as u16, h as u16, &pixels, 10);
+            let mut frame = gif::Frame::from_rgb_speed(w as u16, h as u16, &pixels, 30);
             frame.delay = GIF_DELAY_CS;
-            encoder.write_frame(&frame).map_err(|e| draw_error(e.to_string()))?;
+            Ok(frame)
+        })
+        .collect::<Result<Vec<_>, PageError>>()?;
+    let mut bytes = Vec::new();
+    {
+        let mut encoder = gif::Encoder::new(&mut bytes, w as u16, h as u16, &[])
+            .map_err(|e| draw_error(e.to_string()))?;
+        encoder.set_repeat(gif::Repeat::Infinite).map_err(|e| draw_error(e.to_string()))?;
+        for frame in &frames {
+            encoder.write_frame(frame).map_err(|e| draw_error(e.to_string()))?;
         }
     }
     std::fs::write(path, bytes).map_err(|source| PageError::Io { path: path.to_owned(), source })

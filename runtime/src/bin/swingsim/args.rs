@@ -122,7 +122,7 @@ impl GoalArgs {
 #[derive(clap::Args)]
 pub struct SearchArgs {
     /// The timings' optimiser: `cobyla` (the bands and the deflection limit as constraints,
-    /// from the distal scan's four best swings: about 1,000 swings) or `nelder-mead`
+    /// from the distal scan's four best swings: about 800 swings) or `nelder-mead`
     /// (fminsearch with restarts on the penalised objective, as the paper: 3,000–6,000).
     #[arg(long, value_enum, default_value_t = OptimizerName::Cobyla)]
     pub optimizer: OptimizerName,
