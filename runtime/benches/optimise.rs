@@ -1,13 +1,16 @@
 //! Whole optimisations of one shaft from the default start, as `swingsim optimize` runs them
 //! (distal scan, the optimiser, the best swing flown again), on every core: the rigid club,
 //! and the blue shaft for the clubhead objective (eq. 3) and for carry, each with COBYLA (the
-//! default) beside Nelder–Mead with the default five restarts and as plain fminsearch.
+//! default) beside Nelder–Mead with the default five restarts and as plain fminsearch, and the
+//! blue clubhead optimisation with COBYLA's earlier budget (4 × 150 + 150 swings, the scan at
+//! the candidates' rtol).
 //!
 //! Ten samples each: the blue shaft's Nelder–Mead clubhead optimisation takes 15–25 s, so the
 //! whole bench takes about six minutes. `cargo bench -p runtime --bench optimise -- cobyla`
 //! runs the COBYLA ones only.
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use runtime::constrained::CobylaOptions;
 use runtime::objective::Goal;
 use runtime::optimize::{NelderMeadOptions, Optimizer};
 use runtime::simulator::{Job, Simulator, run_simulator};
@@ -22,6 +25,13 @@ fn bench(c: &mut Criterion) {
         Optimizer::from(NelderMeadOptions { max_restarts: restarts, ..Default::default() })
     };
     let cobyla = Optimizer::default();
+    // The budget before: 150 evaluations from each start and 150 refining, the scan at 1e-3.
+    let cobyla_before = Optimizer::Cobyla(CobylaOptions {
+        start_evaluations: 150,
+        refine_evaluations: 150,
+        scan_rtol_factor: 10.0,
+        ..CobylaOptions::default()
+    });
     let cases = [
         ("rigid clubhead, cobyla", Simulator::Rigid, Goal::Clubhead, cobyla),
         ("rigid clubhead, nelder-mead", Simulator::Rigid, Goal::Clubhead, nelder_mead(5)),
@@ -29,6 +39,7 @@ fn bench(c: &mut Criterion) {
         ("blue carry, fminsearch", Simulator::Blue, carry, nelder_mead(0)),
         ("blue carry, nelder-mead", Simulator::Blue, carry, nelder_mead(5)),
         ("blue clubhead, cobyla", Simulator::Blue, Goal::Clubhead, cobyla),
+        ("blue clubhead, cobyla 4x150+150", Simulator::Blue, Goal::Clubhead, cobyla_before),
         ("blue clubhead, fminsearch", Simulator::Blue, Goal::Clubhead, nelder_mead(0)),
         ("blue clubhead, nelder-mead", Simulator::Blue, Goal::Clubhead, nelder_mead(5)),
     ];
