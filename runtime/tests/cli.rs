@@ -2,9 +2,10 @@
 //! 1 (a failure during the run) and prints one readable `error: …` line naming what is wrong.
 //!
 //! Every swing here is the rigid club's (half a millisecond each), but for one blue swing (the
-//! shaft's column units) and a blue comparison interrupted as soon as it starts; elsewhere a
-//! flexible shaft is named only where the command fails before simulating. Each test works in
-//! its own temporary directory, which is also the binary's working directory.
+//! shaft's column units), two of the quasi-static stretch's and a blue comparison interrupted
+//! as soon as it starts; elsewhere a flexible shaft is named only where the command fails
+//! before simulating. Each test works in its own temporary directory, which is also the
+//! binary's working directory.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -970,4 +971,35 @@ fn shaft_from_a_bend_profile() {
     fails(&dir, &["shaft", arg(&csv)], 2, &[arg(&csv), "--length-m"]);
     let strict = [&["shaft", arg(&csv), "--max-rel-error", "0.05"][..], &args[..2]].concat();
     fails(&dir, &[&strict[..], &["--density-kg-m3", "1510"]].concat(), 2, &[arg(&csv), "line"]);
+}
+
+/// The model's `"axial": "quasi_static"` flies the blue shaft with its stretch condensed: the
+/// same swing as the integrated stretch's within the accuracy contract, and a stretch basis
+/// of two terms is refused naming the switch.
+#[test]
+fn the_quasi_static_stretch_is_a_model_switch() {
+    let dir = Scratch::new("quasi-static");
+    let condensed =
+        dir.model("condensed.json", |m| m["club"]["shaft"]["axial"] = "quasi_static".into());
+    let timings =
+        dir.file("timings.json", "[0.0136, 0.373, 0.0324, 0.2348, 0.0787, 0.0791, 0.0, 0.0068]");
+    let timings = arg(&timings);
+    let speed = |model: &[&str]| {
+        let args =
+            [&["simulate", "--shaft", "blue", "--timings", timings, "--json"], model].concat();
+        let report: Value = serde_json::from_slice(&succeeds(&dir, &args).stdout).expect("JSON");
+        report["clubhead_speed_mps"].as_f64().expect("a speed")
+    };
+    let (dynamic, quasi_static) = (speed(&[]), speed(&["--model", arg(&condensed)]));
+    assert!(dynamic != quasi_static && (dynamic - quasi_static).abs() < 5e-3);
+    let two_terms = dir.model("two_terms.json", |m| {
+        m["club"]["shaft"]["axial"] = "quasi_static".into();
+        m["club"]["shaft"]["basis"]["stretch"] = serde_json::json!([1, 2]);
+    });
+    fails(
+        &dir,
+        &["simulate", "--shaft", "blue", "--timings", timings, "--model", arg(&two_terms)],
+        2,
+        &["$.club.shaft.axial", "one term"],
+    );
 }
