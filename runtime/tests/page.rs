@@ -96,3 +96,35 @@ fn a_trajectory_that_cannot_be_drawn_is_refused() {
     let filmstrip = page::write_filmstrip(Path::new("/nonexistent"), &[&none], 0.02).unwrap_err();
     assert!(matches!(filmstrip, PageError::NoTrajectory { .. }), "{filmstrip}");
 }
+
+#[test]
+fn the_gif_animates_the_swing_with_one_palette_and_is_the_same_every_time() {
+    let model = golfer();
+    let o = swing(&model);
+    let dir = std::env::temp_dir().join(format!("swingsim-gif-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a scratch directory");
+    let write = |name: &str| {
+        let path = dir.join(name);
+        page::write_gif(&path, &[&o], 0.02135).expect("the GIF is written");
+        std::fs::read(path).expect("the GIF is read")
+    };
+    let bytes = write("a.gif");
+    assert_eq!(bytes, write("b.gif"), "deterministic");
+    let _ = std::fs::remove_dir_all(&dir);
+    let mut options = gif::DecodeOptions::new();
+    options.set_color_output(gif::ColorOutput::Indexed);
+    let mut decoder = options.read_info(bytes.as_slice()).expect("a GIF");
+    assert!(decoder.global_palette().is_some_and(|p| p.len() == 3 * 256));
+    let (mut frames, mut drawn) = (0, 0);
+    while let Some(frame) = decoder.read_next_frame().expect("a frame") {
+        assert!(frame.palette.is_none(), "frame {frames} has a palette of its own");
+        // The background's index is the most common; a frame showing the model has others.
+        let mut counts = [0usize; 256];
+        frame.buffer.iter().for_each(|&i| counts[i as usize] += 1);
+        let background = counts.iter().max().copied().unwrap_or(0);
+        drawn += usize::from(background < frame.buffer.len() * 99 / 100);
+        frames += 1;
+    }
+    assert_eq!(frames, 60);
+    assert_eq!(drawn, frames, "every frame draws the golfer and the club");
+}

@@ -238,8 +238,9 @@ pub fn write_gif(path: &Path, outcomes: &[&Outcome], ball_radius_m: f64) -> Resu
     let first = swings[0].1;
     let (t0, t1) = (first.times[0], *first.times.last().expect("checked non-empty"));
     let (w, h) = (2 * PANEL.0 * 3 / 2, PANEL.1 * 3 / 2);
-    // Frames are drawn and quantised in parallel (the quantiser's learning is most of a GIF's
-    // cost), then encoded in order: the file is the same whatever the thread count.
+    // Frames are drawn in parallel; one palette, learnt once from every sixth frame, serves
+    // the whole animation, and the frames are mapped to it in parallel and encoded in order:
+    // the file is the same whatever the thread count.
     let frames = (0..GIF_FRAMES + GIF_HOLD)
         .into_par_iter()
         .map(|k| {
@@ -258,18 +259,43 @@ pub fn write_gif(path: &Path, outcomes: &[&Outcome], ball_radius_m: f64) -> Resu
                 }
                 root.present().map_err(text).map_err(draw_error)?;
             }
-            let mut frame = gif::Frame::from_rgb_speed(w as u16, h as u16, &pixels, 30);
-            frame.delay = GIF_DELAY_CS;
-            Ok(frame)
+            Ok(pixels)
         })
         .collect::<Result<Vec<_>, PageError>>()?;
+    let sample: Vec<u8> = frames
+        .iter()
+        .step_by(6)
+        .flat_map(|pixels| pixels.chunks_exact(3).flat_map(|c| [c[0], c[1], c[2], 255]))
+        .collect();
+    let quantizer = color_quant::NeuQuant::new(10, 256, &sample);
+    let indexed: Vec<Vec<u8>> = frames
+        .par_iter()
+        .map(|pixels| {
+            // Runs of one colour (the background, above all) are looked up once.
+            let mut last: Option<(&[u8], u8)> = None;
+            pixels
+                .chunks_exact(3)
+                .map(|c| match last {
+                    Some((rgb, index)) if rgb == c => index,
+                    _ => {
+                        let index = quantizer.index_of(&[c[0], c[1], c[2], 255]) as u8;
+                        last = Some((c, index));
+                        index
+                    }
+                })
+                .collect()
+        })
+        .collect();
     let mut bytes = Vec::new();
     {
-        let mut encoder = gif::Encoder::new(&mut bytes, w as u16, h as u16, &[])
+        let palette = quantizer.color_map_rgb();
+        let mut encoder = gif::Encoder::new(&mut bytes, w as u16, h as u16, &palette)
             .map_err(|e| draw_error(e.to_string()))?;
         encoder.set_repeat(gif::Repeat::Infinite).map_err(|e| draw_error(e.to_string()))?;
-        for frame in &frames {
-            encoder.write_frame(frame).map_err(|e| draw_error(e.to_string()))?;
+        for pixels in indexed {
+            let mut frame = gif::Frame::from_indexed_pixels(w as u16, h as u16, pixels, None);
+            frame.delay = GIF_DELAY_CS;
+            encoder.write_frame(&frame).map_err(|e| draw_error(e.to_string()))?;
         }
     }
     std::fs::write(path, bytes).map_err(|source| PageError::Io { path: path.to_owned(), source })
