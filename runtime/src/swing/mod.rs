@@ -23,6 +23,12 @@
 //! higher), and [`SwingResult::max_tip_deflection_m`]
 //! reports it; the objective decides feasibility ([`crate::objective`]).
 //!
+//! **The stretch.** By default the shaft's stretch is integrated like every coordinate. With the
+//! model's `"axial": "quasi_static"` it is solved at every evaluation from the axial balance
+//! instead ([`QuasiStaticStretch`]); the state then carries zeros in its place, and every
+//! state a caller sees (the impact, the trajectory, the impact plane's crossing) has the
+//! stretch and its rate filled in.
+//!
 //! **Initial state.** The top of the backswing at rest, from the model file's joint angles. A
 //! flexible shaft starts in static equilibrium under gravity with the joints held
 //! ([`crate::equilibrium`]), solved once when the swing is built, so the downswing does not
