@@ -64,3 +64,25 @@ fn the_default_optimiser_finds_at_least_nelder_meads_optima_in_fewer_swings() {
     }
     assert!(shortfalls.is_empty(), "{shortfalls:#?}");
 }
+
+/// The distal scan only picks COBYLA's starts, so solving it a hundred times looser than the
+/// swing's candidates (the default) instead of ten ends at the same optimum, to the bit.
+#[test]
+fn the_loose_scan_picks_the_starts_a_tighter_one_picks() {
+    use runtime::constrained::CobylaOptions;
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models/golfer.json");
+    let model = model_spec::load_model(&path).expect("the golfer model loads");
+    let tighter = CobylaOptions { scan_rtol_factor: 10.0, ..CobylaOptions::default() };
+    for (simulator, goal) in
+        [(Simulator::Rigid, Goal::Carry { lateral_weight: 1.0 }), (Simulator::Blue, Goal::Clubhead)]
+    {
+        let optimum = |options: CobylaOptions| {
+            let optimizer = Optimizer::Cobyla(options);
+            let job = Job::Optimize { start: DEFAULT_START.to_vec(), optimizer, goal };
+            let runs = run_simulators(&[simulator], &model, &job, None, &|_, _| {});
+            let outcome = runs.into_iter().next().expect("one run").result.expect("it optimises");
+            (outcome.timings, outcome.score.to_bits())
+        };
+        assert_eq!(optimum(CobylaOptions::default()), optimum(tighter), "{simulator:?}");
+    }
+}
