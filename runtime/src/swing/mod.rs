@@ -55,6 +55,7 @@ use crate::muscle::{MuscleError, MuscleSet, Timing, switch_times};
 
 mod accuracy;
 mod deflection;
+mod stretch;
 
 pub use accuracy::{
     TYPICAL_MAGNITUDES, TypicalMagnitudes, flexible_options, flexible_search_options, rigid_options,
@@ -321,46 +322,6 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
     pub fn with_method(mut self, method: Method) -> Self {
         self.method = method;
         self
-    }
-
-    /// Condenses the shaft's stretch quasi-statically ([`QuasiStaticStretch`], the model's
-    /// `"axial": "quasi_static"`) and flies the swing with Dormand–Prince, which the stretch's
-    /// mode no longer bounds; or integrates the stretch again with Rosenbrock–W. A club without
-    /// a stretch coordinate is left as it is.
-    pub fn with_quasi_static_stretch(mut self, on: bool) -> Self {
-        let coordinates = self.simulator().coordinates();
-        let Some(index) = coordinates.iter().position(|c| c.starts_with("shaft_stretch")) else {
-            return self;
-        };
-        self.quasi_static =
-            on.then(|| QuasiStaticStretch { index, stiffness: self.stiffness.k[index][index] });
-        self.method = if on { Method::DormandPrince } else { Method::RosenbrockW };
-        self
-    }
-
-    /// (q, q̇) with the quasi-static stretch and its rate filled in (unchanged when the stretch
-    /// is integrated). The rate is a central difference of the stretch along the flow, over
-    /// ±10 µs: the stretch follows the torques' ramps of milliseconds, so the difference errs
-    /// about 1e-6 relative.
-    fn completed(&self, timings: &[Timing], t: f64, y: &[f64; M]) -> ([f64; N], [f64; N]) {
-        let (mut q, mut u) = split::<N, M>(y);
-        let Some(qs) = self.quasi_static else { return (q, u) };
-        let model = &self.dynamics.model;
-        let stretch = |t: f64, q: &[f64; N], u: &[f64; N]| {
-            qs.accelerations(model, q, u, &self.torques(timings, t, u))
-        };
-        let Ok((s, qdd)) = stretch(t, &q, &u) else { return (q, u) };
-        let h = 1e-5;
-        let shifted = |sign: f64| {
-            let q: [f64; N] = std::array::from_fn(|i| q[i] + sign * h * u[i]);
-            let u: [f64; N] = std::array::from_fn(|i| u[i] + sign * h * qdd[i]);
-            stretch(t + sign * h, &q, &u).map(|(s, _)| s)
-        };
-        if let (Ok(plus), Ok(minus)) = (shifted(1.0), shifted(-1.0)) {
-            u[qs.index] = (plus - minus) / (2.0 * h);
-        }
-        q[qs.index] = s;
-        (q, u)
     }
 
     /// The integration method.
