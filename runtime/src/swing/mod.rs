@@ -469,7 +469,7 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
         let plane_x = self.address.face_centre[0];
         let simulator = &self.dynamics.model;
         let impact_plane = |t: f64, y: &[f64; M]| -> f64 {
-            let (q, u) = self.completed(&timings, t, y);
+            let (q, u) = self.stretched(&timings, t, y);
             let mut head = ClubheadState::default();
             simulator.clubhead(&q, &u, &mut head);
             head.face_centre[0] - plane_x
