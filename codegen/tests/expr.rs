@@ -192,3 +192,23 @@ fn inline_products_fuse_with_their_sum() {
     assert!(text.contains("fma_sum!("), "{text}");
     assert!(text.contains("-z") || text.contains("-w"), "{text}");
 }
+
+/// The directional derivative along (vx, vy) is vx ∂f/∂x + vy ∂f/∂y, the seeds being symbols
+/// themselves (as the emitted tangent's direction inputs are).
+#[test]
+fn the_tangent_is_the_derivatives_along_the_direction() {
+    let mut a = Arena::new();
+    let (sx, sy, f) = sample(&mut a);
+    let (_, vx) = a.symbol("vx");
+    let (_, vy) = a.symbol("vy");
+    let seeds = HashMap::from([(sx, vx), (sy, vy)]);
+    let df = a.tangent(f, &seeds, &mut HashMap::new());
+    let dfx = a.diff(f, sx, &mut HashMap::new());
+    let dfy = a.diff(f, sy, &mut HashMap::new());
+    for (x, y, dx, dy) in [(0.3, 1.7, 1.0, 0.0), (-1.2, 0.4, 0.5, -2.0), (2.5, -0.9, -0.3, 0.7)] {
+        let ev = Evaluator::new(&a, &[x, y, dx, dy]);
+        let expected = dx * ev.value(dfx) + dy * ev.value(dfy);
+        let got = ev.value(df);
+        assert!((got - expected).abs() < 1e-12 * expected.abs().max(1.0), "{got} vs {expected}");
+    }
+}

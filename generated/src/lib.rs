@@ -74,6 +74,17 @@ pub trait Multibody<const N: usize> {
     }
     /// Total energy, kinetic plus gravitational (J), zero potential at the origin of N.
     fn energy(&self, q: &[f64; N], u: &[f64; N]) -> f64;
+    /// Whether [`tangent`](Self::tangent) is emitted for these equations (models with a club).
+    const TANGENT: bool = false;
+    /// The tangent of the residual r = f(q, q̇, τ) − M(q) a along `along = [dq, dq̇, dτ]` at
+    /// `at = [q, q̇, τ, a]`, a held fixed: `out = ∂r/∂q·dq + ∂f/∂q̇·dq̇ + ∂f/∂τ·dτ`, exact (the
+    /// generator differentiates the equations in forward mode). With a = q̈ it is what a
+    /// forward sensitivity of the motion needs: M·dq̈ = `out`. Equations without it
+    /// ([`TANGENT`](Self::TANGENT) false, such as hand-written ones) fill `out` with NaN.
+    fn tangent(&self, at: &[[f64; N]; 4], along: &[[f64; N]; 3], out: &mut [f64; N]) {
+        let _ = (at, along);
+        out.fill(f64::NAN);
+    }
 }
 
 /// Kinematic state of the clubhead, in N.

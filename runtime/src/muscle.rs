@@ -197,6 +197,40 @@ impl TorqueGenerator {
     pub fn torque(&self, timing: Timing, t: f64, omega: f64) -> f64 {
         self.activation(timing, t) * self.force_velocity(omega)
     }
+
+    /// ∂T/∂t_on and ∂T/∂t_off (N·m/s) at (t, ω): each ramp's slope, −Tm e^{−(t − t_on)/τ_act}/τ_act
+    /// after the switch-on and +Tm e^{−(t − t_off)/τ_deact}/τ_deact after the switch-off, times
+    /// f(ω). They jump at the switch itself, where `after` chooses the limit from later times
+    /// (a step that starts there) over the one from earlier times (a step that ends there).
+    pub fn timing_slopes(&self, timing: Timing, t: f64, omega: f64, after: bool) -> [f64; 2] {
+        let slope = |since: f64, tau: f64| {
+            if since > 0.0 || (after && since == 0.0) { (-since / tau).exp() / tau } else { 0.0 }
+        };
+        let scale = self.max_torque * self.force_velocity(omega);
+        [
+            -scale * slope(t - timing.on, self.activation_time),
+            scale * slope(t - timing.off, self.deactivation_time),
+        ]
+    }
+
+    /// ∂T/∂ω (N·m·s): T_pre(t) times the force–velocity factor's slope, −ωmax(1 + Γ)/d² on the
+    /// law's rational part (d its denominator, for both laws), 0 above ωmax and on the plateau.
+    pub fn rate_slope(&self, timing: Timing, t: f64, omega: f64) -> f64 {
+        let (w, g) = (self.max_velocity, self.gamma);
+        let denominator = match self.law {
+            ForceVelocityLaw::Hill => w + g * omega,
+            ForceVelocityLaw::PrintedMagnitude => omega + g * w,
+        };
+        let on_plateau = match self.eccentric_plateau {
+            Some(_) => omega <= self.plateau_rate(),
+            None => denominator <= 0.0,
+        };
+        if omega > w || on_plateau {
+            0.0
+        } else {
+            -self.activation(timing, t) * w * (1.0 + g) / (denominator * denominator)
+        }
+    }
 }
 
 /// The times at which some activation ramp starts (t_on and t_off of every generator), sorted

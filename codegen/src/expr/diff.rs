@@ -6,17 +6,42 @@ impl Arena {
     /// ∂e/∂s. `cache` memoises derivatives with respect to `s` and must only ever be used
     /// with the same symbol; reuse it across calls to share work.
     pub fn diff(&mut self, e: Id, s: Symbol, cache: &mut HashMap<Id, Id>) -> Id {
-        self.rewrite(e, cache, &mut Derivative(s))
+        self.rewrite(e, cache, &mut Derivative(Seed::Symbol(s)))
+    }
+
+    /// The directional derivative of `e` along the symbols' tangents in `seeds`
+    /// (Σ ∂e/∂s · seeds[s], the symbols not in `seeds` held fixed): forward-mode
+    /// differentiation, one pass whatever the number of symbols. `cache` must only be used
+    /// with the same `seeds`.
+    pub fn tangent(
+        &mut self,
+        e: Id,
+        seeds: &HashMap<Symbol, Id>,
+        cache: &mut HashMap<Id, Id>,
+    ) -> Id {
+        self.rewrite(e, cache, &mut Derivative(Seed::Tangents(seeds)))
     }
 }
 
-/// Differentiation by one symbol: the sum, product and chain rules.
-struct Derivative(Symbol);
+/// What the symbols' derivatives are.
+enum Seed<'m> {
+    /// 1 for this symbol, 0 for every other: the partial derivative.
+    Symbol(Symbol),
+    /// The given expression for the symbols listed, 0 for the others: a directional one.
+    Tangents(&'m HashMap<Symbol, Id>),
+}
 
-impl Rewrite for Derivative {
+/// Differentiation: the sum, product and chain rules from the symbols' seeds.
+struct Derivative<'m>(Seed<'m>);
+
+impl Rewrite for Derivative<'_> {
     fn leaf(&mut self, a: &mut Arena, leaf: Id) -> Id {
-        match a.node(leaf) {
-            Node::Sym(t) if *t == self.0 => a.one(),
+        match (a.node(leaf), &self.0) {
+            (Node::Sym(t), Seed::Symbol(s)) if t == s => a.one(),
+            (Node::Sym(t), Seed::Tangents(seeds)) => match seeds.get(t) {
+                Some(&d) => d,
+                None => a.zero(),
+            },
             _ => a.zero(),
         }
     }

@@ -10,6 +10,7 @@
  - `clubhead`: 590 ops (65 add, 239 mul, 282 fma, 0 div, 0 powi, 4 trig, 0 sqrt), 194 statements
  - `tip_deflection`: 6 ops (3 add, 0 mul, 0 fma, 0 div, 2 powi, 0 trig, 1 sqrt), 1 statements
  - `pose`: 300 ops (16 add, 74 mul, 206 fma, 0 div, 0 powi, 4 trig, 0 sqrt), 157 statements
+ - `tangent`: 11192 ops (1139 add, 4753 mul, 5295 fma, 0 div, 1 powi, 4 trig, 0 sqrt), 2356 statements
 */
 #![allow(clippy::all, unused_variables)]
 /// Number of generalized coordinates.
@@ -5673,6 +5674,4884 @@ impl crate::Multibody<DOF> for Simulator {
             0.08999999999999997, x18867); 33.65811, fma_sum!(x100; - 0.261, x18852)
         );
         e
+    }
+    const TANGENT: bool = true;
+    fn tangent(
+        &self,
+        at: &[[f64; DOF]; 4],
+        along: &[[f64; DOF]; 3],
+        out: &mut [f64; DOF],
+    ) {
+        let [q, u, tau, a] = at;
+        let [dq, du, dtau] = along;
+        let (s0, c0) = q[0].sin_cos();
+        let (s1, c1) = q[1].sin_cos();
+        let x46 = fma_sum!(4.904999999999999 * s0; - 0.2, u[0] * u[0]);
+        let x48 = u[0] * s1;
+        let x50 = u[0] * c1;
+        let x52 = fma_sum!(u[1]; 0.9848077530122082, u[0]);
+        let x115 = fma_sum!(8.36664029845347; - 0.8517443114562933, c0);
+        let (s2, c2) = q[2].sin_cos();
+        let (s3, c3) = q[3].sin_cos();
+        let x315 = q[6] * q[6];
+        let x316 = self.invariants[0] * self.invariants[0];
+        let x321 = q[7] * q[7];
+        let x329 = q[8] * q[8];
+        let x332 = q[9] * q[9];
+        let x359 = q[4] + self.invariants[1];
+        let x366 = -q[5];
+        let x394 = q[6] * self.invariants[0];
+        let x395 = q[7] * self.invariants[0];
+        let x406 = q[5] * q[5];
+        let x408 = -0.5 * x406;
+        let x535 = q[6] * x316;
+        let x541 = q[8] * x316;
+        let x549 = q[7] * x316;
+        let x558 = q[9] * x316;
+        let x659 = x359 * x359;
+        let x674 = self.invariants[1] * self.invariants[1];
+        let x878 = u[5] * u[5];
+        let x1087 = self.invariants[0] * self.head[0];
+        let x1151 = self.invariants[0] * x406;
+        let x1152 = fma_sum!(x1151; - 2.0, self.invariants[0]);
+        let x1155 = q[5] * self.invariants[0];
+        let x1834 = 2.0 * u[4];
+        let x2501 = self.invariants[0] * self.head[1];
+        let x2704 = u[5] * self.invariants[0];
+        let x2760 = x316 * x406;
+        let x2764 = q[5] * x316;
+        let x2786 = x316 * self.invariants[1];
+        let x2787 = -4.0 * x316;
+        let x2794 = -6.0 * x316;
+        let x3008 = -9.0 * x316;
+        let x3529 = 2.0 * self.head[4];
+        let x3530 = fma_sum!(x3529; 2.0, self.invariants[2]);
+        let x3534 = q[6] * self.invariants[4];
+        let x3537 = q[7] * self.invariants[5];
+        let x3546 = x359 * self.invariants[3];
+        let x3575 = 2.0 * x315;
+        let x3586 = q[6] * q[7];
+        let x3595 = 2.0 * x321;
+        let x3646 = q[8] * self.invariants[4];
+        let x3648 = q[9] * self.invariants[5];
+        let x3658 = q[8] * x359;
+        let x3697 = 2.0 * x329;
+        let x3701 = q[8] * q[9];
+        let x3705 = 2.0 * x332;
+        let x3749 = q[7] * q[8];
+        let x3751 = q[6] * q[9];
+        let x3774 = q[6] * x359;
+        let x3836 = q[6] * self.invariants[5];
+        let x3838 = q[7] * self.invariants[6];
+        let x3842 = q[8] * self.invariants[5];
+        let x3844 = q[9] * self.invariants[6];
+        let x3970 = -0.39999999999999925 * self.invariants[4];
+        let x4005 = q[8] * self.invariants[6];
+        let x4007 = q[9] * self.invariants[7];
+        let x4082 = self.invariants[0].powi(4);
+        let x4099 = x316 * self.invariants[15];
+        let x4156 = x359 * self.invariants[6];
+        let x4169 = self.invariants[0] * self.invariants[15];
+        let x4274 = x316 * self.invariants[16];
+        let x4317 = x316 * self.invariants[17];
+        let x4385 = q[6] * self.invariants[6];
+        let x4387 = q[7] * self.invariants[7];
+        let x11353 = fma_sum!(0.411; 0.5, x3530);
+        let x12420 = c1 * dq[1];
+        let x12437 = c2 * dq[2];
+        let x12457 = c1 * du[0];
+        let x12471 = fma_sum!(4.904999999999999 * (c0 * dq[0]); - 0.4 * u[0], du[0]);
+        let x12491 = s0 * dq[0];
+        let x12511 = c3 * dq[3];
+        let x12566 = self.invariants[4] * dq[6];
+        let x12568 = self.invariants[5] * dq[7];
+        let x12570 = self.invariants[0] * dq[6];
+        let x12572 = self.invariants[0] * dq[7];
+        let x12588 = q[5] * dq[5];
+        let x12638 = -dq[5];
+        let x12740 = s1 * dq[1];
+        let x12807 = self.invariants[3] * dq[4];
+        let x12946 = q[6] * dq[6];
+        let x12962 = q[7] * dq[6];
+        let x12963 = q[6] * dq[7];
+        let x12969 = q[7] * dq[7];
+        let x13104 = self.invariants[4] * dq[8];
+        let x13108 = x359 * dq[8];
+        let x13189 = q[8] * dq[7];
+        let x13190 = q[7] * dq[8];
+        let x13194 = q[9] * dq[6];
+        let x13195 = q[6] * dq[9];
+        let x13288 = x316 * dq[7];
+        let x13290 = x316 * dq[6];
+        let x13314 = x316 * dq[8];
+        let x13316 = x316 * dq[9];
+        let x13842 = 2.0 * du[4];
+        let x15633 = self.invariants[5] * dq[9];
+        let x15649 = q[8] * dq[8];
+        let x15654 = q[9] * dq[8];
+        let x15655 = q[8] * dq[9];
+        let x15660 = q[9] * dq[9];
+        let x15687 = x359 * dq[6];
+        let x15688 = q[6] * dq[4];
+        let x18528 = self.invariants[5] * dq[6];
+        let x18530 = self.invariants[6] * dq[7];
+        let x18539 = self.invariants[5] * dq[8];
+        let x18541 = self.invariants[6] * dq[9];
+        let x18818 = -2.0 * (self.invariants[5] * dq[4]);
+        let x18891 = self.invariants[6] * dq[8];
+        let x18893 = self.invariants[7] * dq[9];
+        let x19092 = -2.0 * (self.invariants[6] * dq[4]);
+        let x19155 = self.invariants[7] * dq[8];
+        let x19157 = self.invariants[8] * dq[9];
+        let x19410 = self.invariants[6] * dq[6];
+        let x19412 = self.invariants[7] * dq[7];
+        let x19660 = self.invariants[7] * dq[6];
+        let x19662 = self.invariants[8] * dq[7];
+        let x20380 = self.invariants[0] * dq[5];
+        let x22026 = fma_sum!(dq[6]; self.invariants[27], du[6]);
+        let x22030 = fma_sum!(dq[7]; self.invariants[27], du[7]);
+        let x24302 = fma_sum!(dq[8]; self.invariants[27], du[8]);
+        let x24306 = fma_sum!(dq[9]; self.invariants[27], du[9]);
+        let x25239 = x406 * x549;
+        let x25241 = x406 * x535;
+        let x25246 = fma_sum!(- 4.5 * x549; - 3.0, x535);
+        let x25247 = fma_sum!(2.25 * x25239; 1.5, x25241) + x25246;
+        let x25249 = q[5] * x25246;
+        let x25251 = fma_sum!(self.head[2] * x25247; self.head[1], x25249);
+        let x25255 = 6.0 * (x316 * (-x3749 - x3751));
+        let x25256 = q[5] * x25255;
+        let x25258 = q[8] * x2764;
+        let x25262 = q[9] * x2764;
+        let x25265 = fma_sum!(
+            fma_sum!(- 0.5 * x25256; 2.0, q[6] * x25258); 4.5, q[7] * x25262
+        );
+        let x25271 = fma_sum!(
+            fma_sum!(- 2.0 * (x316 * x329); - 6.0, q[8] * x558); - 4.5, x316 * x332
+        );
+        let x25272 = x25265 + x25271;
+        let x25277 = fma_sum!(
+            1.0 + x408 + x25272; x2760, fma_sum!(x329; 2.25, x332; 3.0, x3701)
+        );
+        let x25280 = q[8] * x535;
+        let x25283 = q[7] * x558;
+        let x25285 = fma_sum!(fma_sum!(0.5 * x25255; - 2.0, x25280); - 4.5, x25283);
+        let x25286 = x406 * x558;
+        let x25292 = fma_sum!(x25285; 2.25 * q[7], x25286)
+            + fma_sum!(- 0.25 * (x406 * x25255); q[8], x25241);
+        let x25294 = fma_sum!(q[5] + x25292; q[5], x25271);
+        let x25296 = fma_sum!(2.0 * q[8]; 3.0, q[9]);
+        let x25297 = self.invariants[0] * x25296;
+        let x25299 = fma_sum!(
+            q[8] + q[9]; self.head[2], x25277; self.head[1], x25294; self.head[0], x25297
+        );
+        let x25303 = fma_sum!(4.5 * q[9]; 3.0, q[8]);
+        let x25305 = q[7] * x2764;
+        let x25307 = q[6] * x2764;
+        let x25309 = fma_sum!(4.5 * x25305; 3.0, x25307);
+        let x25312 = fma_sum!(- 9.0 * x558; - 6.0, x541);
+        let x25313 = x25309 + x25312;
+        let x25314 = fma_sum!(x25313; x2760, x25303);
+        let x25317 = fma_sum!(x25247; q[5], x25312);
+        let x25319 = 3.0 * x1087;
+        let x25320 = fma_sum!(1.0 + x25319; self.head[2], x25314; self.head[1], x25317);
+        let x25326 = fma_sum!(4.5 * (x321 * x2764); 6.0 * x2764, x3586)
+            + fma_sum!(x366; 2.0 * x315, x2764);
+        let x25327 = x25292 + x25326;
+        let x25330 = fma_sum!(- 4.5; 2.25, x406);
+        let x25332 = -2.0 + x406;
+        let x25346 = fma_sum!(
+            1.0 + x408; x316, fma_sum!(x321 * x25330; x315, x25332; q[6], fma_sum!(q[7] *
+            fma_sum!(- 6.0; 3.0, x406); - 2.0, q[5] * q[8]); - 4.5 * q[7], q[5] * q[9]);
+            0.5, x25256
+        );
+        let x25350 = fma_sum!(3.0 * x395; 2.0, x394);
+        let x25352 = fma_sum!(
+            q[6] + q[7]; self.head[2], x25327; self.head[1], x25346; self.head[0], x25350
+        );
+        let x25364 = q[9] * x1155;
+        let x25366 = q[8] * x1155;
+        let x25369 = fma_sum!(1.5 * (q[7] * x1151); q[6], x1151)
+            + fma_sum!(- 3.0 * x395; - 2.0, x394)
+            + fma_sum!(- 3.0 * x25364; - 2.0, x25366);
+        let x25370 = self.head[6] * x25369;
+        let x25371 = self.invariants[0] * x25346;
+        let x25375 = fma_sum!(4.5 * x549; 3.0, x535);
+        let x25377 = fma_sum!(- 3.0 * x25371; x25369, x25375);
+        let x25393 = fma_sum!(
+            fma_sum!(6.0 * (x316 * (- x3701 - x3586)); 2.0 * x316, - x329 - x315); 4.5 *
+            x316, - x332 - x321
+        );
+        let x25394 = 1.0 + x25393;
+        let x25395 = self.head[5] * x25394;
+        let x25396 = self.invariants[0] * x25350;
+        let x25399 = fma_sum!(- 3.0 * x25396; x25375, x25394);
+        let x25412 = fma_sum!(3.0 * (q[7] * x1155); 2.0 * q[6], x1155)
+            + fma_sum!(
+                - 3.0 * (q[9] * self.invariants[0]); - 2.0, q[8] * self.invariants[0]
+            );
+        let x25413 = fma_sum!(1.5 * (q[9] * x1151); q[8], x1151) + x25412;
+        let x25414 = self.head[7] * x25413;
+        let x25415 = self.invariants[0] * x25327;
+        let x25418 = fma_sum!(- 3.0 * x25415; x25375, x25413);
+        let x25430 = fma_sum!(- 12.0 * x4274; - 2.0, self.invariants[7]);
+        let x25432 = fma_sum!(
+            2.0 * fma_sum!(- (x25370 * x25377) - x25395 * x25399 - x25414 * x25418; self
+            .head[4], fma_sum!(- (x25320 * x25352); x25251, x25299)); q[7], fma_sum!(-
+            18.0 * x4317; - 2.0, self.invariants[8]); q[6], x25430
+        );
+        let x25434 = q[7] * x2786;
+        let x25435 = q[9] * x25434;
+        let x25437 = q[6] * x2786;
+        let x25439 = fma_sum!(
+            - 3.6 * (self.invariants[10] * x25435); - 3.0 * (q[8] * self.invariants[8]),
+            x25437
+        );
+        let x25441 = 9.0 * (x316 * (x321 + x332));
+        let x25444 = 12.0 * (x316 * (x3586 + x3701));
+        let x25447 = 4.0 * (x316 * (x315 + x329));
+        let x25456 = -0.19999999999999962
+            - fma_sum!(
+                x359; self.invariants[1], fma_sum!(- 0.1 * x25441; - 0.125, x25444; -
+                0.16666666666666666, x25447); self.head[2], x25413; self.head[1], x25369;
+                self.head[0], x25394
+            );
+        let x25463 = fma_sum!(- 3.0 * self.invariants[0]; 1.5, x1151);
+        let x25465 = self.head[1] * x1155;
+        let x25468 = fma_sum!(
+            x2786 * fma_sum!(- 1.8 * q[9]; - 1.5, q[8]); self.head[2], x25463; - 3.0,
+            x25465; self.head[0], x25312
+        );
+        let x25472 = self.head[6] * x25294;
+        let x25475 = self.head[5] * x25399;
+        let x25478 = self.head[7] * x25277;
+        let x25484 = q[9] * x25437;
+        let x25486 = q[8] * x2786;
+        let x25487 = q[7] * x25486;
+        let x25488 = -3.0 * x25487;
+        let x25491 = fma_sum!(
+            x25439; 2.0, fma_sum!(fma_sum!(- (x25377 * x25472); - x25297, x25475) -
+            x25418 * x25478; self.head[4], fma_sum!(x25251 * x25456; x25352, x25468));
+            self.invariants[9], fma_sum!(x25488; - 3.6, x25484)
+        );
+        let x25497 = fma_sum!(3.6 * x18893; 3.0, x18891);
+        let x25505 = fma_sum!(- self.head[1]; q[5], self.head[2]);
+        let x25506 = dq[5] * x25505;
+        let x25507 = 3.0 * x25506;
+        let x25511 = fma_sum!(- 9.0 * x13316; - 6.0, x13314);
+        let x25513 = fma_sum!(
+            x2786 * fma_sum!(- 1.8 * dq[9]; - 1.5, dq[8]); self.invariants[0], x25507;
+            self.head[0], x25511
+        );
+        let x25514 = self.head[4] * x25513;
+        let x25516 = fma_sum!(x2786 * x25497; - 2.0, x25514);
+        let x25522 = 2.0 * (-(self.head[4] * x25320) - self.invariants[5]);
+        let x25523 = dq[3] * x25522;
+        let x25529 = fma_sum!(3.6 * x4007; 3.0, x4005);
+        let x25530 = x2786 * x25529;
+        let x25532 = fma_sum!(x25530; - 2.0 * self.head[4], x25468);
+        let x25536 = fma_sum!(4.5 * dq[9]; 3.0, dq[8]);
+        let x25540 = fma_sum!(9.0 * q[9]; 6.0, q[8]);
+        let x25541 = dq[5] * x25540;
+        let x25545 = x2764 * dq[7];
+        let x25547 = x549 * dq[5];
+        let x25550 = x2764 * dq[6];
+        let x25552 = x535 * dq[5];
+        let x25555 = fma_sum!(4.5 * x25545; 4.5, x25547)
+            + fma_sum!(3.0 * x25550; 3.0, x25552);
+        let x25556 = x25511 + x25555;
+        let x25557 = fma_sum!(x25556; x316, fma_sum!(x406 * x25536; q[5], x25541));
+        let x25565 = fma_sum!(- 9.0 * dq[9]; - 6.0, dq[8]);
+        let x25569 = x2764 * dq[5];
+        let x25570 = q[6] * x25569;
+        let x25572 = x2760 * dq[6];
+        let x25577 = fma_sum!(- 4.5 * x13288; - 3.0, x13290);
+        let x25579 = q[7] * x25569;
+        let x25581 = x2760 * dq[7];
+        let x25584 = fma_sum!(3.0 * x25570; 1.5, x25572) + x25577
+            + fma_sum!(4.5 * x25579; 2.25, x25581);
+        let x25585 = fma_sum!(
+            x25584; x316, fma_sum!(dq[5] * fma_sum!(- 9.0 * q[9]; - 6.0, q[8]); q[5],
+            x25565)
+        );
+        let x25587 = fma_sum!(self.head[2] * x25557; self.head[1], x25585);
+        let x25589 = fma_sum!(- 0.5 * (dq[3] * x25532); - self.head[4], x25587);
+        let x25591 = fma_sum!(0.5 * (s3 * (- x25516 - x25523)); c3, x25589);
+        let x25602 = -x13190 - x13189;
+        let x25605 = -x13195 - x13194;
+        let x25606 = x25602 + x25605;
+        let x25607 = 6.0 * (x316 * x25606);
+        let x25612 = x406 * x541;
+        let x25616 = fma_sum!(4.5 * (q[9] * x25579); 2.25 * dq[9], x25239)
+            + fma_sum!(2.25 * (dq[7] * x25286); - 0.5 * x12588, x25255)
+            + (fma_sum!(- 0.25 * (x406 * x25607); 2.0 * q[8], x25570)
+                + fma_sum!(dq[8] * x25241; dq[6], x25612));
+        let x25617 = x316 * dq[5];
+        let x25620 = x535 * dq[8];
+        let x25622 = x541 * dq[6];
+        let x25625 = x549 * dq[9];
+        let x25628 = x558 * dq[7];
+        let x25632 = fma_sum!(fma_sum!(- 2.0 * x25620; - 2.0, x25622); - 4.5, x25625)
+            + fma_sum!(- 4.5 * x25628; 0.5, x25607);
+        let x25645 = fma_sum!(x12638; 2.0 * x315, x25617) + x25632
+            + fma_sum!(9.0 * (x2764 * x12969); 4.5 * x321, x25617)
+            + (fma_sum!(6.0 * (x2764 * x12963); 6.0 * x2764, x12962)
+                + fma_sum!(6.0 * (q[7] * x25552); 4.0 * x2764, x12946));
+        let x25646 = x25616 + x25645;
+        let x25647 = self.invariants[0] * x25646;
+        let x25651 = fma_sum!(4.5 * x13288; 3.0, x13290);
+        let x25653 = x1155 * dq[5];
+        let x25667 = fma_sum!(2.0 * (x1155 * dq[6]); 2.0 * q[6], x20380)
+            + fma_sum!(
+                - 3.0 * (self.invariants[0] * dq[9]); - 2.0, self.invariants[0] * dq[8]
+            ) + fma_sum!(3.0 * (x1155 * dq[7]); 3.0 * q[7], x20380);
+        let x25672 = fma_sum!(2.0 * (q[8] * x25653); x1151, dq[8]) + x25667
+            + fma_sum!(3.0 * (q[9] * x25653); 1.5 * x1151, dq[9]);
+        let x25674 = fma_sum!(- 3.0 * x25647; x25413, x25651; x25375, x25672);
+        let x25679 = q[5] * x25607;
+        let x25680 = dq[5] * x25255;
+        let x25686 = x406 * fma_sum!(4.5 * dq[7]; 3.0, dq[6]);
+        let x25696 = x406 * fma_sum!(3.0 * dq[7]; 2.0, dq[6]);
+        let x25697 = q[8] * dq[5];
+        let x25703 = q[7] * dq[9];
+        let x25705 = q[9] * dq[7];
+        let x25707 = -x25703 - x25705;
+        let x25709 = q[6] * dq[8];
+        let x25711 = q[8] * dq[6];
+        let x25713 = -x25709 - x25711;
+        let x25723 = -x12588;
+        let x25724 = fma_sum!(
+            x25723; 0.5, x25679 + x25680; x316, fma_sum!(q[7] * fma_sum!(x25686; - 4.5,
+            q[9] * dq[5]; - 9.0, dq[7]; - 6.0, dq[6]); q[6], fma_sum!(x25696; - 2.0,
+            x25697; - 4.0, dq[6]; - 6.0, dq[7]); q[5], fma_sum!(4.5 * x25707; 2.0,
+            x25713; dq[5], fma_sum!(x3575; 4.5, x321; 6.0, x3586)))
+        );
+        let x25725 = self.invariants[0] * x25724;
+        let x25735 = x1155 * dq[9];
+        let x25737 = q[9] * x20380;
+        let x25741 = x1155 * dq[8];
+        let x25743 = q[8] * x20380;
+        let x25750 = fma_sum!(2.0 * (q[6] * x25653); x1151, dq[6])
+            + fma_sum!(- 3.0 * x12572; - 2.0, x12570)
+            + fma_sum!(- 3.0 * x25735; - 3.0, x25737)
+            + (fma_sum!(- 2.0 * x25741; - 2.0, x25743)
+                + fma_sum!(3.0 * (q[7] * x25653); 1.5 * x1151, dq[7]));
+        let x25752 = fma_sum!(- 3.0 * x25725; x25369, x25651; x25375, x25750);
+        let x25759 = fma_sum!(3.0 * x12572; 2.0, x12570);
+        let x25760 = self.invariants[0] * x25759;
+        let x25765 = -x15655 - x15654;
+        let x25768 = -x12963 - x12962;
+        let x25780 = fma_sum!(
+            fma_sum!(6.0 * (x316 * (x25765 + x25768)); 4.0 * x316, - x15649 - x12946);
+            9.0 * x316, - x15660 - x12969
+        );
+        let x25782 = fma_sum!(- 3.0 * x25760; x25394, x25651; x25375, x25780);
+        let x25790 = fma_sum!(x3697; 4.5, x332; 6.0, x3701);
+        let x25791 = dq[5] * x25790;
+        let x25796 = fma_sum!(3.0 * dq[9]; 2.0, dq[8]);
+        let x25812 = x558 * dq[5];
+        let x25828 = fma_sum!(4.5 * (x2764 * x25703); 4.5, x2764 * x25705)
+            + fma_sum!(4.5 * (q[7] * x25812); - 0.5, x25679)
+            + (fma_sum!(- 0.5 * x25680; 2.0, x2764 * x25709)
+                + fma_sum!(2.0 * (x2764 * x25711); 2.0, x535 * x25697));
+        let x25835 = fma_sum!(- 6.0 * (x541 * dq[9]); - 6.0, x558 * dq[8]) + x25828
+            + fma_sum!(- 9.0 * (x558 * dq[9]); - 4.0, x541 * dq[8]);
+        let x25836 = fma_sum!(
+            x25723 + x25835; x316, fma_sum!(q[5] * x25791; x406, fma_sum!(q[9] * x25536;
+            q[8], x25796))
+        );
+        let x25846 = fma_sum!(- 6.0 * dq[9]; - 4.0, dq[8]);
+        let x25852 = fma_sum!(
+            dq[5] + x25616 + x25632; x316, fma_sum!(dq[5] * fma_sum!(- 4.5 * x332; - 6.0,
+            x3701; - 2.0, x329); q[5], fma_sum!(q[9] * x25565; q[8], x25846))
+        );
+        let x25854 = self.invariants[0] * x25796;
+        let x25856 = fma_sum!(
+            dq[8] + dq[9]; self.head[2], x25836; self.head[1], x25852; self.head[0],
+            x25854
+        );
+        let x25859 = x12969 + x15660;
+        let x25860 = 18.0 * (x316 * x25859);
+        let x25862 = x12962 + x12963 + x15654 + x15655;
+        let x25863 = 12.0 * (x316 * x25862);
+        let x25865 = x12946 + x15649;
+        let x25866 = 8.0 * (x316 * x25865);
+        let x25873 = fma_sum!(
+            dq[4]; self.invariants[1], fma_sum!(- 0.1 * x25860; - 0.125, x25863; -
+            0.16666666666666666, x25866); self.head[2], x25672; self.head[1], x25750;
+            self.head[0], x25780
+        );
+        let x25880 = q[9] * x2786;
+        let x25881 = dq[9] * x25880;
+        let x25883 = self.invariants[1] * x25860;
+        let x25884 = 0.2 * x25883;
+        let x25887 = x2786 * x25765;
+        let x25889 = self.invariants[1] * x25863;
+        let x25890 = 0.25 * x25889;
+        let x25893 = dq[8] * x25486;
+        let x25895 = 0.3333333333333333 * (self.invariants[1] * x25866);
+        let x25898 = fma_sum!(
+            x19092; 2.0, fma_sum!(self.head[7] * fma_sum!(x25327 * x25674; x25418,
+            x25646); self.head[6], fma_sum!(x25346 * x25752; x25377, x25724); self
+            .head[5], fma_sum!(x25350 * x25782; x25399, x25759); self.head[4], fma_sum!(-
+            (x25320 * x25873); x25299, x25513; x25468, x25856; x25456, x25587)); self
+            .invariants[10], fma_sum!(x25884; - 7.2, x25881); self.invariants[9],
+            fma_sum!(x25890; 6.6, x25887); self.invariants[8], fma_sum!(x25895; - 6.0,
+            x25893)
+        );
+        let x25907 = self.head[4] * x25251;
+        let x25909 = fma_sum!(
+            0.5 * fma_sum!(- (s3 * x25432); c3, x25491); - 0.6000000000000004, x25907
+        );
+        let x25911 = fma_sum!(
+            - fma_sum!(- 0.6000000000000004 * x25591; - 0.5, x25898); - dq[2], x25909
+        );
+        let x25917 = 0.5 * fma_sum!(- (s3 * x25532); c3, x25522);
+        let x25919 = -2.0 * x4156;
+        let x25922 = fma_sum!(
+            fma_sum!(x25919; - 0.39999999999999925, self.invariants[5]); - 6.0, x4169
+        );
+        let x25927 = self.head[6] * x25346;
+        let x25929 = self.head[5] * x25350;
+        let x25932 = self.head[7] * x25327;
+        let x25937 = x332 * x2786;
+        let x25939 = self.invariants[1] * x25441;
+        let x25940 = 0.2 * x25939;
+        let x25943 = q[9] * x25486;
+        let x25945 = self.invariants[1] * x25444;
+        let x25946 = 0.25 * x25945;
+        let x25949 = x329 * x2786;
+        let x25951 = self.invariants[1] * x25447;
+        let x25952 = 0.3333333333333333 * x25951;
+        let x25955 = fma_sum!(
+            x25922; 2.0, fma_sum!(fma_sum!(fma_sum!(x25377 * x25927; x25399, x25929);
+            x25418, x25932); self.head[4], fma_sum!(x25299 * x25468; x25320, x25456));
+            self.invariants[10], fma_sum!(x25940; - 3.6, x25937); self.invariants[9],
+            fma_sum!(x25946; - 6.6, x25943); self.invariants[8], fma_sum!(x25952; - 3.0,
+            x25949)
+        );
+        let x25957 = fma_sum!(- 0.6000000000000004 * x25917; - 0.5, x25955);
+        let x25958 = dq[2] * x25957;
+        let x25988 = x316
+            * fma_sum!(
+                dq[5] * fma_sum!(- 4.5 * q[7]; - 3.0, q[6]); q[5], fma_sum!(- 4.5 *
+                dq[7]; - 3.0, dq[6])
+            );
+        let x25990 = fma_sum!(self.head[2] * x25584; self.head[1], x25988);
+        let x25998 = fma_sum!(
+            dq[6] + dq[7]; self.head[2], x25646; self.head[1], x25724; self.head[0],
+            x25759
+        );
+        let x26012 = fma_sum!(
+            2.0 * fma_sum!(- x19662 - x19660; self.head[7], - (x25413 * x25674) - x25418
+            * x25672; self.head[6], - (x25369 * x25752) - x25377 * x25750; self.head[5],
+            - (x25394 * x25782) - x25399 * x25780; self.head[4], fma_sum!(- (x25352 *
+            x25587) - x25320 * x25998; x25299, x25990; x25251, x25856)); x316, fma_sum!(-
+            18.0 * (self.invariants[17] * dq[7]); - 12.0 * self.invariants[16], dq[6])
+        );
+        let x26014 = dq[3] * x25491;
+        let x26020 = self.invariants[10] * dq[9];
+        let x26022 = self.invariants[10] * dq[7];
+        let x26025 = self.invariants[8] * dq[8];
+        let x26027 = self.invariants[8] * dq[6];
+        let x26030 = fma_sum!(- 3.6 * (x25434 * x26020); - 3.6 * x25880, x26022)
+            + fma_sum!(- 3.0 * (x25437 * x26025); - 3.0 * x25486, x26027);
+        let x26060 = fma_sum!(- 3.0 * (dq[8] * x25434); - 3.0, dq[7] * x25486);
+        let x26063 = fma_sum!(- 3.6 * x13195; - 3.6, x13194);
+        let x26067 = fma_sum!(
+            x26030; 2.0, fma_sum!(self.head[7] * (- (x25277 * x25674) - x25418 * x25836);
+            self.head[6], - (x25294 * x25752) - x25377 * x25852; self.head[5], fma_sum!(-
+            (x25297 * x25782); - x25399, x25854); self.head[4], fma_sum!(- (x25251 *
+            x25873); x25456, x25990; x25352, x25513; x25468, x25998)); self
+            .invariants[9], fma_sum!(x26060; x2786, x26063)
+        );
+        let x26069 = 0.5 * (-(dq[3] * x25432) + x26067);
+        let x26071 = self.head[4] * x25990;
+        let x26073 = fma_sum!(
+            0.5 * (s3 * (- x26012 - x26014)); c3, x26069; - 0.6000000000000004, x26071
+        );
+        let x26086 = fma_sum!(s3 * x26069; 0.5 * c3, x26012 + x26014);
+        let x26096 = fma_sum!(x26071; - dq[2], x25917);
+        let x26098 = dq[2] * x25907;
+        let x26104 = s2 * self.head[4];
+        let x26130 = fma_sum!(s2 * (x25958 - x26073); c2, x25911);
+        let x26132 = fma_sum!(
+            0.17364817766693036 * fma_sum!(s1 * fma_sum!(fma_sum!(s2 * x25911; c2, -
+            x25958 + x26073); - 0.5 * dq[1], fma_sum!(c3 * x25432; s3, x25491)); c1,
+            fma_sum!(x26086; dq[1], fma_sum!(- (s2 * x25957); c2, x25909))); 0.2,
+            fma_sum!(0.9848077530122082 * fma_sum!(s1 * fma_sum!(fma_sum!(s2 * x26096;
+            c2, x25591 + x26098); - 0.5 * dq[1], fma_sum!(c3 * x25532; s3, x25522)); c1,
+            fma_sum!(fma_sum!(s3 * x25589; 0.5 * c3, x25516 + x25523); dq[1],
+            fma_sum!(x25251 * x26104; c2, x25917))); - 0.17364817766693036, fma_sum!(s2 *
+            (- x26098 - x25591); c2, x26096)); 0.9848077530122082, x26130
+        );
+        let x26138 = fma_sum!(- 3.0 * x549; - 2.0, x535);
+        let x26139 = fma_sum!(x25241; 1.5, x25239) + x26138;
+        let x26141 = q[5] * x26138;
+        let x26143 = fma_sum!(self.head[2] * x26139; self.head[1], x26141);
+        let x26148 = fma_sum!(3.0 * x25305; 2.0, x25307);
+        let x26151 = fma_sum!(- 4.0 * x541; - 6.0, x558);
+        let x26152 = x26148 + x26151;
+        let x26153 = fma_sum!(x26152; x2760, x25296);
+        let x26156 = fma_sum!(x26139; q[5], x26151);
+        let x26158 = 2.0 * x1087;
+        let x26159 = fma_sum!(1.0 + x26158; self.head[2], x26153; self.head[1], x26156);
+        let x26167 = fma_sum!(3.0 * x549; 2.0, x535);
+        let x26169 = fma_sum!(- 2.0 * x25371; x25369, x26167);
+        let x26174 = fma_sum!(- 2.0 * x25396; x25394, x26167);
+        let x26180 = fma_sum!(- 2.0 * x25415; x25413, x26167);
+        let x26189 = fma_sum!(- 8.0 * x4099; - 2.0, self.invariants[6]);
+        let x26191 = fma_sum!(
+            2.0 * fma_sum!(- (x25370 * x26169) - x25395 * x26174 - x25414 * x26180; self
+            .head[4], fma_sum!(- (x25352 * x26159); x25299, x26143)); q[7], x25430; q[6],
+            x26189
+        );
+        let x26195 = fma_sum!(
+            - 3.0 * (self.invariants[9] * x25435); - 2.6666666666666665 * (q[8] * self
+            .invariants[7]), x25437
+        );
+        let x26203 = fma_sum!(
+            self.head[2] * x1152; x2786, fma_sum!(- 1.5 * q[9]; - 1.3333333333333333,
+            q[8]); - 2.0, x25465; self.head[0], x26151
+        );
+        let x26209 = self.head[5] * x26174;
+        let x26218 = -3.0 * x25484;
+        let x26221 = fma_sum!(
+            x26195; 2.0, fma_sum!(fma_sum!(- (x25472 * x26169); - x25297, x26209) -
+            x25478 * x26180; self.head[4], fma_sum!(x25456 * x26143; x25352, x26203));
+            self.invariants[8], fma_sum!(x26218; - 2.6666666666666665, x25487)
+        );
+        let x26227 = fma_sum!(3.0 * x18541; 2.6666666666666665, x18539);
+        let x26233 = 2.0 * x25506;
+        let x26237 = fma_sum!(- 4.0 * x13314; - 6.0, x13316);
+        let x26239 = fma_sum!(
+            x2786 * fma_sum!(- 1.5 * dq[9]; - 1.3333333333333333, dq[8]); self
+            .invariants[0], x26233; self.head[0], x26237
+        );
+        let x26240 = self.head[4] * x26239;
+        let x26242 = fma_sum!(x2786 * x26227; - 2.0, x26240);
+        let x26248 = 2.0 * (-(self.head[4] * x26159) - self.invariants[4]);
+        let x26249 = dq[3] * x26248;
+        let x26255 = fma_sum!(3.0 * x3844; 2.6666666666666665, x3842);
+        let x26256 = x2786 * x26255;
+        let x26258 = fma_sum!(x26256; - 2.0 * self.head[4], x26203);
+        let x26263 = fma_sum!(6.0 * q[9]; 4.0, q[8]);
+        let x26264 = dq[5] * x26263;
+        let x26274 = fma_sum!(3.0 * x25545; 3.0, x25547)
+            + fma_sum!(2.0 * x25550; 2.0, x25552);
+        let x26275 = x26237 + x26274;
+        let x26276 = fma_sum!(x26275; x316, fma_sum!(x406 * x25796; q[5], x26264));
+        let x26289 = fma_sum!(- 3.0 * x13288; - 2.0, x13290);
+        let x26294 = fma_sum!(x25572; 2.0, x25570) + x26289
+            + fma_sum!(3.0 * x25579; 1.5, x25581);
+        let x26295 = fma_sum!(
+            x26294; x316, fma_sum!(dq[5] * fma_sum!(- 6.0 * q[9]; - 4.0, q[8]); q[5],
+            x25846)
+        );
+        let x26297 = fma_sum!(self.head[2] * x26276; self.head[1], x26295);
+        let x26299 = fma_sum!(- 0.5 * (dq[3] * x26258); - self.head[4], x26297);
+        let x26301 = fma_sum!(0.5 * (s3 * (- x26242 - x26249)); c3, x26299);
+        let x26306 = fma_sum!(3.0 * x13288; 2.0, x13290);
+        let x26309 = fma_sum!(- 2.0 * x25647; x25413, x26306; x25672, x26167);
+        let x26317 = fma_sum!(- 2.0 * x25725; x25369, x26306; x25750, x26167);
+        let x26325 = fma_sum!(- 2.0 * x25760; x25394, x26306; x25780, x26167);
+        let x26348 = fma_sum!(
+            x18818; 2.0, fma_sum!(self.head[7] * fma_sum!(x25327 * x26309; x25646,
+            x26180); self.head[6], fma_sum!(x25346 * x26317; x25724, x26169); self
+            .head[5], fma_sum!(x25350 * x26325; x25759, x26174); self.head[4], fma_sum!(-
+            (x25873 * x26159); x25299, x26239; x25856, x26203; x25456, x26297)); self
+            .invariants[9], fma_sum!(x25884; - 6.0, x25881); self.invariants[8],
+            fma_sum!(x25890; 5.666666666666666, x25887); self.invariants[7],
+            fma_sum!(x25895; - 5.333333333333333, x25893)
+        );
+        let x26357 = self.head[4] * x26143;
+        let x26359 = fma_sum!(
+            0.5 * fma_sum!(- (s3 * x26191); c3, x26221); - 0.6000000000000004, x26357
+        );
+        let x26361 = fma_sum!(
+            - fma_sum!(- 0.6000000000000004 * x26301; - 0.5, x26348); - dq[2], x26359
+        );
+        let x26367 = 0.5 * fma_sum!(- (s3 * x26258); c3, x26248);
+        let x26371 = fma_sum!(
+            fma_sum!(x3970; - 2.0 * x359, self.invariants[5]); - 4.0, self.invariants[0]
+            * self.invariants[14]
+        );
+        let x26392 = fma_sum!(
+            x26371; 2.0, fma_sum!(fma_sum!(fma_sum!(x25927 * x26169; x25929, x26174);
+            x25932, x26180); self.head[4], fma_sum!(x25299 * x26203; x25456, x26159));
+            self.invariants[9], fma_sum!(x25940; - 3.0, x25937); self.invariants[8],
+            fma_sum!(x25946; - 5.666666666666666, x25943); self.invariants[7],
+            fma_sum!(x25952; - 2.6666666666666665, x25949)
+        );
+        let x26394 = fma_sum!(- 0.6000000000000004 * x26367; - 0.5, x26392);
+        let x26395 = dq[2] * x26394;
+        let x26424 = x316
+            * fma_sum!(
+                dq[5] * fma_sum!(- 2.0 * q[6]; - 3.0, q[7]); q[5], fma_sum!(- 3.0 *
+                dq[7]; - 2.0, dq[6])
+            );
+        let x26426 = fma_sum!(self.head[2] * x26294; self.head[1], x26424);
+        let x26440 = self.invariants[16] * dq[7];
+        let x26442 = self.invariants[15] * dq[6];
+        let x26446 = fma_sum!(
+            2.0 * fma_sum!(- x19412 - x19410; self.head[7], - (x25413 * x26309) - x25672
+            * x26180; self.head[6], - (x25369 * x26317) - x25750 * x26169; self.head[5],
+            - (x25394 * x26325) - x25780 * x26174; self.head[4], fma_sum!(- (x25352 *
+            x26297) - x25998 * x26159; x25299, x26426; x25856, x26143)); x316, fma_sum!(-
+            12.0 * x26440; - 8.0, x26442)
+        );
+        let x26448 = dq[3] * x26221;
+        let x26454 = self.invariants[9] * dq[9];
+        let x26456 = self.invariants[9] * dq[7];
+        let x26462 = fma_sum!(- 3.0 * (x25434 * x26454); - 3.0 * x25880, x26456)
+            + fma_sum!(
+                - 2.6666666666666665 * (x19155 * x25437); - 2.6666666666666665 * x19660,
+                x25486
+            );
+        let x26492 = fma_sum!(- 3.0 * (dq[9] * x25437); - 3.0, dq[6] * x25880);
+        let x26495 = fma_sum!(
+            - 2.6666666666666665 * x13190; - 2.6666666666666665, x13189
+        );
+        let x26499 = fma_sum!(
+            x26462; 2.0, fma_sum!(self.head[7] * (- (x25277 * x26309) - x25836 * x26180);
+            self.head[6], - (x25294 * x26317) - x25852 * x26169; self.head[5], fma_sum!(-
+            (x25297 * x26325); - x25854, x26174); self.head[4], fma_sum!(- (x25873 *
+            x26143); x25456, x26426; x25352, x26239; x25998, x26203)); self
+            .invariants[8], fma_sum!(x26492; x2786, x26495)
+        );
+        let x26501 = 0.5 * (-(dq[3] * x26191) + x26499);
+        let x26503 = self.head[4] * x26426;
+        let x26505 = fma_sum!(
+            0.5 * (s3 * (- x26446 - x26448)); c3, x26501; - 0.6000000000000004, x26503
+        );
+        let x26518 = fma_sum!(s3 * x26501; 0.5 * c3, x26446 + x26448);
+        let x26528 = fma_sum!(x26503; - dq[2], x26367);
+        let x26530 = dq[2] * x26357;
+        let x26561 = fma_sum!(s2 * (x26395 - x26505); c2, x26361);
+        let x26563 = fma_sum!(
+            0.17364817766693036 * fma_sum!(s1 * fma_sum!(fma_sum!(s2 * x26361; c2, -
+            x26395 + x26505); - 0.5 * dq[1], fma_sum!(c3 * x26191; s3, x26221)); c1,
+            fma_sum!(x26518; dq[1], fma_sum!(- (s2 * x26394); c2, x26359))); 0.2,
+            fma_sum!(0.9848077530122082 * fma_sum!(s1 * fma_sum!(fma_sum!(s2 * x26528;
+            c2, x26301 + x26530); - 0.5 * dq[1], fma_sum!(c3 * x26258; s3, x26248)); c1,
+            fma_sum!(fma_sum!(s3 * x26299; 0.5 * c3, x26242 + x26249); dq[1],
+            fma_sum!(x26104 * x26143; c2, x26367))); - 0.17364817766693036, fma_sum!(s2 *
+            (- x26530 - x26301); c2, x26528)); 0.9848077530122082, x26561
+        );
+        let x26567 = fma_sum!(9.0 * x25305; 6.0, x25307);
+        let x26573 = fma_sum!(- 4.5 * x558; - 3.0, x541);
+        let x26574 = fma_sum!(2.25 * x25286; 1.5, x25612) + x26573;
+        let x26575 = x26567 + x26574;
+        let x26583 = fma_sum!(- 4.5 * q[9]; - 3.0, q[8]);
+        let x26589 = fma_sum!(- 9.0 * x549; - 6.0, x535);
+        let x26590 = fma_sum!(
+            x26589; x316, fma_sum!(x406 * fma_sum!(4.5 * q[7]; 3.0, q[6]); q[5], x26583)
+        );
+        let x26592 = fma_sum!(1.0 + x25319; self.head[2], x26575; self.head[1], x26590);
+        let x26596 = fma_sum!(4.5 * x25262; 3.0, x25258);
+        let x26599 = fma_sum!(self.head[2] * x26596; self.head[1], x26574);
+        let x26604 = self.invariants[0] * x25294;
+        let x26605 = 3.0 * x26604;
+        let x26607 = fma_sum!(x26605; x25369, x26573);
+        let x26610 = self.invariants[0] * x25297;
+        let x26613 = fma_sum!(3.0 * x26610; x25394, x26573);
+        let x26617 = self.invariants[0] * x25277;
+        let x26618 = 3.0 * x26617;
+        let x26620 = fma_sum!(x26618; x25413, x26573);
+        let x26630 = fma_sum!(2.0 * self.invariants[7]; 12.0, x4274);
+        let x26632 = fma_sum!(
+            2.0 * fma_sum!(- (x25370 * x26607) - x25395 * x26613 - x25414 * x26620; self
+            .head[4], fma_sum!(- (x25352 * x26599); x25299, x26592)); q[9], fma_sum!(2.0
+            * self.invariants[8]; 18.0, x4317); q[8], x26630
+        );
+        let x26639 = self.head[2] * x1155;
+        let x26640 = 3.0 * x26639;
+        let x26643 = fma_sum!(
+            x26640; x2786, fma_sum!(- 1.8 * q[7]; - 1.5, q[6]); self.head[1], x25463;
+            self.head[0], x26589
+        );
+        let x26649 = self.head[5] * x26613;
+        let x26657 = x321 * x2786;
+        let x26661 = q[7] * x25437;
+        let x26665 = x315 * x2786;
+        let x26669 = fma_sum!(
+            x25922; 2.0, fma_sum!(fma_sum!(- (x25472 * x26607); - x25297, x26649) -
+            x25478 * x26620; self.head[4], fma_sum!(x25456 * x26592; x25352, x26643));
+            self.invariants[10], fma_sum!(x25940; - 3.6, x26657); self.invariants[9],
+            fma_sum!(x25946; - 6.6, x26661); self.invariants[8], fma_sum!(x25952; - 3.0,
+            x26665)
+        );
+        let x26675 = fma_sum!(3.6 * x19412; 3.0, x19410);
+        let x26682 = fma_sum!(self.head[2]; q[5], self.head[1]);
+        let x26683 = 3.0 * x26682;
+        let x26684 = dq[5] * x26683;
+        let x26688 = fma_sum!(- 9.0 * x13288; - 6.0, x13290);
+        let x26690 = fma_sum!(
+            x2786 * fma_sum!(- 1.8 * dq[7]; - 1.5, dq[6]); self.invariants[0], x26684;
+            self.head[0], x26688
+        );
+        let x26691 = self.head[4] * x26690;
+        let x26693 = fma_sum!(x2786 * x26675; - 2.0, x26691);
+        let x26696 = dq[3] * (self.head[4] * x26599);
+        let x26701 = fma_sum!(3.6 * x4387; 3.0, x4385);
+        let x26702 = x2786 * x26701;
+        let x26704 = fma_sum!(x26702; - 2.0 * self.head[4], x26643);
+        let x26706 = x2764 * dq[9];
+        let x26710 = x2764 * dq[8];
+        let x26712 = x541 * dq[5];
+        let x26715 = fma_sum!(4.5 * x26706; 4.5, x25812)
+            + fma_sum!(3.0 * x26710; 3.0, x26712);
+        let x26717 = q[8] * x25569;
+        let x26719 = x2760 * dq[8];
+        let x26724 = fma_sum!(- 4.5 * x13316; - 3.0, x13314);
+        let x26726 = q[9] * x25569;
+        let x26728 = x2760 * dq[9];
+        let x26731 = fma_sum!(3.0 * x26717; 1.5, x26719) + x26724
+            + fma_sum!(4.5 * x26726; 2.25, x26728);
+        let x26733 = fma_sum!(self.head[2] * x26715; self.head[1], x26731);
+        let x26735 = fma_sum!(- 0.5 * (dq[3] * x26704); - self.head[4], x26733);
+        let x26737 = fma_sum!(s3 * fma_sum!(x26696; - 0.5, x26693); c3, x26735);
+        let x26739 = self.invariants[0] * x25836;
+        let x26740 = 3.0 * x26739;
+        let x26743 = fma_sum!(x26740; x25413, x26724; x25672, x26573);
+        let x26748 = self.invariants[0] * x25852;
+        let x26749 = 3.0 * x26748;
+        let x26752 = fma_sum!(x26749; x25369, x26724; x25750, x26573);
+        let x26757 = self.invariants[0] * x25854;
+        let x26761 = fma_sum!(3.0 * x26757; x25394, x26724; x25780, x26573);
+        let x26778 = fma_sum!(
+            x26030; 2.0, fma_sum!(self.head[7] * fma_sum!(x25327 * x26743; x25646,
+            x26620); self.head[6], fma_sum!(x25346 * x26752; x25724, x26607); self
+            .head[5], fma_sum!(x25350 * x26761; x25759, x26613); self.head[4], fma_sum!(-
+            (x25873 * x26599); x25299, x26690; x25856, x26643; x25456, x26733)); self
+            .invariants[9], fma_sum!(x26492; 3.6 * x2786, x25602)
+        );
+        let x26789 = 2.0 * fma_sum!(self.invariants[5]; self.head[4], x26592);
+        let x26791 = fma_sum!(
+            0.5 * fma_sum!(- (s3 * x26632); c3, x26669); - 0.3000000000000002, x26789
+        );
+        let x26793 = fma_sum!(
+            - fma_sum!(- 0.6000000000000004 * x26737; - 0.5, x26778); - dq[2], x26791
+        );
+        let x26796 = c3 * self.head[4];
+        let x26798 = fma_sum!(- 0.5 * (s3 * x26704); - x26599, x26796);
+        let x26814 = fma_sum!(
+            x25439; 2.0, fma_sum!(fma_sum!(fma_sum!(x25927 * x26607; x25929, x26613);
+            x25932, x26620); self.head[4], fma_sum!(x25299 * x26643; x25456, x26599));
+            self.invariants[9], fma_sum!(x26218; - 3.6, x25487)
+        );
+        let x26816 = fma_sum!(- 0.6000000000000004 * x26798; - 0.5, x26814);
+        let x26817 = dq[2] * x26816;
+        let x26843 = fma_sum!(9.0 * x25545; 9.0, x25547)
+            + fma_sum!(6.0 * x25550; 6.0, x25552);
+        let x26844 = x26731 + x26843;
+        let x26849 = fma_sum!(9.0 * q[7]; 6.0, q[6]);
+        let x26857 = fma_sum!(
+            x26688; x316, fma_sum!(x25686; dq[5], x26583; q[5], fma_sum!(dq[5] * x26849;
+            - 4.5, dq[9]; - 3.0, dq[8]))
+        );
+        let x26859 = fma_sum!(self.head[2] * x26844; self.head[1], x26857);
+        let x26875 = fma_sum!(
+            2.0 * fma_sum!(x19155 + x19157; self.head[7], - (x25413 * x26743) - x25672 *
+            x26620; self.head[6], - (x25369 * x26752) - x25750 * x26607; self.head[5], -
+            (x25394 * x26761) - x25780 * x26613; self.head[4], fma_sum!(- (x25352 *
+            x26733) - x25998 * x26599; x25299, x26859; x25856, x26592)); x316,
+            fma_sum!(18.0 * (self.invariants[17] * dq[9]); 12.0 * self.invariants[16],
+            dq[8])
+        );
+        let x26877 = dq[3] * x26669;
+        let x26908 = dq[7] * x25434;
+        let x26912 = x2786 * x25768;
+        let x26916 = dq[6] * x25437;
+        let x26920 = fma_sum!(
+            x19092; 2.0, fma_sum!(self.head[7] * (- (x25277 * x26743) - x25836 * x26620);
+            self.head[6], - (x25294 * x26752) - x25852 * x26607; self.head[5], fma_sum!(-
+            (x25297 * x26761); - x25854, x26613); self.head[4], fma_sum!(- (x25873 *
+            x26592); x25456, x26859; x25352, x26690; x25998, x26643)); self
+            .invariants[10], fma_sum!(x25884; - 7.2, x26908); self.invariants[9],
+            fma_sum!(x25890; 6.6, x26912); self.invariants[8], fma_sum!(x25895; - 6.0,
+            x26916)
+        );
+        let x26922 = 0.5 * (-(dq[3] * x26632) + x26920);
+        let x26924 = self.head[4] * x26859;
+        let x26926 = fma_sum!(
+            0.5 * (s3 * (- x26875 - x26877)); c3, x26922; - 0.6000000000000004, x26924
+        );
+        let x26939 = fma_sum!(s3 * x26922; 0.5 * c3, x26875 + x26877);
+        let x26945 = s3 * self.head[4];
+        let x26951 = fma_sum!(x26924; - dq[2], x26798);
+        let x26953 = dq[2] * x26789;
+        let x26987 = fma_sum!(s2 * (x26817 - x26926); c2, x26793);
+        let x26989 = fma_sum!(
+            0.17364817766693036 * fma_sum!(s1 * fma_sum!(fma_sum!(s2 * x26793; c2, -
+            x26817 + x26926); - 0.5 * dq[1], fma_sum!(c3 * x26632; s3, x26669)); c1,
+            fma_sum!(x26939; dq[1], fma_sum!(- (s2 * x26816); c2, x26791))); 0.2,
+            fma_sum!(0.9848077530122082 * fma_sum!(s1 * (- (dq[1] * fma_sum!(0.5 * (c3 *
+            x26704); - x26599, x26945)) + fma_sum!(s2 * x26951; c2, fma_sum!(x26737; 0.5,
+            x26953))); c1, fma_sum!(fma_sum!(s3 * x26735; c3, fma_sum!(- x26696; 0.5,
+            x26693)); dq[1], fma_sum!(0.5 * (s2 * x26789); c2, x26798))); -
+            0.17364817766693036, fma_sum!(s2 * fma_sum!(- x26737; - 0.5, x26953); c2,
+            x26951)); 0.9848077530122082, x26987
+        );
+        let x26993 = fma_sum!(6.0 * x25305; 4.0, x25307);
+        let x26998 = fma_sum!(- 3.0 * x558; - 2.0, x541);
+        let x26999 = fma_sum!(x25612; 1.5, x25286) + x26998;
+        let x27000 = x26993 + x26999;
+        let x27005 = fma_sum!(- 2.0 * q[8]; - 3.0, q[9]);
+        let x27011 = fma_sum!(- 4.0 * x535; - 6.0, x549);
+        let x27012 = fma_sum!(
+            x27011; x316, fma_sum!(x406 * fma_sum!(2.0 * q[6]; 3.0, q[7]); q[5], x27005)
+        );
+        let x27014 = fma_sum!(1.0 + x26158; self.head[2], x27000; self.head[1], x27012);
+        let x27018 = fma_sum!(3.0 * x25262; 2.0, x25258);
+        let x27021 = fma_sum!(self.head[2] * x27018; self.head[1], x26999);
+        let x27026 = 2.0 * x26604;
+        let x27028 = fma_sum!(x27026; x25369, x26998);
+        let x27033 = fma_sum!(2.0 * x26610; x25394, x26998);
+        let x27037 = 2.0 * x26617;
+        let x27039 = fma_sum!(x27037; x25413, x26998);
+        let x27047 = fma_sum!(2.0 * self.invariants[6]; 8.0, x4099);
+        let x27049 = fma_sum!(
+            2.0 * fma_sum!(- (x25370 * x27028) - x25395 * x27033 - x25414 * x27039; self
+            .head[4], fma_sum!(- (x25352 * x27021); x25299, x27014)); q[9], x26630; q[8],
+            x27047
+        );
+        let x27056 = 2.0 * x26639;
+        let x27058 = fma_sum!(
+            x27056; self.head[1], x1152; x2786, fma_sum!(- 1.5 * q[7]; -
+            1.3333333333333333, q[6]); self.head[0], x27011
+        );
+        let x27064 = self.head[5] * x27033;
+        let x27081 = fma_sum!(
+            x26371; 2.0, fma_sum!(fma_sum!(- (x25472 * x27028); - x25297, x27064) -
+            x25478 * x27039; self.head[4], fma_sum!(x25456 * x27014; x25352, x27058));
+            self.invariants[9], fma_sum!(x25940; - 3.0, x26657); self.invariants[8],
+            fma_sum!(x25946; - 5.666666666666666, x26661); self.invariants[7],
+            fma_sum!(x25952; - 2.6666666666666665, x26665)
+        );
+        let x27087 = fma_sum!(3.0 * x18530; 2.6666666666666665, x18528);
+        let x27093 = 2.0 * x26682;
+        let x27094 = dq[5] * x27093;
+        let x27098 = fma_sum!(- 4.0 * x13290; - 6.0, x13288);
+        let x27100 = fma_sum!(
+            x2786 * fma_sum!(- 1.5 * dq[7]; - 1.3333333333333333, dq[6]); self
+            .invariants[0], x27094; self.head[0], x27098
+        );
+        let x27101 = self.head[4] * x27100;
+        let x27103 = fma_sum!(x2786 * x27087; - 2.0, x27101);
+        let x27106 = dq[3] * (self.head[4] * x27021);
+        let x27111 = fma_sum!(3.0 * x3838; 2.6666666666666665, x3836);
+        let x27112 = x2786 * x27111;
+        let x27114 = fma_sum!(x27112; - 2.0 * self.head[4], x27058);
+        let x27122 = fma_sum!(3.0 * x26706; 3.0, x25812)
+            + fma_sum!(2.0 * x26710; 2.0, x26712);
+        let x27128 = fma_sum!(- 3.0 * x13316; - 2.0, x13314);
+        let x27133 = fma_sum!(x26719; 2.0, x26717) + x27128
+            + fma_sum!(3.0 * x26726; 1.5, x26728);
+        let x27135 = fma_sum!(self.head[2] * x27122; self.head[1], x27133);
+        let x27137 = fma_sum!(- 0.5 * (dq[3] * x27114); - self.head[4], x27135);
+        let x27139 = fma_sum!(s3 * fma_sum!(x27106; - 0.5, x27103); c3, x27137);
+        let x27141 = 2.0 * x26739;
+        let x27144 = fma_sum!(x27141; x25413, x27128; x25672, x26998);
+        let x27149 = 2.0 * x26748;
+        let x27152 = fma_sum!(x27149; x25369, x27128; x25750, x26998);
+        let x27160 = fma_sum!(2.0 * x26757; x25394, x27128; x25780, x26998);
+        let x27177 = fma_sum!(
+            x26462; 2.0, fma_sum!(self.head[7] * fma_sum!(x25327 * x27144; x25646,
+            x27039); self.head[6], fma_sum!(x25346 * x27152; x25724, x27028); self
+            .head[5], fma_sum!(x25350 * x27160; x25759, x27033); self.head[4], fma_sum!(-
+            (x25873 * x27021); x25299, x27100; x25856, x27058; x25456, x27135)); self
+            .invariants[8], fma_sum!(x26060; 2.6666666666666665 * x2786, x25605)
+        );
+        let x27188 = 2.0 * fma_sum!(self.invariants[4]; self.head[4], x27014);
+        let x27190 = fma_sum!(
+            0.5 * fma_sum!(- (s3 * x27049); c3, x27081); - 0.3000000000000002, x27188
+        );
+        let x27192 = fma_sum!(
+            - fma_sum!(- 0.6000000000000004 * x27139; - 0.5, x27177); - dq[2], x27190
+        );
+        let x27196 = fma_sum!(- 0.5 * (s3 * x27114); - x26796, x27021);
+        let x27212 = fma_sum!(
+            x26195; 2.0, fma_sum!(fma_sum!(fma_sum!(x25927 * x27028; x25929, x27033);
+            x25932, x27039); self.head[4], fma_sum!(x25299 * x27058; x25456, x27021));
+            self.invariants[8], fma_sum!(x25488; - 2.6666666666666665, x25484)
+        );
+        let x27214 = fma_sum!(- 0.6000000000000004 * x27196; - 0.5, x27212);
+        let x27215 = dq[2] * x27214;
+        let x27241 = fma_sum!(6.0 * x25545; 6.0, x25547)
+            + fma_sum!(4.0 * x25550; 4.0, x25552);
+        let x27242 = x27133 + x27241;
+        let x27247 = fma_sum!(6.0 * q[7]; 4.0, q[6]);
+        let x27255 = fma_sum!(
+            x27098; x316, fma_sum!(x25696; dq[5], x27005; q[5], fma_sum!(dq[5] * x27247;
+            - 3.0, dq[9]; - 2.0, dq[8]))
+        );
+        let x27257 = fma_sum!(self.head[2] * x27242; self.head[1], x27255);
+        let x27269 = self.invariants[16] * dq[9];
+        let x27271 = self.invariants[15] * dq[8];
+        let x27275 = fma_sum!(
+            2.0 * fma_sum!(x18891 + x18893; self.head[7], - (x25413 * x27144) - x25672 *
+            x27039; self.head[6], - (x25369 * x27152) - x25750 * x27028; self.head[5], -
+            (x25394 * x27160) - x25780 * x27033; self.head[4], fma_sum!(- (x25352 *
+            x27135) - x25998 * x27021; x25299, x27257; x25856, x27014)); x316,
+            fma_sum!(12.0 * x27269; 8.0, x27271)
+        );
+        let x27277 = dq[3] * x27081;
+        let x27317 = fma_sum!(
+            x18818; 2.0, fma_sum!(self.head[7] * (- (x25277 * x27144) - x25836 * x27039);
+            self.head[6], - (x25294 * x27152) - x25852 * x27028; self.head[5], fma_sum!(-
+            (x25297 * x27160); - x25854, x27033); self.head[4], fma_sum!(- (x25873 *
+            x27014); x25456, x27257; x25352, x27100; x25998, x27058)); self
+            .invariants[9], fma_sum!(x25884; - 6.0, x26908); self.invariants[8],
+            fma_sum!(x25890; 5.666666666666666, x26912); self.invariants[7],
+            fma_sum!(x25895; - 5.333333333333333, x26916)
+        );
+        let x27319 = 0.5 * (-(dq[3] * x27049) + x27317);
+        let x27321 = self.head[4] * x27257;
+        let x27323 = fma_sum!(
+            0.5 * (s3 * (- x27275 - x27277)); c3, x27319; - 0.6000000000000004, x27321
+        );
+        let x27336 = fma_sum!(s3 * x27319; 0.5 * c3, x27275 + x27277);
+        let x27347 = fma_sum!(x27321; - dq[2], x27196);
+        let x27349 = dq[2] * x27188;
+        let x27383 = fma_sum!(s2 * (x27215 - x27323); c2, x27192);
+        let x27385 = fma_sum!(
+            0.17364817766693036 * fma_sum!(s1 * fma_sum!(fma_sum!(s2 * x27192; c2, -
+            x27215 + x27323); - 0.5 * dq[1], fma_sum!(c3 * x27049; s3, x27081)); c1,
+            fma_sum!(x27336; dq[1], fma_sum!(- (s2 * x27214); c2, x27190))); 0.2,
+            fma_sum!(0.9848077530122082 * fma_sum!(s1 * (- (dq[1] * fma_sum!(0.5 * (c3 *
+            x27114); - x26945, x27021)) + fma_sum!(s2 * x27347; c2, fma_sum!(x27139; 0.5,
+            x27349))); c1, fma_sum!(fma_sum!(s3 * x27137; c3, fma_sum!(- x27106; 0.5,
+            x27103)); dq[1], fma_sum!(0.5 * (s2 * x27188); c2, x27196))); -
+            0.17364817766693036, fma_sum!(s2 * fma_sum!(- x27139; - 0.5, x27349); c2,
+            x27347)); 0.9848077530122082, x27383
+        );
+        let x27392 = fma_sum!(
+            fma_sum!(2.0 * (x315 * x316); 6.0, q[7] * x535); 4.5, x316 * x321
+        );
+        let x27393 = -1.0 + x25265 + x27392;
+        let x27395 = x25285 + x25326;
+        let x27397 = fma_sum!(self.head[2] * x27393; self.head[1], x27395);
+        let x27399 = x316 * x25790;
+        let x27405 = fma_sum!(fma_sum!(- 0.5 * x25255; 2.0, x25280); 4.5, x25283);
+        let x27406 = fma_sum!(x366 + x27405; q[5], x27399);
+        let x27408 = 1.0 + x25272;
+        let x27410 = fma_sum!(self.head[2] * x27406; self.head[1], x27408);
+        let x27417 = fma_sum!(x25369; x25294, x25297; x25346, x25350);
+        let x27420 = x25297 * x25297;
+        let x27421 = x25350 * x25350;
+        let x27422 = 1.0 + x25393 + x27420 + x27421;
+        let x27428 = fma_sum!(x25413; x25277, x25297; x25327, x25350);
+        let x27434 = fma_sum!(
+            - 4.0 * self.invariants[14]; 2.0, fma_sum!(- (x25370 * x27417) - x25395 *
+            x27422 - x25414 * x27428; self.head[4], fma_sum!(- (x25352 * x27410); x25299,
+            x27397))
+        );
+        let x27440 = fma_sum!(fma_sum!(x25350; 2.0, x25366); 3.0, x25364);
+        let x27443 = fma_sum!(self.head[2] * x27440; self.head[1], x25412);
+        let x27449 = self.head[5] * x27422;
+        let x27461 = fma_sum!(
+            2.0 * fma_sum!(fma_sum!(- (x25472 * x27417); - x25297, x27449) - x25478 *
+            x27428; self.head[4], fma_sum!(x25456 * x27397; x25352, x27443)); self
+            .invariants[0], fma_sum!(- 6.0 * (q[9] * self.invariants[16]); - 4.0 * q[8],
+            self.invariants[15])
+        );
+        let x27465 = dq[3] * x27410;
+        let x27473 = fma_sum!(fma_sum!(x25759; 2.0, x25743); 3.0, x25735)
+            + fma_sum!(3.0 * x25737; 2.0, x25741);
+        let x27476 = fma_sum!(self.head[2] * x27473; self.head[1], x25667);
+        let x27482 = fma_sum!(9.0 * dq[9]; 6.0, dq[8]);
+        let x27485 = 4.0 * x15649;
+        let x27486 = fma_sum!(x27485; q[9], x27482; 6.0, x15655);
+        let x27498 = fma_sum!(fma_sum!(2.0 * x25620; 2.0, x25622); 4.5, x25625)
+            + fma_sum!(4.5 * x25628; - 0.5, x25607);
+        let x27499 = fma_sum!(x12638 + x27498; x316, fma_sum!(x25791; q[5], x27486));
+        let x27502 = fma_sum!(self.head[2] * x27499; self.head[1], x25835);
+        let x27504 = fma_sum!(- x27502; dq[3], x27443);
+        let x27507 = self.head[4] * fma_sum!(s3 * (x27465 + x27476); c3, x27504);
+        let x27513 = fma_sum!(
+            x25672; x25297, x25836; x25277, x25854; x25350, x25646; x25327, x25759
+        );
+        let x27522 = fma_sum!(
+            x25750; x25297, x25852; x25294, x25854; x25350, x25724; x25346, x25759
+        );
+        let x27528 = x25297 * x25854;
+        let x27531 = fma_sum!(x25780; 2.0, fma_sum!(x27528; x25350, x25759));
+        let x27549 = fma_sum!(
+            2.0 * fma_sum!(self.head[7] * fma_sum!(x25327 * x27513; x25646, x27428); self
+            .head[6], fma_sum!(x25346 * x27522; x25724, x27417); self.head[5],
+            fma_sum!(x25350 * x27531; x25759, x27422); self.head[4], fma_sum!(- (x25873 *
+            x27410); x25299, x27476; x25856, x27443; x25456, x27502)); self
+            .invariants[0], fma_sum!(6.0 * x26440; 4.0, x26442)
+        );
+        let x27558 = self.head[4] * x27397;
+        let x27560 = fma_sum!(
+            0.5 * fma_sum!(- (s3 * x27434); c3, x27461); - 0.6000000000000004, x27558
+        );
+        let x27562 = fma_sum!(
+            - fma_sum!(- 0.6000000000000004 * x27507; - 0.5, x27549); - dq[2], x27560
+        );
+        let x27567 = self.head[4] * fma_sum!(s3 * x27443; - c3, x27410);
+        let x27584 = fma_sum!(
+            2.0 * fma_sum!(fma_sum!(fma_sum!(x25927 * x27417; x25929, x27422); x25932,
+            x27428); self.head[4], fma_sum!(x25299 * x27443; x25456, x27410)); self
+            .invariants[0], fma_sum!(6.0 * (q[7] * self.invariants[16]); 4.0 * q[6], self
+            .invariants[15])
+        );
+        let x27586 = fma_sum!(- 0.6000000000000004 * x27567; - 0.5, x27584);
+        let x27587 = dq[2] * x27586;
+        let x27617 = fma_sum!(9.0 * (x549 * dq[7]); 4.0, x535 * dq[6])
+            + fma_sum!(6.0 * (x535 * dq[7]); 6.0, x549 * dq[6]);
+        let x27618 = x25828 + x27617;
+        let x27621 = fma_sum!(self.head[2] * x27618; self.head[1], x25645);
+        let x27631 = 2.0
+            * fma_sum!(
+                self.head[7] * (- (x25413 * x27513) - x25672 * x27428); self.head[6], -
+                (x25369 * x27522) - x25750 * x27417; self.head[5], - (x25394 * x27531) -
+                x25780 * x27422; self.head[4], fma_sum!(- (x25352 * x27502) - x25998 *
+                x27410; x25299, x27621; x25856, x27397)
+            );
+        let x27633 = dq[3] * x27461;
+        let x27668 = fma_sum!(
+            2.0 * fma_sum!(self.head[7] * (- (x25277 * x27513) - x25836 * x27428); self
+            .head[6], - (x25294 * x27522) - x25852 * x27417; self.head[5], fma_sum!(-
+            (x25297 * x27531); - x25854, x27422); self.head[4], fma_sum!(- (x25873 *
+            x27397); x25456, x27621; x25352, x27476; x25998, x27443)); self
+            .invariants[0], fma_sum!(- 6.0 * x27269; - 4.0, x27271)
+        );
+        let x27670 = 0.5 * (-(dq[3] * x27434) + x27668);
+        let x27672 = self.head[4] * x27621;
+        let x27674 = fma_sum!(
+            0.5 * (s3 * (- x27631 - x27633)); c3, x27670; - 0.6000000000000004, x27672
+        );
+        let x27687 = fma_sum!(s3 * x27670; 0.5 * c3, x27631 + x27633);
+        let x27698 = fma_sum!(x27672; - dq[2], x27567);
+        let x27700 = dq[2] * x27558;
+        let x27734 = fma_sum!(s2 * (x27587 - x27674); c2, x27562);
+        let x27736 = fma_sum!(
+            0.17364817766693036 * fma_sum!(s1 * fma_sum!(fma_sum!(s2 * x27562; c2, -
+            x27587 + x27674); - 0.5 * dq[1], fma_sum!(c3 * x27434; s3, x27461)); c1,
+            fma_sum!(x27687; dq[1], fma_sum!(- (s2 * x27586); c2, x27560))); 0.2,
+            fma_sum!(0.9848077530122082 * fma_sum!(s1 * fma_sum!(fma_sum!(s2 * x27698;
+            c2, x27507 + x27700); - dq[1], self.head[4] * fma_sum!(- (c3 * x27443); - s3,
+            x27410)); c1, fma_sum!(dq[1] * fma_sum!(x26104 * x27397; c2, x27567); self
+            .head[4], fma_sum!(s3 * x27504; c3, - x27476 - x27465))); -
+            0.17364817766693036, fma_sum!(s2 * (- x27700 - x27507); c2, x27698));
+            0.9848077530122082, x27734
+        );
+        let x27740 = self.head[4] * x25352;
+        let x27741 = 2.0 * x27740;
+        let x27742 = fma_sum!(x27741; 2.0, x3836 + x3838);
+        let x27748 = 2.0 * (-self.head[4] - self.invariants[3]);
+        let x27752 = self.head[4] * x25856;
+        let x27753 = 2.0 * x27752;
+        let x27754 = fma_sum!(x27753; 2.0, x18539 + x18541);
+        let x27758 = c3 * x27742;
+        let x27760 = fma_sum!(
+            - fma_sum!(0.3000000000000002 * (x12511 * x27748); - 0.5, x27754); - 0.5 *
+            dq[2], x27758
+        );
+        let x27764 = self.head[4] * x25998;
+        let x27765 = 2.0 * x27764;
+        let x27766 = fma_sum!(x27765; 2.0, x18528 + x18530);
+        let x27767 = c3 * x27766;
+        let x27768 = s3 * dq[3];
+        let x27769 = x27742 * x27768;
+        let x27776 = self.head[4] * x25299;
+        let x27777 = 2.0 * x27776;
+        let x27778 = fma_sum!(x27777; 2.0, x3842 + x3844);
+        let x27780 = fma_sum!(0.3000000000000002 * (s3 * x27748); - 0.5, x27778);
+        let x27781 = dq[2] * x27780;
+        let x27791 = fma_sum!(s3 * x27766; x12511, x27742);
+        let x27808 = s1 * s2;
+        let x27813 = c2 * dq[1];
+        let x27827 = fma_sum!(c2 * x27760; s2, fma_sum!(x27781; 0.5, x27769 - x27767));
+        let x27829 = fma_sum!(
+            s1 * fma_sum!(- 0.08682408883346518 * (dq[1] * (s3 * x27742));
+            0.17364817766693036, fma_sum!(s2 * x27760; c2, fma_sum!(- x27781; 0.5, x27767
+            - x27769))); c1, fma_sum!(0.08682408883346518 * x27791; 0.17364817766693036 *
+            dq[1], fma_sum!(- (s2 * x27780); 0.5 * c2, x27758)); 0.2 * x27748,
+            fma_sum!(c3 * fma_sum!(0.4924038765061041 * (s1 * (- dq[1] - c2 * dq[3])); -
+            0.08682408883346518 * s2, dq[3]); s3, fma_sum!(dq[2] * fma_sum!(-
+            0.08682408883346518 * c2; 0.4924038765061041, x27808); 0.4924038765061041 *
+            c1, - dq[3] - x27813)); 0.9848077530122082, x27827
+        );
+        let x27831 = q[7] * x25444;
+        let x27833 = q[6] * x25441;
+        let x27835 = fma_sum!(- 0.25 * x27831; - 0.2, x27833);
+        let x27837 = q[6] * x25444;
+        let x27839 = q[7] * x25447;
+        let x27855 = self.invariants[10] * x25939;
+        let x27861 = x25447 * (self.invariants[1] * self.invariants[7]);
+        let x27869 = fma_sum!(
+            self.invariants[1] * fma_sum!(self.invariants[9] * x27835; self
+            .invariants[8], fma_sum!(- 0.25 * x27837; - 0.3333333333333333, x27839));
+            2.0, - (x25327 * x25414) - x25346 * x25370 - x25394 * x25929 - x25456 *
+            x27740; q[7], fma_sum!(- 0.2 * x27855; 2.0, x4156); q[6], fma_sum!(-
+            0.3333333333333333 * x27861; 0.39999999999999925, self.invariants[4]); self
+            .invariants[5], fma_sum!(0.39999999999999925 * q[7]; 2.0, x3774)
+        );
+        let x27870 = c3 * x27869;
+        let x27887 = 2.0
+            * fma_sum!(
+                fma_sum!(- (x25297 * x25929); x25299, x27740) + fma_sum!(q[9] * (q[7] *
+                self.invariants[8]); q[8], x4385) + (- (x25277 * x25932) - x25294 *
+                x25927); self.invariants[7], x3749 + x3751
+            );
+        let x27888 = s3 * x27887;
+        let x27890 = 0.5 * (x27870 + x27888);
+        let x27896 = 2.0 * (-x27752 - x15633 - x13104);
+        let x27898 = self.invariants[7] * x25441;
+        let x27900 = self.invariants[6] * x25444;
+        let x27902 = fma_sum!(0.2 * x27898; 0.25, x27900);
+        let x27903 = self.invariants[5] * x25447;
+        let x27907 = self.head[4] * x25456;
+        let x27909 = -2.0 * x3546;
+        let x27910 = fma_sum!(
+            x27909; - 0.39999999999999925, self.invariants[2]; self.invariants[1],
+            fma_sum!(x27902; 0.3333333333333333, x27903); 2.0, x27907
+        );
+        let x27912 = fma_sum!(- 0.03698999999999999; 0.5, x27910);
+        let x27913 = dq[3] * x27912;
+        let x27916 = self.head[4] * x25873;
+        let x27921 = self.invariants[7] * x25860;
+        let x27923 = self.invariants[6] * x25863;
+        let x27925 = fma_sum!(0.2 * x27921; 0.25, x27923);
+        let x27926 = self.invariants[5] * x25866;
+        let x27930 = fma_sum!(
+            2.0 * (- x27916 - x12807); self.invariants[1], fma_sum!(x27925;
+            0.3333333333333333, x27926)
+        );
+        let x27936 = 2.0 * (-x27776 - x3648 - x3646);
+        let x27937 = dq[3] * x27936;
+        let x27940 = 0.5 * (-x27930 - x27937);
+        let x27942 = fma_sum!(s3 * fma_sum!(x27913; - 0.5, x27896); c3, x27940);
+        let x27944 = x359 * self.invariants[4];
+        let x27948 = x674 * self.invariants[12];
+        let x27951 = x674 * self.invariants[11];
+        let x27952 = x25444 * x27951;
+        let x27957 = x674 * self.invariants[10];
+        let x27960 = fma_sum!(x25447 * x25860; x25441, x25866);
+        let x27962 = 0.0625 * (x25444 * x25863);
+        let x27965 = x674 * self.invariants[9];
+        let x27966 = x25447 * x25863;
+        let x27969 = x25444 * x25866;
+        let x27975 = fma_sum!(
+            fma_sum!(4.0 * (dq[4] * x27944); 0.7999999999999985, x12807);
+            0.04000000000000001 * (x25441 * x25860), x27948
+        ) + fma_sum!(0.05 * (x25860 * x27952); 0.05 * (x25441 * x25863), x27951)
+            + (fma_sum!(
+                x27957 * fma_sum!(x27962; 0.06666666666666667, x27960);
+                0.08333333333333333 * x27965, x27966
+            )
+                + fma_sum!(
+                    0.08333333333333333 * (x27965 * x27969); - 0.13333333333333308 *
+                    x25866, self.invariants[1] * self.invariants[5]
+                ));
+        let x27981 = 4.0 * (x25299 * x25856);
+        let x27982 = -4.0 * (x25456 * x25873);
+        let x27985 = self.invariants[1] * x359;
+        let x27990 = fma_sum!(
+            fma_sum!(- 0.4 * (x25860 * x27985); 0.1111111111111111 * (x674 * x25447),
+            x25866); - 0.4 * dq[4], x25939
+        );
+        let x27991 = 4.0 * x15660;
+        let x27996 = fma_sum!(4.0 * x15655; 4.0, x15654);
+        let x28001 = fma_sum!(
+            fma_sum!(- 0.5 * (dq[4] * x25945); - 0.5 * x25863, x27985); -
+            0.07999999999999985, x25883
+        );
+        let x28008 = fma_sum!(
+            fma_sum!(- 0.6666666666666666 * (x25866 * x27985); - 0.09999999999999981,
+            x25889); - 0.6666666666666666 * dq[4], x25951
+        );
+        let x28011 = fma_sum!(
+            x27975; 4.0, fma_sum!(x25646 * x25932; x25724, x25927; x25759, x25929); self
+            .head[4], x27981 + x27982; self.invariants[8], x27990 + x27991; self
+            .invariants[7], x27996 + x28001; self.invariants[6], x27485 + x28008
+        );
+        let x28015 = s3 * x27869;
+        let x28017 = c3 * x27887;
+        let x28019 = 0.5 * (-x28015 + x28017);
+        let x28020 = dq[2] * x28019;
+        let x28022 = -fma_sum!(- 0.6000000000000004 * x27942; - 0.5, x28011) - x28020;
+        let x28024 = s3 * x27936;
+        let x28026 = c3 * x27912;
+        let x28028 = fma_sum!(- x28026; - 0.5, x28024);
+        let x28030 = x25441 * x25447;
+        let x28033 = 0.03125 * (x25444 * x25444);
+        let x28043 = x25441 * x25441;
+        let x28048 = fma_sum!(
+            fma_sum!(0.020000000000000004 * (x27948 * x28043); 0.05 * x25441, x27952);
+            2.0, self.invariants[13]
+        );
+        let x28050 = fma_sum!(
+            x27957 * fma_sum!(x28033; 0.06666666666666667, x28030); 0.08333333333333333 *
+            (x25444 * x25447), x27965
+        )
+            + fma_sum!(
+                2.0 * (x659 * self.invariants[4]); - 0.13333333333333308 * self
+                .invariants[5], x25951
+            )
+            + (fma_sum!(
+                0.0799999999999997 * self.invariants[2]; 0.7999999999999985, x3546
+            ) + x28048);
+        let x28059 = 2.0 * (x25299 * x25299);
+        let x28061 = 2.0 * (x25456 * x25456);
+        let x28067 = fma_sum!(
+            - 0.4 * (x25441 * x27985); 0.05555555555555555 * x674, x25447 * x25447
+        );
+        let x28072 = fma_sum!(- 0.07999999999999985 * x25939; - 0.5 * x25444, x27985);
+        let x28073 = 4.0 * x3701;
+        let x28078 = fma_sum!(
+            - 0.6666666666666666 * (x25447 * x27985); - 0.09999999999999981, x25945
+        );
+        let x28081 = fma_sum!(
+            x28050; 2.0, fma_sum!(self.head[7] * (x25327 * x25327); self.head[6], x25346
+            * x25346; self.head[5], x27421); self.head[4], x28059 + x28061; self
+            .invariants[8], x3705 + x28067; self.invariants[7], x28072 + x28073; self
+            .invariants[6], x3697 + x28078
+        );
+        let x28082 = 0.5 * x28081;
+        let x28085 = fma_sum!(
+            - (0.004353099999999998 + x28082); - 0.6000000000000004, x28028
+        );
+        let x28086 = dq[2] * x28085;
+        let x28111 = q[7] * dq[4];
+        let x28112 = x359 * dq[7];
+        let x28117 = q[7] * x25863;
+        let x28119 = dq[7] * x25444;
+        let x28123 = q[6] * x25860;
+        let x28125 = dq[6] * x25441;
+        let x28129 = fma_sum!(0.25 * (- x28117 - x28119); 0.2, - x28123 - x28125);
+        let x28131 = q[6] * x25863;
+        let x28133 = dq[6] * x25444;
+        let x28137 = q[7] * x25866;
+        let x28139 = dq[7] * x25447;
+        let x28145 = q[7] * x25860;
+        let x28147 = dq[7] * x25441;
+        let x28151 = q[6] * x25866;
+        let x28153 = dq[6] * x25447;
+        let x28165 = fma_sum!(
+            2.0 * fma_sum!(self.head[7] * (- (x25413 * x25646) - x25327 * x25672); self
+            .head[6], - (x25369 * x25724) - x25346 * x25750; self.head[5], - (x25394 *
+            x25759) - x25350 * x25780; self.head[4], fma_sum!(- (x25456 * x25998);
+            x25352, x25873); self.invariants[6], x28111 + x28112); self.invariants[1],
+            fma_sum!(fma_sum!(0.2 * (self.invariants[10] * (- x28145 - x28147));
+            0.3333333333333333 * self.invariants[7], - x28151 - x28153); self
+            .invariants[9], x28129; self.invariants[8], fma_sum!(0.25 * (- x28131 -
+            x28133); 0.3333333333333333, - x28137 - x28139)); self.invariants[5],
+            fma_sum!(0.39999999999999925 * dq[7]; 2.0, x15687 + x15688);
+            0.39999999999999925, x12566
+        );
+        let x28167 = dq[3] * x27887;
+        let x28170 = 0.5 * (-x28165 - x28167);
+        let x28192 = x25703 + x25705;
+        let x28194 = x25709 + x25711;
+        let x28196 = x13189 + x13190;
+        let x28197 = x13194 + x13195;
+        let x28198 = x28196 + x28197;
+        let x28201 = 2.0
+            * fma_sum!(
+                self.head[7] * (- (x25327 * x25836) - x25277 * x25646); self.head[6], -
+                (x25346 * x25852) - x25294 * x25724; self.head[5], fma_sum!(- (x25350 *
+                x25854); - x25297, x25759); self.head[4], fma_sum!(x25352 * x25856;
+                x25299, x25998); self.invariants[8], x28192; self.invariants[6], x28194;
+                self.invariants[7], x28198
+            );
+        let x28202 = dq[3] * x27869;
+        let x28205 = 0.5 * (x28201 - x28202);
+        let x28207 = fma_sum!(s3 * x28170; c3, x28205);
+        let x28214 = c2 * x28019;
+        let x28219 = 0.5 * (x28165 + x28167);
+        let x28221 = fma_sum!(s3 * x28205; c3, x28219);
+        let x28230 = fma_sum!(- x27913; 0.5, x27896);
+        let x28232 = fma_sum!(s3 * x27940; c3, x28230);
+        let x28237 = fma_sum!(- (s3 * x27912); 0.5 * c3, x27936);
+        let x28241 = s2 * dq[2];
+        let x28254 = -x28207;
+        let x28258 = fma_sum!(s2 * (x28086 + x28254); c2, x28022);
+        let x28260 = fma_sum!(
+            0.17364817766693036 * fma_sum!(s1 * fma_sum!(fma_sum!(s2 * x28022; c2, -
+            x28086 + x28207); - dq[1], x27890); c1, fma_sum!(x28221; dq[1],
+            fma_sum!(x28214; - s2, x28085))); 0.2, fma_sum!(0.9848077530122082 *
+            fma_sum!(c1 * fma_sum!(x28232; x27813, x28028); s1, fma_sum!(- (dq[1] *
+            x28237) - x28028 * x28241; c2, x27942)); 0.17364817766693036, fma_sum!(s2 *
+            x27942; x12437, x28028)); 0.9848077530122082, x28258
+        );
+        let x28281 = x359 * dq[9];
+        let x28283 = -(q[9] * dq[4]) - x28281;
+        let x28288 = dq[9] * x25444;
+        let x28289 = fma_sum!(x28288; q[9], x25863);
+        let x28292 = dq[8] * x25441;
+        let x28293 = fma_sum!(x28292; q[8], x25860);
+        let x28295 = fma_sum!(0.25 * x28289; 0.2, x28293);
+        let x28298 = dq[8] * x25444;
+        let x28299 = fma_sum!(x28298; q[8], x25863);
+        let x28303 = fma_sum!(q[9] * x25866; dq[9], x25447);
+        let x28308 = dq[9] * x25441;
+        let x28309 = fma_sum!(x28308; q[9], x25860);
+        let x28313 = fma_sum!(q[8] * x25866; dq[8], x25447);
+        let x28320 = -(q[8] * dq[4]) - x13108;
+        let x28325 = fma_sum!(
+            2.0 * fma_sum!(self.head[7] * fma_sum!(x25413 * x25836; x25277, x25672); self
+            .head[6], fma_sum!(x25369 * x25852; x25294, x25750); self.head[5],
+            fma_sum!(x25394 * x25854; x25297, x25780); self.head[4], fma_sum!(- (x25299 *
+            x25873); x25456, x25856); self.invariants[6], x28283); self.invariants[1],
+            fma_sum!(fma_sum!(0.2 * (self.invariants[10] * x28309); 0.3333333333333333 *
+            self.invariants[7], x28313); self.invariants[9], x28295; self.invariants[8],
+            fma_sum!(0.25 * x28299; 0.3333333333333333, x28303)); self.invariants[5],
+            fma_sum!(- 0.39999999999999925 * dq[9]; 2.0, x28320); - 0.39999999999999925,
+            x13104
+        );
+        let x28327 = q[9] * x25444;
+        let x28329 = q[8] * x25441;
+        let x28331 = fma_sum!(0.25 * x28327; 0.2, x28329);
+        let x28333 = q[8] * x25444;
+        let x28335 = q[9] * x25447;
+        let x28356 = fma_sum!(
+            self.invariants[1] * fma_sum!(self.invariants[9] * x28331; self
+            .invariants[8], fma_sum!(0.25 * x28333; 0.3333333333333333, x28335)); 2.0,
+            fma_sum!(x25277 * x25414; x25294, x25370; x25297, x25395; x25456, x27776);
+            q[9], fma_sum!(x25919; 0.2, x27855); q[8], fma_sum!(x3970;
+            0.3333333333333333, x27861); self.invariants[5], fma_sum!(-
+            0.39999999999999925 * q[9]; - 2.0, x3658)
+        );
+        let x28358 = fma_sum!(0.5 * (c3 * x28325); - 0.5 * x27768, x28356);
+        let x28364 = 4.0 * (x25352 * x25998);
+        let x28367 = 4.0 * x12969;
+        let x28372 = fma_sum!(4.0 * x12963; 4.0, x12962);
+        let x28375 = 4.0 * x12946;
+        let x28378 = fma_sum!(
+            x27975; 4.0, fma_sum!(x25478 * x25836; x25472, x25852; self.head[5], x27528);
+            self.head[4], x27982 + x28364; self.invariants[8], x27990 + x28367; self
+            .invariants[7], x28001 + x28372; self.invariants[6], x28008 + x28375
+        );
+        let x28390 = 2.0 * (x25352 * x25352);
+        let x28393 = 4.0 * x3586;
+        let x28398 = fma_sum!(
+            0.0006039999999999999; 0.5, fma_sum!(self.invariants[6] * (x3575 + x3697);
+            self.invariants[8], x3595 + x3705; 4.0, self.invariants[13]; 2.0,
+            fma_sum!(self.head[7] * (x25413 * x25413); self.head[6], x25369 * x25369;
+            self.head[5], x25394 * x25394); self.head[4], x28059 + x28390; self
+            .invariants[7], x28073 + x28393)
+        );
+        let x28400 = s3 * x28356;
+        let x28402 = fma_sum!(c3 * x28398; 0.5, x28400);
+        let x28420 = 0.5
+            * fma_sum!(
+                x28050; 2.0, fma_sum!(self.head[7] * (x25277 * x25277); self.head[6],
+                x25294 * x25294; self.head[5], x27420); self.head[4], x28061 + x28390;
+                self.invariants[8], x3595 + x28067; self.invariants[7], x28072 + x28393;
+                self.invariants[6], x3575 + x28078
+            );
+        let x28421 = 0.004353099999999998 + x28420;
+        let x28422 = c3 * x28421;
+        let x28425 = fma_sum!(
+            fma_sum!(x28358; 0.5 * s3, x28378); dq[3], - x28402 + x28422
+        );
+        let x28427 = 0.5 * (c3 * x28356);
+        let x28429 = fma_sum!(x28427; s3, x28421);
+        let x28430 = dq[3] * x28429;
+        let x28435 = dq[3] * x28356;
+        let x28449 = fma_sum!(
+            4.0 * fma_sum!(x25414 * x25672; x25370, x25750; x25395, x25780); self
+            .head[4], x27981 + x28364; self.invariants[8], x27991 + x28367; self
+            .invariants[7], x27996 + x28372; self.invariants[6], x27485 + x28375
+        );
+        let x28452 = fma_sum!(
+            s3 * fma_sum!(- (dq[3] * x28398); 0.5, x28325); 0.5 * c3, x28435 + x28449
+        );
+        let x28455 = fma_sum!(s3 * x28425; c3, x28430 + x28452);
+        let x28459 = fma_sum!(0.005805999999999992; c3, x28402; s3, x28429);
+        let x28461 = fma_sum!(
+            0.17364817766693036 * (c1 * x28455); - 0.17364817766693036 * x12740, x28459
+        );
+        let x28464 = fma_sum!(x27765; 2.0, x12566 + x12568);
+        let x28465 = -0.3000000000000002 * x28464;
+        let x28469 = 0.6000000000000004 * x28237;
+        let x28472 = fma_sum!(x28469; - s3, x28402; c3, x28429);
+        let x28474 = fma_sum!(- (x28465 - x28221); - dq[2], x28472);
+        let x28478 = fma_sum!(x27741; 2.0, x3534 + x3537);
+        let x28479 = -0.3000000000000002 * x28478;
+        let x28481 = x28479 - x27890;
+        let x28482 = dq[2] * x28481;
+        let x28489 = 0.6000000000000004 * x28232;
+        let x28490 = fma_sum!(x28489; s3, - x28452 - x28430; c3, x28425);
+        let x28493 = fma_sum!(s2 * x28474; c2, - x28482 + x28490);
+        let x28497 = fma_sum!(- (s2 * x28481); c2, x28472);
+        let x28501 = dq[2] * x28478;
+        let x28504 = fma_sum!(- x28232; - 0.5, x28501);
+        let x28507 = dq[2] * x28237;
+        let x28509 = fma_sum!(- x28507; 0.5, x28464);
+        let x28531 = fma_sum!(s2 * (x28482 - x28490); c2, x28474);
+        let x28533 = fma_sum!(
+            x28461; 0.17364817766693036, fma_sum!(s1 * x28493; x12420, x28497); 0.2,
+            fma_sum!(0.9848077530122082 * fma_sum!(s1 * fma_sum!(s2 * x28504; c2,
+            x28509); x12420, fma_sum!(0.5 * (c2 * x28478); - s2, x28237)); -
+            0.17364817766693036, fma_sum!(s2 * fma_sum!(x28507; - 0.5, x28464); c2,
+            x28504)); 0.9848077530122082, x28531
+        );
+        let x28539 = fma_sum!(x28479; 0.5, - x27870 - x27888);
+        let x28542 = fma_sum!(x28427; - s3, x28398);
+        let x28545 = fma_sum!(x28422; - 0.5, x28400);
+        let x28547 = fma_sum!(x28469; c3, x28542; s3, x28545);
+        let x28549 = fma_sum!(- (c2 * x28539); - s2, x28547);
+        let x28553 = fma_sum!(x28026; 0.5, x28024);
+        let x28555 = fma_sum!(0.3600000000000005 * x11353; - 1.2000000000000008, x28553);
+        let x28556 = 0.345676251 + x28082 + x28555;
+        let x28557 = dq[2] * x28556;
+        let x28564 = fma_sum!(s3 * x28230; 0.5 * c3, x27930 + x27937);
+        let x28565 = -1.2000000000000008 * x28564;
+        let x28568 = x28020 - fma_sum!(x28565; 0.5, x28011);
+        let x28574 = 0.5 * (x28015 - x28017);
+        let x28578 = fma_sum!(0.343323151 + x28555; - s3, x28542; c3, x28545);
+        let x28580 = fma_sum!(- (c2 * x28574); - s2, x28578);
+        let x28582 = fma_sum!(
+            - fma_sum!(s2 * (x28207 + x28557); c2, x28568); - dq[2], x28580
+        );
+        let x28586 = fma_sum!(- (c2 * x28556); s2, x28019);
+        let x28587 = dq[2] * x28586;
+        let x28589 = dq[2] * x28574;
+        let x28592 = fma_sum!(x28358; - 0.5 * s3, x28449; - x12511, x28398);
+        let x28594 = dq[3] * x28545;
+        let x28607 = fma_sum!(
+            fma_sum!(s3 * fma_sum!(- 0.5 * x28325; - dq[3], x28421); 0.5 * c3, x28378 -
+            x28435); - dq[3], x28542
+        );
+        let x28609 = fma_sum!(x28565; s3, - x28592 - x28594; c3, x28607);
+        let x28616 = 0.5 * (x28202 - x28201);
+        let x28621 = fma_sum!(- fma_sum!(s3 * x28219; c3, x28616); - dq[2], x28578);
+        let x28623 = fma_sum!(s2 * (x28589 - x28609); c2, x28621);
+        let x28626 = fma_sum!(s2 * x28582; c2, - x28587 + x28623);
+        let x28631 = fma_sum!(- (s2 * x28586); c2, x28580);
+        let x28633 = dq[2] * x28539;
+        let x28637 = fma_sum!(x28489; s3, x28607; c3, x28592 + x28594);
+        let x28646 = fma_sum!(
+            - fma_sum!(x28465; s3, x28616; c3, x28170); - dq[2], x28547
+        );
+        let x28648 = fma_sum!(s2 * (x28633 - x28637); c2, x28646);
+        let x28671 = fma_sum!(
+            s1 * (- x28564 - dq[1] * fma_sum!(0.5 * (s2 * x28478); c2, x28237)); c1, -
+            (dq[1] * fma_sum!(- 0.895491 + x28553; - 0.6000000000000004, x11353)) +
+            fma_sum!(s2 * x28509; c2, fma_sum!(x28232; 0.5, x28501))
+        );
+        let x28677 = fma_sum!(s2 * (x28587 - x28623); c2, x28582);
+        let x28678 = 0.9848077530122082 * x28677;
+        let x28679 = fma_sum!(
+            x28678; 0.17364817766693036, fma_sum!(s1 * (- (dq[1] * x28549) + x28626); c1,
+            fma_sum!(x28648; dq[1], x28631)); 0.19696155060244167, x28671
+        );
+        let x28691 = fma_sum!(- (s2 * x28574); c2, x28578);
+        let x28693 = fma_sum!(
+            - fma_sum!(s2 * x28568; c2, x28254 - x28557); - dq[2], x28691
+        );
+        let x28697 = fma_sum!(- x28214; - s2, x28556);
+        let x28698 = dq[2] * x28697;
+        let x28704 = fma_sum!(s2 * x28621; c2, x28609 - x28589);
+        let x28712 = fma_sum!(- (s2 * x28697); c2, x28691);
+        let x28721 = fma_sum!(- (s2 * x28539); c2, x28547);
+        let x28783 = fma_sum!(u[2]; 0.17364817766693036, x50);
+        let x28787 = fma_sum!(- (x52 * s2); 0.17364817766693036, x48 * c2);
+        let x28789 = fma_sum!(c3 * x28783; - s3, x28787);
+        let x28793 = fma_sum!(s3 * x28783; c3, x28787);
+        let x28794 = x25456 * x28793;
+        let x28802 = fma_sum!(0.03472963553338607 * c2; - 0.19696155060244167, x27808);
+        let x28805 = fma_sum!(u[0] * x28802; 0.6000000000000004, x28787);
+        let x28806 = -x28805;
+        let x28807 = fma_sum!(
+            x28794 + x28806; x25299, x28789; u[9], x25251; u[8], x26143; u[7], x26592;
+            u[6], x27014; u[5], x27397
+        );
+        let x28809 = q[9] * x28789;
+        let x28810 = self.invariants[1] * x28793;
+        let x28811 = x25447 * x28810;
+        let x28813 = fma_sum!(u[7] + x28809; 0.16666666666666666, x28811);
+        let x28815 = q[8] * x28789;
+        let x28816 = u[6] + x28815;
+        let x28819 = fma_sum!(x28806; - 0.19999999999999962, x28793);
+        let x28820 = self.invariants[2] * x28819;
+        let x28826 = fma_sum!(
+            2.0 * fma_sum!(x28820; self.head[4], x28807; self.invariants[5], x28813; self
+            .invariants[4], x28816); x28793, fma_sum!(x27909; self.invariants[1], x27902)
+        );
+        let x28831 = fma_sum!(0.03472963553338607 * s2; 0.19696155060244167, s1 * c2);
+        let x28835 = fma_sum!(- (x52 * c2); - 0.17364817766693036, x48 * s2);
+        let x28837 = fma_sum!(u[0] * x28831; - 0.6000000000000004, x28835);
+        let x28839 = fma_sum!(0.19696155060244167 * (x50 * s3); c3, x28837);
+        let x28843 = u[3] - x28835;
+        let x28845 = -(x25456 * x28843);
+        let x28852 = fma_sum!(
+            x28839 + x28845; x25352, x28789; - u[9], x25320; - u[8], x26159; - u[7],
+            x26599; - u[6], x27021; - u[5], x27410
+        );
+        let x28854 = self.invariants[1] * x28843;
+        let x28855 = x25447 * x28854;
+        let x28857 = q[7] * x28789;
+        let x28858 = fma_sum!(- u[9] + x28857; - 0.16666666666666666, x28855);
+        let x28860 = q[6] * x28789;
+        let x28861 = -u[8] + x28860;
+        let x28864 = fma_sum!(x28839; 0.19999999999999962, x28843);
+        let x28865 = self.invariants[2] * x28864;
+        let x28870 = fma_sum!(- 0.2 * x27898; - 0.25, x27900);
+        let x28872 = 2.0 * x3546;
+        let x28875 = fma_sum!(
+            2.0 * fma_sum!(x28865; self.head[4], x28852; self.invariants[5], x28858; self
+            .invariants[4], x28861); x28843, fma_sum!(x28872; self.invariants[1], x28870)
+        );
+        let x28887 = fma_sum!(0.19696155060244167 * (x50 * c3); - s3, x28837);
+        let x28888 = fma_sum!(
+            - u[4] + x28887; - x25352, x28793; - x25299, x28843; - u[9], x25468; - u[8],
+            x26203; - u[7], x26643; - u[6], x27058; - u[5], x27443
+        );
+        let x28900 = fma_sum!(3.0 * (u[7] * self.invariants[0]); 2.0 * q[8], x2704);
+        let x28901 = fma_sum!(
+            - x28793 + x28900; self.invariants[0], fma_sum!(2.0 * u[6]; 3.0 * u[5], q[9])
+        );
+        let x28904 = -2.0 * u[8];
+        let x28908 = fma_sum!(- 3.0 * (u[9] * self.invariants[0]); 2.0 * q[6], x2704);
+        let x28909 = fma_sum!(
+            x28843 + x28908; self.invariants[0], fma_sum!(x28904; 3.0 * u[5], q[7])
+        );
+        let x28911 = q[7] * u[8];
+        let x28912 = -x28911;
+        let x28913 = q[6] * u[9];
+        let x28914 = -x28913;
+        let x28917 = u[6] * q[9];
+        let x28918 = -x28917;
+        let x28919 = u[7] * q[8];
+        let x28920 = -x28919;
+        let x28923 = 6.0 * (x316 * (-(x28912 + x28914) + (x28918 + x28920)));
+        let x28924 = q[7] * u[9];
+        let x28925 = u[7] * q[9];
+        let x28926 = -x28925;
+        let x28928 = 9.0 * (x316 * (x28924 + x28926));
+        let x28929 = q[6] * u[8];
+        let x28931 = -(u[6] * q[8]);
+        let x28933 = 4.0 * (x316 * (x28929 + x28931));
+        let x28937 = fma_sum!(u[5] - x28789; 0.5, x28923 + x28928 + x28933);
+        let x28939 = fma_sum!(x25277 * x28901; x25327, x28909; x25413, x28937);
+        let x28940 = self.head[7] * x28939;
+        let x28945 = fma_sum!(x25294 * x28901; x25346, x28909; x25369, x28937);
+        let x28946 = self.head[6] * x28945;
+        let x28952 = fma_sum!(x25297 * x28901; x25350, x28909; x25394, x28937);
+        let x28953 = self.head[5] * x28952;
+        let x28960 = u[5] * self.invariants[16];
+        let x28967 = fma_sum!(x28033; 0.03333333333333333, x28030);
+        let x28968 = x674 * x28967;
+        let x28971 = q[9] * u[9];
+        let x28973 = q[7] * u[7];
+        let x28977 = 1.8 * (x2786 * (-x28971 - x28973));
+        let x28981 = q[6] * u[7];
+        let x28983 = u[6] * q[7];
+        let x28985 = -x28981 - x28983;
+        let x28986 = q[8] * u[9];
+        let x28988 = u[8] * q[9];
+        let x28990 = -x28986 - x28988;
+        let x28992 = 1.5 * (x2786 * (x28985 + x28990));
+        let x28997 = x674 * x28843;
+        let x28998 = x25447 * x28997;
+        let x29007 = q[7] * x28793;
+        let x29009 = q[9] * x28843;
+        let x29011 = q[8] * u[8];
+        let x29013 = q[6] * u[6];
+        let x29017 = fma_sum!(
+            - x29007 - x29009; - 1.3333333333333333 * x2786, - x29011 - x29013
+        );
+        let x29024 = x359 * x28843;
+        let x29031 = q[6] * x28793;
+        let x29033 = q[8] * x28843;
+        let x29035 = -x29031 - x29033;
+        let x29044 = fma_sum!(- 0.5 * (x359 * x25444); - 0.039999999999999925, x25441);
+        let x29059 = fma_sum!(
+            - 0.3333333333333333 * (x359 * x25447); - 0.049999999999999906, x25444
+        );
+        let x29086 = fma_sum!(0.39999999999999925 * x28843; 2.0, x28864);
+        let x29089 = fma_sum!(
+            2.0 * fma_sum!(fma_sum!(x25327 * x28940; x25346, x28946) + fma_sum!(x25350 *
+            x28953; self.invariants[15], x28908); self.head[4], - (x25299 * x28888) -
+            x25456 * x28852); self.invariants[0], fma_sum!(6.0 * (q[7] * x28960); - 4.0 *
+            u[8], self.invariants[14]); x28048, x28843; self.invariants[10],
+            fma_sum!(x28843 * x28968; - 0.2 * x25939, x28858; 2.0 * q[9], x28977); self
+            .invariants[9], fma_sum!(2.0 * fma_sum!(q[9] * x28992; q[8], x28977); x25444,
+            fma_sum!(0.041666666666666664 * x28998; - 0.25, self.invariants[1] * x28858);
+            - 0.2 * x25939, x28861); self.invariants[8], fma_sum!(2.0 * fma_sum!(- (q[9]
+            * x29017); q[8], x28992); self.invariants[1], fma_sum!(- 0.25 * (x25444 *
+            x28861); - 0.4 * x25441, x29024; - 0.3333333333333333 * x25447, x28858));
+            self.invariants[7], fma_sum!(2.0 * (- (q[9] * x29035) - q[8] * x29017); self
+            .invariants[1], fma_sum!(x28843 * x29044; - 0.3333333333333333 * x25447,
+            x28861; - 0.2 * x25441, x28864)); self.invariants[6], fma_sum!(2.0 *
+            fma_sum!(- (q[8] * x29035); u[4], q[9]; x359, x28858); self.invariants[1],
+            fma_sum!(x28843 * x29059; - 0.25 * x25444, x28864)); self.invariants[5],
+            fma_sum!(2.0 * fma_sum!(- (q[9] * x28887); u[4], q[8]; x359, x28861); -
+            0.3333333333333333 * x25447, self.invariants[1] * x28864;
+            0.39999999999999925, x28858); self.invariants[4], fma_sum!(2.0 * fma_sum!(-
+            (q[8] * x28887); x659, x28843); 0.39999999999999925, x28861); x3546, x29086;
+            0.39999999999999925, x28865
+        );
+        let x29123 = x674 * x28793;
+        let x29124 = x25447 * x29123;
+        let x29139 = x359 * x28793;
+        let x29192 = fma_sum!(0.39999999999999925 * x28793; - 2.0, x28819);
+        let x29195 = fma_sum!(
+            2.0 * fma_sum!(- (x25277 * x28940) - x25294 * x28946 + fma_sum!(- (self
+            .invariants[15] * x28900); - x25297, x28953); self.head[4], fma_sum!(-
+            (x25352 * x28888); x25456, x28807)); self.invariants[0], fma_sum!(- 6.0 *
+            (q[9] * x28960); - 4.0 * u[6], self.invariants[14]); x28048, x28793; self
+            .invariants[10], fma_sum!(x28793 * x28968; 0.2 * x25939, x28813; 2.0 * q[7],
+            x28977); self.invariants[9], fma_sum!(2.0 * fma_sum!(q[7] * x28992; q[6],
+            x28977); x25444, fma_sum!(0.041666666666666664 * x29124; 0.25, self
+            .invariants[1] * x28813); 0.2 * x25939, x28816); self.invariants[8],
+            fma_sum!(2.0 * fma_sum!(- (q[7] * x29017); q[6], x28992); self.invariants[1],
+            fma_sum!(0.25 * (x25444 * x28816); - 0.4 * x25441, x29139; 0.3333333333333333
+            * x25447, x28813)); self.invariants[7], fma_sum!(2.0 * (- (q[7] * x29035) -
+            q[6] * x29017); self.invariants[1], fma_sum!(x28793 * x29044;
+            0.3333333333333333 * x25447, x28816; 0.2 * x25441, x28819)); self
+            .invariants[6], fma_sum!(2.0 * fma_sum!(- (x359 * x28813) - q[6] * x29035;
+            u[4], q[7]); self.invariants[1], fma_sum!(x28793 * x29059; 0.25 * x25444,
+            x28819)); self.invariants[5], fma_sum!(2.0 * fma_sum!(- (x359 * x28816) -
+            q[7] * x28887; u[4], q[6]); 0.3333333333333333 * x25447, self.invariants[1] *
+            x28819; - 0.39999999999999925, x28813); self.invariants[4], fma_sum!(2.0 *
+            fma_sum!(- (q[6] * x28887); x659, x28793); - 0.39999999999999925, x28816);
+            x3546, x29192; - 0.39999999999999925, x28820
+        );
+        let x29199 = x25463 * x28937;
+        let x29200 = x2704 * x25277;
+        let x29203 = -3.0 * u[6];
+        let x29205 = x316 * fma_sum!(x29203; - 4.5, u[7]);
+        let x29207 = fma_sum!(
+            x29199; x25314, x28901; x25247, x28909; 3.0, x29200; x25413, x29205
+        );
+        let x29216 = self.invariants[0] * fma_sum!(x28901; u[5], x25297);
+        let x29220 = fma_sum!(3.0 * x29216; x25312, x28937; x25394, x29205);
+        let x29223 = x25312 * x28952;
+        let x29229 = x316 * x25330;
+        let x29231 = self.head[1] * x2764;
+        let x29233 = fma_sum!(self.head[2] * x29229; - 4.5, x29231);
+        let x29237 = x316 * fma_sum!(- 3.0; 1.5, x406);
+        let x29240 = fma_sum!(self.head[2] * x29237; - 3.0, x29231);
+        let x29244 = fma_sum!(self.head[2] * x25309; self.head[1], x25246);
+        let x29246 = fma_sum!(
+            x25320 * x28789; - x25468, x28793; u[7], x29233; u[6], x29240; u[5], x29244
+        );
+        let x29252 = fma_sum!(x3008; 4.5, x2760);
+        let x29255 = fma_sum!(self.head[2] * x29252; - 9.0, x29231);
+        let x29258 = fma_sum!(x2794; 3.0, x2760);
+        let x29261 = fma_sum!(self.head[2] * x29258; - 6.0, x29231);
+        let x29263 = self.head[2] * x2764;
+        let x29266 = fma_sum!(4.5 * x29263; self.head[1], x29229);
+        let x29270 = fma_sum!(3.0 * x29263; self.head[1], x29237);
+        let x29276 = fma_sum!(
+            self.head[2] * fma_sum!(x25375; x2764, x25540); self.head[1], x25313
+        );
+        let x29278 = fma_sum!(
+            x25468 * x28843; x25251, x28789; - u[9], x29255; - u[8], x29261; - u[7],
+            x29266; - u[6], x29270; - u[5], x29276
+        );
+        let x29289 = q[5] * x28937;
+        let x29293 = self.invariants[0] * fma_sum!(- x29289; u[5], x25294);
+        let x29298 = fma_sum!(
+            3.0 * x29293; x25317, x28901; x25249, x28909; x25369, x29205
+        );
+        let x29300 = x1155 * x28945;
+        let x29309 = q[7] * x28843;
+        let x29313 = x2786 * fma_sum!(- (q[9] * x29309); x332, x28793);
+        let x29315 = 0.2 * (x25441 * x28810);
+        let x29322 = q[9] * x28793;
+        let x29323 = q[8] * x29322;
+        let x29327 = 0.25 * (x25444 * x28810);
+        let x29332 = fma_sum!(2.0 * x28809; 2.0, x28813);
+        let x29334 = q[6] * x28843;
+        let x29338 = x2786 * fma_sum!(- (q[8] * x29334); x329, x28793);
+        let x29343 = 2.0 * (x28815 + x28816);
+        let x29345 = fma_sum!(
+            2.0 * fma_sum!(fma_sum!(- (self.invariants[6] * x29139); self.invariants[5],
+            x28819); self.head[7], - (x25413 * x29207) - x25463 * x28939; self.head[5], -
+            (x25394 * x29220) - x29223; self.head[4], fma_sum!(x25299 * x29246; x25320,
+            x28807; x25352, x29278; x25251, x28852)); self.head[6], fma_sum!(- 2.0 *
+            (x25369 * x29298); 6.0, x29300); x316, fma_sum!(18.0 * (u[7] * self
+            .invariants[17]); 12.0 * u[6], self.invariants[16]); self.invariants[10],
+            fma_sum!(x29315; 3.6, x29313); self.invariants[9], fma_sum!(x29327; x2786,
+            fma_sum!(x28843 * fma_sum!(- 3.0 * x3749; - 3.6, x3751); 6.6, x29323)); self
+            .invariants[8], fma_sum!(x29332; 3.0, x29338); self.invariants[7], x29343
+        );
+        let x29349 = x1152 * x28937;
+        let x29351 = -3.0 * u[7];
+        let x29353 = fma_sum!(x29351; - 2.0, u[6]);
+        let x29354 = x316 * x29353;
+        let x29356 = fma_sum!(
+            x29349; x26153, x28901; x26139, x28909; 2.0, x29200; x25413, x29354
+        );
+        let x29366 = fma_sum!(2.0 * x29216; x26151, x28937; x25394, x29354);
+        let x29369 = x26151 * x28952;
+        let x29376 = x316 * x25332;
+        let x29379 = fma_sum!(self.head[2] * x29376; - 2.0, x29231);
+        let x29383 = fma_sum!(self.head[2] * x26148; self.head[1], x26138);
+        let x29385 = fma_sum!(
+            x26159 * x28789; - x26203, x28793; u[7], x29240; u[6], x29379; u[5], x29383
+        );
+        let x29392 = fma_sum!(x2787; 2.0, x2760);
+        let x29395 = fma_sum!(self.head[2] * x29392; - 4.0, x29231);
+        let x29400 = fma_sum!(2.0 * x29263; self.head[1], x29376);
+        let x29406 = fma_sum!(
+            self.head[2] * fma_sum!(x26167; x2764, x26263); self.head[1], x26152
+        );
+        let x29408 = fma_sum!(
+            x26203 * x28843; x26143, x28789; - u[9], x29261; - u[8], x29395; - u[7],
+            x29270; - u[6], x29400; - u[5], x29406
+        );
+        let x29423 = fma_sum!(
+            2.0 * x29293; x26156, x28901; x26141, x28909; x25369, x29354
+        );
+        let x29448 = fma_sum!(
+            2.0 * fma_sum!(fma_sum!(- (self.invariants[5] * x29139); self.invariants[4],
+            x28819); self.head[7], - (x25413 * x29356) - x1152 * x28939; self.head[5], -
+            (x25394 * x29366) - x29369; self.head[4], fma_sum!(x25299 * x29385; x26159,
+            x28807; x25352, x29408; x26143, x28852)); self.head[6], fma_sum!(- 2.0 *
+            (x25369 * x29423); 4.0, x29300); x316, fma_sum!(12.0 * (u[7] * self
+            .invariants[16]); 8.0 * u[6], self.invariants[15]); self.invariants[9],
+            fma_sum!(x29315; 3.0, x29313); self.invariants[8], fma_sum!(x29327; x2786,
+            fma_sum!(x28843 * fma_sum!(- 3.0 * x3751; - 2.6666666666666665, x3749);
+            5.666666666666666, x29323)); self.invariants[7], fma_sum!(x29332;
+            2.6666666666666665, x29338); self.invariants[6], x29343
+        );
+        let x29452 = x2704 * x25346;
+        let x29457 = x316 * fma_sum!(4.5 * u[9]; 3.0, u[8]);
+        let x29459 = fma_sum!(
+            x29199; x26574, x28901; x26590, x28909; 3.0, x29452; x25369, x29457
+        );
+        let x29468 = self.invariants[0] * fma_sum!(x28909; u[5], x25350);
+        let x29472 = fma_sum!(3.0 * x29468; x26589, x28937; x25394, x29457);
+        let x29475 = x26589 * x28952;
+        let x29485 = fma_sum!(9.0 * x29263; self.head[1], x29252);
+        let x29489 = fma_sum!(6.0 * x29263; self.head[1], x29258);
+        let x29496 = fma_sum!(
+            self.head[2] * fma_sum!(x26596; x316, x26849); self.head[1], x26567 + x26573
+        );
+        let x29498 = fma_sum!(
+            x26599 * x28789; - x26643, x28793; u[9], x29233; u[8], x29240; u[7], x29485;
+            u[6], x29489; u[5], x29496
+        );
+        let x29505 = x316 * self.head[2];
+        let x29508 = fma_sum!(x25303 * x29505; self.head[1], x26596);
+        let x29510 = fma_sum!(
+            x26643 * x28843; x26592, x28789; - u[9], x29266; - u[8], x29270; - u[5],
+            x29508
+        );
+        let x29522 = self.invariants[0] * fma_sum!(x29289; u[5], x25327);
+        let x29527 = fma_sum!(
+            3.0 * x29522; x26596, x28901; x26575, x28909; x25413, x29457
+        );
+        let x29529 = x1155 * x28939;
+        let x29541 = x2786 * fma_sum!(- (x321 * x28843); q[7], x29322);
+        let x29543 = -0.2 * (x25441 * x28854);
+        let x29550 = q[6] * x29309;
+        let x29554 = -0.25 * (x25444 * x28854);
+        let x29558 = 2.0 * x28858;
+        let x29559 = fma_sum!(x29558; 2.0, x28857);
+        let x29560 = q[8] * x28793;
+        let x29565 = x2786 * fma_sum!(- (x315 * x28843); q[6], x29560);
+        let x29570 = 2.0 * (x28860 + x28861);
+        let x29572 = fma_sum!(
+            2.0 * fma_sum!(fma_sum!(self.invariants[6] * x29024; self.invariants[5],
+            x28864); self.head[6], - (x25369 * x29459) - x25463 * x28945; self.head[5], -
+            (x25394 * x29472) - x29475; self.head[4], fma_sum!(x25299 * x29498; x26599,
+            x28807; x25352, x29510; x26592, x28852)); self.head[7], fma_sum!(- 2.0 *
+            (x25413 * x29527); - 6.0, x29529); x316, fma_sum!(- 18.0 * (u[9] * self
+            .invariants[17]); - 12.0 * u[8], self.invariants[16]); self.invariants[10],
+            fma_sum!(x29543; 3.6, x29541); self.invariants[9], fma_sum!(x29554; x2786,
+            fma_sum!(x28793 * fma_sum!(3.0 * x3751; 3.6, x3749); - 6.6, x29550)); self
+            .invariants[8], fma_sum!(x29559; 3.0, x29565); self.invariants[7], x29570
+        );
+        let x29579 = x316 * fma_sum!(2.0 * u[8]; 3.0, u[9]);
+        let x29581 = fma_sum!(
+            x29349; x26999, x28901; x27012, x28909; 2.0, x29452; x25369, x29579
+        );
+        let x29591 = fma_sum!(2.0 * x29468; x27011, x28937; x25394, x29579);
+        let x29594 = x27011 * x28952;
+        let x29605 = fma_sum!(4.0 * x29263; self.head[1], x29392);
+        let x29612 = fma_sum!(
+            self.head[2] * fma_sum!(x27018; x316, x27247); self.head[1], x26993 + x26998
+        );
+        let x29614 = fma_sum!(
+            x27021 * x28789; - x27058, x28793; u[9], x29240; u[8], x29379; u[7], x29489;
+            u[6], x29605; u[5], x29612
+        );
+        let x29623 = fma_sum!(x25296 * x29505; self.head[1], x27018);
+        let x29625 = fma_sum!(
+            x27058 * x28843; x27014, x28789; - u[9], x29270; - u[8], x29400; - u[5],
+            x29623
+        );
+        let x29639 = fma_sum!(
+            2.0 * x29522; x27018, x28901; x27000, x28909; x25413, x29579
+        );
+        let x29664 = fma_sum!(
+            2.0 * fma_sum!(fma_sum!(self.invariants[5] * x29024; self.invariants[4],
+            x28864); self.head[6], - (x25369 * x29581) - x1152 * x28945; self.head[5], -
+            (x25394 * x29591) - x29594; self.head[4], fma_sum!(x25299 * x29614; x27021,
+            x28807; x25352, x29625; x27014, x28852)); self.head[7], fma_sum!(- 2.0 *
+            (x25413 * x29639); - 4.0, x29529); x316, fma_sum!(- 12.0 * (u[9] * self
+            .invariants[16]); - 8.0 * u[8], self.invariants[15]); self.invariants[9],
+            fma_sum!(x29543; 3.0, x29541); self.invariants[8], fma_sum!(x29554; x2786,
+            fma_sum!(x28793 * fma_sum!(3.0 * x3749; 2.6666666666666665, x3751); -
+            5.666666666666666, x29550)); self.invariants[7], fma_sum!(x29559;
+            2.6666666666666665, x29565); self.invariants[6], x29570
+        );
+        let x29669 = fma_sum!(x27406 * x28901; x27393, x28909; x27440, x28937);
+        let x29679 = fma_sum!(x27408 * x28901; x27395, x28909; x25412, x28937);
+        let x29695 = fma_sum!(self.head[2] * x27405; self.head[1], - 1.0 + x27392);
+        let x29697 = fma_sum!(
+            x27410 * x28789; - x27443, x28793; u[9], x29244; u[8], x29383; u[7], x29496;
+            u[6], x29612; u[5], x29695
+        );
+        let x29709 = fma_sum!(self.head[2] * (- 1.0 + x27399); self.head[1], x27405);
+        let x29711 = fma_sum!(
+            x27443 * x28843; x27397, x28789; - u[9], x29276; - u[8], x29406; - u[7],
+            x29508; - u[6], x29623; - u[5], x29709
+        );
+        let x29717 = 2.0
+            * fma_sum!(
+                self.head[7] * (- (x25413 * x29669) - x27440 * x28939); self.head[6], -
+                (x25369 * x29679) - x25412 * x28945; self.head[4], fma_sum!(x25299 *
+                x29697; x27410, x28807; x25352, x29711; x27397, x28852)
+            );
+        let x29725 = 2.0 * x29309;
+        let x29726 = fma_sum!(x29725; - 2.0, x29322);
+        let x29729 = 2.0 * x29334;
+        let x29730 = fma_sum!(x29729; - 2.0, x29560);
+        let x29732 = fma_sum!(
+            2.0 * (self.head[4] * fma_sum!(- (x25299 * x28793); x25352, x28843)); self
+            .invariants[6], x29726; self.invariants[5], x29730
+        );
+        let x29735 = u[1] * s2;
+        let x29737 = fma_sum!(- (u[2] * x28787); - 0.17364817766693036 * x50, x29735);
+        let x29741 = u[1] * x48;
+        let x29744 = u[1] * c2;
+        let x29746 = fma_sum!(u[2] * x28835; 0.17364817766693036 * x50, x29744);
+        let x29748 = fma_sum!(
+            u[3] * x28789; - 0.17364817766693036 * s3, x29741; c3, x29746
+        );
+        let x29755 = fma_sum!(1.4752644225000706; 4.830482028524881, c0);
+        let x29757 = fma_sum!(c1 * x46; s1, x29755);
+        let x29759 = fma_sum!(- (x115 * c2); - s2, x29757);
+        let x29760 = x28783 * x28835;
+        let x29762 = x29746 - x29760;
+        let x29765 = -fma_sum!(x29759; 0.6000000000000004, x29762);
+        let x29766 = -fma_sum!(- (x28789 * x28839); x28793, x28887) + x29765;
+        let x29769 = fma_sum!(x27777; 2.0, x3646 + x3648);
+        let x29772 = fma_sum!(
+            fma_sum!(- (s1 * x46); 4.830482028524881 * c0, c1); 1.4752644225000706, c1
+        );
+        let x29775 = x28835 * x28835 + x28787 * x28787;
+        let x29777 = fma_sum!(x29772; 0.6000000000000004, x29775);
+        let x29780 = fma_sum!(- (x115 * s2); c2, x29757);
+        let x29781 = x28783 * x28787;
+        let x29783 = -x29737;
+        let x29784 = -x29781 + x29783;
+        let x29786 = fma_sum!(x29780; 0.6000000000000004, x29784);
+        let x29788 = fma_sum!(s3 * x29777; c3, x29786);
+        let x29793 = x29788 - fma_sum!(- (x28843 * x28887); - x28789, x28805);
+        let x29800 = fma_sum!(
+            - (u[3] * x28793); - 0.17364817766693036 * c3, x29741; - s3, x29746
+        );
+        let x29802 = fma_sum!(
+            0.5 * fma_sum!(- (x28826 * x28839) - x28805 * x28875 - x28793 * x29089 -
+            x27869 * x29737; x28843, x29195; u[9], x29345; u[8], x29448; u[7], x29572;
+            u[6], x29664; u[5], x29717; u[4], x29732; x28356, x29748; x29766, x29769;
+            x28478, x29793); x28398, x29800
+        );
+        let x29812 = 2.0
+            * fma_sum!(
+                - (u[4] * self.invariants[3]); self.head[4], x28888; self.invariants[5],
+                x29017; self.invariants[4], x29035; self.invariants[2], x28887; - self
+                .invariants[7], x28977; - self.invariants[6], x28992
+            );
+        let x29819 = q[9] * x28816;
+        let x29820 = q[8] * x28813;
+        let x29821 = q[7] * x28861;
+        let x29822 = q[6] * x28858;
+        let x29847 = 0.2 * (x29322 - x29309);
+        let x29859 = q[9] * x28813;
+        let x29860 = q[7] * x28858;
+        let x29865 = 0.25 * (x29560 - x29334);
+        let x29869 = q[8] * x28816;
+        let x29870 = q[6] * x28861;
+        let x29876 = q[9] * x28819;
+        let x29877 = q[7] * x28864;
+        let x29883 = fma_sum!(
+            2.0 * fma_sum!(fma_sum!(- (x25394 * x28953); - self.invariants[17], x28928) +
+            fma_sum!(- (self.invariants[16] * x28923); - self.invariants[15], x28933) +
+            (- (x25413 * x28940) - x25369 * x28946); self.head[4], fma_sum!(x25299 *
+            x28807; x25352, x28852); self.invariants[7], x29819 + x29820 + x29821 +
+            x29822; self.invariants[4], fma_sum!(q[8] * x28819; q[6], x28864)); self
+            .invariants[1], fma_sum!(self.invariants[10] * x25441 * x29847; self
+            .invariants[9], fma_sum!(x27835 * x28843; x28331, x28793)); 4.0, fma_sum!(-
+            (u[5] * self.invariants[14]); self.invariants[13], x28789); self
+            .invariants[8], fma_sum!(2.0 * (x29859 + x29860); x25945, x29865); self
+            .invariants[6], fma_sum!(2.0 * (x29869 + x29870); x359, x29726); self
+            .invariants[5], fma_sum!(2.0 * (x29876 + x29877); x359, x29730)
+        );
+        let x29908 = -(x25251 * x28793) - x25320 * x28843;
+        let x29912 = x316 * fma_sum!(- 9.0 * self.head[0]; - 1.8, self.invariants[1]);
+        let x29917 = x316 * fma_sum!(- 6.0 * self.head[0]; - 1.5, self.invariants[1]);
+        let x29920 = fma_sum!(x26640; - 3.0, x2501);
+        let x29922 = fma_sum!(x29908; - u[9], x29912; - u[8], x29917; - u[5], x29920);
+        let x29932 = -x28953;
+        let x29935 = x316 * x674;
+        let x29937 = self.invariants[11] * x25444;
+        let x29939 = fma_sum!(
+            0.7200000000000002 * (self.invariants[12] * x25441); 0.9, x29937
+        );
+        let x29941 = self.invariants[11] * x25441;
+        let x29943 = fma_sum!(q[9] * x29939; 0.6000000000000001 * q[8], x29941);
+        let x29944 = x29935 * x29943;
+        let x29948 = self.invariants[1] * (x29859 - x28924);
+        let x29952 = fma_sum!(0.6 * x28335; 0.75, x28333);
+        let x29956 = x25939 * x28789;
+        let x29957 = 0.2 * x29956;
+        let x29960 = x28912 + x29820;
+        let x29962 = x28914 + x29819;
+        let x29966 = q[8] * x29124;
+        let x29970 = self.invariants[1] * x28789;
+        let x29971 = x25444 * x29970;
+        let x29972 = 0.25 * x29971;
+        let x29975 = x25447 * x29970;
+        let x29977 = fma_sum!(x29725; 0.3333333333333333, x29975);
+        let x29979 = x29869 - x28929;
+        let x29981 = q[9] * x29139;
+        let x29989 = fma_sum!(- 6.0 * x3658; - 0.7199999999999986, q[9]);
+        let x29998 = fma_sum!(- 0.5999999999999989 * x28793; 3.0, x28819);
+        let x29999 = x2786 * x29998;
+        let x30001 = x359 * x28789;
+        let x30002 = -2.0 * x30001;
+        let x30005 = self.invariants[5] * x28789;
+        let x30007 = fma_sum!(
+            2.0 * fma_sum!(- (x25297 * (self.head[5] * x29220)); self.head[7], - (x25277
+            * x29207) - x25314 * x28939; self.head[6], - (x25294 * x29298) - x25317 *
+            x28945; self.head[4], fma_sum!(- (x25468 * x28807) - x25352 * x29922 - x25251
+            * x28888; x25456, x29246)); 6.0 * self.invariants[0], - x28960 + x29932;
+            x28793, x29944; self.invariants[10], fma_sum!(x29957; x316, fma_sum!(3.6 *
+            x29948; x29123, x29952)); self.invariants[9], fma_sum!(x29972; x316,
+            fma_sum!(self.invariants[1] * fma_sum!(3.0 * x29960; 3.6, x29962); 0.5,
+            x29966)); self.invariants[8], fma_sum!(x29977; x2786, fma_sum!(3.0 * x29979;
+            - 7.2, x29981)); self.invariants[7], fma_sum!(x29729; x2786, fma_sum!(x28793
+            * x29989; 3.6, x29876)); self.invariants[6], fma_sum!(x30002; q[8], x29999);
+            - 0.39999999999999925, x30005
+        );
+        let x30031 = -(x26143 * x28793) - x26159 * x28843;
+        let x30036 = x316
+            * fma_sum!(- 4.0 * self.head[0]; - 1.3333333333333333, self.invariants[1]);
+        let x30039 = fma_sum!(x27056; - 2.0, x2501);
+        let x30041 = fma_sum!(x30031; - u[9], x29917; - u[8], x30036; - u[5], x30039);
+        let x30052 = self.invariants[10] * x29935;
+        let x30055 = fma_sum!(0.5333333333333333 * x28329; 0.75, x28327);
+        let x30057 = fma_sum!(
+            0.6000000000000001 * (x29941 * (q[9] * x29935)); x30052, x30055
+        );
+        let x30059 = u[5] * self.invariants[15];
+        let x30066 = fma_sum!(0.6666666666666666 * x28333; 0.5, x28335);
+        let x30089 = fma_sum!(- 5.333333333333333 * x3658; - 0.5999999999999989, q[9]);
+        let x30098 = fma_sum!(2.6666666666666665 * x28819; - 0.5333333333333323, x28793);
+        let x30099 = x2786 * x30098;
+        let x30103 = self.invariants[4] * x28789;
+        let x30105 = fma_sum!(
+            2.0 * fma_sum!(- (x25297 * (self.head[5] * x29366)); self.head[7], - (x25277
+            * x29356) - x26153 * x28939; self.head[6], - (x25294 * x29423) - x26156 *
+            x28945; self.head[4], fma_sum!(- (x26203 * x28807) - x25352 * x30041 - x26143
+            * x28888; x25456, x29385)); x28793, x30057; 4.0 * self.invariants[0], x29932
+            - x30059; self.invariants[9], fma_sum!(x29957; x316, fma_sum!(3.0 * x29948;
+            x29123, x30066)); self.invariants[8], fma_sum!(x29972; x316, fma_sum!(self
+            .invariants[1] * fma_sum!(3.0 * x29962; 2.6666666666666665, x29960);
+            0.4444444444444444, x29966)); self.invariants[7], fma_sum!(x29977; x2786,
+            fma_sum!(2.6666666666666665 * x29979; - 6.0, x29981)); self.invariants[6],
+            fma_sum!(x29729; x2786, fma_sum!(x28793 * x30089; 3.0, x29876)); self
+            .invariants[5], fma_sum!(x30002; q[8], x30099); - 0.39999999999999925, x30103
+        );
+        let x30129 = -(x26592 * x28793) - x26599 * x28843;
+        let x30132 = self.invariants[0] * x26683;
+        let x30134 = fma_sum!(x30129; - u[7], x29912; - u[6], x29917; - u[5], x30132);
+        let x30145 = fma_sum!(q[7] * x29939; 0.6000000000000001 * q[6], x29941);
+        let x30146 = x29935 * x30145;
+        let x30149 = -3.6 * u[7];
+        let x30150 = fma_sum!(x30149; 3.6, x28813);
+        let x30155 = x27837 * x29123;
+        let x30159 = 2.0 * x28977;
+        let x30163 = fma_sum!(x29203; 3.6, x28816);
+        let x30165 = 3.0 * x28813;
+        let x30166 = x30149 + x30165;
+        let x30170 = q[6] * x29124;
+        let x30174 = 2.0 * x28992;
+        let x30178 = -2.0 * x29017;
+        let x30179 = fma_sum!(x30178; 2.0, x29007);
+        let x30180 = 3.0 * x28816;
+        let x30181 = x29203 + x30180;
+        let x30183 = q[7] * x29139;
+        let x30190 = -2.0 * x29035;
+        let x30191 = fma_sum!(x30190; 2.0, x29031);
+        let x30194 = fma_sum!(- 6.0 * x3774; - 0.7199999999999986, q[7]);
+        let x30196 = q[7] * x28819;
+        let x30205 = self.invariants[5] * x28887;
+        let x30206 = -2.0 * x30205;
+        let x30207 = fma_sum!(
+            x30206; 2.0, fma_sum!(- (x25297 * (self.head[5] * x29472)); self.head[7], -
+            (x25277 * x29527) - x26596 * x28939; self.head[6], - (x25294 * x29459) -
+            x26574 * x28945; self.head[4], fma_sum!(- (x26643 * x28807) - x25352 * x30134
+            - x26592 * x28888; x25456, x29498)); x28793, x30146; self.invariants[10],
+            fma_sum!(x30159; x316, fma_sum!(q[7] * fma_sum!(self.invariants[1] * x30150;
+            0.6, x29124); 0.75, x30155)); self.invariants[9], fma_sum!(x30174; x316,
+            fma_sum!(self.invariants[1] * fma_sum!(q[7] * x30163; q[6], x30166); 0.5,
+            x30170)); self.invariants[8], fma_sum!(x30179; x2786, fma_sum!(q[6] * x30181;
+            - 7.2, x30183)); self.invariants[7], fma_sum!(x30191; x2786, fma_sum!(x28793
+            * x30194; 3.6, x30196)); self.invariants[6], fma_sum!(x1834; q[6], x29999)
+        );
+        let x30231 = -(x27014 * x28793) - x27021 * x28843;
+        let x30234 = self.invariants[0] * x27093;
+        let x30236 = fma_sum!(x30231; - u[7], x29917; - u[6], x30036; - u[5], x30234);
+        let x30249 = fma_sum!(0.5333333333333333 * x27833; 0.75, x27831);
+        let x30251 = fma_sum!(
+            0.6000000000000001 * (x29941 * (q[7] * x29935)); x30052, x30249
+        );
+        let x30253 = x29351 + x30165;
+        let x30263 = -2.6666666666666665 * u[6];
+        let x30264 = x30180 + x30263;
+        let x30267 = fma_sum!(x29351; 2.6666666666666665, x28813);
+        let x30277 = fma_sum!(x30263; 2.6666666666666665, x28816);
+        let x30286 = fma_sum!(- 5.333333333333333 * x3774; - 0.5999999999999989, q[7]);
+        let x30296 = -2.0 * (self.invariants[4] * x28887);
+        let x30297 = fma_sum!(
+            x30296; 2.0, fma_sum!(- (x25297 * (self.head[5] * x29591)); self.head[7], -
+            (x25277 * x29639) - x27018 * x28939; self.head[6], - (x25294 * x29581) -
+            x26999 * x28945; self.head[4], fma_sum!(- (x27058 * x28807) - x25352 * x30236
+            - x27014 * x28888; x25456, x29614)); x28793, x30251; self.invariants[9],
+            fma_sum!(x30159; x316, fma_sum!(q[7] * fma_sum!(self.invariants[1] * x30253;
+            0.5, x29124); 0.6666666666666666, x30155)); self.invariants[8],
+            fma_sum!(x30174; x316, fma_sum!(self.invariants[1] * fma_sum!(q[7] * x30264;
+            q[6], x30267); 0.4444444444444444, x30170)); self.invariants[7],
+            fma_sum!(x30179; x2786, fma_sum!(q[6] * x30277; - 6.0, x30183)); self
+            .invariants[6], fma_sum!(x30191; x2786, fma_sum!(x28793 * x30286; 3.0,
+            x30196)); self.invariants[5], fma_sum!(x1834; q[6], x30099)
+        );
+        let x30318 = -(x27397 * x28793) - x27410 * x28843;
+        let x30325 = fma_sum!(self.head[2] * x25297; self.head[1], x25350);
+        let x30327 = fma_sum!(
+            x30318; - u[9], x29920; - u[8], x30039; - u[7], x30132; - u[6], x30234; -
+            u[5], x30325
+        );
+        let x30335 = 2.0
+            * fma_sum!(
+                self.head[7] * (- (x25277 * x29669) - x27406 * x28939); self.head[6], -
+                (x25294 * x29679) - x27408 * x28945; self.head[4], fma_sum!(- (x27443 *
+                x28807) - x25352 * x30327 - x27397 * x28888; x25456, x29697)
+            );
+        let x30347 = fma_sum!(
+            - 0.4 * (self.invariants[8] * x25441); - 0.5 * self.invariants[7], x25444
+        );
+        let x30350 = fma_sum!(self.invariants[1] * x30347; 4.0, x27944);
+        let x30357 = fma_sum!(
+            2.0 * fma_sum!(- (self.invariants[5] * x28816); self.head[4], - x28794 -
+            x28807); x28793, x30350; self.invariants[6], fma_sum!(- 0.3333333333333333 *
+            x28811; - 2.0, x28813); self.invariants[3], x29192
+        );
+        let x30366 = 2.0 * (-x27740 - x3537 - x3534);
+        let x30369 = fma_sum!(c3 * x29777; - s3, x29786);
+        let x30374 = x30369 - fma_sum!(x28793 * x28805; x28839, x28843);
+        let x30378 = 0.001024 + x28420;
+        let x30389 = fma_sum!(x29765; 0.08999999999999997, - (x28789 * x28843) - x29748);
+        let x30391 = fma_sum!(
+            0.5 * fma_sum!(- (x28843 * x29883); x28805, x29812; x28826, x28887; u[9],
+            x30007; u[8], x30105; u[7], x30207; u[6], x30297; u[5], x30335; u[4], x30357;
+            - x27887, x29737; x28356, x29800; x27910, x29766; x30366, x30374); x29748,
+            x30378; x28789, fma_sum!(0.5 * x29089; 0.00042000000000000023, x28843); -
+            0.03698999999999999, x30389
+        );
+        let x30398 = u[0] * x12740;
+        let x30402 = fma_sum!(du[2]; 0.17364817766693036, x12457 - x30398);
+        let x30403 = x28787 * x30402;
+        let x30406 = fma_sum!(
+            - fma_sum!(du[1]; 0.9848077530122082, du[0]); - 0.17364817766693036 * x48,
+            dq[2]
+        );
+        let x30408 = u[0] * x12420;
+        let x30409 = s1 * du[0];
+        let x30412 = x52 * dq[2];
+        let x30416 = fma_sum!(
+            s2 * x30406; c2, fma_sum!(- x30412; 0.17364817766693036, x30408 + x30409)
+        );
+        let x30417 = x28783 * x30416;
+        let x30421 = dq[3] * x28783;
+        let x30427 = fma_sum!(x30402; - dq[3], x28787);
+        let x30429 = fma_sum!(s3 * (- x30421 - x30416); c3, x30427);
+        let x30431 = x25873 * x28793;
+        let x30436 = fma_sum!(s3 * x30427; c3, x30416 + x30421);
+        let x30437 = x25456 * x30436;
+        let x30457 = fma_sum!(
+            du[0] * x28802; u[0], fma_sum!(s2 * fma_sum!(- 0.03472963553338607 * dq[2]; -
+            0.19696155060244167, x12420); - 0.19696155060244167 * s1, x12437);
+            0.6000000000000004, x30416
+        );
+        let x30458 = -x30457;
+        let x30459 = fma_sum!(
+            - x30431 + x30437 + x30458; x25856, x28789; x25299, x30429; u[9], x25990;
+            du[9], x25251; u[8], x26426; du[8], x26143; u[7], x26859; du[7], x26592;
+            u[6], x27257; du[6], x27014; u[5], x27621; du[5], x27397
+        );
+        let x30461 = x25866 * x28793;
+        let x30462 = x25447 * x30436;
+        let x30465 = dq[9] * x28789;
+        let x30466 = q[9] * x30429;
+        let x30467 = fma_sum!(
+            du[7] + x30465 + x30466; 0.16666666666666666 * self.invariants[1], x30461 +
+            x30462
+        );
+        let x30471 = fma_sum!(dq[8] * x28789; q[8], x30429);
+        let x30472 = du[6] + x30471;
+        let x30475 = fma_sum!(x30458; - 0.19999999999999962, x30436);
+        let x30476 = self.invariants[2] * x30475;
+        let x30479 = dq[4] * x28793;
+        let x30481 = x359 * x30436;
+        let x30484 = 2.0 * (-x30479 - x30481);
+        let x30490 = fma_sum!(
+            2.0 * fma_sum!(x30476; self.head[4], x30459; self.invariants[5], x30467; self
+            .invariants[4], x30472); self.invariants[3], x30484; self.invariants[1],
+            fma_sum!(x27902 * x30436; x27925, x28793)
+        );
+        let x30503 = fma_sum!(
+            c2 * x30406; s2, fma_sum!(x30412; 0.17364817766693036, - x30408 - x30409)
+        );
+        let x30505 = du[3] - x30503;
+        let x30508 = fma_sum!(- (x25456 * x30505); x25873, x28843);
+        let x30531 = fma_sum!(
+            du[0] * x28831; u[0], fma_sum!(c2 * fma_sum!(0.03472963553338607 * dq[2];
+            0.19696155060244167, x12420); - 0.19696155060244167, s1 * x28241); -
+            0.6000000000000004, x30503
+        );
+        let x30540 = fma_sum!(
+            fma_sum!(c3 * x30531; - x27768, x28837); 0.19696155060244167 * x50, x12511
+        )
+            + fma_sum!(
+                - 0.19696155060244167 * (s3 * x30398); 0.19696155060244167 * s3, x12457
+            );
+        let x30541 = fma_sum!(
+            x30508 + x30540; x25998, x28789; x25352, x30429; - u[9], x25587; - du[9],
+            x25320; - u[8], x26297; - du[8], x26159; - u[7], x26733; - du[7], x26599; -
+            u[6], x27135; - du[6], x27021; - u[5], x27502; - du[5], x27410
+        );
+        let x30544 = x25447 * x30505;
+        let x30547 = self.invariants[1] * fma_sum!(- x30544; - x25866, x28843);
+        let x30549 = dq[7] * x28789;
+        let x30550 = q[7] * x30429;
+        let x30551 = fma_sum!(- du[9] + x30549 + x30550; 0.16666666666666666, x30547);
+        let x30555 = fma_sum!(dq[6] * x28789; q[6], x30429);
+        let x30556 = -du[8] + x30555;
+        let x30559 = fma_sum!(x30540; 0.19999999999999962, x30505);
+        let x30560 = self.invariants[2] * x30559;
+        let x30563 = dq[4] * x28843;
+        let x30564 = x359 * x30505;
+        let x30565 = x30563 + x30564;
+        let x30566 = 2.0 * x30565;
+        let x30571 = fma_sum!(- 0.2 * x27921; - 0.25, x27923);
+        let x30575 = fma_sum!(
+            2.0 * fma_sum!(x30560; self.head[4], x30541; self.invariants[5], x30551; self
+            .invariants[4], x30556); self.invariants[3], x30566; self.invariants[1],
+            fma_sum!(x28870 * x30505; x28843, x30571)
+        );
+        let x30578 = self.invariants[7] * du[9];
+        let x30580 = self.invariants[6] * du[8];
+        let x30594 = -(x25990 * x28793) - x25251 * x30436
+            + (-(x25587 * x28843) - x25320 * x30505);
+        let x30597 = self.head[2] * x20380;
+        let x30598 = u[5] * x30597;
+        let x30601 = fma_sum!(
+            x30594; - du[9], x29912; - du[8], x29917; - 3.0, x30598; - du[5], x29920
+        );
+        let x30602 = self.head[4] * x30601;
+        let x30604 = self.invariants[5] * x30505;
+        let x30605 = -2.0 * x30604;
+        let x30608 = u[9] * self.invariants[7];
+        let x30610 = u[8] * self.invariants[6];
+        let x30614 = self.head[4] * x29922;
+        let x30616 = self.invariants[5] * x28843;
+        let x30617 = -2.0 * x30616;
+        let x30618 = fma_sum!(
+            x30617; x2786, fma_sum!(3.6 * x30608; 3.0, x30610); 2.0, x30614
+        );
+        let x30630 = -(x26426 * x28793) - x26143 * x30436
+            + (-(x26297 * x28843) - x26159 * x30505);
+        let x30635 = fma_sum!(
+            x30630; - du[9], x29917; - du[8], x30036; - 2.0, x30598; - du[5], x30039
+        );
+        let x30636 = self.head[4] * x30635;
+        let x30647 = self.head[4] * x30041;
+        let x30656 = fma_sum!(
+            2.0 * (x30647 - self.invariants[4] * x28843); x2786, fma_sum!(3.0 * (u[9] *
+            self.invariants[6]); 2.6666666666666665 * u[8], self.invariants[5])
+        );
+        let x30658 = self.invariants[7] * du[7];
+        let x30660 = self.invariants[6] * du[6];
+        let x30674 = -(x26859 * x28793) - x26592 * x30436
+            + (-(x26733 * x28843) - x26599 * x30505);
+        let x30677 = self.head[1] * x20380;
+        let x30678 = u[5] * x30677;
+        let x30681 = fma_sum!(
+            x30674; - du[7], x29912; - du[6], x29917; - 3.0, x30678; - du[5], x30132
+        );
+        let x30682 = self.head[4] * x30681;
+        let x30684 = self.invariants[5] * x30436;
+        let x30685 = -2.0 * x30684;
+        let x30688 = u[7] * self.invariants[7];
+        let x30690 = u[6] * self.invariants[6];
+        let x30694 = self.head[4] * x30134;
+        let x30696 = self.invariants[5] * x28793;
+        let x30697 = -2.0 * x30696;
+        let x30698 = fma_sum!(
+            x30697; x2786, fma_sum!(3.6 * x30688; 3.0, x30690); 2.0, x30694
+        );
+        let x30710 = -(x27257 * x28793) - x27014 * x30436
+            + (-(x27135 * x28843) - x27021 * x30505);
+        let x30715 = fma_sum!(
+            x30710; - du[7], x29917; - du[6], x30036; - 2.0, x30678; - du[5], x30234
+        );
+        let x30716 = self.head[4] * x30715;
+        let x30727 = self.head[4] * x30236;
+        let x30736 = fma_sum!(
+            2.0 * (x30727 - self.invariants[4] * x28793); x2786, fma_sum!(3.0 * (u[7] *
+            self.invariants[6]); 2.6666666666666665 * u[6], self.invariants[5])
+        );
+        let x30744 = c1 * du[1];
+        let x30752 = fma_sum!(
+            0.17364817766693036 * (u[0] * fma_sum!(- (s2 * x30744); u[1], fma_sum!(- (c1
+            * x12437); s2, x12740))); - u[2], x30416; - du[2], x28787; -
+            0.17364817766693036 * x12457, x29735
+        );
+        let x30758 = 2.0 * (-x27764 - x12568 - x12566);
+        let x30760 = dq[3] * x29741;
+        let x30774 = fma_sum!(
+            0.17364817766693036 * (u[0] * fma_sum!(u[1] * (- (c1 * x28241) - c2 *
+            x12740); c2, x30744)); u[2], x30503; du[2], x28835; 0.17364817766693036 *
+            x12457, x29744
+        );
+        let x30785 = fma_sum!(- (u[1] * x30409); u[0], - (u[1] * x12420) - s1 * du[1]);
+        let x30788 = fma_sum!(0.17364817766693036 * x30785; - dq[3], x29746);
+        let x30792 = fma_sum!(
+            c3 * fma_sum!(x30774; - 0.17364817766693036, x30760); s3, x30788; u[3],
+            x30429; du[3], x28789
+        );
+        let x30801 = fma_sum!(
+            fma_sum!(- (s1 * x12471); - x46, x12420); - 1.4752644225000706, x12740
+        )
+            + fma_sum!(
+                - 4.830482028524881 * (c0 * x12740); - 4.830482028524881 * c1, x12491
+            );
+        let x30804 = fma_sum!(x28835 * x30503; x28787, x30416);
+        let x30806 = fma_sum!(x30801; 1.2000000000000008, x30804);
+        let x30821 = fma_sum!(
+            s1 * fma_sum!(- 4.830482028524881 * x12491; - x46, dq[1]); c1,
+            fma_sum!(x12471; dq[1], x29755)
+        );
+        let x30824 = fma_sum!(- (x115 * x12437); - 0.8517443114562933 * s2, x12491)
+            + fma_sum!(- (x28241 * x29757); c2, x30821);
+        let x30827 = -x30752;
+        let x30828 = -x30403 - x30417 + x30827;
+        let x30830 = fma_sum!(x30824; 0.6000000000000004, x30828);
+        let x30834 = fma_sum!(c3 * x30806; - x27768, x29777)
+            + fma_sum!(- (s3 * x30830); - x12511, x29786);
+        let x30841 = x30834
+            - fma_sum!(x28805 * x30436; x28793, x30457; x28843, x30540; x28839, x30505);
+        let x30855 = -(x27621 * x28793) - x27397 * x30436
+            + (-(x27502 * x28843) - x27410 * x30505);
+        let x30856 = -3.0 * u[9];
+        let x30868 = fma_sum!(self.head[2] * x25854; self.head[1], x25759);
+        let x30871 = fma_sum!(
+            x30855; x20380, fma_sum!(self.head[2] * (x28904 + x30856); self.head[1],
+            x29353); - du[9], x29920; - du[8], x30039; - du[7], x30132; - du[6], x30234;
+            - u[5], x30868; - du[5], x30325
+        );
+        let x30872 = u[5] * x30871;
+        let x30873 = du[5] * x30327;
+        let x30876 = x28793 * x30436;
+        let x30877 = x28843 * x30505;
+        let x30878 = x30876 + x30877;
+        let x30882 = fma_sum!(
+            0.5 * fma_sum!(- (x28793 * x30490) - x28826 * x30436; x28843, x30575; x28875,
+            x30505; u[9], fma_sum!(x30605; x2786, fma_sum!(3.6 * x30578; 3.0, x30580);
+            2.0, x30602); du[9], x30618; u[8], fma_sum!(2.0 * (x30636 - self
+            .invariants[4] * x30505); x2786, fma_sum!(3.0 * (self.invariants[6] * du[9]);
+            2.6666666666666665 * self.invariants[5], du[8])); du[8], x30656; u[7],
+            fma_sum!(x30685; x2786, fma_sum!(3.6 * x30658; 3.0, x30660); 2.0, x30682);
+            du[7], x30698; u[6], fma_sum!(2.0 * (x30716 - self.invariants[4] * x30436);
+            x2786, fma_sum!(3.0 * (self.invariants[6] * du[7]); 2.6666666666666665 * self
+            .invariants[5], du[6])); du[6], x30736; - x27896, x29737; - x27936, x30752;
+            x29748, x30758; x30366, x30792; x3530, x30841); self.head[4], x30872 +
+            x30873; 0.411, fma_sum!(x30834; 0.17999999999999994, x30878)
+        );
+        let x30896 = u[5] * self.head[4];
+        let x30898 = x28793 * x28793;
+        let x30899 = x28843 * x28843;
+        let x30900 = x30898 + x30899;
+        let x30904 = fma_sum!(
+            0.5 * fma_sum!(- (x28793 * x28826); x28843, x28875; u[9], x30618; u[8],
+            x30656; u[7], x30698; u[6], x30736; - x27936, x29737; x29748, x30366; x3530,
+            x30374); x30327, x30896; 0.411, fma_sum!(x30369; 0.08999999999999997, x30900)
+        );
+        let x30909 = fma_sum!(x3529; 2.0, self.invariants[3]);
+        let x30935 = fma_sum!(
+            fma_sum!(- (s3 * x30531); - x12511, x28837); - 0.19696155060244167 * x50,
+            x27768
+        )
+            + fma_sum!(
+                - 0.19696155060244167 * (c3 * x30398); 0.19696155060244167 * c3, x12457
+            );
+        let x30936 = fma_sum!(
+            - du[4] + x30935; - x25998, x28793; - x25352, x30436; - x25856, x28843; -
+            x25299, x30505; - u[9], x25513; - du[9], x25468; - u[8], x26239; - du[8],
+            x26203; - u[7], x26690; - du[7], x26643; - u[6], x27100; - du[6], x27058; -
+            u[5], x27476; - du[5], x27443
+        );
+        let x30938 = dq[9] * x28843;
+        let x30940 = q[9] * x30505;
+        let x30942 = -x30938 - x30940;
+        let x30943 = dq[7] * x28793;
+        let x30945 = q[7] * x30436;
+        let x30947 = -x30943 - x30945;
+        let x30948 = q[6] * du[6];
+        let x30950 = u[6] * dq[6];
+        let x30952 = -x30948 - x30950;
+        let x30953 = q[8] * du[8];
+        let x30955 = u[8] * dq[8];
+        let x30957 = -x30953 - x30955;
+        let x30960 = fma_sum!(
+            x30942 + x30947; - 1.3333333333333333 * x2786, x30952 + x30957
+        );
+        let x30962 = dq[8] * x28843;
+        let x30964 = q[8] * x30505;
+        let x30966 = -x30962 - x30964;
+        let x30967 = dq[6] * x28793;
+        let x30969 = q[6] * x30436;
+        let x30971 = -x30967 - x30969;
+        let x30972 = x30966 + x30971;
+        let x30975 = q[7] * du[7];
+        let x30977 = u[7] * dq[7];
+        let x30979 = -x30975 - x30977;
+        let x30980 = q[9] * du[9];
+        let x30982 = u[9] * dq[9];
+        let x30984 = -x30980 - x30982;
+        let x30986 = 1.8 * (x2786 * (x30979 + x30984));
+        let x30988 = q[6] * du[7];
+        let x30990 = u[7] * dq[6];
+        let x30993 = u[6] * dq[7];
+        let x30995 = q[7] * du[6];
+        let x30998 = -x30988 - x30990 + (-x30993 - x30995);
+        let x30999 = q[8] * du[9];
+        let x31001 = u[9] * dq[8];
+        let x31004 = u[8] * dq[9];
+        let x31006 = q[9] * du[8];
+        let x31009 = -x30999 - x31001 + (-x31004 - x31006);
+        let x31011 = 1.5 * (x2786 * (x30998 + x31009));
+        let x31015 = 2.0
+            * fma_sum!(
+                - (self.invariants[3] * du[4]); self.head[4], x30936; self.invariants[5],
+                x30960; self.invariants[4], x30972; self.invariants[2], x30935; - self
+                .invariants[7], x30986; - self.invariants[6], x31011
+            );
+        let x31021 = fma_sum!(- 3.6 * x4007; - 3.0, x4005);
+        let x31033 = x25505 * x25617;
+        let x31034 = 9.0 * x31033;
+        let x31037 = 6.0 * x31033;
+        let x31040 = x25617 * x26682;
+        let x31041 = 4.5 * x31040;
+        let x31044 = x316 * x26684;
+        let x31053 = fma_sum!(
+            self.head[2] * fma_sum!(x25651; x316, fma_sum!(x25541; q[5], x27482)); self
+            .head[1], x25556
+        );
+        let x31056 = fma_sum!(
+            x25513 * x28843; x25468, x30505; x25990, x28789; x25251, x30429; - u[9],
+            x31034; - du[9], x29255; - u[8], x31037; - du[8], x29261; - u[7], x31041; -
+            du[7], x29266; - u[6], x31044; - du[6], x29270; - u[5], x31053; - du[5],
+            x29276
+        );
+        let x31060 = x2786 * x28843;
+        let x31063 = fma_sum!(x31021 * x31060; 2.0 * self.head[4], x29278);
+        let x31067 = fma_sum!(- 3.0 * x3844; - 2.6666666666666665, x3842);
+        let x31081 = 4.0 * x31033;
+        let x31086 = x316 * x27094;
+        let x31098 = fma_sum!(
+            self.head[2] * fma_sum!(x26306; x316, fma_sum!(x26264; q[5], fma_sum!(6.0 *
+            dq[9]; 4.0, dq[8]))); self.head[1], x26275
+        );
+        let x31101 = fma_sum!(
+            x26239 * x28843; x26203, x30505; x26426, x28789; x26143, x30429; - u[9],
+            x31037; - du[9], x29261; - u[8], x31081; - du[8], x29395; - u[7], x31044; -
+            du[7], x29270; - u[6], x31086; - du[6], x29400; - u[5], x31098; - du[5],
+            x29406
+        );
+        let x31107 = fma_sum!(x31060 * x31067; 2.0 * self.head[4], x29408);
+        let x31111 = fma_sum!(- 3.6 * x4387; - 3.0, x4385);
+        let x31129 = fma_sum!(x25536 * x29505; self.head[1], x26715);
+        let x31132 = fma_sum!(
+            x26690 * x28843; x26643, x30505; x26859, x28789; x26592, x30429; - u[9],
+            x31041; - du[9], x29266; - u[8], x31044; - du[8], x29270; - u[5], x31129; -
+            du[5], x29508
+        );
+        let x31134 = self.invariants[5] * x30429;
+        let x31135 = 2.0 * x31134;
+        let x31140 = 2.0 * x30005;
+        let x31141 = fma_sum!(x31140; x31060, x31111; 2.0 * self.head[4], x29510);
+        let x31145 = fma_sum!(- 3.0 * x3838; - 2.6666666666666665, x3836);
+        let x31163 = fma_sum!(x25796 * x29505; self.head[1], x27122);
+        let x31166 = fma_sum!(
+            x27100 * x28843; x27058, x30505; x27257, x28789; x27014, x30429; - u[9],
+            x31044; - du[9], x29270; - u[8], x31086; - du[8], x29400; - u[5], x31163; -
+            du[5], x29623
+        );
+        let x31168 = self.invariants[4] * x30429;
+        let x31169 = 2.0 * x31168;
+        let x31174 = 2.0 * x30103;
+        let x31175 = fma_sum!(x31174; x31060, x31145; 2.0 * self.head[4], x29625);
+        let x31177 = x28843 * x30909;
+        let x31184 = fma_sum!(
+            2.0 * (x12807 + x27916); self.invariants[1], fma_sum!(x30571; -
+            0.3333333333333333, x27926)
+        );
+        let x31191 = fma_sum!(
+            x28872; 0.39999999999999925, self.invariants[2]; self.invariants[1],
+            fma_sum!(x28870; - 0.3333333333333333, x27903); - 2.0, x27907
+        );
+        let x31202 = fma_sum!(
+            s3 * fma_sum!(- x30774; 0.17364817766693036, x30760); c3, x30788; - u[3],
+            x30436; - du[3], x28793
+        );
+        let x31210 = fma_sum!(s3 * x30806; x12511, x29777)
+            + fma_sum!(c3 * x30830; - x27768, x29786);
+        let x31215 = -(x28843 * x30935) - x28887 * x30505;
+        let x31220 = x31210 - fma_sum!(x31215; - x28805, x30429; - x28789, x30457);
+        let x31238 = fma_sum!(x27486 * x29505; self.head[1], x27498);
+        let x31241 = fma_sum!(
+            x27476 * x28843; x27443, x30505; x27621, x28789; x27397, x30429; - u[9],
+            x31053; - du[9], x29276; - u[8], x31098; - du[8], x29406; - u[7], x31129; -
+            du[7], x29508; - u[6], x31163; - du[6], x29623; - u[5], x31238; - du[5],
+            x29709
+        );
+        let x31248 = x28789 * x30436;
+        let x31252 = fma_sum!(
+            x31210; 0.08999999999999997, x30827 - x28793 * x30429 - x31248
+        );
+        let x31254 = fma_sum!(
+            0.5 * fma_sum!(- (x29737 * x31184) - x30752 * x31191; x30505, fma_sum!(-
+            x29812; u[4], x30909); - x28843, x31015; x28789, x30490; x28826, x30429;
+            u[9], fma_sum!(x2786 * fma_sum!(x30505 * x31021; x28843, fma_sum!(- 3.6 *
+            x18893; - 3.0, x18891)); 2.0 * self.head[4], x31056); du[9], x31063; u[8],
+            fma_sum!(x2786 * fma_sum!(x30505 * x31067; x28843, fma_sum!(- 3.0 * x18541; -
+            2.6666666666666665, x18539)); 2.0 * self.head[4], x31101); du[8], x31107;
+            u[7], fma_sum!(x31135; x2786, fma_sum!(x30505 * x31111; x28843, fma_sum!(-
+            3.6 * x19412; - 3.0, x19410)); 2.0 * self.head[4], x31132); du[7], x31141;
+            u[6], fma_sum!(x31169; x2786, fma_sum!(x30505 * x31145; x28843, fma_sum!(-
+            3.0 * x18530; - 2.6666666666666665, x18528)); 2.0 * self.head[4], x31166);
+            du[6], x31175; du[4], x31177; x28464, x29800; x28478, x31202; x3530, x31220);
+            self.head[4], fma_sum!(u[5] * x31241; du[5], x29711); 0.411, x31252
+        );
+        let x31274 = fma_sum!(x29788; 0.08999999999999997, x29783 - x28789 * x28793);
+        let x31276 = fma_sum!(
+            0.5 * fma_sum!(- (x29737 * x31191); - x28843, x29812; x28789, x28826; u[9],
+            x31063; u[8], x31107; u[7], x31141; u[6], x31175; u[4], x31177; x28478,
+            x29800; x3530, x29793); x29711, x30896; 0.411, x31274
+        );
+        let x31279 = fma_sum!(- (s3 * x30882); - x12511, x30904)
+            + fma_sum!(c3 * x31254; - x27768, x31276);
+        let x31292 = u[5] * dq[9];
+        let x31293 = q[9] * du[5];
+        let x31294 = x31292 + x31293;
+        let x31299 = self.invariants[0] * du[5];
+        let x31303 = fma_sum!(
+            fma_sum!(3.0 * (self.invariants[0] * du[7]); 2.0 * q[8], x31299); 2.0 *
+            x2704, dq[8]
+        );
+        let x31305 = fma_sum!(
+            x31303 - x30436; self.invariants[0], fma_sum!(3.0 * x31294; 2.0, du[6])
+        );
+        let x31307 = self.invariants[0] * fma_sum!(x31305; u[5], x25854; du[5], x25297);
+        let x31309 = q[6] * du[9];
+        let x31311 = u[9] * dq[6];
+        let x31313 = -x31309 - x31311;
+        let x31314 = q[7] * du[8];
+        let x31316 = u[8] * dq[7];
+        let x31318 = -x31314 - x31316;
+        let x31321 = u[7] * dq[8];
+        let x31323 = q[8] * du[7];
+        let x31325 = -x31321 - x31323;
+        let x31326 = u[6] * dq[9];
+        let x31328 = q[9] * du[6];
+        let x31330 = -x31326 - x31328;
+        let x31333 = 6.0 * (x316 * (-(x31313 + x31318) + (x31325 + x31330)));
+        let x31334 = u[7] * dq[9];
+        let x31336 = q[9] * du[7];
+        let x31338 = -x31334 - x31336;
+        let x31339 = q[7] * du[9];
+        let x31340 = u[9] * dq[7];
+        let x31341 = x31339 + x31340;
+        let x31343 = 9.0 * (x316 * (x31338 + x31341));
+        let x31344 = u[6] * dq[8];
+        let x31346 = q[8] * du[6];
+        let x31348 = -x31344 - x31346;
+        let x31349 = q[6] * du[8];
+        let x31350 = u[8] * dq[6];
+        let x31351 = x31349 + x31350;
+        let x31353 = 4.0 * (x316 * (x31348 + x31351));
+        let x31357 = fma_sum!(du[5] - x30429; 0.5, x31333 + x31343 + x31353);
+        let x31361 = -3.0 * du[6];
+        let x31363 = x316 * fma_sum!(x31361; - 4.5, du[7]);
+        let x31366 = fma_sum!(
+            3.0 * x31307; x25312, x31357; x25511, x28937; x25394, x31363; x25780, x29205
+        );
+        let x31372 = x25653 * x28937;
+        let x31374 = fma_sum!(x25463 * x31357; 3.0, x31372);
+        let x31378 = self.invariants[0] * fma_sum!(u[5] * x25836; du[5], x25277);
+        let x31383 = q[7] * du[5];
+        let x31384 = fma_sum!(x31383; u[5], dq[7]);
+        let x31392 = fma_sum!(
+            fma_sum!(- 3.0 * (self.invariants[0] * du[9]); 2.0 * q[6], x31299); 2.0 *
+            x2704, dq[6]
+        );
+        let x31393 = fma_sum!(
+            x30505 + x31392; self.invariants[0], fma_sum!(3.0 * x31384; - 2.0, du[8])
+        );
+        let x31398 = fma_sum!(
+            x31374; 3.0, x31378; x25314, x31305; x25557, x28901; x25247, x31393; x25584,
+            x28909; x25413, x31363; x25672, x29205
+        );
+        let x31407 = fma_sum!(
+            x25277 * x31305; x25836, x28901; x25327, x31393; x25646, x28909; x25413,
+            x31357; x25672, x28937
+        );
+        let x31412 = q[5] * x31357;
+        let x31414 = dq[5] * x28937;
+        let x31419 = self.invariants[0]
+            * fma_sum!(- x31412 - x31414; u[5], x25852; du[5], x25294);
+        let x31427 = fma_sum!(
+            3.0 * x31419; x25317, x31305; x25585, x28901; x25249, x31393; x25988, x28909;
+            x25369, x31363; x25750, x29205
+        );
+        let x31436 = fma_sum!(
+            x25294 * x31305; x25852, x28901; x25346, x31393; x25724, x28909; x25369,
+            x31357; x25750, x28937
+        );
+        let x31464 = fma_sum!(
+            0.7200000000000002 * (self.invariants[12] * x28309); self.invariants[11],
+            fma_sum!(0.9 * x28289; 0.6000000000000001, x28293)
+        );
+        let x31469 = -3.6 * u[9];
+        let x31470 = fma_sum!(x31469; - 3.6, x28858);
+        let x31473 = -3.6 * du[9];
+        let x31481 = fma_sum!(0.6 * x28303; 0.75, x28299);
+        let x31487 = 2.0 * x30986;
+        let x31490 = 0.5 * x28313;
+        let x31492 = x25447 * x30964;
+        let x31497 = -3.0 * u[8];
+        let x31498 = fma_sum!(x31497; - 3.6, x28861);
+        let x31500 = -3.0 * x28858;
+        let x31501 = x31469 + x31500;
+        let x31504 = -3.0 * du[8];
+        let x31507 = -3.0 * x30551;
+        let x31514 = 2.0 * x31011;
+        let x31518 = -2.0 * x30960;
+        let x31521 = fma_sum!(fma_sum!(x31518; 2.0, x30940); 2.0, x30938);
+        let x31522 = -3.0 * x28861;
+        let x31523 = x31497 + x31522;
+        let x31525 = -3.0 * x30556;
+        let x31528 = 7.2 * x28283;
+        let x31530 = x359 * x30940;
+        let x31537 = -2.0 * x30972;
+        let x31540 = fma_sum!(fma_sum!(x31537; 2.0, x30964); 2.0, x30962);
+        let x31543 = fma_sum!(- 0.7199999999999986 * x30505; - 3.6, x30559);
+        let x31547 = fma_sum!(6.0 * x28320; - 0.7199999999999986, dq[9]);
+        let x31549 = x359 * x30964;
+        let x31551 = dq[9] * x28864;
+        let x31559 = fma_sum!(- 0.5999999999999989 * x28843; - 3.0, x28864);
+        let x31563 = fma_sum!(- 0.5999999999999989 * x30505; - 3.0, x30559);
+        let x31569 = self.invariants[5] * x30935;
+        let x31570 = -2.0 * x31569;
+        let x31598 = x28333 * x28997;
+        let x31608 = q[8] * x28998;
+        let x31615 = fma_sum!(x30178; 2.0, x29009);
+        let x31617 = q[9] * x29024;
+        let x31624 = fma_sum!(x30190; 2.0, x29033);
+        let x31626 = q[9] * x28864;
+        let x31632 = x2786 * x31559;
+        let x31636 = fma_sum!(
+            x30206; 2.0, fma_sum!(self.head[7] * fma_sum!(x25327 * x29207; x25247,
+            x28939); self.head[6], fma_sum!(x25346 * x29298; x25249, x28945); x25929,
+            x29220; self.head[4], fma_sum!(- (x25299 * x29922) - x25320 * x28888 - x25456
+            * x29278; x25468, x28852)); x28843, x29944; self.invariants[10],
+            fma_sum!(x30159; x316, fma_sum!(q[9] * fma_sum!(self.invariants[1] * x31470;
+            0.6, x28998); 0.75, x31598)); self.invariants[9], fma_sum!(x30174; x316,
+            fma_sum!(self.invariants[1] * fma_sum!(q[9] * x31498; q[8], x31501); 0.5,
+            x31608)); self.invariants[8], fma_sum!(x31615; x2786, fma_sum!(q[8] * x31523;
+            - 7.2, x31617)); self.invariants[7], fma_sum!(x31624; x2786, fma_sum!(x28843
+            * x29989; - 3.6, x31626)); self.invariants[6], fma_sum!(x1834; q[8], x31632)
+        );
+        let x31642 = -3.0 * du[7];
+        let x31644 = x316 * fma_sum!(x31642; - 2.0, du[6]);
+        let x31647 = fma_sum!(
+            2.0 * x31307; x26151, x31357; x26237, x28937; x25394, x31644; x25780, x29354
+        );
+        let x31654 = fma_sum!(x1152 * x31357; 2.0, x31372);
+        let x31662 = fma_sum!(
+            x31654; 2.0, x31378; x26153, x31305; x26276, x28901; x26139, x31393; x26294,
+            x28909; x25413, x31644; x25672, x29354
+        );
+        let x31676 = fma_sum!(
+            2.0 * x31419; x26156, x31305; x26295, x28901; x26141, x31393; x26424, x28909;
+            x25369, x31644; x25750, x29354
+        );
+        let x31703 = fma_sum!(0.5333333333333333 * x28293; 0.75, x28289);
+        let x31707 = 0.6000000000000001 * x28309;
+        let x31714 = x30856 + x31500;
+        let x31716 = -3.0 * du[9];
+        let x31724 = fma_sum!(0.6666666666666666 * x28299; 0.5, x28303);
+        let x31732 = 0.4444444444444444 * x28313;
+        let x31737 = -2.6666666666666665 * u[8];
+        let x31738 = x31522 + x31737;
+        let x31741 = fma_sum!(x30856; - 2.6666666666666665, x28858);
+        let x31743 = -2.6666666666666665 * du[8];
+        let x31756 = fma_sum!(x31737; - 2.6666666666666665, x28861);
+        let x31761 = 6.0 * x28283;
+        let x31771 = fma_sum!(5.333333333333333 * x28320; - 0.5999999999999989, dq[9]);
+        let x31781 = fma_sum!(
+            - 2.6666666666666665 * x28864; - 0.5333333333333323, x28843
+        );
+        let x31785 = fma_sum!(
+            - 2.6666666666666665 * x30559; - 0.5333333333333323, x30505
+        );
+        let x31791 = -2.0 * (self.invariants[4] * x30935);
+        let x31845 = x2786 * x31781;
+        let x31849 = fma_sum!(
+            x30296; 2.0, fma_sum!(self.head[7] * fma_sum!(x25327 * x29356; x26139,
+            x28939); self.head[6], fma_sum!(x25346 * x29423; x26141, x28945); x25929,
+            x29366; self.head[4], fma_sum!(- (x25299 * x30041) - x26159 * x28888 - x25456
+            * x29408; x26203, x28852)); x28843, x30057; self.invariants[9],
+            fma_sum!(x30159; x316, fma_sum!(q[9] * fma_sum!(self.invariants[1] * x31714;
+            0.5, x28998); 0.6666666666666666, x31598)); self.invariants[8],
+            fma_sum!(x30174; x316, fma_sum!(self.invariants[1] * fma_sum!(q[9] * x31738;
+            q[8], x31741); 0.4444444444444444, x31608)); self.invariants[7],
+            fma_sum!(x31615; x2786, fma_sum!(q[8] * x31756; - 6.0, x31617)); self
+            .invariants[6], fma_sum!(x31624; x2786, fma_sum!(x28843 * x30089; - 3.0,
+            x31626)); self.invariants[5], fma_sum!(x1834; q[8], x31845)
+        );
+        let x31854 = self.invariants[0]
+            * fma_sum!(x31412 + x31414; u[5], x25646; du[5], x25327);
+        let x31863 = x316 * fma_sum!(4.5 * du[9]; 3.0, du[8]);
+        let x31866 = fma_sum!(
+            3.0 * x31854; x26596, x31305; x26715, x28901; x26575, x31393; x26844, x28909;
+            x25413, x31863; x25672, x29457
+        );
+        let x31876 = self.invariants[0] * fma_sum!(u[5] * x25724; du[5], x25346);
+        let x31884 = fma_sum!(
+            x31374; 3.0, x31876; x26574, x31305; x26731, x28901; x26590, x31393; x26857,
+            x28909; x25369, x31863; x25750, x29457
+        );
+        let x31911 = self.invariants[0] * fma_sum!(x31393; u[5], x25759; du[5], x25350);
+        let x31917 = fma_sum!(
+            3.0 * x31911; x26589, x31357; x26688, x28937; x25394, x31863; x25780, x29457
+        );
+        let x31928 = fma_sum!(
+            x25297 * x31305; x25854, x28901; x25350, x31393; x25759, x28909; x25394,
+            x31357; x25780, x28937
+        );
+        let x31929 = self.invariants[0] * x31928;
+        let x31934 = x28145 + x28147;
+        let x31936 = x28117 + x28119;
+        let x31938 = x28123 + x28125;
+        let x31942 = fma_sum!(
+            0.7200000000000002 * (self.invariants[12] * x31934); self.invariants[11],
+            fma_sum!(0.9 * x31936; 0.6000000000000001, x31938)
+        );
+        let x31946 = x25860 * x29970;
+        let x31948 = x25939 * x30429;
+        let x31950 = fma_sum!(- 0.2 * x31946; - 0.2, x31948);
+        let x31951 = q[7] * x30551;
+        let x31953 = dq[7] * x28858;
+        let x31956 = self.invariants[1] * (x31338 - x31951 - x31953);
+        let x31960 = fma_sum!(0.6 * x27839; 0.75, x27837);
+        let x31962 = x28137 + x28139;
+        let x31964 = x28131 + x28133;
+        let x31966 = fma_sum!(0.6 * x31962; 0.75, x31964);
+        let x31974 = x25863 * x29970;
+        let x31976 = x25945 * x30429;
+        let x31978 = fma_sum!(- 0.25 * x31974; - 0.25, x31976);
+        let x31979 = x28151 + x28153;
+        let x31980 = 0.5 * x31979;
+        let x31982 = q[6] * x30505;
+        let x31983 = x25447 * x31982;
+        let x31989 = q[6] * x30551;
+        let x31991 = dq[6] * x28858;
+        let x31994 = q[7] * x30556;
+        let x31996 = dq[7] * x28861;
+        let x31999 = fma_sum!(- 3.0 * x31989; - 3.0, x31991)
+            + fma_sum!(- 3.6 * x31994; - 3.6, x31996);
+        let x32006 = dq[9] * x28793;
+        let x32008 = q[9] * x30436;
+        let x32011 = x25866 * x29970;
+        let x32013 = x25951 * x30429;
+        let x32016 = fma_sum!(2.0 * x32006; 2.0, x32008)
+            + fma_sum!(- 0.3333333333333333 * x32011; - 0.3333333333333333, x32013);
+        let x32017 = q[6] * x30556;
+        let x32019 = dq[6] * x28861;
+        let x32021 = x31348 - x32017 - x32019;
+        let x32025 = -x28111 - x28112;
+        let x32026 = 7.2 * x32025;
+        let x32028 = q[7] * x30505;
+        let x32029 = x359 * x32028;
+        let x32035 = dq[8] * x28793;
+        let x32037 = q[8] * x30436;
+        let x32039 = fma_sum!(2.0 * x32035; 2.0, x32037);
+        let x32043 = -x15688 - x15687;
+        let x32046 = fma_sum!(6.0 * x32043; - 0.7199999999999986, dq[7]);
+        let x32048 = x359 * x31982;
+        let x32050 = dq[7] * x28864;
+        let x32056 = dq[4] * x28789;
+        let x32058 = x359 * x30429;
+        let x32060 = fma_sum!(2.0 * x32056; 2.0, x32058);
+        let x32068 = self.invariants[16] * x31299;
+        let x32097 = self.invariants[1] * (x28926 - x29860);
+        let x32102 = -0.2 * x29956;
+        let x32106 = x28918 - x29822;
+        let x32109 = x28920 - x29821;
+        let x32113 = q[6] * x28998;
+        let x32117 = -0.25 * x29971;
+        let x32122 = fma_sum!(2.0 * x29322; - 0.3333333333333333, x29975);
+        let x32124 = x28931 - x29870;
+        let x32126 = q[7] * x29024;
+        let x32136 = 2.0 * x29560;
+        let x32140 = 2.0 * x30001;
+        let x32144 = fma_sum!(
+            2.0 * fma_sum!(self.head[7] * fma_sum!(x25327 * x29527; x26575, x28939); self
+            .head[6], fma_sum!(x25346 * x29459; x26590, x28945); x25929, x29472; self
+            .head[4], fma_sum!(- (x25299 * x30134) - x26599 * x28888 - x25456 * x29510;
+            x26643, x28852)); 6.0 * self.invariants[0], x28953 + x28960; x28843, x30146;
+            self.invariants[10], fma_sum!(x32102; x316, fma_sum!(3.6 * x32097; x28997,
+            x31960)); self.invariants[9], fma_sum!(x32117; x316, fma_sum!(self
+            .invariants[1] * fma_sum!(3.0 * x32106; 3.6, x32109); 0.5, x32113)); self
+            .invariants[8], fma_sum!(x32122; x2786, fma_sum!(3.0 * x32124; - 7.2,
+            x32126)); self.invariants[7], fma_sum!(x32136; x2786, fma_sum!(x28843 *
+            x30194; - 3.6, x29877)); self.invariants[6], fma_sum!(x32140; q[6], x31632);
+            0.39999999999999925, x30005
+        );
+        let x32154 = x316 * fma_sum!(3.0 * du[9]; 2.0, du[8]);
+        let x32157 = fma_sum!(
+            2.0 * x31854; x27018, x31305; x27122, x28901; x27000, x31393; x27242, x28909;
+            x25413, x32154; x25672, x29579
+        );
+        let x32171 = fma_sum!(
+            x31654; 2.0, x31876; x26999, x31305; x27133, x28901; x27012, x31393; x27255,
+            x28909; x25369, x32154; x25750, x29579
+        );
+        let x32198 = fma_sum!(0.5333333333333333 * x31938; 0.75, x31936);
+        let x32202 = 0.6000000000000001 * x31934;
+        let x32214 = fma_sum!(
+            2.0 * x31911; x27011, x31357; x27098, x28937; x25394, x32154; x25780, x29579
+        );
+        let x32225 = fma_sum!(0.6666666666666666 * x27837; 0.5, x27839);
+        let x32229 = fma_sum!(0.6666666666666666 * x31964; 0.5, x31962);
+        let x32237 = 0.4444444444444444 * x31979;
+        let x32250 = fma_sum!(- 3.0 * x31994; - 3.0, x31996)
+            + fma_sum!(- 2.6666666666666665 * x31989; - 2.6666666666666665, x31991);
+        let x32258 = 6.0 * x32025;
+        let x32268 = fma_sum!(5.333333333333333 * x32043; - 0.5999999999999989, dq[7]);
+        let x32283 = self.invariants[15] * x31299;
+        let x32341 = fma_sum!(
+            2.0 * fma_sum!(self.head[7] * fma_sum!(x25327 * x29639; x27000, x28939); self
+            .head[6], fma_sum!(x25346 * x29581; x27012, x28945); x25929, x29591; self
+            .head[4], fma_sum!(- (x25299 * x30236) - x27021 * x28888 - x25456 * x29625;
+            x27058, x28852)); x28843, x30251; 4.0 * self.invariants[0], x28953 + x30059;
+            self.invariants[9], fma_sum!(x32102; x316, fma_sum!(3.0 * x32097; x28997,
+            x32225)); self.invariants[8], fma_sum!(x32117; x316, fma_sum!(self
+            .invariants[1] * fma_sum!(3.0 * x32109; 2.6666666666666665, x32106);
+            0.4444444444444444, x32113)); self.invariants[7], fma_sum!(x32122; x2786,
+            fma_sum!(2.6666666666666665 * x32124; - 6.0, x32126)); self.invariants[6],
+            fma_sum!(x32136; x2786, fma_sum!(x28843 * x30286; - 3.0, x29877)); self
+            .invariants[5], fma_sum!(x32140; q[6], x31845); 0.39999999999999925, x30103
+        );
+        let x32349 = fma_sum!(
+            x27406 * x31305; x27499, x28901; x27393, x31393; x27618, x28909; x27440,
+            x31357; x27473, x28937
+        );
+        let x32362 = fma_sum!(
+            x27408 * x31305; x25835, x28901; x27395, x31393; x25645, x28909; x25412,
+            x31357; x25667, x28937
+        );
+        let x32404 = 2.0
+            * fma_sum!(
+                self.head[7] * fma_sum!(x25327 * x29669; x27393, x28939); self.head[6],
+                fma_sum!(x25346 * x29679; x27395, x28945); self.head[4], fma_sum!(-
+                (x25299 * x30327) - x27410 * x28888 - x25456 * x29711; x27443, x28852)
+            );
+        let x32415 = fma_sum!(
+            - 0.4 * (self.invariants[8] * x25860); - 0.5 * self.invariants[7], x25863
+        );
+        let x32420 = 2.0 * x30551;
+        let x32425 = fma_sum!(0.39999999999999925 * x30505; 2.0, x30559);
+        let x32439 = fma_sum!(
+            2.0 * fma_sum!(self.head[4] * (x28845 + x28852); self.invariants[5], x28861);
+            x28843, x30350; self.invariants[6], fma_sum!(x29558; - 0.3333333333333333,
+            x28855); self.invariants[3], x29086
+        );
+        let x32454 = fma_sum!(- 0.0010240000000000002; - 0.5, x28081);
+        let x32497 = fma_sum!(
+            0.020000000000000004 * (self.invariants[12] * x28043); 0.05 * x25444, x29941
+        );
+        let x32504 = fma_sum!(
+            x25441 * fma_sum!(0.04000000000000001 * (self.invariants[12] * x25860); 0.05
+            * self.invariants[11], x25863); 0.05 * x25860, x29937
+        );
+        let x32518 = fma_sum!(x27962; 0.03333333333333333, x27960);
+        let x32531 = 0.041666666666666664 * (x27966 + x27969);
+        let x32567 = 0.4 * fma_sum!(- (dq[4] * x25441); - x359, x25860);
+        let x32597 = fma_sum!(
+            0.5 * fma_sum!(- (dq[4] * x25444); - x359, x25863); - 0.039999999999999925,
+            x25860
+        );
+        let x32624 = fma_sum!(
+            0.3333333333333333 * fma_sum!(- (dq[4] * x25447); - x359, x25866); -
+            0.049999999999999906, x25863
+        );
+        let x32663 = fma_sum!(0.39999999999999925 * x30436; - 2.0, x30475);
+        let x32668 = fma_sum!(
+            2.0 * fma_sum!(fma_sum!(- (self.invariants[15] * x31303); self
+            .invariants[13], x30436); self.head[7], - (x25277 * x31407) - x25836 *
+            x28939; self.head[6], - (x25294 * x31436) - x25852 * x28945; self.head[5],
+            fma_sum!(- (x25297 * x31928); - x25854, x28952); self.head[4], fma_sum!(-
+            (x25873 * x28807) - x25352 * x30936 - x25998 * x28888; x25456, x30459)); self
+            .invariants[0], fma_sum!(6.0 * (self.invariants[16] * (- x31292 - x31293)); -
+            4.0 * self.invariants[14], du[6]); x674, fma_sum!(x30436 * x32497; x28793,
+            x32504); self.invariants[10], fma_sum!(2.0 * fma_sum!(q[7] * x30986; dq[7],
+            x28977); 0.2 * self.invariants[1], fma_sum!(x25441 * x30467; x25860, x28813);
+            x674, fma_sum!(x28967 * x30436; x28793, x32518)); self.invariants[9],
+            fma_sum!(2.0 * fma_sum!(q[7] * x31011; dq[7], x28992; q[6], x30986; dq[6],
+            x28977); x674, fma_sum!(x28793 * x32531; 0.041666666666666664 * x25444,
+            x30462); self.invariants[1], fma_sum!(0.25 * fma_sum!(x25444 * x30467;
+            x25863, x28813); 0.2, fma_sum!(x25441 * x30472; x25860, x28816))); self
+            .invariants[8], fma_sum!(2.0 * fma_sum!(- (q[7] * x30960) - dq[7] * x29017;
+            q[6], x31011; dq[6], x28992); self.invariants[1], fma_sum!(0.25 *
+            fma_sum!(x25444 * x30472; x25863, x28816); 0.3333333333333333,
+            fma_sum!(x25447 * x30467; x25866, x28813); x28793, x32567; - 0.4 * x25441,
+            x30481)); self.invariants[7], fma_sum!(2.0 * (- (q[7] * x30972) - dq[7] *
+            x29035 - q[6] * x30960 - dq[6] * x29017); self.invariants[1],
+            fma_sum!(0.3333333333333333 * fma_sum!(x25447 * x30472; x25866, x28816);
+            x25441, fma_sum!(- 0.039999999999999925 * x30436; 0.2, x30475); x28793,
+            x32597; - 0.5 * x25444, x30481; 0.2 * x25860, x28819)); self.invariants[6],
+            fma_sum!(2.0 * fma_sum!(- (x359 * x30467) - dq[4] * x28813 - q[6] * x30972 -
+            dq[6] * x29035; q[7], du[4]; u[4], dq[7]); self.invariants[1],
+            fma_sum!(x25444 * fma_sum!(- 0.049999999999999906 * x30436; 0.25, x30475);
+            x28793, x32624; - 0.3333333333333333 * x25447, x30481; 0.25 * x25863,
+            x28819)); self.invariants[5], fma_sum!(2.0 * fma_sum!(- (x359 * x30472) -
+            dq[4] * x28816 - dq[7] * x28887 - q[7] * x30935; q[6], du[4]; u[4], dq[6]);
+            0.3333333333333333 * self.invariants[1], fma_sum!(x25447 * x30475; x25866,
+            x28819); - 0.39999999999999925, x30467); self.invariants[4], fma_sum!(2.0 *
+            fma_sum!(- (dq[6] * x28887) - q[6] * x30935; x659, x30436); -
+            0.39999999999999925, x30472; 4.0 * dq[4], x29139); self.invariants[3],
+            fma_sum!(dq[4] * x29192; x359, x32663); - 0.39999999999999925, x30476
+        );
+        let x32697 = q[9] * x30472;
+        let x32698 = dq[9] * x28816;
+        let x32699 = q[8] * x30467;
+        let x32700 = dq[8] * x28813;
+        let x32717 = dq[7] * x28843;
+        let x32718 = -x32717;
+        let x32719 = -x32028;
+        let x32720 = x32008 + x32719;
+        let x32725 = -x31982;
+        let x32741 = fma_sum!(q[9] * x30467; dq[9], x28813);
+        let x32745 = dq[6] * x28843;
+        let x32747 = x32725 - x32745;
+        let x32748 = x32035 + x32037;
+        let x32757 = fma_sum!(q[8] * x30472; dq[8], x28816);
+        let x32763 = fma_sum!(2.0 * x32717; 2.0, x32028);
+        let x32768 = fma_sum!(x32763; 2.0, - x32006 - x32008);
+        let x32773 = dq[9] * x28819;
+        let x32780 = fma_sum!(2.0 * x32745; 2.0, x31982);
+        let x32785 = fma_sum!(x32780; 2.0, - x32035 - x32037);
+        let x32789 = fma_sum!(
+            2.0 * fma_sum!(fma_sum!(fma_sum!(- (self.invariants[16] * x31333); - self
+            .invariants[15], x31353); - self.invariants[17], x31343); self.head[7], -
+            (x25413 * x31407) - x25672 * x28939; self.head[6], - (x25369 * x31436) -
+            x25750 * x28945; self.head[5], - (x25394 * x31928) - x25780 * x28952; self
+            .head[4], fma_sum!(x25299 * x30459; x25856, x28807; x25352, x30541; x25998,
+            x28852); self.invariants[7], x31989 + x31991 + x31994 + x31996 + x32697 +
+            x32698 + x32699 + x32700; self.invariants[4], fma_sum!(q[8] * x30475; dq[8],
+            x28819; q[6], x30559; dq[6], x28864)); self.invariants[1], fma_sum!(self
+            .invariants[10] * fma_sum!(x25860 * x29847; 0.2 * x25441, x32006 + x32718 +
+            x32720); self.invariants[9], fma_sum!(0.2 * (x25441 * (x32037 + x32725));
+            0.25 * x25444, x32720; x28129, x28843; x28295, x28793)); 4.0, fma_sum!(-
+            (self.invariants[14] * du[5]); self.invariants[13], x30429); self
+            .invariants[8], fma_sum!(2.0 * (x31951 + x31953 + x32741); self
+            .invariants[1], fma_sum!(x25863 * x29865; 0.25 * x25444, x32747 + x32748));
+            self.invariants[6], fma_sum!(2.0 * (x32017 + x32019 + x32757); dq[4], x29726;
+            x359, x32768); self.invariants[5], fma_sum!(2.0 * fma_sum!(x32050 + x32773;
+            q[9], x30475; q[7], x30559); dq[4], x29730; x359, x32785)
+        );
+        let x32796 = -fma_sum!(
+            0.5 * fma_sum!(- (x28887 * x30575) - x28875 * x30935 - x29195 * x30429 -
+            x28011 * x29737; x28839, x31015; x29812, x30540; x29883, x30436; u[9],
+            fma_sum!(x31570; 2.0, fma_sum!(self.head[5] * fma_sum!(x25350 * x31366;
+            x25759, x29220); self.head[7], fma_sum!(x25327 * x31398; x25646, x29207;
+            x25247, x31407; x25584, x28939); self.head[6], fma_sum!(x25346 * x31427;
+            x25724, x29298; x25249, x31436; x25988, x28945); self.head[4], fma_sum!(-
+            (x25299 * x30601) - x25856 * x29922 - x25320 * x30936 - x25587 * x28888 -
+            x25456 * x31056; x25873, x29278; x25468, x30541; x25513, x28852)); x29935,
+            fma_sum!(x29943 * x30505; x28843, x31464); self.invariants[10],
+            fma_sum!(x31487; x316, fma_sum!(self.invariants[1] * fma_sum!(dq[9] * x31470;
+            q[9], fma_sum!(x31473; - 3.6, x30551)); x674, fma_sum!(x29952 * x30505;
+            x28843, x31481))); self.invariants[9], fma_sum!(x31514; x316, fma_sum!(x674 *
+            fma_sum!(x28843 * x31490; 0.5, x31492); self.invariants[1], fma_sum!(dq[9] *
+            x31498; dq[8], x31501; q[9], fma_sum!(x31504; - 3.6, x30556); q[8], x31473 +
+            x31507))); self.invariants[8], fma_sum!(x31521; x2786, fma_sum!(dq[8] *
+            x31523; q[8], x31504 + x31525; x28843, x31528; - 7.2, x31530)); self
+            .invariants[7], fma_sum!(x31540; x2786, fma_sum!(q[9] * x31543; x28843,
+            x31547; - 6.0, x31549; - 3.6, x31551)); self.invariants[6], fma_sum!(x13842;
+            x2786, fma_sum!(dq[8] * x31559; q[8], x31563))); du[9], x31636; u[8],
+            fma_sum!(x31791; 2.0, fma_sum!(self.head[5] * fma_sum!(x25350 * x31647;
+            x25759, x29366); self.head[7], fma_sum!(x25327 * x31662; x25646, x29356;
+            x26139, x31407; x26294, x28939); self.head[6], fma_sum!(x25346 * x31676;
+            x25724, x29423; x26141, x31436; x26424, x28945); self.head[4], fma_sum!(-
+            (x25299 * x30635) - x25856 * x30041 - x26159 * x30936 - x26297 * x28888 -
+            x25456 * x31101; x25873, x29408; x26203, x30541; x26239, x28852)); x316,
+            fma_sum!(x27957 * fma_sum!(x30055 * x30505; x28843, x31703); x27951,
+            fma_sum!(x28843 * x31707; 0.6000000000000001 * x25441, x30940)); self
+            .invariants[9], fma_sum!(x31487; x316, fma_sum!(self.invariants[1] *
+            fma_sum!(dq[9] * x31714; q[9], x31507 + x31716); x674, fma_sum!(x30066 *
+            x30505; x28843, x31724))); self.invariants[8], fma_sum!(x31514; x316,
+            fma_sum!(x674 * fma_sum!(x28843 * x31732; 0.4444444444444444, x31492); self
+            .invariants[1], fma_sum!(dq[9] * x31738; dq[8], x31741; q[9], x31525 +
+            x31743; q[8], fma_sum!(x31716; - 2.6666666666666665, x30551)))); self
+            .invariants[7], fma_sum!(x31521; x2786, fma_sum!(dq[8] * x31756; q[8],
+            fma_sum!(x31743; - 2.6666666666666665, x30556); x28843, x31761; - 6.0,
+            x31530)); self.invariants[6], fma_sum!(x31540; x2786, fma_sum!(q[9] * x31563;
+            x28843, x31771; - 5.333333333333333, x31549; - 3.0, x31551)); self
+            .invariants[5], fma_sum!(x13842; x2786, fma_sum!(dq[8] * x31781; q[8],
+            x31785))); du[8], x31849; u[7], fma_sum!(2.0 * fma_sum!(self.head[7] *
+            fma_sum!(x25327 * x31866; x25646, x29527; x26575, x31407; x26844, x28939);
+            self.head[6], fma_sum!(x25346 * x31884; x25724, x29459; x26590, x31436;
+            x26857, x28945); self.head[4], fma_sum!(- (x25299 * x30681) - x25856 * x30134
+            - x26599 * x30936 - x26733 * x28888 - x25456 * x31132; x25873, x29510;
+            x26643, x30541; x26690, x28852)); self.head[5], fma_sum!(2.0 *
+            fma_sum!(x25350 * x31917; x25759, x29472); 6.0, x31929); x29935,
+            fma_sum!(x30145 * x30505; x28843, x31942); self.invariants[10],
+            fma_sum!(x31950; x316, fma_sum!(3.6 * x31956; x674, fma_sum!(x30505 * x31960;
+            x28843, x31966))); self.invariants[9], fma_sum!(x31978; x316, fma_sum!(x674 *
+            fma_sum!(x28843 * x31980; 0.5, x31983); self.invariants[1], fma_sum!(x31999;
+            3.0, x31330; 3.6, x31325))); self.invariants[8], fma_sum!(x32016; x2786,
+            fma_sum!(3.0 * x32021; x28843, x32026; - 7.2, x32029)); self.invariants[7],
+            fma_sum!(x32039; x2786, fma_sum!(q[7] * x31543; x28843, x32046; - 6.0,
+            x32048; - 3.6, x32050)); self.invariants[6], fma_sum!(x32060; x2786,
+            fma_sum!(dq[6] * x31559; q[6], x31563)); 0.39999999999999925, x31134; 6.0,
+            x32068); du[7], x32144; u[6], fma_sum!(2.0 * fma_sum!(self.head[7] *
+            fma_sum!(x25327 * x32157; x25646, x29639; x27000, x31407; x27242, x28939);
+            self.head[6], fma_sum!(x25346 * x32171; x25724, x29581; x27012, x31436;
+            x27255, x28945); self.head[4], fma_sum!(- (x25299 * x30715) - x25856 * x30236
+            - x27021 * x30936 - x27135 * x28888 - x25456 * x31166; x25873, x29625;
+            x27058, x30541; x27100, x28852)); x316, fma_sum!(x27957 * fma_sum!(x30249 *
+            x30505; x28843, x32198); x27951, fma_sum!(x28843 * x32202; 0.6000000000000001
+            * x25441, x32028)); self.head[5], fma_sum!(2.0 * fma_sum!(x25350 * x32214;
+            x25759, x29591); 4.0, x31929); self.invariants[9], fma_sum!(x31950; x316,
+            fma_sum!(3.0 * x31956; x674, fma_sum!(x30505 * x32225; x28843, x32229)));
+            self.invariants[8], fma_sum!(x31978; x316, fma_sum!(x674 * fma_sum!(x28843 *
+            x32237; 0.4444444444444444, x31983); self.invariants[1], fma_sum!(x32250;
+            3.0, x31325; 2.6666666666666665, x31330))); self.invariants[7],
+            fma_sum!(x32016; x2786, fma_sum!(2.6666666666666665 * x32021; x28843, x32258;
+            - 6.0, x32029)); self.invariants[6], fma_sum!(x32039; x2786, fma_sum!(q[7] *
+            x31563; x28843, x32268; - 5.333333333333333, x32048; - 3.0, x32050)); self
+            .invariants[5], fma_sum!(x32060; x2786, fma_sum!(dq[6] * x31781; q[6],
+            x31785)); 0.39999999999999925, x31168; 4.0, x32283); du[6], x32341; 2.0 *
+            u[5], fma_sum!(self.head[7] * fma_sum!(x25327 * x32349; x25646, x29669;
+            x27393, x31407; x27618, x28939); self.head[6], fma_sum!(x25346 * x32362;
+            x25724, x29679; x27395, x31436; x25645, x28945); self.head[4], fma_sum!(-
+            (x25299 * x30871) - x25856 * x30327 - x27410 * x30936 - x27502 * x28888 -
+            x25456 * x31241; x25873, x29711; x27443, x30541; x27476, x28852)); du[5],
+            x32404; u[4], fma_sum!(2.0 * fma_sum!(self.head[4] * (x30508 + x30541); self
+            .invariants[5], x30556); 4.0 * self.invariants[4], x30565; self
+            .invariants[1], fma_sum!(x30347 * x30505; x28843, x32415); self
+            .invariants[6], fma_sum!(x32420; 0.3333333333333333, x30547); self
+            .invariants[3], x32425); du[4], x32439; x28165, x29800; x27869, x31202;
+            x28201, x29748; x27887, x30792; x27936, x30841; x27896, x30374; x31191,
+            x31220; x29793, x31184); x30752, x32454; x28789, fma_sum!(- 0.5 * x32668; -
+            0.00042, x30436); x28793, fma_sum!(0.5 * x32789; - 0.00042, x30429);
+            0.03698999999999999, x31252
+        );
+        let x32798 = fma_sum!(x30824; 0.261, x30828);
+        let x32808 = fma_sum!(x31140; x25530, x28793; 2.0 * self.head[4], x29246);
+        let x32812 = fma_sum!(x31174; x26256, x28793; 2.0 * self.head[4], x29385);
+        let x32816 = fma_sum!(x26702 * x28793; 2.0 * self.head[4], x29498);
+        let x32820 = fma_sum!(x27112 * x28793; 2.0 * self.head[4], x29614);
+        let x32822 = x27748 * x28793;
+        let x32831 = fma_sum!(
+            0.5 * fma_sum!(- (x28789 * x28875); x28793, x29812; u[9], x32808; u[8],
+            x32812; u[7], x32816; u[6], x32820; u[4], x32822; x29769, x29800; x27910,
+            x29748; x3530, x29766); x29697, x30896; 0.411, x30389
+        );
+        let x32836 = fma_sum!(x29759; 0.261, x29762);
+        let x32840 = fma_sum!(
+            - 0.6000000000000004 * x32831; - s3, x29802; c3, x30391; 0.895491, x32836; -
+            0.10179400000000001, x29760; 0.1096, x29746
+        );
+        let x32842 = fma_sum!(
+            - fma_sum!(x32796; 0.10379400000000001, x30403 + x30417; -
+            0.6000000000000004, x31279; - 0.895491, x32798; 0.1076, x30752); - dq[2],
+            x32840
+        );
+        let x32846 = fma_sum!(- (s3 * x30904); c3, x31276);
+        let x32874 = fma_sum!(x29780; 0.261, x29784);
+        let x32878 = fma_sum!(
+            - fma_sum!(0.5 * fma_sum!(- (x28875 * x28887) - x28789 * x29195; x28839,
+            x29812; u[9], x31636; u[8], x31849; u[7], x32144; u[6], x32341; u[5], x32404;
+            u[4], x32439; x27869, x29800; x27887, x29748; x27936, x30374; x29793,
+            x31191); x28793, fma_sum!(0.5 * x29883; - 0.00042, x28789); x29737, x32454;
+            0.03698999999999999, x31274); - 0.6000000000000004, x32846; - 0.895491,
+            x32874; 0.10379400000000001, x29781; 0.1076, x29737
+        );
+        let x32879 = dq[2] * x32878;
+        let x32885 = -(x28835 * x30402) - x28783 * x30503;
+        let x33063 = fma_sum!(
+            2.0 * fma_sum!(fma_sum!(self.invariants[13] * x30505; self.invariants[15],
+            x31392); self.head[7], fma_sum!(x25327 * x31407; x25646, x28939); self
+            .head[6], fma_sum!(x25346 * x31436; x25724, x28945); self.head[5],
+            fma_sum!(x25350 * x31928; x25759, x28952); self.head[4], fma_sum!(- (x25299 *
+            x30936) - x25856 * x28888 - x25456 * x30541; x25873, x28852)); self
+            .invariants[0], fma_sum!(6.0 * (self.invariants[16] * x31384); - 4.0 * self
+            .invariants[14], du[8]); x674, fma_sum!(x30505 * x32497; x28843, x32504);
+            self.invariants[10], fma_sum!(2.0 * fma_sum!(q[9] * x30986; dq[9], x28977);
+            0.2 * self.invariants[1], fma_sum!(- (x25441 * x30551); - x25860, x28858);
+            x674, fma_sum!(x28967 * x30505; x28843, x32518)); self.invariants[9],
+            fma_sum!(2.0 * fma_sum!(q[9] * x31011; dq[9], x28992; q[8], x30986; dq[8],
+            x28977); x674, fma_sum!(x28843 * x32531; 0.041666666666666664 * x25444,
+            x30544); self.invariants[1], fma_sum!(0.25 * fma_sum!(- (x25444 * x30551); -
+            x25863, x28858); 0.2, fma_sum!(- (x25441 * x30556); - x25860, x28861))); self
+            .invariants[8], fma_sum!(2.0 * fma_sum!(- (q[9] * x30960) - dq[9] * x29017;
+            q[8], x31011; dq[8], x28992); self.invariants[1], fma_sum!(0.25 * fma_sum!(-
+            (x25444 * x30556); - x25863, x28861); 0.3333333333333333, fma_sum!(- (x25447
+            * x30551); - x25866, x28858); x28843, x32567; - 0.4 * x25441, x30564)); self
+            .invariants[7], fma_sum!(2.0 * (- (q[9] * x30972) - dq[9] * x29035 - q[8] *
+            x30960 - dq[8] * x29017); self.invariants[1], fma_sum!(0.3333333333333333 *
+            fma_sum!(- (x25447 * x30556); - x25866, x28861); x25441, fma_sum!(-
+            0.039999999999999925 * x30505; - 0.2, x30559); x28843, x32597; - 0.5 *
+            x25444, x30564; - 0.2 * x25860, x28864)); self.invariants[6], fma_sum!(2.0 *
+            fma_sum!(- (q[8] * x30972) - dq[8] * x29035; q[9], du[4]; u[4], dq[9]; x359,
+            x30551; dq[4], x28858); self.invariants[1], fma_sum!(x25444 * fma_sum!(-
+            0.049999999999999906 * x30505; - 0.25, x30559); x28843, x32624; -
+            0.3333333333333333 * x25447, x30564; - 0.25 * x25863, x28864)); self
+            .invariants[5], fma_sum!(2.0 * fma_sum!(- (dq[9] * x28887) - q[9] * x30935;
+            q[8], du[4]; u[4], dq[8]; x359, x30556; dq[4], x28861); 0.3333333333333333 *
+            self.invariants[1], fma_sum!(- (x25447 * x30559); - x25866, x28864);
+            0.39999999999999925, x30551); self.invariants[4], fma_sum!(2.0 * fma_sum!(-
+            (dq[8] * x28887) - q[8] * x30935; x659, x30505); 0.39999999999999925, x30556;
+            4.0 * dq[4], x29024); self.invariants[3], fma_sum!(dq[4] * x29086; x359,
+            x32425); 0.39999999999999925, x30560
+        );
+        let x33076 = x25511 * x28952;
+        let x33084 = 4.5 * x31033;
+        let x33087 = x316 * x25507;
+        let x33092 = fma_sum!(self.head[2] * x25555; self.head[1], x25577);
+        let x33095 = fma_sum!(
+            x25587 * x28789; x25320, x30429; - x25513, x28793; - x25468, x30436; u[7],
+            x33084; du[7], x29233; u[6], x33087; du[6], x29240; u[5], x33092; du[5],
+            x29244
+        );
+        let x33122 = x25653 * x28939;
+        let x33135 = self.invariants[0] * fma_sum!(q[5] * x31436; dq[5], x28945);
+        let x33141 = fma_sum!(0.2 * (x25860 * x28810); 0.2 * x25939, x30436);
+        let x33145 = fma_sum!(- (dq[9] * x29309); x332, x30436);
+        let x33147 = x32718 + x32719;
+        let x33158 = fma_sum!(0.25 * (x25863 * x28810); 0.25 * x25945, x30436);
+        let x33163 = x32006 + x32008;
+        let x33165 = -3.0 * x32028;
+        let x33179 = fma_sum!(fma_sum!(2.0 * x30466; 2.0, x30467); 2.0, x30465);
+        let x33183 = fma_sum!(- (dq[8] * x29334); x329, x30436);
+        let x33187 = -3.0 * x31982;
+        let x33195 = 2.0 * (x30471 + x30472);
+        let x33206 = x26237 * x28952;
+        let x33216 = x316 * x26233;
+        let x33221 = fma_sum!(self.head[2] * x26274; self.head[1], x26289);
+        let x33224 = fma_sum!(
+            x26297 * x28789; x26159, x30429; - x26239, x28793; - x26203, x30436; u[7],
+            x33087; du[7], x29240; u[6], x33216; du[6], x29379; u[5], x33221; du[5],
+            x29383
+        );
+        let x33305 = x26688 * x28952;
+        let x33317 = 9.0 * x31040;
+        let x33320 = 6.0 * x31040;
+        let x33331 = fma_sum!(
+            self.head[2] * fma_sum!(x26715; x316, fma_sum!(9.0 * dq[7]; 6.0, dq[6]));
+            self.head[1], x26724 + x26843
+        );
+        let x33334 = fma_sum!(
+            x26733 * x28789; x26599, x30429; - x26690, x28793; - x26643, x30436; u[9],
+            x33084; du[9], x29233; u[8], x33087; du[8], x29240; u[7], x33317; du[7],
+            x29485; u[6], x33320; du[6], x29489; u[5], x33331; du[5], x29496
+        );
+        let x33364 = self.invariants[0] * (-(q[5] * x31407) - dq[5] * x28939);
+        let x33376 = x25653 * x28945;
+        let x33382 = fma_sum!(- 0.2 * (x25860 * x28854); - 0.2 * x25939, x30505);
+        let x33386 = fma_sum!(- (x321 * x30505); dq[7], x29322);
+        let x33398 = fma_sum!(- 0.25 * (x25863 * x28854); - 0.25 * x25945, x30505);
+        let x33404 = 3.0 * x32008;
+        let x33418 = fma_sum!(fma_sum!(x32420; 2.0, x30550); 2.0, x30549);
+        let x33422 = fma_sum!(- (x315 * x30505); dq[6], x29560);
+        let x33426 = 3.0 * x32037;
+        let x33434 = 2.0 * (x30555 + x30556);
+        let x33445 = x27098 * x28952;
+        let x33459 = 4.0 * x31040;
+        let x33470 = fma_sum!(
+            self.head[2] * fma_sum!(x27122; x316, fma_sum!(6.0 * dq[7]; 4.0, dq[6]));
+            self.head[1], x27128 + x27241
+        );
+        let x33473 = fma_sum!(
+            x27135 * x28789; x27021, x30429; - x27100, x28793; - x27058, x30436; u[9],
+            x33087; du[9], x29240; u[8], x33216; du[8], x29379; u[7], x33320; du[7],
+            x29489; u[6], x33459; du[6], x29605; u[5], x33470; du[5], x29612
+        );
+        let x33583 = fma_sum!(self.head[2] * x27498; self.head[1], x27617);
+        let x33586 = fma_sum!(
+            x27502 * x28789; x27410, x30429; - x27476, x28793; - x27443, x30436; u[9],
+            x33092; du[9], x29244; u[8], x33221; du[8], x29383; u[7], x33331; du[7],
+            x29496; u[6], x33470; du[6], x29612; u[5], x33583; du[5], x29695
+        );
+        let x33622 = x28793 * x30935;
+        let x33623 = x28887 * x30436;
+        let x33632 = fma_sum!(x115 * x28241; - 0.8517443114562933 * c2, x12491)
+            + fma_sum!(- (x12437 * x29757); - s2, x30821);
+        let x33633 = x30774 + x32885;
+        let x33636 = -fma_sum!(x33632; 0.6000000000000004, x33633);
+        let x33637 = -fma_sum!(x33622 + x33623; - x28789, x30540; - x28839, x30429)
+            + x33636;
+        let x33641 = fma_sum!(x27753; 2.0, x13104 + x15633);
+        let x33648 = fma_sum!(
+            0.5 * fma_sum!(- (x28839 * x30490) - x28826 * x30540 - x28805 * x30575 -
+            x28875 * x30457 - x28793 * x33063 - x29089 * x30436 - x28165 * x29737 -
+            x27869 * x30752; x28843, x32668; x29195, x30505; u[9], fma_sum!(2.0 *
+            fma_sum!(self.head[5] * (- (x25394 * x31366) - x25780 * x29220 - x25312 *
+            x31928 - x33076); self.head[4], fma_sum!(x25299 * x33095; x25856, x29246;
+            x25320, x30459; x25587, x28807; x25352, x31056; x25998, x29278; x25251,
+            x30541; x25990, x28852); self.invariants[5], x30475); self.invariants[6],
+            x30484; x316, fma_sum!(18.0 * (self.invariants[17] * du[7]); 12.0 * self
+            .invariants[16], du[6]); self.head[7], fma_sum!(2.0 * (- (x25413 * x31398) -
+            x25672 * x29207 - x25463 * x31407); - 6.0, x33122); self.head[6],
+            fma_sum!(2.0 * (- (x25369 * x31427) - x25750 * x29298); 6.0, x33135); self
+            .invariants[10], fma_sum!(x33141; x2786, fma_sum!(3.6 * x33145; q[9],
+            fma_sum!(3.6 * x33147; 7.2, x32006))); self.invariants[9], fma_sum!(x33158;
+            x2786, fma_sum!(q[9] * fma_sum!(6.6 * x32035; - 3.6, x31982); q[8],
+            fma_sum!(x33165; 6.6, x33163); x28843, fma_sum!(x26063; 3.0, x25602))); self
+            .invariants[8], fma_sum!(x33179; x2786, fma_sum!(3.0 * x33183; q[8],
+            fma_sum!(x33187; 6.0, x32035; - 3.0, x32745))); self.invariants[7], x33195);
+            du[9], x29345; u[8], fma_sum!(2.0 * fma_sum!(self.head[5] * (- (x25394 *
+            x31647) - x25780 * x29366 - x26151 * x31928 - x33206); self.head[4],
+            fma_sum!(x25299 * x33224; x25856, x29385; x26159, x30459; x26297, x28807;
+            x25352, x31101; x25998, x29408; x26143, x30541; x26426, x28852); self
+            .invariants[4], x30475); self.invariants[5], x30484; x316, fma_sum!(12.0 *
+            (self.invariants[16] * du[7]); 8.0 * self.invariants[15], du[6]); self
+            .head[7], fma_sum!(2.0 * (- (x25413 * x31662) - x25672 * x29356 - x1152 *
+            x31407); - 4.0, x33122); self.head[6], fma_sum!(2.0 * (- (x25369 * x31676) -
+            x25750 * x29423); 4.0, x33135); self.invariants[9], fma_sum!(x33141; x2786,
+            fma_sum!(3.0 * x33145; q[9], fma_sum!(x33165; 6.0, x32006; - 3.0, x32717)));
+            self.invariants[8], fma_sum!(x33158; x2786, fma_sum!(q[9] * fma_sum!(x33187;
+            5.666666666666666, x32035); q[8], fma_sum!(5.666666666666666 * x33163; -
+            2.6666666666666665, x32028); x28843, fma_sum!(x26495; 3.0, x25605))); self
+            .invariants[7], fma_sum!(x33179; x2786, fma_sum!(2.6666666666666665 * x33183;
+            q[8], fma_sum!(2.6666666666666665 * x32747; 5.333333333333333, x32035)));
+            self.invariants[6], x33195); du[8], x29448; u[7], fma_sum!(2.0 *
+            fma_sum!(self.head[5] * (- (x25394 * x31917) - x25780 * x29472 - x26589 *
+            x31928 - x33305); self.head[4], fma_sum!(x25299 * x33334; x25856, x29498;
+            x26599, x30459; x26733, x28807; x25352, x31132; x25998, x29510; x26592,
+            x30541; x26859, x28852); self.invariants[5], x30559); self.invariants[6],
+            x30566; x316, fma_sum!(- 18.0 * (self.invariants[17] * du[9]); - 12.0 * self
+            .invariants[16], du[8]); self.head[7], fma_sum!(2.0 * (- (x25413 * x31866) -
+            x25672 * x29527); 6.0, x33364); self.head[6], fma_sum!(2.0 * (- (x25369 *
+            x31884) - x25750 * x29459 - x25463 * x31436); - 6.0, x33376); self
+            .invariants[10], fma_sum!(x33382; x2786, fma_sum!(3.6 * x33386; q[7],
+            fma_sum!(3.6 * x33163; - 7.2, x32717))); self.invariants[9], fma_sum!(x33398;
+            x2786, fma_sum!(q[7] * fma_sum!(- 6.6 * x32745; 3.6, x32037); q[6],
+            fma_sum!(x33404; 6.6, x33147); x28793, fma_sum!(3.0 * x28197; 3.6, x28196)));
+            self.invariants[8], fma_sum!(x33418; x2786, fma_sum!(3.0 * x33422; q[6],
+            fma_sum!(x33426; 3.0, x32035; - 6.0, x32745))); self.invariants[7], x33434);
+            du[7], x29572; u[6], fma_sum!(2.0 * fma_sum!(self.head[5] * (- (x25394 *
+            x32214) - x25780 * x29591 - x27011 * x31928 - x33445); self.head[4],
+            fma_sum!(x25299 * x33473; x25856, x29614; x27021, x30459; x27135, x28807;
+            x25352, x31166; x25998, x29625; x27014, x30541; x27257, x28852); self
+            .invariants[4], x30559); self.invariants[5], x30566; x316, fma_sum!(- 12.0 *
+            (self.invariants[16] * du[9]); - 8.0 * self.invariants[15], du[8]); self
+            .head[7], fma_sum!(2.0 * (- (x25413 * x32157) - x25672 * x29639); 4.0,
+            x33364); self.head[6], fma_sum!(2.0 * (- (x25369 * x32171) - x25750 * x29581
+            - x1152 * x31436); - 4.0, x33376); self.invariants[9], fma_sum!(x33382;
+            x2786, fma_sum!(3.0 * x33386; q[7], fma_sum!(x33404; 3.0, x32006; - 6.0,
+            x32717))); self.invariants[8], fma_sum!(x33398; x2786, fma_sum!(q[7] *
+            fma_sum!(x33426; - 5.666666666666666, x32745); q[6],
+            fma_sum!(5.666666666666666 * x33147; 2.6666666666666665, x32008); x28793,
+            fma_sum!(3.0 * x28196; 2.6666666666666665, x28197))); self.invariants[7],
+            fma_sum!(x33418; x2786, fma_sum!(2.6666666666666665 * x33422; q[6],
+            fma_sum!(2.6666666666666665 * x32748; - 5.333333333333333, x32745))); self
+            .invariants[6], x33434); du[6], x29664; 2.0 * u[5], fma_sum!(self.head[7] *
+            (- (x25413 * x32349) - x25672 * x29669 - x27440 * x31407 - x27473 * x28939);
+            self.head[6], - (x25369 * x32362) - x25750 * x29679 - x25412 * x31436 -
+            x25667 * x28945; self.head[4], fma_sum!(x25299 * x33586; x25856, x29697;
+            x27410, x30459; x27502, x28807; x25352, x31241; x25998, x29711; x27397,
+            x30541; x27621, x28852)); du[5], x29717; u[4], fma_sum!(2.0 * (self.head[4] *
+            fma_sum!(- (x25856 * x28793) - x25299 * x30436; x25998, x28843; x25352,
+            x30505)); self.invariants[6], x32768; self.invariants[5], x32785); du[4],
+            x29732; x28449, x29800; x28325, x29748; x28356, x30792; x29769, x33637;
+            x29766, x33641; x28478, x31220; x28464, x29793); x28398, x31202
+        );
+        let x33650 = dq[3] * x30391;
+        let x33659 = x28789 * x30505;
+        let x33666 = fma_sum!(
+            x33636; 0.08999999999999997, - x33659 - x28843 * x30429 - x30792
+        );
+        let x33728 = fma_sum!(0.2 * x31946; 0.2, x31948);
+        let x33732 = self.invariants[1] * (x32741 - x31339 - x31340);
+        let x33744 = fma_sum!(0.25 * x31974; 0.25, x31976);
+        let x33746 = x25447 * x32037;
+        let x33758 = fma_sum!(3.0 * x32699; 3.0, x32700)
+            + fma_sum!(3.6 * x32697; 3.6, x32698);
+        let x33768 = x32763
+            + fma_sum!(0.3333333333333333 * x32011; 0.3333333333333333, x32013);
+        let x33771 = x32757 - x31349 - x31350;
+        let x33774 = x359 * x32008;
+        let x33782 = fma_sum!(- 0.7199999999999986 * x30436; 3.6, x30475);
+        let x33785 = x359 * x32037;
+        let x33794 = fma_sum!(- 2.0 * x32056; - 2.0, x32058);
+        let x33798 = fma_sum!(- 0.5999999999999989 * x30436; 3.0, x30475);
+        let x33886 = fma_sum!(3.0 * x32697; 3.0, x32698)
+            + fma_sum!(2.6666666666666665 * x32699; 2.6666666666666665, x32700);
+        let x33911 = fma_sum!(2.6666666666666665 * x30475; - 0.5333333333333323, x30436);
+        let x33971 = -3.6 * du[7];
+        let x33985 = x25447 * x30969;
+        let x33994 = 3.0 * x30467;
+        let x34006 = fma_sum!(fma_sum!(x31518; 2.0, x30945); 2.0, x30943);
+        let x34008 = 3.0 * x30472;
+        let x34012 = x359 * x30945;
+        let x34021 = fma_sum!(fma_sum!(x31537; 2.0, x30969); 2.0, x30967);
+        let x34024 = x359 * x30969;
+        let x34026 = dq[7] * x28819;
+        let x34113 = -2.6666666666666665 * du[6];
+        let x34236 = fma_sum!(
+            fma_sum!(fma_sum!(x28789 * fma_sum!(0.5 * x33063; 0.00042000000000000023,
+            x30505); - 0.03698999999999999, x33666); 0.5, fma_sum!(- (x29883 * x30505);
+            x28805, x31015; x29812, x30457; x28887, x30490; x28826, x30935; x29089,
+            x30429; u[9], fma_sum!(2.0 * fma_sum!(self.head[7] * (- (x25277 * x31398) -
+            x25836 * x29207 - x25314 * x31407 - x25557 * x28939); self.head[6], - (x25294
+            * x31427) - x25852 * x29298 - x25317 * x31436 - x25585 * x28945; self
+            .head[4], fma_sum!(- (x25873 * x29246) - x25468 * x30459 - x25513 * x28807 -
+            x25352 * x30601 - x25998 * x29922 - x25251 * x30936 - x25990 * x28888;
+            x25456, x33095)); self.head[5], fma_sum!(2.0 * fma_sum!(- (x25297 * x31366);
+            - x25854, x29220); - 6.0, x31929); x29935, fma_sum!(x29943 * x30436; x28793,
+            x31464); self.invariants[10], fma_sum!(x33728; x316, fma_sum!(3.6 * x33732;
+            x674, fma_sum!(x29952 * x30436; x28793, x31481))); self.invariants[9],
+            fma_sum!(x33744; x316, fma_sum!(x674 * fma_sum!(x28793 * x31490; 0.5,
+            x33746); self.invariants[1], fma_sum!(x33758; 3.0, x31318; 3.6, x31313)));
+            self.invariants[8], fma_sum!(x33768; x2786, fma_sum!(3.0 * x33771; x28793,
+            x31528; - 7.2, x33774)); self.invariants[7], fma_sum!(x32780; x2786,
+            fma_sum!(q[9] * x33782; x28793, x31547; - 6.0, x33785; 3.6, x32773)); self
+            .invariants[6], fma_sum!(x33794; x2786, fma_sum!(dq[8] * x29998; q[8],
+            x33798)); - 0.39999999999999925, x31134; - 6.0, x32068); du[9], x30007; u[8],
+            fma_sum!(2.0 * fma_sum!(self.head[7] * (- (x25277 * x31662) - x25836 * x29356
+            - x26153 * x31407 - x26276 * x28939); self.head[6], - (x25294 * x31676) -
+            x25852 * x29423 - x26156 * x31436 - x26295 * x28945; self.head[4], fma_sum!(-
+            (x25873 * x29385) - x26203 * x30459 - x26239 * x28807 - x25352 * x30635 -
+            x25998 * x30041 - x26143 * x30936 - x26426 * x28888; x25456, x33224)); x316,
+            fma_sum!(x27957 * fma_sum!(x30055 * x30436; x28793, x31703); x27951,
+            fma_sum!(x28793 * x31707; 0.6000000000000001 * x25441, x32008)); self
+            .head[5], fma_sum!(2.0 * fma_sum!(- (x25297 * x31647); - x25854, x29366); -
+            4.0, x31929); self.invariants[9], fma_sum!(x33728; x316, fma_sum!(3.0 *
+            x33732; x674, fma_sum!(x30066 * x30436; x28793, x31724))); self
+            .invariants[8], fma_sum!(x33744; x316, fma_sum!(x674 * fma_sum!(x28793 *
+            x31732; 0.4444444444444444, x33746); self.invariants[1], fma_sum!(x33886;
+            3.0, x31313; 2.6666666666666665, x31318))); self.invariants[7],
+            fma_sum!(x33768; x2786, fma_sum!(2.6666666666666665 * x33771; x28793, x31761;
+            - 6.0, x33774)); self.invariants[6], fma_sum!(x32780; x2786, fma_sum!(q[9] *
+            x33798; x28793, x31771; - 5.333333333333333, x33785; 3.0, x32773)); self
+            .invariants[5], fma_sum!(x33794; x2786, fma_sum!(dq[8] * x30098; q[8],
+            x33911)); - 0.39999999999999925, x31168; - 4.0, x32283); du[8], x30105; u[7],
+            fma_sum!(x31570; 2.0, fma_sum!(self.head[5] * fma_sum!(- (x25297 * x31917); -
+            x25854, x29472); self.head[7], - (x25277 * x31866) - x25836 * x29527 - x26596
+            * x31407 - x26715 * x28939; self.head[6], - (x25294 * x31884) - x25852 *
+            x29459 - x26574 * x31436 - x26731 * x28945; self.head[4], fma_sum!(- (x25873
+            * x29498) - x26643 * x30459 - x26690 * x28807 - x25352 * x30681 - x25998 *
+            x30134 - x26592 * x30936 - x26859 * x28888; x25456, x33334)); x29935,
+            fma_sum!(x30145 * x30436; x28793, x31942); self.invariants[10],
+            fma_sum!(x31487; x316, fma_sum!(self.invariants[1] * fma_sum!(dq[7] * x30150;
+            q[7], fma_sum!(x33971; 3.6, x30467)); x674, fma_sum!(x30436 * x31960; x28793,
+            x31966))); self.invariants[9], fma_sum!(x31514; x316, fma_sum!(x674 *
+            fma_sum!(x28793 * x31980; 0.5, x33985); self.invariants[1], fma_sum!(dq[7] *
+            x30163; dq[6], x30166; q[7], fma_sum!(x31361; 3.6, x30472); q[6], x33971 +
+            x33994))); self.invariants[8], fma_sum!(x34006; x2786, fma_sum!(dq[6] *
+            x30181; q[6], x31361 + x34008; x28793, x32026; - 7.2, x34012)); self
+            .invariants[7], fma_sum!(x34021; x2786, fma_sum!(q[7] * x33782; x28793,
+            x32046; - 6.0, x34024; 3.6, x34026)); self.invariants[6], fma_sum!(x13842;
+            x2786, fma_sum!(dq[6] * x29998; q[6], x33798))); du[7], x30207; u[6],
+            fma_sum!(x31791; 2.0, fma_sum!(self.head[5] * fma_sum!(- (x25297 * x32214); -
+            x25854, x29591); self.head[7], - (x25277 * x32157) - x25836 * x29639 - x27018
+            * x31407 - x27122 * x28939; self.head[6], - (x25294 * x32171) - x25852 *
+            x29581 - x26999 * x31436 - x27133 * x28945; self.head[4], fma_sum!(- (x25873
+            * x29614) - x27058 * x30459 - x27100 * x28807 - x25352 * x30715 - x25998 *
+            x30236 - x27014 * x30936 - x27257 * x28888; x25456, x33473)); x316,
+            fma_sum!(x27957 * fma_sum!(x30249 * x30436; x28793, x32198); x27951,
+            fma_sum!(x28793 * x32202; 0.6000000000000001 * x25441, x30945)); self
+            .invariants[9], fma_sum!(x31487; x316, fma_sum!(self.invariants[1] *
+            fma_sum!(dq[7] * x30253; q[7], x31642 + x33994); x674, fma_sum!(x30436 *
+            x32225; x28793, x32229))); self.invariants[8], fma_sum!(x31514; x316,
+            fma_sum!(x674 * fma_sum!(x28793 * x32237; 0.4444444444444444, x33985); self
+            .invariants[1], fma_sum!(dq[7] * x30264; dq[6], x30267; q[7], x34008 +
+            x34113; q[6], fma_sum!(x31642; 2.6666666666666665, x30467)))); self
+            .invariants[7], fma_sum!(x34006; x2786, fma_sum!(dq[6] * x30277; q[6],
+            fma_sum!(x34113; 2.6666666666666665, x30472); x28793, x32258; - 6.0,
+            x34012)); self.invariants[6], fma_sum!(x34021; x2786, fma_sum!(q[7] * x33798;
+            x28793, x32268; - 5.333333333333333, x34024; 3.0, x34026)); self
+            .invariants[5], fma_sum!(x13842; x2786, fma_sum!(dq[6] * x30098; q[6],
+            x33911))); du[6], x30297; 2.0 * u[5], fma_sum!(self.head[7] * (- (x25277 *
+            x32349) - x25836 * x29669 - x27406 * x31407 - x27499 * x28939); self.head[6],
+            - (x25294 * x32362) - x25852 * x29679 - x27408 * x31436 - x25835 * x28945;
+            self.head[4], fma_sum!(- (x25873 * x29697) - x27443 * x30459 - x27476 *
+            x28807 - x25352 * x30871 - x25998 * x30327 - x27397 * x30936 - x27621 *
+            x28888; x25456, x33586)); du[5], x30335; u[4], fma_sum!(2.0 * fma_sum!(-
+            (self.invariants[5] * x30472); self.head[4], x30431 - x30437 - x30459); 4.0 *
+            self.invariants[4], x30479 + x30481; self.invariants[1], fma_sum!(x30347 *
+            x30436; x28793, x32415); self.invariants[6], fma_sum!(0.3333333333333333 *
+            (self.invariants[1] * (- x30461 - x30462)); - 2.0, x30467); self
+            .invariants[3], x32663); du[4], x30357; - x28201, x29737; - x27887, x30752;
+            x28325, x29800; x28356, x31202; x28378, x29748; x27910, x33637; x27930,
+            x29766; x30366, x30841; x30374, x30758)) + fma_sum!(x30378 * x30792; x28843,
+            fma_sum!(- 0.5 * x32789; 0.00042000000000000023, x30429)); - dq[3], x29802
+        );
+        let x34291 = fma_sum!(
+            0.5 * fma_sum!(- (x28789 * x30575) - x28875 * x30429; x30436,
+            fma_sum!(x29812; u[4], x27748); x28793, x31015; u[9], fma_sum!(x31135; x2786,
+            fma_sum!(x25529 * x30436; x25497, x28793); 2.0 * self.head[4], x33095);
+            du[9], x32808; u[8], fma_sum!(x31169; x2786, fma_sum!(x26255 * x30436;
+            x26227, x28793); 2.0 * self.head[4], x33224); du[8], x32812; u[7],
+            fma_sum!(x2786 * fma_sum!(x26701 * x30436; x26675, x28793); 2.0 * self
+            .head[4], x33334); du[7], x32816; u[6], fma_sum!(x2786 * fma_sum!(x27111 *
+            x30436; x27087, x28793); 2.0 * self.head[4], x33473); du[6], x32820; du[4],
+            x32822; x29800, x33641; x29769, x31202; x27930, x29748; x27910, x30792;
+            x3530, x33637); self.head[4], fma_sum!(u[5] * x33586; du[5], x29697); 0.411,
+            x33666
+        );
+        let x34294 = fma_sum!(x33632; 0.261, x33633);
+        let x34297 = fma_sum!(
+            0.10179400000000001 * x32885; s3, - x33648 - x33650; c3, x34236; -
+            0.6000000000000004, x34291; 0.895491, x34294; 0.1096, x30774
+        );
+        let x34319 = fma_sum!(
+            0.0010082013195341962 * x30785; 0.0020000000000000018, - (x28787 * x30503) -
+            x28835 * x30416; s3, x34236; c3, x33648 + x33650
+        );
+        let x34337 = fma_sum!(x32846; 3.431, x32874);
+        let x34339 = fma_sum!(- fma_sum!(- x34291; 3.431, x34294); - dq[2], x34337);
+        let x34343 = fma_sum!(- x32831; 3.431, x32836);
+        let x34344 = dq[2] * x34343;
+        let x34347 = fma_sum!(x31279; 3.431, x32798);
+        let x34384 = fma_sum!(s2 * (x32879 - x34297); c2, x32842);
+        let x34403 = 0.5 * x27791;
+        let x34438 = fma_sum!(
+            x2786 * fma_sum!(- 3.6 * x19157; - 3.0, x19155); 2.0, x25514
+        );
+        let x34445 = fma_sum!(
+            x2786 * fma_sum!(- 3.0 * x18893; - 2.6666666666666665, x18891); 2.0, x26240
+        );
+        let x34452 = fma_sum!(
+            x2786 * fma_sum!(- 3.6 * x19662; - 3.0, x19660); 2.0, x26691
+        );
+        let x34459 = fma_sum!(
+            x2786 * fma_sum!(- 3.0 * x19412; - 2.6666666666666665, x19410); 2.0, x27101
+        );
+        let x34465 = self.head[4] * x27476;
+        let x34479 = x28793 * x30467;
+        let x34481 = x28813 * x30436;
+        let x34483 = x28843 * x30551;
+        let x34484 = x28858 * x30505;
+        let x34487 = x28793 * x30472;
+        let x34489 = x28816 * x30436;
+        let x34491 = x28843 * x30556;
+        let x34492 = x28861 * x30505;
+        let x34495 = x28793 * x30475;
+        let x34497 = x28819 * x30436;
+        let x34499 = x28843 * x30559;
+        let x34500 = x28864 * x30505;
+        let x34507 = -x30898 - x30899;
+        let x34511 = -x30876 - x30877;
+        let x34528 = self.invariants[6] * x30505;
+        let x34538 = self.invariants[6] * x28843;
+        let x34566 = self.invariants[6] * x30436;
+        let x34576 = self.invariants[6] * x28793;
+        let x34640 = 2.0
+            * fma_sum!(
+                self.head[7] * fma_sum!(x25674 * x27428; x25418, x27513); self.head[6],
+                fma_sum!(x25752 * x27417; x25377, x27522); self.head[5], fma_sum!(x25782
+                * x27422; x25399, x27531); self.head[4], fma_sum!(x25990 * x27397;
+                x25251, x27621; x25513, x27443; x25468, x27476; x25587, x27410; x25320,
+                x27502)
+            );
+        let x34663 = 2.0
+            * fma_sum!(
+                self.head[7] * fma_sum!(x26309 * x27428; x26180, x27513); self.head[6],
+                fma_sum!(x26317 * x27417; x26169, x27522); self.head[5], fma_sum!(x26325
+                * x27422; x26174, x27531); self.head[4], fma_sum!(x26426 * x27397;
+                x26143, x27621; x26239, x27443; x26203, x27476; x26297, x27410; x26159,
+                x27502)
+            );
+        let x34686 = 2.0
+            * fma_sum!(
+                self.head[7] * fma_sum!(x26743 * x27428; x26620, x27513); self.head[6],
+                fma_sum!(x26752 * x27417; x26607, x27522); self.head[5], fma_sum!(x26761
+                * x27422; x26613, x27531); self.head[4], fma_sum!(x26859 * x27397;
+                x26592, x27621; x26690, x27443; x26643, x27476; x26733, x27410; x26599,
+                x27502)
+            );
+        let x34709 = 2.0
+            * fma_sum!(
+                self.head[7] * fma_sum!(x27144 * x27428; x27039, x27513); self.head[6],
+                fma_sum!(x27152 * x27417; x27028, x27522); self.head[5], fma_sum!(x27160
+                * x27422; x27033, x27531); self.head[4], fma_sum!(x27257 * x27397;
+                x27014, x27621; x27100, x27443; x27058, x27476; x27135, x27410; x27021,
+                x27502)
+            );
+        let x34763 = 3.0 * x25653;
+        let x34768 = fma_sum!(x25463 + x26618; x25297, x25314; x25247, x25350);
+        let x34784 = fma_sum!(x26605; x25297, x25317; x25249, x25350; - 3.0, x1155);
+        let x34794 = fma_sum!(x25312; 6.0, x26610);
+        let x34802 = x316 * self.invariants[19];
+        let x34805 = x28888 * x30597;
+        let x34815 = fma_sum!(- 2.0 * (x29920 * x30936); - 6.0, x34805)
+            + fma_sum!(- 2.0 * (x29276 * x30541); - 2.0 * x28852, x31053)
+            + fma_sum!(2.0 * (x29244 * x30459); 2.0 * x28807, x33092);
+        let x34830 = self.invariants[0] * self.invariants[16];
+        let x34834 = fma_sum!(u[5] * dq[8]; q[8], du[5]);
+        let x34839 = self.invariants[0] * x31303;
+        let x34863 = fma_sum!(
+            fma_sum!(- 2.0 * (x28888 * x29920); - 2.0 * x28852, x29276); 2.0 * x28807,
+            x29244
+        );
+        let x34874 = u[5] * self.invariants[19];
+        let x34877 = u[5] * q[8];
+        let x34881 = self.invariants[0] * x28900;
+        let x34891 = 2.0 * x25653;
+        let x34896 = fma_sum!(x1152 + x27037; x25297, x26153; x25350, x26139);
+        let x34912 = fma_sum!(x27026; x25297, x26156; x25350, x26141; - 2.0, x1155);
+        let x34922 = fma_sum!(x26151; 4.0, x26610);
+        let x34930 = x316 * self.invariants[18];
+        let x34942 = fma_sum!(- 2.0 * (x30039 * x30936); - 4.0, x34805)
+            + fma_sum!(- 2.0 * (x29406 * x30541); - 2.0 * x28852, x31098)
+            + fma_sum!(2.0 * (x29383 * x30459); 2.0 * x28807, x33221);
+        let x34985 = fma_sum!(
+            fma_sum!(- 2.0 * (x28888 * x30039); - 2.0 * x28852, x29406); 2.0 * x28807,
+            x29383
+        );
+        let x34996 = u[5] * self.invariants[18];
+        let x35008 = self.invariants[0] * (dq[5] + x25646);
+        let x35017 = self.invariants[0] * (q[5] + x25327);
+        let x35021 = fma_sum!(3.0 * x35017; x25297, x26596; x25350, x26575);
+        let x35037 = fma_sum!(x25463; x25297, x26574; x25350, x26590; 3.0, x25371);
+        let x35047 = fma_sum!(x26589; 6.0, x25396);
+        let x35057 = x28888 * x30677;
+        let x35067 = fma_sum!(- 2.0 * (x30132 * x30936); - 6.0, x35057)
+            + fma_sum!(- 2.0 * (x29508 * x30541); - 2.0 * x28852, x31129)
+            + fma_sum!(2.0 * (x29496 * x30459); 2.0 * x28807, x33331);
+        let x35085 = fma_sum!(u[5] * dq[6]; q[6], du[5]);
+        let x35090 = self.invariants[0] * x31392;
+        let x35114 = fma_sum!(
+            fma_sum!(- 2.0 * (x28888 * x30132); - 2.0 * x28852, x29508); 2.0 * x28807,
+            x29496
+        );
+        let x35127 = u[5] * q[6];
+        let x35131 = self.invariants[0] * x28908;
+        let x35147 = fma_sum!(2.0 * x35017; x25297, x27018; x25350, x27000);
+        let x35163 = fma_sum!(x1152; x25297, x26999; x25350, x27012; 2.0, x25371);
+        let x35173 = fma_sum!(x27011; 4.0, x25396);
+        let x35192 = fma_sum!(- 2.0 * (x30234 * x30936); - 4.0, x35057)
+            + fma_sum!(- 2.0 * (x29623 * x30541); - 2.0 * x28852, x31163)
+            + fma_sum!(2.0 * (x29612 * x30459); 2.0 * x28807, x33470);
+        let x35235 = fma_sum!(
+            fma_sum!(- 2.0 * (x28888 * x30234); - 2.0 * x28852, x29623); 2.0 * x28807,
+            x29612
+        );
+        let x35264 = fma_sum!(x27440; x25297, x27406; x25350, x27393);
+        let x35278 = fma_sum!(x25412; x25297, x27408; x25350, x27395);
+        let x35354 = self.invariants[9] * dq[8];
+        let x35355 = x674 * x4082;
+        let x35356 = q[6] * x35355;
+        let x35358 = self.invariants[9] * dq[6];
+        let x35359 = q[8] * x35355;
+        let x35362 = q[7] * x4082;
+        let x35363 = self.invariants[20] * x35362;
+        let x35366 = q[9] * x4082;
+        let x35367 = self.invariants[20] * x35366;
+        let x35369 = self.invariants[19] * x4082;
+        let x35373 = q[6] * x4082;
+        let x35374 = self.invariants[18] * x35373;
+        let x35376 = q[8] * x4082;
+        let x35377 = self.invariants[18] * x35376;
+        let x35380 = q[7] * x35355;
+        let x35381 = self.invariants[11] * x35380;
+        let x35383 = q[9] * x35355;
+        let x35384 = self.invariants[11] * x35383;
+        let x35388 = fma_sum!(
+            fma_sum!(4.0 * (x35354 * x35356); 4.0 * x35358, x35359); - 54.0 * dq[9],
+            x35363
+        ) + fma_sum!(- 54.0 * (dq[7] * x35367); 36.0 * x25606, x35369)
+            + (fma_sum!(- 24.0 * (dq[8] * x35374); - 24.0 * dq[6], x35377)
+                + fma_sum!(5.4 * (dq[9] * x35381); 5.4 * dq[7], x35384));
+        let x35411 = self.invariants[10] * x35355;
+        let x35416 = fma_sum!(
+            x35388; 2.0, fma_sum!(self.head[7] * fma_sum!(x25674 * x27039; x25418,
+            x27144); self.head[6], fma_sum!(x25752 * x27028; x25377, x27152); self
+            .head[5], fma_sum!(x25782 * x27033; x25399, x27160); self.head[4],
+            fma_sum!(x25990 * x27014; x25251, x27257; x25513, x27058; x25468, x27100;
+            x25587, x27021; x25320, x27135)); x35411, fma_sum!(4.8 * x28197; 4.5, x28196)
+        );
+        let x35452 = fma_sum!(
+            2.0 * fma_sum!(self.head[7] * fma_sum!(x26309 * x27039; x26180, x27144); self
+            .head[6], fma_sum!(x26317 * x27028; x26169, x27152); self.head[5],
+            fma_sum!(x26325 * x27033; x26174, x27160); self.head[4], fma_sum!(x26426 *
+            x27014; x26143, x27257; x26239, x27058; x26203, x27100; x26297, x27021;
+            x26159, x27135)); x4082, fma_sum!(fma_sum!(fma_sum!(16.0 * (self
+            .invariants[17] * x25713); x674, fma_sum!(4.5 * (self.invariants[10] *
+            x28192); 3.5555555555555554 * self.invariants[8], x28194)); 36.0 * self
+            .invariants[19], x25707); 24.0 * self.invariants[18], x25606; 4.0 * x27965,
+            x28198)
+        );
+        let x35480 = fma_sum!(
+            108.0 * (self.invariants[20] * dq[9]); 72.0, self.invariants[19] * dq[8]
+        );
+        let x35486 = fma_sum!(
+            72.0 * (self.invariants[19] * dq[9]); 48.0, self.invariants[18] * dq[8]
+        );
+        let x35489 = 10.8 * (self.invariants[11] * dq[7]);
+        let x35490 = self.invariants[10] * dq[6];
+        let x35495 = 8.0 * x35358;
+        let x35502 = fma_sum!(
+            2.0 * fma_sum!(self.head[7] * fma_sum!(x26743 * x27039; x26620, x27144); self
+            .head[6], fma_sum!(x26752 * x27028; x26607, x27152); self.head[5],
+            fma_sum!(x26761 * x27033; x26613, x27160); self.head[4], fma_sum!(x26859 *
+            x27014; x26592, x27257; x26690, x27058; x26643, x27100; x26733, x27021;
+            x26599, x27135)); x4082, fma_sum!(q[9] * x35480; q[8], x35486; x674,
+            fma_sum!(q[7] * fma_sum!(x35489; 9.3, x35490); q[6], fma_sum!(x35495; 9.3,
+            x26022)))
+        );
+        let x35572 = self.invariants[1] * fma_sum!(- (u[7] * x30986); - du[7], x28977);
+        let x35574 = 0.30000000000000004 * x30900;
+        let x35577 = x25441 * x30878;
+        let x35579 = fma_sum!(x25860 * x35574; 0.6000000000000001, x35577);
+        let x35587 = fma_sum!(- (u[6] * x30986); - du[6], x28977);
+        let x35591 = fma_sum!(- (u[7] * x31011); - du[7], x28992);
+        let x35595 = 0.26666666666666666 * x30900;
+        let x35597 = 0.375 * x30900;
+        let x35600 = x25444 * x30878;
+        let x35602 = fma_sum!(x25863 * x35597; 0.75, x35600);
+        let x35606 = fma_sum!(x25860 * x35595; 0.5333333333333333, x35577);
+        let x35614 = fma_sum!(u[8] * x31343; du[8], x28928);
+        let x35618 = fma_sum!(u[9] * x31333; du[9], x28923);
+        let x35624 = fma_sum!(u[9] * x31343; du[9], x28928);
+        let x35632 = -(du[9] * x28789) - u[9] * x30429;
+        let x35634 = u[5] * du[8];
+        let x35635 = u[8] * du[5];
+        let x35636 = x35634 + x35635;
+        let x35642 = -x35634 - x35635;
+        let x35651 = x316 * (-(du[8] * x28789) - u[8] * x30429);
+        let x35656 = self.invariants[0] * fma_sum!(du[5] * x28843; u[5], x30505);
+        let x35661 = x25441 * x30429;
+        let x35667 = x25860 * x28789;
+        let x35670 = fma_sum!(
+            fma_sum!(- 0.2 * (x25939 * x33659); - 0.2 * x28854, x35661); 2.0 * x28793,
+            x30986
+        ) + fma_sum!(2.0 * (x28977 * x30436); - 0.2 * x28854, x35667);
+        let x35671 = 0.3333333333333333 * x30900;
+        let x35675 = fma_sum!(x25863 * x35671; 0.6666666666666666, x35600);
+        let x35681 = fma_sum!(u[7] * x30960; du[7], x29017);
+        let x35685 = fma_sum!(- (u[6] * x31011); - du[6], x28992);
+        let x35690 = fma_sum!(- (x28843 * x28858); x28793, x28813);
+        let x35691 = 3.0 * x35690;
+        let x35694 = x34479 - x34483;
+        let x35698 = fma_sum!(3.0 * x34481; - 3.0, x34484);
+        let x35699 = fma_sum!(x35698; 3.0, x35694);
+        let x35708 = x25444 * x30429;
+        let x35714 = x25863 * x28789;
+        let x35717 = fma_sum!(
+            fma_sum!(- 0.25 * (x29971 * x30505); - 0.25 * x28854, x35708); 2.0 * x28793,
+            x31011
+        ) + fma_sum!(2.0 * (x28992 * x30436); - 0.25 * x28854, x35714);
+        let x35720 = fma_sum!(u[7] * x30972; du[7], x29035);
+        let x35724 = fma_sum!(u[6] * x30960; du[6], x29017);
+        let x35728 = fma_sum!(3.0 * x34489; - 3.0, x34492);
+        let x35731 = x34481 - x34484;
+        let x35732 = 2.6666666666666665 * x35731;
+        let x35737 = fma_sum!(q[7] * x30472; dq[7], x28816);
+        let x35741 = fma_sum!(q[6] * x30467; dq[6], x28813);
+        let x35755 = fma_sum!(- 2.0 * (x28793 * x30960); - 2.0 * x29017, x30436)
+            + fma_sum!(2.0 * (x28789 * x30551); 2.0 * x28858, x30429);
+        let x35758 = fma_sum!(u[6] * x30972; du[6], x29035);
+        let x35764 = -(u[4] * du[7]) - u[7] * du[4];
+        let x35769 = fma_sum!(- (x28843 * x28861); x28793, x28816);
+        let x35770 = 2.6666666666666665 * x35769;
+        let x35772 = 3.0 * x34507;
+        let x35775 = x359 * x34511;
+        let x35777 = fma_sum!(dq[4] * x35772; 6.0, x35775);
+        let x35780 = x34489 - x34492;
+        let x35782 = x34487 - x34491;
+        let x35784 = 2.6666666666666665 * (x35780 + x35782);
+        let x35796 = fma_sum!(- 2.0 * (x28793 * x30972); - 2.0 * x29035, x30436)
+            + fma_sum!(2.0 * (x28789 * x30556); 2.0 * x28861, x30429);
+        let x35799 = fma_sum!(du[7] * x28887; u[7], x30935);
+        let x35805 = -(u[4] * du[6]) - u[6] * du[4];
+        let x35810 = fma_sum!(- (x28843 * x28864); x28793, x28819);
+        let x35811 = 3.0 * x35810;
+        let x35813 = 2.6666666666666665 * x34507;
+        let x35817 = x34495 + x34497 - x34499 - x34500;
+        let x35818 = 3.0 * x35817;
+        let x35822 = fma_sum!(dq[4] * x35813; 5.333333333333333, x35775);
+        let x35837 = fma_sum!(
+            fma_sum!(2.0 * (x28789 * x30564); 2.0 * x29024, x30429); 2.0 * du[4], x28793
+        ) + fma_sum!(2.0 * (u[4] * x30436); 2.0 * x28789, x30563);
+        let x35840 = fma_sum!(du[6] * x28887; u[6], x30935);
+        let x35842 = 2.6666666666666665 * x35810;
+        let x35844 = 2.6666666666666665 * x35817;
+        let x35855 = 2.0 * fma_sum!(- x33622 - x33623; x28789, x30559; x28864, x30429);
+        let x35859 = fma_sum!(u[9] * x31353; du[9], x28933);
+        let x35863 = fma_sum!(u[8] * x31333; du[8], x28923);
+        let x35867 = u[5] * x31383;
+        let x35869 = x878 * dq[7];
+        let x35877 = self.invariants[0] * fma_sum!(u[5] * x31392; du[5], x28908);
+        let x35881 = fma_sum!(u[5] * du[9]; u[9], du[5]);
+        let x35885 = fma_sum!(u[8] * x31353; du[8], x28933);
+        let x35895 = self.invariants[11] * x35355;
+        let x35898 = x4274 * x30429;
+        let x35901 = self.invariants[7] * x30429;
+        let x35903 = u[7] * x4082;
+        let x35909 = x316 * self.invariants[20];
+        let x35910 = x31343 * x35909;
+        let x35913 = x31321 + x31323;
+        let x35914 = x31326 + x31328;
+        let x35915 = x35913 + x35914;
+        let x35916 = x4082 * x35915;
+        let x35918 = x316 * x31333;
+        let x35922 = x31344 + x31346;
+        let x35923 = x4082 * x35922;
+        let x35925 = x316 * x31353;
+        let x35931 = fma_sum!(
+            fma_sum!(5.4 * (du[9] * x35381); 5.4 * x31340, x35895); 12.0, x35898
+        ) + fma_sum!(2.0 * x35901; 54.0 * self.invariants[20], dq[9] * x35903)
+            + (fma_sum!(54.0 * (du[7] * x35367); - 6.0, x35910)
+                + fma_sum!(
+                    2.0 * (self.invariants[19] * fma_sum!(18.0 * x35916; - 3.0, x35918));
+                    2.0 * self.invariants[18], fma_sum!(12.0 * x35923; - 3.0, x35925)
+                ));
+        let x35933 = x25653 * x26998;
+        let x35935 = fma_sum!(x25463 * x27128; 3.0, x35933);
+        let x35936 = self.invariants[0] * x25557;
+        let x35938 = x316 * x25672;
+        let x35939 = -3.0 * x35938;
+        let x35942 = self.invariants[0] * x25314;
+        let x35944 = x316 * x25413;
+        let x35945 = -3.0 * x35944;
+        let x35946 = x25463 * x26998;
+        let x35947 = fma_sum!(x35945 + x35946; 2.0, x35942);
+        let x35953 = q[5] * x27128;
+        let x35955 = dq[5] * x26998;
+        let x35957 = -x35953 - x35955;
+        let x35962 = x316 * x25750;
+        let x35963 = -3.0 * x35962;
+        let x35967 = q[5] * x26998;
+        let x35971 = x316 * x25369;
+        let x35972 = -3.0 * x35971;
+        let x35973 = fma_sum!(
+            x35972; self.invariants[0], fma_sum!(2.0 * x25317; - 3.0, x35967)
+        );
+        let x35981 = x316 * x25780;
+        let x35982 = -3.0 * x35981;
+        let x35985 = x316 * x25394;
+        let x35987 = fma_sum!(6.0 * x316; - 3.0, x35985);
+        let x35989 = fma_sum!(x35987; x25312, x26998);
+        let x36003 = fma_sum!(2.0 * (x29240 * x30459); 2.0 * x28807, x33087)
+            + fma_sum!(- 2.0 * (x29270 * x30541); - 2.0 * x28852, x31044);
+        let x36018 = x2786 * x28793;
+        let x36019 = dq[9] * x36018;
+        let x36021 = x2786 * x32008;
+        let x36023 = fma_sum!(3.6 * x36019; 3.6, x36021);
+        let x36028 = fma_sum!(4.0 * (du[8] * x35356); 4.0, x31350 * x35355);
+        let x36029 = dq[7] * x31060;
+        let x36031 = x2786 * x32028;
+        let x36033 = fma_sum!(- 3.0 * x36029; - 3.0, x36031);
+        let x36036 = dq[8] * x36018;
+        let x36038 = x25486 * x30436;
+        let x36040 = fma_sum!(3.0 * x36036; 3.0, x36038);
+        let x36041 = dq[6] * x31060;
+        let x36043 = x25437 * x30505;
+        let x36045 = fma_sum!(
+            - 2.6666666666666665 * x36041; - 2.6666666666666665, x36043
+        );
+        let x36048 = x31309 + x31311;
+        let x36050 = x31314 + x31316;
+        let x36056 = self.invariants[7] * x28789;
+        let x36060 = x28928 * x35909;
+        let x36062 = x28917 + x28919;
+        let x36063 = x4082 * x36062;
+        let x36065 = x316 * x28923;
+        let x36071 = u[6] * x35376;
+        let x36073 = x316 * x28933;
+        let x36079 = x4274 * x28789;
+        let x36082 = fma_sum!(2.0 * x36056; 54.0 * u[7], x35367)
+            + fma_sum!(
+                - 6.0 * x36060; 2.0 * self.invariants[19], fma_sum!(18.0 * x36063; - 3.0,
+                x36065)
+            )
+            + fma_sum!(
+                fma_sum!(2.0 * (self.invariants[18] * fma_sum!(12.0 * x36071; - 3.0,
+                x36073)); 5.4 * u[9], x35381); 12.0, x36079
+            );
+        let x36099 = fma_sum!(2.0 * (x28807 * x29240); - 2.0 * x28852, x29270);
+        let x36109 = q[9] * x36018;
+        let x36110 = 3.6 * x36109;
+        let x36111 = u[8] * x35356;
+        let x36112 = 4.0 * x36111;
+        let x36113 = q[7] * x31060;
+        let x36114 = -3.0 * x36113;
+        let x36117 = q[8] * x36018;
+        let x36118 = 3.0 * x36117;
+        let x36119 = q[6] * x31060;
+        let x36120 = -2.6666666666666665 * x36119;
+        let x36131 = fma_sum!(x1152 * x27128; 2.0, x35933);
+        let x36132 = self.invariants[0] * x26276;
+        let x36138 = self.invariants[0] * x26153;
+        let x36142 = x1152 * x26998;
+        let x36143 = fma_sum!(x36142; 2.0, x36138 - x35944);
+        let x36159 = 2.0 * fma_sum!(- x35971; self.invariants[0], x26156 - x35967);
+        let x36174 = fma_sum!(x316 * fma_sum!(4.0; - 2.0, x25394); x26151, x26998);
+        let x36189 = x31334 + x31336;
+        let x36190 = x4082 * x36189;
+        let x36192 = x316 * x31343;
+        let x36199 = self.invariants[9] * x4082;
+        let x36200 = x36048 + x36050;
+        let x36202 = x4082 * x31341;
+        let x36213 = fma_sum!(2.0 * (x29379 * x30459); 2.0 * x28807, x33216)
+            + fma_sum!(- 2.0 * (x29400 * x30541); - 2.0 * x28852, x31086);
+        let x36230 = fma_sum!(3.0 * x36019; 3.0, x36021);
+        let x36231 = x31351 * x35355;
+        let x36237 = fma_sum!(2.6666666666666665 * x36036; 2.6666666666666665, x36038);
+        let x36263 = x316 * x28928;
+        let x36272 = x28911 + x28913;
+        let x36279 = fma_sum!(2.0 * (x28807 * x29379); - 2.0 * x28852, x29400);
+        let x36289 = 3.0 * x36109;
+        let x36293 = 2.6666666666666665 * x36117;
+        let x36298 = u[9] * x4082;
+        let x36304 = self.invariants[18] * x4082;
+        let x36308 = self.invariants[6] * x2786;
+        let x36310 = self.invariants[7] * x2786;
+        let x36312 = fma_sum!(3.0 * (x30935 * x36308); - 3.0 * du[4], x36310);
+        let x36315 = fma_sum!(
+            - 54.0 * (self.invariants[20] * (dq[9] * x36298)); 36.0 * x31009, x35369
+        ) + fma_sum!(- 24.0 * (du[8] * x35377); - 24.0 * x30955, x36304)
+            + fma_sum!(x36312; - 54.0 * du[9], x35367);
+        let x36316 = self.invariants[0] * x28939;
+        let x36317 = x35953 + x35955;
+        let x36325 = self.invariants[0] * fma_sum!(2.0 * x26596; 3.0, x35967);
+        let x36331 = self.invariants[0] * x26731;
+        let x36335 = self.invariants[0] * x26574;
+        let x36337 = fma_sum!(x35946; 2.0, x36335);
+        let x36345 = x30975 + x30977;
+        let x36347 = 5.4 * (x4082 * x36345);
+        let x36357 = 2.0 * fma_sum!(x26998 * x31928; x27128, x28952);
+        let x36362 = -2.0 * (x29917 * x30936);
+        let x36365 = fma_sum!(
+            fma_sum!(x36362; 2.0 * x28807, x33320); 2.0 * x29489, x30459
+        );
+        let x36385 = x2786 * x30960;
+        let x36386 = 3.0 * x36385;
+        let x36387 = fma_sum!(4.0 * (du[6] * x35356); 4.0, x30950 * x35355) + x36386;
+        let x36394 = 3.0 * (x2786 * x30972);
+        let x36397 = x2786 * x30986;
+        let x36398 = -3.0 * (self.invariants[11] * x36397);
+        let x36399 = x30988 + x30990;
+        let x36401 = x30993 + x30995;
+        let x36405 = x2786 * x31011;
+        let x36406 = -3.0 * x36405;
+        let x36413 = fma_sum!(3.0 * (x28887 * x36308); - 3.0 * u[4], x36310);
+        let x36419 = fma_sum!(x36413; - 54.0 * u[9], x35367)
+            + fma_sum!(36.0 * (x28990 * x35369); - 24.0 * u[8], x35377);
+        let x36435 = -2.0 * (x28888 * x29917);
+        let x36436 = fma_sum!(x36435; 2.0 * x28807, x29489);
+        let x36446 = x2786 * x29017;
+        let x36447 = 3.0 * x36446;
+        let x36448 = u[6] * x35356;
+        let x36450 = fma_sum!(x36447; 4.0, x36448);
+        let x36451 = q[7] * x36018;
+        let x36455 = q[6] * x36018;
+        let x36457 = 3.0 * (x2786 * x29035);
+        let x36461 = x2786 * x28977;
+        let x36462 = -3.0 * (self.invariants[11] * x36461);
+        let x36467 = x2786 * x28992;
+        let x36468 = -3.0 * x36467;
+        let x36477 = fma_sum!(
+            fma_sum!(2.6666666666666665 * (x2786 * x31569); - 2.6666666666666665 * du[4],
+            x36308); 2.6666666666666665 * x30972, x36310
+        );
+        let x36481 = 2.0 * (self.invariants[0] * (x27018 + x35967));
+        let x36487 = self.invariants[0] * x27133;
+        let x36491 = self.invariants[0] * x26999;
+        let x36493 = fma_sum!(x36142; 2.0, x36491);
+        let x36529 = -2.0 * (x30036 * x30936);
+        let x36533 = x35355 * (x30948 + x30950);
+        let x36535 = 2.6666666666666665 * x36385;
+        let x36539 = -2.6666666666666665 * x36397;
+        let x36543 = x35355 * (x36399 + x36401);
+        let x36545 = -2.6666666666666665 * x36405;
+        let x36554 = fma_sum!(
+            fma_sum!(2.6666666666666665 * (x2786 * x30205); - 2.6666666666666665 * u[4],
+            x36308); 2.6666666666666665 * x29035, x36310
+        );
+        let x36583 = -2.0 * (x28888 * x30036);
+        let x36586 = 2.6666666666666665 * x36446;
+        let x36590 = -2.6666666666666665 * x36461;
+        let x36591 = u[7] * x35380;
+        let x36596 = x35355 * (x28981 + x28983);
+        let x36598 = -2.6666666666666665 * x36467;
+        let x36603 = self.invariants[0] * x27499;
+        let x36609 = self.invariants[0] * x27406;
+        let x36612 = fma_sum!(2.0 * x36609; x26998, x27440);
+        let x36618 = self.invariants[0] * x25835;
+        let x36624 = self.invariants[0] * x27408;
+        let x36627 = fma_sum!(2.0 * x36624; x25412, x26998);
+        let x36738 = fma_sum!(
+            2.0 * fma_sum!(self.head[7] * fma_sum!(x25674 * x26620; x25418, x26743); self
+            .head[6], fma_sum!(x25752 * x26607; x25377, x26752); self.head[5],
+            fma_sum!(x25782 * x26613; x25399, x26761); self.head[4], fma_sum!(x25990 *
+            x26592; x25251, x26859; x25513, x26643; x25468, x26690; x25587, x26599;
+            x25320, x26733)); x4082, fma_sum!(fma_sum!(81.0 * (self.invariants[21] *
+            x25707); 36.0 * self.invariants[19], x25713) + fma_sum!(54.0 * (self
+            .invariants[20] * x25606); x674, fma_sum!(6.48 * (self.invariants[12] *
+            x28192); 4.5 * self.invariants[10], x28194)); 5.4 * x27951, x28198)
+        );
+        let x36766 = fma_sum!(
+            x35388; 2.0, fma_sum!(self.head[7] * fma_sum!(x26309 * x26620; x26180,
+            x26743); self.head[6], fma_sum!(x26317 * x26607; x26169, x26752); self
+            .head[5], fma_sum!(x26325 * x26613; x26174, x26761); self.head[4],
+            fma_sum!(x26426 * x26592; x26143, x26859; x26239, x26643; x26203, x26690;
+            x26297, x26599; x26159, x26733)); x35411, fma_sum!(4.8 * x28196; 4.5, x28197)
+        );
+        let x36834 = 0.3600000000000001 * x30900;
+        let x36838 = fma_sum!(x25860 * x36834; 0.7200000000000002, x35577);
+        let x36849 = 0.45 * x30900;
+        let x36853 = fma_sum!(x25863 * x36849; 0.9, x35600);
+        let x36885 = 3.6 * x35690;
+        let x36888 = 3.6 * (x35694 + x35731);
+        let x36898 = 3.6 * x35780;
+        let x36912 = 3.0 * x35769;
+        let x36914 = 3.6 * x34507;
+        let x36918 = fma_sum!(dq[4] * x36914; 7.2, x35775);
+        let x36921 = fma_sum!(x35728; 3.0, x35782);
+        let x36929 = 3.6 * x35810;
+        let x36932 = 3.6 * x35817;
+        let x36967 = x25653 * x26573;
+        let x36969 = fma_sum!(x25463 * x26724; 3.0, x36967);
+        let x36976 = x25463 * x26573;
+        let x36977 = fma_sum!(x36976; 3.0, x35942; - 4.5, x35944);
+        let x36983 = q[5] * x26724;
+        let x36985 = dq[5] * x26573;
+        let x36987 = -x36983 - x36985;
+        let x36993 = q[5] * x26573;
+        let x36998 = fma_sum!(
+            3.0 * (self.invariants[0] * (x25317 - x36993)); - 4.5, x35971
+        );
+        let x37013 = fma_sum!(x316 * fma_sum!(9.0; - 4.5, x25394); x25312, x26573);
+        let x37019 = self.invariants[8] * x30429;
+        let x37035 = self.invariants[21] * x31343;
+        let x37037 = self.invariants[20] * x31333;
+        let x37041 = self.invariants[17] * x30429;
+        let x37051 = fma_sum!(2.0 * (x29233 * x30459); 2.0 * x28807, x33084)
+            + fma_sum!(- 2.0 * (x29266 * x30541); - 2.0 * x28852, x31041);
+        let x37068 = fma_sum!(- 3.6 * x36029; - 3.6, x36031);
+        let x37074 = fma_sum!(- 3.0 * x36041; - 3.0, x36043);
+        let x37091 = self.invariants[8] * x28789;
+        let x37110 = self.invariants[21] * x28928;
+        let x37112 = self.invariants[20] * x28923;
+        let x37116 = self.invariants[17] * x28789;
+        let x37122 = fma_sum!(2.0 * (x28807 * x29233); - 2.0 * x28852, x29266);
+        let x37133 = -3.6 * x36113;
+        let x37136 = -3.0 * x36119;
+        let x37143 = fma_sum!(x1152 * x26724; 2.0, x36967);
+        let x37148 = x1152 * x26573;
+        let x37149 = fma_sum!(x35945 + x37148; 3.0, x36138);
+        let x37165 = fma_sum!(
+            x35972; self.invariants[0], fma_sum!(3.0 * x26156; - 2.0, x36993)
+        );
+        let x37176 = fma_sum!(x35987; x26151, x26573);
+        let x37241 = self.invariants[9] * x2786;
+        let x37246 = self.invariants[8] * x2786;
+        let x37249 = fma_sum!(3.6 * (x30972 * x37241); 3.6 * x30935, x36310)
+            + fma_sum!(- 3.6 * (self.invariants[12] * x36397); - 3.6 * du[4], x37246);
+        let x37250 = x36983 + x36985;
+        let x37254 = 3.0 * (self.invariants[0] * (x26596 + x36993));
+        let x37264 = fma_sum!(x36976; 3.0, x36335);
+        let x37280 = 2.0 * fma_sum!(x26573 * x31928; x26724, x28952);
+        let x37304 = -2.0 * (x29912 * x30936);
+        let x37308 = 3.6 * x36385;
+        let x37312 = -3.6 * x36405;
+        let x37323 = fma_sum!(3.6 * (x29035 * x37241); 3.6 * x28887, x36310)
+            + fma_sum!(- 3.6 * (self.invariants[12] * x36461); - 3.6 * u[4], x37246);
+        let x37338 = u[9] * self.invariants[21];
+        let x37340 = u[8] * self.invariants[20];
+        let x37360 = -2.0 * (x28888 * x29912);
+        let x37363 = 3.6 * x36446;
+        let x37368 = -3.6 * x36467;
+        let x37380 = self.invariants[0] * fma_sum!(3.0 * x27018; 2.0, x36993);
+        let x37390 = fma_sum!(x37148; 3.0, x36491);
+        let x37427 = -3.0 * x36397;
+        let x37468 = -3.0 * x36461;
+        let x37486 = fma_sum!(3.0 * x36609; x26573, x27440);
+        let x37499 = fma_sum!(3.0 * x36624; x25412, x26573);
+        let x37603 = fma_sum!(
+            108.0 * (self.invariants[20] * dq[7]); 72.0, self.invariants[19] * dq[6]
+        );
+        let x37609 = fma_sum!(
+            72.0 * (self.invariants[19] * dq[7]); 48.0, self.invariants[18] * dq[6]
+        );
+        let x37612 = 10.8 * (self.invariants[11] * dq[9]);
+        let x37613 = self.invariants[10] * dq[8];
+        let x37618 = 8.0 * x35354;
+        let x37625 = fma_sum!(
+            2.0 * fma_sum!(self.head[7] * fma_sum!(x25674 * x26180; x25418, x26309); self
+            .head[6], fma_sum!(x25752 * x26169; x25377, x26317); self.head[5],
+            fma_sum!(x25782 * x26174; x25399, x26325); self.head[4], fma_sum!(x25990 *
+            x26143; x25251, x26426; x25513, x26203; x25468, x26239; x25587, x26159;
+            x25320, x26297)); x4082, fma_sum!(q[7] * x37603; q[6], x37609; x674,
+            fma_sum!(q[9] * fma_sum!(x37612; 9.3, x37613); q[8], fma_sum!(x37618; 9.3,
+            x26020)))
+        );
+        let x37697 = self.invariants[1] * fma_sum!(- (u[9] * x30986); - du[9], x28977);
+        let x37707 = fma_sum!(- (u[8] * x30986); - du[8], x28977);
+        let x37711 = fma_sum!(- (u[9] * x31011); - du[9], x28992);
+        let x37725 = fma_sum!(- (u[6] * x31343); - du[6], x28928);
+        let x37729 = fma_sum!(- (u[7] * x31333); - du[7], x28923);
+        let x37735 = fma_sum!(- (u[7] * x31343); - du[7], x28928);
+        let x37741 = fma_sum!(du[7] * x28789; u[7], x30429);
+        let x37743 = u[5] * du[6];
+        let x37745 = u[6] * du[5];
+        let x37747 = -x37743 - x37745;
+        let x37751 = x37743 + x37745;
+        let x37758 = x316 * fma_sum!(du[6] * x28789; u[6], x30429);
+        let x37765 = self.invariants[0] * (-(du[5] * x28793) - u[5] * x30436);
+        let x37777 = fma_sum!(
+            fma_sum!(2.0 * (x28843 * x30986); 2.0 * x28977, x30505); 0.2 * x28810, x35667
+        ) + fma_sum!(0.2 * (x28810 * x35661); 0.2 * x25939, x31248);
+        let x37784 = fma_sum!(u[9] * x30960; du[9], x29017);
+        let x37788 = fma_sum!(- (u[8] * x31011); - du[8], x28992);
+        let x37806 = fma_sum!(
+            fma_sum!(2.0 * (x28843 * x31011); 2.0 * x28992, x30505); 0.25 * x28810,
+            x35714
+        ) + fma_sum!(0.25 * (x28810 * x35708); 0.25 * x29971, x30436);
+        let x37809 = fma_sum!(u[9] * x30972; du[9], x29035);
+        let x37813 = fma_sum!(u[8] * x30960; du[8], x29017);
+        let x37821 = -(q[9] * x30556) - dq[9] * x28861;
+        let x37827 = -(q[8] * x30551) - dq[8] * x28858;
+        let x37842 = fma_sum!(2.0 * (x28789 * x30467); 2.0 * x28813, x30429)
+            + fma_sum!(- 2.0 * (x28843 * x30960); - 2.0 * x29017, x30505);
+        let x37845 = fma_sum!(u[8] * x30972; du[8], x29035);
+        let x37851 = -(u[4] * du[9]) - u[9] * du[4];
+        let x37867 = fma_sum!(2.0 * (x28789 * x30472); 2.0 * x28816, x30429)
+            + fma_sum!(- 2.0 * (x28843 * x30972); - 2.0 * x29035, x30505);
+        let x37870 = fma_sum!(du[9] * x28887; u[9], x30935);
+        let x37876 = -(u[4] * du[8]) - u[8] * du[4];
+        let x37895 = fma_sum!(
+            fma_sum!(2.0 * (du[4] * x28843); 2.0, u[4] * x30505); - 2.0 * x28789, x30479
+        ) + fma_sum!(- 2.0 * (x29139 * x30429); - 2.0 * x28789, x30481);
+        let x37898 = fma_sum!(du[8] * x28887; u[8], x30935);
+        let x37909 = 2.0 * fma_sum!(x31215; x28789, x30475; x28819, x30429);
+        let x37913 = fma_sum!(- (u[7] * x31353); - du[7], x28933);
+        let x37917 = fma_sum!(- (u[6] * x31333); - du[6], x28923);
+        let x37921 = u[5] * x31293;
+        let x37923 = x878 * dq[9];
+        let x37931 = self.invariants[0] * fma_sum!(u[5] * x31303; du[5], x28900);
+        let x37937 = -(u[5] * du[7]) - u[7] * du[5];
+        let x37941 = fma_sum!(- (u[6] * x31353); - du[6], x28933);
+        let x37960 = fma_sum!(
+            - 54.0 * (self.invariants[20] * (dq[7] * x35903)); 36.0 * x30998, x35369
+        ) + fma_sum!(- 24.0 * (du[6] * x35374); - 24.0 * x30950, x36304)
+            + fma_sum!(x36312; - 54.0 * du[7], x35363);
+        let x37962 = x25653 * x26167;
+        let x37964 = fma_sum!(x25463 * x26306; 3.0, x37962);
+        let x37965 = self.invariants[0] * x25584;
+        let x37969 = self.invariants[0] * x25247;
+        let x37971 = x25463 * x26167;
+        let x37972 = fma_sum!(x37971; - 2.0, x37969);
+        let x37978 = self.invariants[0] * x28945;
+        let x37979 = q[5] * x26306;
+        let x37981 = dq[5] * x26167;
+        let x37983 = -x37979 - x37981;
+        let x37989 = q[5] * x26167;
+        let x37992 = self.invariants[0] * fma_sum!(- 2.0 * x25249; - 3.0, x37989);
+        let x38000 = x30980 + x30982;
+        let x38002 = 5.4 * (x4082 * x38000);
+        let x38012 = 2.0 * fma_sum!(x26167 * x31928; x26306, x28952);
+        let x38019 = fma_sum!(
+            fma_sum!(x36362; - 2.0 * x28852, x31037); - 2.0 * x29261, x30541
+        );
+        let x38039 = fma_sum!(
+            fma_sum!(x36386; 4.0, x30955 * x35355); 4.0, du[8] * x35359
+        );
+        let x38048 = x30999 + x31001;
+        let x38050 = x31004 + x31006;
+        let x38063 = fma_sum!(x36413; - 54.0 * u[7], x35363)
+            + fma_sum!(36.0 * (x28985 * x35369); - 24.0 * u[6], x35374);
+        let x38079 = fma_sum!(x36435; - 2.0 * x28852, x29261);
+        let x38089 = u[8] * x35359;
+        let x38091 = fma_sum!(x36447; 4.0, x38089);
+        let x38092 = q[9] * x31060;
+        let x38096 = q[8] * x31060;
+        let x38111 = fma_sum!(x1152 * x26306; 2.0, x37962);
+        let x38112 = self.invariants[0] * x26294;
+        let x38116 = self.invariants[0] * x26139;
+        let x38118 = x1152 * x26167;
+        let x38119 = fma_sum!(x38118; - 2.0, x38116);
+        let x38131 = 2.0 * (self.invariants[0] * (-x26141 - x37989));
+        let x38171 = x35355 * (x30953 + x30955);
+        let x38179 = x35355 * (x38048 + x38050);
+        let x38219 = u[9] * x35383;
+        let x38224 = x35355 * (x28986 + x28988);
+        let x38243 = x4082 * x36200;
+        let x38248 = x4082 * x31351;
+        let x38255 = fma_sum!(
+            fma_sum!(5.4 * (x31334 * x35895); 5.4 * du[7], x35384); - 12.0, x35898
+        ) + fma_sum!(- 2.0 * x35901; 54.0 * du[9], x35363)
+            + (fma_sum!(54.0 * (self.invariants[20] * (dq[7] * x36298)); 6.0, x35910)
+                + fma_sum!(
+                    2.0 * (self.invariants[19] * fma_sum!(18.0 * x38243; 3.0, x35918));
+                    2.0 * self.invariants[18], fma_sum!(12.0 * x38248; 3.0, x35925)
+                ));
+        let x38256 = x37979 + x37981;
+        let x38261 = 3.0 * x35938;
+        let x38268 = 3.0 * x35944;
+        let x38269 = fma_sum!(
+            x38268; self.invariants[0], fma_sum!(- 2.0 * x26575; 3.0, x37989)
+        );
+        let x38275 = self.invariants[0] * x26857;
+        let x38277 = 3.0 * x35962;
+        let x38280 = self.invariants[0] * x26590;
+        let x38282 = 3.0 * x35971;
+        let x38283 = fma_sum!(x37971 + x38282; - 2.0, x38280);
+        let x38291 = 3.0 * x35981;
+        let x38295 = fma_sum!(x2794; 3.0, x35985);
+        let x38297 = fma_sum!(x38295; x26167, x26589);
+        let x38321 = fma_sum!(3.6 * x36029; 3.6, x36031);
+        let x38326 = fma_sum!(4.0 * (x31344 * x35355); 4.0, du[6] * x35359);
+        let x38329 = fma_sum!(- 3.0 * x36019; - 3.0, x36021);
+        let x38334 = fma_sum!(3.0 * x36041; 3.0, x36043);
+        let x38337 = fma_sum!(
+            - 2.6666666666666665 * x36036; - 2.6666666666666665, x36038
+        );
+        let x38350 = x4082 * x36272;
+        let x38357 = u[8] * x35373;
+        let x38366 = fma_sum!(- 2.0 * x36056; 54.0 * u[9], x35363)
+            + fma_sum!(
+                6.0 * x36060; 2.0 * self.invariants[19], fma_sum!(18.0 * x38350; 3.0,
+                x36065)
+            )
+            + fma_sum!(
+                fma_sum!(2.0 * (self.invariants[18] * fma_sum!(12.0 * x38357; 3.0,
+                x36073)); 5.4 * u[7], x35384); - 12.0, x36079
+            );
+        let x38390 = 3.6 * x36113;
+        let x38391 = u[6] * x35359;
+        let x38392 = 4.0 * x38391;
+        let x38393 = -3.0 * x36109;
+        let x38396 = 3.0 * x36119;
+        let x38397 = -2.6666666666666665 * x36117;
+        let x38415 = 2.0 * fma_sum!(x35944; self.invariants[0], x37989 - x27000);
+        let x38421 = self.invariants[0] * x27255;
+        let x38427 = self.invariants[0] * x27012;
+        let x38431 = fma_sum!(x38118; 2.0, x35971 - x38427);
+        let x38444 = fma_sum!(x2787; 2.0, x35985; x26167, x27011);
+        let x38487 = fma_sum!(3.0 * x36029; 3.0, x36031);
+        let x38488 = x35355 * x35922;
+        let x38494 = fma_sum!(2.6666666666666665 * x36041; 2.6666666666666665, x36043);
+        let x38541 = 3.0 * x36113;
+        let x38545 = 2.6666666666666665 * x36119;
+        let x38550 = self.invariants[0] * x27618;
+        let x38556 = self.invariants[0] * x27393;
+        let x38559 = fma_sum!(- 2.0 * x38556; x26167, x27440);
+        let x38565 = self.invariants[0] * x25645;
+        let x38571 = self.invariants[0] * x27395;
+        let x38574 = fma_sum!(- 2.0 * x38571; x25412, x26167);
+        let x38830 = x25375 * x25653;
+        let x38832 = fma_sum!(x25463 * x25651; 3.0, x38830);
+        let x38837 = x25375 * x25463;
+        let x38838 = fma_sum!(x38837; - 3.0, x37969);
+        let x38845 = q[5] * x25651;
+        let x38847 = dq[5] * x25375;
+        let x38849 = -x38845 - x38847;
+        let x38853 = q[5] * x25375;
+        let x38856 = 3.0 * (self.invariants[0] * (-x25249 - x38853));
+        let x38872 = 2.0 * fma_sum!(x25375 * x31928; x25651, x28952);
+        let x38954 = fma_sum!(x1152 * x25651; 2.0, x38830);
+        let x38959 = x1152 * x25375;
+        let x38960 = fma_sum!(x38959; - 3.0, x38116);
+        let x38973 = self.invariants[0] * fma_sum!(- 3.0 * x26141; - 2.0, x38853);
+        let x39061 = x38845 + x38847;
+        let x39071 = fma_sum!(
+            3.0 * (self.invariants[0] * (x38853 - x26575)); 4.5, x35944
+        );
+        let x39083 = fma_sum!(x38837; - 3.0, x38280; 4.5, x35971);
+        let x39096 = fma_sum!(x3008; 4.5, x35985; x25375, x26589);
+        let x39139 = fma_sum!(- 3.6 * x36019; - 3.6, x36021);
+        let x39145 = fma_sum!(- 3.0 * x36036; - 3.0, x36038);
+        let x39196 = -3.6 * x36109;
+        let x39199 = -3.0 * x36117;
+        let x39214 = fma_sum!(
+            x38268; self.invariants[0], fma_sum!(- 3.0 * x27000; 2.0, x38853)
+        );
+        let x39224 = fma_sum!(x38282 + x38959; - 3.0, x38427);
+        let x39235 = fma_sum!(x38295; x25375, x27011);
+        let x39307 = fma_sum!(- 3.0 * x38556; x25375, x27440);
+        let x39320 = fma_sum!(- 3.0 * x38571; x25375, x25412);
+        out[0] = dtau[0]
+            - fma_sum!(
+                a[9] * x26132; a[8], x26563; a[7], x26989; a[6], x27385; a[5], x27736;
+                a[4], x27829; a[3], x28260; a[2], x28533; a[1], x28679; a[0],
+                fma_sum!(0.17364817766693036 * fma_sum!(s1 * fma_sum!(- (dq[1] *
+                fma_sum!(0.17364817766693036 * fma_sum!(c1 * x28459; s1, x28721);
+                0.9848077530122082, x28549)); 0.17364817766693036, fma_sum!(s1 * (-
+                (dq[1] * x28497) + fma_sum!(s2 * x28693; c2, - x28698 + x28704)); c1,
+                fma_sum!(x28493; dq[1], x28712)); 0.9848077530122082, x28626); c1,
+                fma_sum!(x28461 + fma_sum!(0.17364817766693036 * fma_sum!(s1 *
+                fma_sum!(s2 * x28646; c2, x28637 - x28633); x12420, x28721);
+                0.9848077530122082, x28648); dq[1], fma_sum!(0.17364817766693036 *
+                fma_sum!(c1 * x28497; s1, x28712); 0.9848077530122082, x28631))); 0.4,
+                x28671; 0.9848077530122082, fma_sum!(x28678; 0.17364817766693036,
+                fma_sum!(s1 * (- (dq[1] * fma_sum!(- (c2 * x28481); - s2, x28472)) +
+                fma_sum!(s2 * (x28698 - x28704); c2, x28693)); c1, fma_sum!(x28531;
+                dq[1], fma_sum!(- (c2 * x28697); - s2, x28691)))))
+            )
+            - fma_sum!(
+                0.17364817766693036 * fma_sum!(s1 * (- (dq[1] * fma_sum!(c3 * x29802; s3,
+                x30391; - 0.0020000000000000018 * x28787, x28835; -
+                0.0010082013195341962, x29741)) + fma_sum!(s2 * x32842; c2, - x32879 +
+                x34297)); c1, fma_sum!(x34319; dq[1], fma_sum!(- (s2 * x32878); c2,
+                x32840))); 0.2, fma_sum!(0.9848077530122082 * fma_sum!(s1 * (- (dq[1] *
+                fma_sum!(c3 * x30904; s3, x31276; 3.431, fma_sum!(x29772; 0.261,
+                x29775))) + fma_sum!(s2 * x34339; c2, - x34344 + x34347)); c1,
+                fma_sum!(fma_sum!(fma_sum!(c3 * fma_sum!(x30882; dq[3], x31276); 3.431,
+                fma_sum!(x30801; 0.522, x30804)); s3, fma_sum!(x31254; - dq[3], x30904));
+                dq[1], fma_sum!(- (s2 * x34343); c2, x34337))); - 0.17364817766693036,
+                fma_sum!(s2 * (x34344 - x34347); c2, x34339)); 0.9848077530122082, x34384
+            );
+        out[1] = dtau[1]
+            - fma_sum!(
+                a[9] * x26130; a[8], x26561; a[7], x26987; a[6], x27383; a[5], x27734;
+                a[4], x27827; a[3], x28258; a[2], x28531; a[1], x28677; a[0], x28679
+            ) - x34384;
+        out[2] = dtau[2]
+            - fma_sum!(
+                a[4] * x34403; a[9], x26086; a[8], x26518; a[7], x26939; a[6], x27336;
+                a[5], x27687; a[3], x28221; a[2], x28455; a[1], x28531; a[0], x28533
+            ) - x34319;
+        out[3] = dtau[3] + x32796
+            - fma_sum!(
+                0.5 * fma_sum!(a[9] * x25898; a[8], x26348; a[7], x26778; a[6], x27177;
+                a[5], x27549; a[4], x27754; a[3], x28011); a[2], x28221; a[1], x28258;
+                a[0], x28260
+            );
+        out[4] = dtau[4]
+            - fma_sum!(
+                0.5 * fma_sum!(a[9] * x34438; a[8], x34445; a[7], x34452; a[6], x34459;
+                a[3], x27754); a[2], x34403; a[5], x34465; a[1], x27827; a[0], x27829
+            )
+            - fma_sum!(
+                x316 * self.invariants[22] * fma_sum!(dq[4]; self.invariants[27], du[4]);
+                0.5, fma_sum!(- fma_sum!(2.0 * fma_sum!(self.head[4] * fma_sum!(- (x28793
+                * x30459) - x28807 * x30436; x28843, x30541; x28852, x30505); self
+                .invariants[6], - x34479 - x34481 + x34483 + x34484; self.invariants[5],
+                - x34487 - x34489 + x34491 + x34492; self.invariants[3], - x34495 -
+                x34497 + x34499 + x34500); self.invariants[1], fma_sum!(self
+                .invariants[8] * fma_sum!(0.2 * (x25860 * x34507); 0.4 * x25441, x34511);
+                self.invariants[7], fma_sum!(0.25 * (x25863 * x34507); 0.5 * x25444,
+                x34511)); self.invariants[4], fma_sum!(2.0 * (dq[4] * x30900); 4.0 *
+                x359, x30878)) - x27754 * x29737 - x27778 * x30752; u[9], fma_sum!(2.0 *
+                (- x30602 + x34528); x2786, fma_sum!(- 3.6 * (self.invariants[8] *
+                du[9]); - 3.0 * self.invariants[7], du[8])); du[9], fma_sum!(2.0 * (-
+                x30614 + x34538); x2786, fma_sum!(- 3.6 * (u[9] * self.invariants[8]); -
+                3.0 * u[8], self.invariants[7])); u[8], fma_sum!(2.0 * (x30604 - x30636);
+                x2786, fma_sum!(- 3.0 * x30578; - 2.6666666666666665, x30580)); du[8],
+                fma_sum!(2.0 * (x30616 - x30647); x2786, fma_sum!(- 3.0 * x30608; -
+                2.6666666666666665, x30610)); u[7], fma_sum!(2.0 * (- x30682 + x34566);
+                x2786, fma_sum!(- 3.6 * (self.invariants[8] * du[7]); - 3.0 * self
+                .invariants[7], du[6])); du[7], fma_sum!(2.0 * (- x30694 + x34576);
+                x2786, fma_sum!(- 3.6 * (u[7] * self.invariants[8]); - 3.0 * u[6], self
+                .invariants[7])); u[6], fma_sum!(2.0 * (x30684 - x30716); x2786,
+                fma_sum!(- 3.0 * x30658; - 2.6666666666666665, x30660)); du[6],
+                fma_sum!(2.0 * (x30696 - x30727); x2786, fma_sum!(- 3.0 * x30688; -
+                2.6666666666666665, x30690)); x27766, x29748; x27742, x30792; x27748,
+                x30841); self.head[4], - x30872 - x30873
+            );
+        out[5] = dtau[5]
+            - fma_sum!(
+                0.5 * fma_sum!(a[9] * x34640; a[8], x34663; a[7], x34686; a[6], x34709;
+                a[5], fma_sum!(4.0 * fma_sum!(fma_sum!(fma_sum!(x27522 * (self.head[6] *
+                x27417); x27449, x27531); x27513, self.head[7] * x27428); self.head[4],
+                fma_sum!(x27397 * x27621; x27443, x27476; x27410, x27502)); x316,
+                fma_sum!(36.0 * (self.invariants[19] * x25859); 24.0 * self
+                .invariants[18], x25862; 16.0 * self.invariants[17], x25865)); a[3],
+                x27549); a[4], x34465; a[2], x27687; a[1], x27734; a[0], x27736
+            )
+            - fma_sum!(
+                x316 * self.invariants[26] * fma_sum!(dq[5]; self.invariants[27], du[5]);
+                0.5, fma_sum!(- (x27549 * x29737) - x27584 * x30752; - 2.0, fma_sum!(self
+                .head[7] * fma_sum!(x28939 * x32349; x29669, x31407); self.head[6],
+                fma_sum!(x28945 * x32362; x29679, x31436); self.head[4], fma_sum!(x28807
+                * x33586; x29697, x30459; x28888, x30871; x30327, x30936; x28852, x31241;
+                x29711, x30541)); u[9], fma_sum!(2.0 * fma_sum!(self.head[7] *
+                fma_sum!(x28939 * fma_sum!(x26740 + x34763; x25297, x25557; x25314,
+                x25854; x25350, x25584; x25247, x25759); x31407, x34768; x27428, x31398;
+                x27513, x29207); self.head[6], fma_sum!(x28945 * fma_sum!(x26749; x25297,
+                x25585; x25317, x25854; x25350, x25988; x25249, x25759; - 3.0, x20380);
+                x31436, x34784; x27417, x31427; x27522, x29298); self.head[5],
+                fma_sum!(x28952 * fma_sum!(x25511; 6.0, x26757); x31928, x34794; x27422,
+                x31366; x27531, x29220)); 36.0 * x31294, x34802; self.head[4],
+                fma_sum!(x34815; 2.0, fma_sum!(- (x27443 * x30601) - x27476 * x29922 -
+                x27410 * x31056 - x27502 * x29278; x27397, x33095; x27621, x29246)); -
+                6.0 * x30436, x34830; self.invariants[18], fma_sum!(x316 * fma_sum!(12.0
+                * x34834; - 18.0, du[7]); 6.0, x34839)); du[9], fma_sum!(2.0 *
+                fma_sum!(self.head[7] * fma_sum!(x28939 * x34768; x27428, x29207); self
+                .head[6], fma_sum!(x28945 * x34784; x27417, x29298); self.head[5],
+                fma_sum!(x28952 * x34794; x27422, x29220)); self.head[4],
+                fma_sum!(x34863; 2.0, fma_sum!(- (x27443 * x29922) - x27410 * x29278;
+                x27397, x29246)); - 6.0 * x28793, x34830; 36.0 * x558, x34874; self
+                .invariants[18], fma_sum!(x316 * fma_sum!(- 18.0 * u[7]; 12.0, x34877);
+                6.0, x34881)); u[8], fma_sum!(2.0 * fma_sum!(self.head[7] *
+                fma_sum!(x28939 * fma_sum!(x27141 + x34891; x25297, x26276; x25854,
+                x26153; x25350, x26294; x25759, x26139); x31407, x34896; x27428, x31662;
+                x27513, x29356); self.head[6], fma_sum!(x28945 * fma_sum!(x27149; x25297,
+                x26295; x25854, x26156; x25350, x26424; x25759, x26141; - 2.0, x20380);
+                x31436, x34912; x27417, x31676; x27522, x29423); self.head[5],
+                fma_sum!(x28952 * fma_sum!(x26237; 4.0, x26757); x31928, x34922; x27422,
+                x31647; x27531, x29366)); 24.0 * x31294, x34930; self.head[4],
+                fma_sum!(x34942; 2.0, fma_sum!(- (x27443 * x30635) - x27476 * x30041 -
+                x27410 * x31101 - x27502 * x29408; x27397, x33224; x27621, x29385)); -
+                4.0 * x4169, x30436; self.invariants[17], fma_sum!(x316 * fma_sum!(8.0 *
+                x34834; - 12.0, du[7]); 4.0, x34839)); du[8], fma_sum!(2.0 *
+                fma_sum!(self.head[7] * fma_sum!(x28939 * x34896; x27428, x29356); self
+                .head[6], fma_sum!(x28945 * x34912; x27417, x29423); self.head[5],
+                fma_sum!(x28952 * x34922; x27422, x29366)); self.head[4],
+                fma_sum!(x34985; 2.0, fma_sum!(- (x27443 * x30041) - x27410 * x29408;
+                x27397, x29385)); - 4.0 * x4169, x28793; 24.0 * x558, x34996; self
+                .invariants[17], fma_sum!(x316 * fma_sum!(- 12.0 * u[7]; 8.0, x34877);
+                4.0, x34881)); u[7], fma_sum!(2.0 * fma_sum!(self.head[7] *
+                fma_sum!(x28939 * fma_sum!(3.0 * x35008; x25297, x26715; x25854, x26596;
+                x25350, x26844; x25759, x26575); x31407, x35021; x27428, x31866; x27513,
+                x29527); self.head[6], fma_sum!(x28945 * fma_sum!(x34763; x25297, x26731;
+                x25854, x26574; x25350, x26857; x25759, x26590; 3.0, x25725); x31436,
+                x35037; x27417, x31884; x27522, x29459); self.head[5], fma_sum!(x28952 *
+                fma_sum!(x26688; 6.0, x25760); x31928, x35047; x27422, x31917; x27531,
+                x29472)); 36.0 * x31384, x34802; self.head[4], fma_sum!(x35067; 2.0,
+                fma_sum!(- (x27443 * x30681) - x27476 * x30134 - x27410 * x31132 - x27502
+                * x29510; x27397, x33334; x27621, x29498)); 6.0 * x30505, x34830; self
+                .invariants[18], fma_sum!(x316 * fma_sum!(12.0 * x35085; 18.0, du[9]);
+                6.0, x35090)); du[7], fma_sum!(2.0 * fma_sum!(self.head[7] *
+                fma_sum!(x28939 * x35021; x27428, x29527); self.head[6], fma_sum!(x28945
+                * x35037; x27417, x29459); self.head[5], fma_sum!(x28952 * x35047;
+                x27422, x29472)); self.head[4], fma_sum!(x35114; 2.0, fma_sum!(- (x27443
+                * x30134) - x27410 * x29510; x27397, x29498)); 6.0 * x28843, x34830; 36.0
+                * x549, x34874; self.invariants[18], fma_sum!(x316 * fma_sum!(18.0 *
+                u[9]; 12.0, x35127); 6.0, x35131)); u[6], fma_sum!(2.0 * fma_sum!(self
+                .head[7] * fma_sum!(x28939 * fma_sum!(2.0 * x35008; x25297, x27122;
+                x25854, x27018; x25350, x27242; x25759, x27000); x31407, x35147; x27428,
+                x32157; x27513, x29639); self.head[6], fma_sum!(x28945 * fma_sum!(x34891;
+                x25297, x27133; x25854, x26999; x25350, x27255; x25759, x27012; 2.0,
+                x25725); x31436, x35163; x27417, x32171; x27522, x29581); self.head[5],
+                fma_sum!(x28952 * fma_sum!(x27098; 4.0, x25760); x31928, x35173; x27422,
+                x32214; x27531, x29591)); 24.0 * x31384, x34930; self.head[4],
+                fma_sum!(x35192; 2.0, fma_sum!(- (x27443 * x30715) - x27476 * x30236 -
+                x27410 * x31166 - x27502 * x29625; x27397, x33473; x27621, x29614)); 4.0
+                * x4169, x30505; self.invariants[17], fma_sum!(x316 * fma_sum!(8.0 *
+                x35085; 12.0, du[9]); 4.0, x35090)); du[6], fma_sum!(2.0 * fma_sum!(self
+                .head[7] * fma_sum!(x28939 * x35147; x27428, x29639); self.head[6],
+                fma_sum!(x28945 * x35163; x27417, x29581); self.head[5], fma_sum!(x28952
+                * x35173; x27422, x29591)); self.head[4], fma_sum!(x35235; 2.0,
+                fma_sum!(- (x27443 * x30236) - x27410 * x29625; x27397, x29614)); 4.0 *
+                x4169, x28843; 24.0 * x549, x34996; self.invariants[17], fma_sum!(x316 *
+                fma_sum!(12.0 * u[9]; 8.0, x35127); 4.0, x35131)); 2.0 * u[5],
+                fma_sum!(self.head[7] * fma_sum!(x28939 * fma_sum!(x27473; x25297,
+                x27499; x25854, x27406; x25350, x27618; x25759, x27393); x31407, x35264;
+                x27428, x32349; x27513, x29669); self.head[6], fma_sum!(x28945 *
+                fma_sum!(x25667; x25297, x25835; x25854, x27408; x25350, x25645; x25759,
+                x27395); x31436, x35278; x27417, x32362; x27522, x29679); self.head[4],
+                fma_sum!(- (x27443 * x30871) - x27476 * x30327 - x30325 * x30936 - x28888
+                * x30868 - x27410 * x31241 - x27502 * x29711 - x29709 * x30541 - x28852 *
+                x31238; x27397, x33586; x27621, x29697; x29695, x30459; x28807, x33583));
+                2.0 * du[5], fma_sum!(self.head[7] * fma_sum!(x28939 * x35264; x27428,
+                x29669); self.head[6], fma_sum!(x28945 * x35278; x27417, x29679); self
+                .head[4], fma_sum!(- (x27443 * x30327) - x28888 * x30325 - x27410 *
+                x29711 - x28852 * x29709; x27397, x29697; x28807, x29695)); x27631,
+                x29800; x27434, x31202; x27668, x29748; x27461, x30792); self.head[4],
+                fma_sum!(fma_sum!(u[4] * x30855; du[4], x30318); x27397, x33637; x27621,
+                x29766; - x27443, x30841; - x27476, x30374; - x27410, x31220; - x27502,
+                x29793)
+            );
+        out[6] = dtau[6]
+            - fma_sum!(
+                0.5 * fma_sum!(a[9] * x35416; a[8], x35452; a[7], x35502; a[6],
+                fma_sum!(4.0 * fma_sum!(fma_sum!(fma_sum!(x27152 * (self.head[6] *
+                x27028); x27064, x27160); x27144, self.head[7] * x27039); self.head[4],
+                fma_sum!(x27014 * x27257; x27058, x27100; x27021, x27135)); x4082,
+                fma_sum!(q[9] * x35486; q[8], fma_sum!(48.0 * (self.invariants[18] *
+                dq[9]); 32.0 * self.invariants[17], dq[8]); x674, fma_sum!(q[7] *
+                fma_sum!(x35495; 9.0, x26022); q[6], fma_sum!(8.0 * x26456;
+                7.111111111111111, x26027)))); a[5], x34709; a[4], x34459; a[3], x27177);
+                a[2], x27336; a[1], x27383; a[0], x27385
+            )
+            - fma_sum!(
+                0.5 * fma_sum!(- fma_sum!(2.0 * fma_sum!(self.head[7] * fma_sum!(x28939 *
+                x32157; x29639, x31407); self.head[6], fma_sum!(x28945 * x32171; x29581,
+                x31436); self.head[5], fma_sum!(x28952 * x32214; x29591, x31928); self
+                .head[4], fma_sum!(x28807 * x33473; x29614, x30459; x28888, x30715;
+                x30236, x30936; x28852, x31166; x29625, x30541)); x316, fma_sum!(self
+                .invariants[11] * fma_sum!(3.0 * x35572; x674, fma_sum!(x28147 * x35574;
+                q[7], x35579)); self.invariants[10], fma_sum!(self.invariants[1] *
+                fma_sum!(2.6666666666666665 * x35587; 3.0, x35591); x674, fma_sum!(x28125
+                * x35595; x28119, x35597; q[7], x35602; q[6], x35606)); 2.0 * self
+                .invariants[19], fma_sum!(2.0 * x35614; 3.0, x35618); 6.0 * self
+                .invariants[20], x35624); x4274, fma_sum!(2.0 * fma_sum!(6.0 * x35632;
+                4.0, x35636); 8.0, x35642); self.invariants[15], fma_sum!(8.0 * x35651;
+                4.0, x35656); self.invariants[9], fma_sum!(x35670; x316, fma_sum!(x674 *
+                fma_sum!(x28133 * x35671; q[6], x35675); self.invariants[1], fma_sum!(3.0
+                * x35681; 2.6666666666666665, x35685; dq[7], x35691; q[7], x35699)));
+                self.invariants[8], fma_sum!(x35717; x2786, fma_sum!(3.0 * x35720;
+                2.6666666666666665, x35724; q[7], x35728; q[6], x35732; x28843, x32250;
+                x28793, fma_sum!(3.0 * x35737; 2.6666666666666665, x35741))); self
+                .invariants[7], fma_sum!(x35755; x2786, fma_sum!(2.6666666666666665 *
+                x35758; 3.0, x35764; dq[6], x35770; x28112, x35772; q[7], x35777; q[6],
+                x35784)); self.invariants[6], fma_sum!(x35796; x2786, fma_sum!(3.0 *
+                x35799; 2.6666666666666665, x35805; dq[7], x35811; x15687, x35813; q[7],
+                x35818; q[6], x35822)); self.invariants[5], fma_sum!(x35837; x2786,
+                fma_sum!(2.6666666666666665 * x35840; dq[6], x35842; q[6], x35844)); self
+                .invariants[4], x35855; x34930, fma_sum!(fma_sum!(24.0 * x35867; 12.0,
+                x35869); 2.0, fma_sum!(3.0 * x35859; 2.0, x35863)); self.invariants[17],
+                fma_sum!(4.0 * x35877; 2.0, x316 * fma_sum!(6.0 * x35881; 2.0, x35885)))
+                - x27177 * x29737 - x27212 * x30752; u[9], fma_sum!(x35931; 2.0,
+                fma_sum!(self.head[7] * fma_sum!(x28939 * fma_sum!(x35935 + x35939; 2.0,
+                x35936); x31407, x35947; x27039, x31398; x27144, x29207); self.head[6],
+                fma_sum!(x28945 * fma_sum!(x35963; self.invariants[0], fma_sum!(3.0 *
+                x35957; 2.0, x25585)); x31436, x35973; x27028, x31427; x27152, x29298);
+                self.head[5], fma_sum!(x28952 * fma_sum!(x35982; x25312, x27128; x25511,
+                x26998); x31928, x35989; x27033, x31366; x27160, x29220)); self.head[4],
+                fma_sum!(x36003; 2.0, fma_sum!(- (x27058 * x30601) - x27100 * x29922 -
+                x27021 * x31056 - x27135 * x29278; x27014, x33095; x27257, x29246)); self
+                .invariants[9], x36023 + x36028 + x36033; self.invariants[8], x36040 +
+                x36045; x35411, fma_sum!(4.8 * x36048; 4.5, x36050)); du[9],
+                fma_sum!(x36082; 2.0, fma_sum!(self.head[7] * fma_sum!(x28939 * x35947;
+                x27039, x29207); self.head[6], fma_sum!(x28945 * x35973; x27028, x29298);
+                self.head[5], fma_sum!(x28952 * x35989; x27033, x29220)); self.head[4],
+                fma_sum!(x36099; 2.0, fma_sum!(- (x27058 * x29922) - x27021 * x29278;
+                x27014, x29246)); self.invariants[9], x36110 + x36112 + x36114; self
+                .invariants[8], x36118 + x36120; x35411, fma_sum!(4.8 * x28913; 4.5,
+                x28911)); u[8], fma_sum!(2.0 * fma_sum!(fma_sum!(fma_sum!(self
+                .invariants[18] * fma_sum!(12.0 * x35916; - 2.0, x35918); self
+                .invariants[17], fma_sum!(8.0 * x35923; - 2.0, x35925)); self
+                .invariants[19], fma_sum!(18.0 * x36190; - 2.0, x36192)); self.head[7],
+                fma_sum!(x28939 * fma_sum!(x36131; 2.0, x36132 - x35938); x31407, x36143;
+                x27039, x31662; x27144, x29356); self.head[6], fma_sum!(2.0 * (x28945 *
+                fma_sum!(- x35962; self.invariants[0], x26295 + x35957)); x31436, x36159;
+                x27028, x31676; x27152, x29423); self.head[5], fma_sum!(x28952 *
+                fma_sum!(- 2.0 * x35981; x26151, x27128; x26237, x26998); x31928, x36174;
+                x27033, x31647; x27160, x29366)); x674, fma_sum!(4.0 * (x36199 * x36200);
+                4.5 * self.invariants[10], x36202); x27047, x30429; self.head[4],
+                fma_sum!(x36213; 2.0, fma_sum!(- (x27058 * x30635) - x27100 * x30041 -
+                x27021 * x31101 - x27135 * x29408; x27014, x33224; x27257, x29385)); self
+                .invariants[8], fma_sum!(x36033 + x36230; 3.5555555555555554, x36231);
+                self.invariants[7], x36045 + x36237); du[8], fma_sum!(2.0 *
+                fma_sum!(fma_sum!(fma_sum!(self.invariants[18] * fma_sum!(12.0 * x36063;
+                - 2.0, x36065); self.invariants[17], fma_sum!(8.0 * x36071; - 2.0,
+                x36073)); self.invariants[19], fma_sum!(- 2.0 * x36263; 18.0 * u[7],
+                x35366)); self.head[7], fma_sum!(x28939 * x36143; x27039, x29356); self
+                .head[6], fma_sum!(x28945 * x36159; x27028, x29423); self.head[5],
+                fma_sum!(x28952 * x36174; x27033, x29366)); x35355, fma_sum!(4.5 * (self
+                .invariants[10] * x28924); 4.0 * self.invariants[9], x36272); x27047,
+                x28789; self.head[4], fma_sum!(x36279; 2.0, fma_sum!(- (x27058 * x30041)
+                - x27021 * x29408; x27014, x29385)); self.invariants[8], fma_sum!(x36114
+                + x36289; 3.5555555555555554, x36111); self.invariants[7], x36120 +
+                x36293); u[7], fma_sum!(x36315 + x36398; 2.0, fma_sum!(self.head[7] *
+                fma_sum!(x36316 * fma_sum!(3.0 * x36317; 2.0, x26715); x31407, x36325;
+                x27039, x31866; x27144, x29527); self.head[6], fma_sum!(x28945 *
+                fma_sum!(x35935; 2.0, x36331); x31436, x36337; x27028, x31884; x27152,
+                x29459)); x27951, x36347; self.head[5], fma_sum!(2.0 * fma_sum!(x26998 *
+                x33305; x27033, x31917; x27160, x29472); x26589, x36357); self.head[4],
+                fma_sum!(x36365; 2.0, fma_sum!(- (x27058 * x30681) - x27100 * x30134 -
+                x27021 * x31132 - x27135 * x29510; x27014, x33334; x27257, x29498)); self
+                .invariants[9], fma_sum!(x36387; 0.6000000000000001 * x2786, x30943 +
+                x30945); self.invariants[8], fma_sum!(x36394; 0.3333333333333335 * x2786,
+                x30967 + x30969); self.invariants[10], fma_sum!(x36406; x35355,
+                fma_sum!(4.8 * x36399; 4.5, x36401))); du[7], fma_sum!(x36419 + x36462;
+                2.0, fma_sum!(self.head[7] * fma_sum!(x28939 * x36325; x27039, x29527);
+                self.head[6], fma_sum!(x28945 * x36337; x27028, x29459); self.head[5],
+                fma_sum!(x26998 * x29475; x27033, x29472)); self.head[4],
+                fma_sum!(x36436; 2.0, fma_sum!(- (x27058 * x30134) - x27021 * x29510;
+                x27014, x29498)); self.invariants[9], fma_sum!(x36450;
+                0.6000000000000001, x36451); self.invariants[8], fma_sum!(x36457;
+                0.3333333333333335, x36455); 5.4 * u[7], x35381; self.invariants[10],
+                fma_sum!(x36468; x35355, fma_sum!(4.8 * x28981; 4.5, x28983))); u[6],
+                fma_sum!(x36477; 2.0, fma_sum!(self.head[7] * fma_sum!(2.0 * (x36316 *
+                (x27122 + x36317)); x31407, x36481; x27039, x32157; x27144, x29639); self
+                .head[6], fma_sum!(x28945 * fma_sum!(x36131; 2.0, x36487); x31436,
+                x36493; x27028, x32171; x27152, x29581)); x4082, fma_sum!(fma_sum!(36.0 *
+                (self.invariants[19] * x30984); 16.0 * self.invariants[17], x30957); 24.0
+                * self.invariants[18], x31009); self.head[5], fma_sum!(2.0 *
+                fma_sum!(x26998 * x33445; x27033, x32214; x27160, x29591); x27011,
+                x36357); self.head[4], fma_sum!(x36529; 2.0, fma_sum!(- (x27058 * x30715)
+                - x27100 * x30236 - x27021 * x31166 - x27135 * x29625; x27014, x33473;
+                x27257, x29614; x29605, x30459; x28807, x33459)); self.invariants[8],
+                fma_sum!(x36535; 3.5555555555555554, x36533); self.invariants[10],
+                fma_sum!(x36539; 4.5 * x35355, x36345); self.invariants[9],
+                fma_sum!(x36545; 4.0, x36543)); du[6], fma_sum!(x36554; 2.0,
+                fma_sum!(self.head[7] * fma_sum!(x28939 * x36481; x27039, x29639); self
+                .head[6], fma_sum!(x28945 * x36493; x27028, x29581); self.head[5],
+                fma_sum!(x26998 * x29594; x27033, x29591)); x4082, fma_sum!(fma_sum!(-
+                36.0 * (self.invariants[19] * x28971); - 16.0 * self.invariants[17],
+                x29011); 24.0 * self.invariants[18], x28990); self.head[4],
+                fma_sum!(x36583; 2.0, fma_sum!(- (x27058 * x30236) - x27021 * x29625;
+                x27014, x29614; x28807, x29605)); self.invariants[8], fma_sum!(x36586;
+                3.5555555555555554, x36448); self.invariants[10], fma_sum!(x36590; 4.5,
+                x36591); self.invariants[9], fma_sum!(x36598; 4.0, x36596)); u[5],
+                fma_sum!(2.0 * fma_sum!(self.head[7] * fma_sum!(x28939 * fma_sum!(2.0 *
+                x36603; x27128, x27440; x26998, x27473); x31407, x36612; x27039, x32349;
+                x27144, x29669); self.head[6], fma_sum!(x28945 * fma_sum!(2.0 * x36618;
+                x25412, x27128; x25667, x26998); x31436, x36627; x27028, x32362; x27152,
+                x29679)); self.head[4], fma_sum!(x35192; 2.0, fma_sum!(- (x27058 *
+                x30871) - x27100 * x30327 - x27021 * x31241 - x27135 * x29711; x27014,
+                x33586; x27257, x29697))); du[5], fma_sum!(2.0 * fma_sum!(self.head[7] *
+                fma_sum!(x28939 * x36612; x27039, x29669); self.head[6], fma_sum!(x28945
+                * x36627; x27028, x29679)); self.head[4], fma_sum!(x35235; 2.0,
+                fma_sum!(- (x27058 * x30327) - x27021 * x29711; x27014, x29697))); u[4],
+                fma_sum!(x30685; 2.0 * self.head[4], x30710); du[4], fma_sum!(x30697; 2.0
+                * self.head[4], x30231); x27275, x29800; x27049, x31202; x27317, x29748;
+                x27081, x30792; x27188, x33637; x27114, x30841; x27103, x30374); x4082,
+                fma_sum!(12.0 * (self.invariants[24] * x22030); 4.0 * self
+                .invariants[23], x22026); self.head[4], fma_sum!(x27257 * x29766; -
+                x27021, x31220; - x27135, x29793)
+            );
+        out[7] = dtau[7]
+            - fma_sum!(
+                0.5 * fma_sum!(a[9] * x36738; a[8], x36766; a[7], fma_sum!(4.0 *
+                fma_sum!(fma_sum!(fma_sum!(x26752 * (self.head[6] * x26607); x26649,
+                x26761); x26743, self.head[7] * x26620); self.head[4], fma_sum!(x26592 *
+                x26859; x26643, x26690; x26599, x26733)); x4082, fma_sum!(q[9] *
+                fma_sum!(108.0 * (self.invariants[20] * dq[8]); 162.0 * self
+                .invariants[21], dq[9]); q[8], x35480; x674, fma_sum!(q[7] *
+                fma_sum!(12.96 * (self.invariants[12] * dq[7]); 10.8 * self
+                .invariants[11], dq[6]); q[6], fma_sum!(x35489; 9.0, x35490)))); a[6],
+                x35502; a[5], x34686; a[4], x34452; a[3], x26778); a[2], x26939; a[1],
+                x26987; a[0], x26989
+            )
+            - fma_sum!(
+                0.5 * fma_sum!(- fma_sum!(2.0 * fma_sum!(self.head[7] * fma_sum!(x28939 *
+                x31866; x29527, x31407); self.head[6], fma_sum!(x28945 * x31884; x29459,
+                x31436); self.head[5], fma_sum!(x28952 * x31917; x29472, x31928); self
+                .head[4], fma_sum!(x28807 * x33334; x29498, x30459; x28888, x30681;
+                x30134, x30936; x28852, x31132; x29510, x30541)); x316,
+                fma_sum!(fma_sum!(9.0 * (self.invariants[21] * x35624); self
+                .invariants[20], fma_sum!(9.0 * x35618; 6.0, x35614)); self
+                .invariants[12], fma_sum!(3.6 * x35572; x674, fma_sum!(x28147 * x36834;
+                q[7], x36838)); self.invariants[11], fma_sum!(self.invariants[1] *
+                fma_sum!(3.6 * x35591; 3.0, x35587); x674, fma_sum!(x28125 * x35574;
+                x28119, x36849; q[7], x36853; q[6], x35579))); x4317, fma_sum!(2.0 *
+                fma_sum!(9.0 * x35632; 6.0, x35636); 12.0, x35642); self.invariants[16],
+                fma_sum!(12.0 * x35651; 6.0, x35656); self.invariants[10],
+                fma_sum!(x35670; x316, fma_sum!(x674 * fma_sum!(x28133 * x35597; q[6],
+                x35602); self.invariants[1], fma_sum!(3.6 * x35681; 3.0, x35685; dq[7],
+                x36885; q[7], x36888))); self.invariants[9], fma_sum!(x35717; x2786,
+                fma_sum!(3.0 * x35724; 3.6, x35720; q[7], x36898; q[6], x35698; x28843,
+                x31999; x28793, fma_sum!(3.0 * x35741; 3.6, x35737))); self
+                .invariants[8], fma_sum!(x35755; x2786, fma_sum!(3.0 * x35758; 3.6,
+                x35764; dq[6], x36912; x28112, x36914; q[7], x36918; q[6], x36921)); self
+                .invariants[7], fma_sum!(x35796; x2786, fma_sum!(3.6 * x35799; 3.0,
+                x35805; dq[7], x36929; x15687, x35772; q[7], x36932; q[6], x35777)); self
+                .invariants[6], fma_sum!(x35837; x2786, fma_sum!(3.0 * x35840; dq[6],
+                x35811; q[6], x35818)); self.invariants[5], x35855; x34802,
+                fma_sum!(fma_sum!(36.0 * x35867; 18.0, x35869); 2.0, fma_sum!(4.5 *
+                x35859; 3.0, x35863)); self.invariants[18], fma_sum!(6.0 * x35877; 2.0,
+                x316 * fma_sum!(3.0 * x35885; 9.0, x35881))) - x26778 * x29737 - x26814 *
+                x30752; u[9], fma_sum!(2.0 * fma_sum!(fma_sum!(x37019; self
+                .invariants[19], fma_sum!(18.0 * x35923; - 4.5, x35925)); self.head[7],
+                fma_sum!(x28939 * fma_sum!(x36969; 3.0, x35936; - 4.5, x35938); x31407,
+                x36977; x26620, x31398; x26743, x29207); self.head[6], fma_sum!(x28945 *
+                fma_sum!(3.0 * (self.invariants[0] * (x25585 + x36987)); - 4.5, x35962);
+                x31436, x36998; x26607, x31427; x26752, x29298); self.head[5],
+                fma_sum!(x28952 * fma_sum!(- 4.5 * x35981; x25312, x26724; x25511,
+                x26573); x31928, x37013; x26613, x31366; x26761, x29220)); x4082,
+                fma_sum!(fma_sum!(fma_sum!(6.48 * (x27948 * x31341); 54.0 * self
+                .invariants[20], x35915); 81.0 * self.invariants[21], x36189); 5.4 *
+                x27951, x36200); x316, fma_sum!(9.0 * (- x37035 - x37037); 18.0, x37041);
+                self.head[4], fma_sum!(x37051; 2.0, fma_sum!(- (x26643 * x30601) - x26690
+                * x29922 - x26599 * x31056 - x26733 * x29278; x26592, x33095; x26859,
+                x29246)); self.invariants[10], fma_sum!(x36023 + x37068; 4.5, x36231);
+                self.invariants[9], x36040 + x37074); du[9], fma_sum!(2.0 *
+                fma_sum!(fma_sum!(x37091; self.invariants[19], fma_sum!(- 4.5 * x36073;
+                18.0, x36071)); self.head[7], fma_sum!(x28939 * x36977; x26620, x29207);
+                self.head[6], fma_sum!(x28945 * x36998; x26607, x29298); self.head[5],
+                fma_sum!(x28952 * x37013; x26613, x29220)); x4082,
+                fma_sum!(fma_sum!(fma_sum!(54.0 * (self.invariants[20] * x28917); 6.48 *
+                x27948, x28924); u[7], fma_sum!(81.0 * (q[9] * self.invariants[21]); 54.0
+                * q[8], self.invariants[20])); 5.4 * x27951, x36272); x316, fma_sum!(9.0
+                * (- x37110 - x37112); 18.0, x37116); self.head[4], fma_sum!(x37122; 2.0,
+                fma_sum!(- (x26643 * x29922) - x26599 * x29278; x26592, x29246)); self
+                .invariants[10], fma_sum!(x36110 + x37133; 4.5, x36111); self
+                .invariants[9], x36118 + x37136); u[8], fma_sum!(x35931; 2.0,
+                fma_sum!(self.head[7] * fma_sum!(x28939 * fma_sum!(x35939 + x37143; 3.0,
+                x36132); x31407, x37149; x26620, x31662; x26743, x29356); self.head[6],
+                fma_sum!(x28945 * fma_sum!(x35963; self.invariants[0], fma_sum!(2.0 *
+                x36987; 3.0, x26295)); x31436, x37165; x26607, x31676; x26752, x29423);
+                self.head[5], fma_sum!(x28952 * fma_sum!(x35982; x26151, x26724; x26237,
+                x26573); x31928, x37176; x26613, x31647; x26761, x29366)); self.head[4],
+                fma_sum!(x36003; 2.0, fma_sum!(- (x26643 * x30635) - x26690 * x30041 -
+                x26599 * x31101 - x26733 * x29408; x26592, x33224; x26859, x29385)); self
+                .invariants[9], x36028 + x36230 + x37068; self.invariants[8], x36237 +
+                x37074; x35411, fma_sum!(4.8 * x36050; 4.5, x36048)); du[8],
+                fma_sum!(x36082; 2.0, fma_sum!(self.head[7] * fma_sum!(x28939 * x37149;
+                x26620, x29356); self.head[6], fma_sum!(x28945 * x37165; x26607, x29423);
+                self.head[5], fma_sum!(x28952 * x37176; x26613, x29366)); self.head[4],
+                fma_sum!(x36099; 2.0, fma_sum!(- (x26643 * x30041) - x26599 * x29408;
+                x26592, x29385)); self.invariants[9], x36112 + x36289 + x37133; self
+                .invariants[8], x36293 + x37136; x35411, fma_sum!(4.8 * x28911; 4.5,
+                x28913)); u[7], fma_sum!(x37249; 2.0, fma_sum!(self.head[7] *
+                fma_sum!(3.0 * (x36316 * (x26715 + x37250)); x31407, x37254; x26620,
+                x31866; x26743, x29527); self.head[6], fma_sum!(x28945 * fma_sum!(x36969;
+                3.0, x36331); x31436, x37264; x26607, x31884; x26752, x29459)); self
+                .head[5], fma_sum!(2.0 * fma_sum!(x26573 * x33305; x26613, x31917;
+                x26761, x29472); x26589, x37280); x4082, fma_sum!(81.0 * (self
+                .invariants[21] * x30984); 36.0 * self.invariants[19], x30957; 6.48 *
+                x27948, x36345; 54.0 * self.invariants[20], x31009); self.head[4],
+                fma_sum!(x37304; 2.0, fma_sum!(- (x26643 * x30681) - x26690 * x30134 -
+                x26599 * x31132 - x26733 * x29510; x26592, x33334; x26859, x29498;
+                x29485, x30459; x28807, x33317)); self.invariants[10], fma_sum!(x37308;
+                4.5, x36533); self.invariants[11], fma_sum!(x37312; 5.4, x36543)); du[7],
+                fma_sum!(x37323; 2.0, fma_sum!(self.head[7] * fma_sum!(x28939 * x37254;
+                x26620, x29527); self.head[6], fma_sum!(x28945 * x37264; x26607, x29459);
+                self.head[5], fma_sum!(x26573 * x29475; x26613, x29472)); x4082,
+                fma_sum!(q[9] * fma_sum!(- 81.0 * x37338; - 54.0, x37340); q[8],
+                fma_sum!(- 54.0 * (u[9] * self.invariants[20]); - 36.0, u[8] * self
+                .invariants[19]); 6.48 * x27948, x28973); self.head[4], fma_sum!(x37360;
+                2.0, fma_sum!(- (x26643 * x30134) - x26599 * x29510; x26592, x29498;
+                x28807, x29485)); self.invariants[10], fma_sum!(x37363; 4.5, x36448);
+                self.invariants[11], fma_sum!(x37368; 5.4, x36596)); u[6],
+                fma_sum!(x36315; 2.0, fma_sum!(self.head[7] * fma_sum!(x36316 *
+                fma_sum!(2.0 * x37250; 3.0, x27122); x31407, x37380; x26620, x32157;
+                x26743, x29639); self.head[6], fma_sum!(x28945 * fma_sum!(x37143; 3.0,
+                x36487); x31436, x37390; x26607, x32171; x26752, x29581)); self.head[5],
+                fma_sum!(2.0 * fma_sum!(x26573 * x33445; x26613, x32214; x26761, x29591);
+                x27011, x37280); self.head[4], fma_sum!(x36365; 2.0, fma_sum!(- (x26643 *
+                x30715) - x26690 * x30236 - x26599 * x31166 - x26733 * x29625; x26592,
+                x33473; x26859, x29614)); self.invariants[9], fma_sum!(x36387;
+                0.6000000000000001 * x2786, x30947); self.invariants[8], fma_sum!(x36394;
+                0.3333333333333335 * x2786, x30971); self.invariants[11],
+                fma_sum!(x37427; x674, x36347); self.invariants[10], fma_sum!(x36406;
+                x35355, fma_sum!(4.8 * x36401; 4.5, x36399))); du[6], fma_sum!(x36419;
+                2.0, fma_sum!(self.head[7] * fma_sum!(x28939 * x37380; x26620, x29639);
+                self.head[6], fma_sum!(x28945 * x37390; x26607, x29581); self.head[5],
+                fma_sum!(x26573 * x29594; x26613, x29591)); self.head[4],
+                fma_sum!(x36436; 2.0, fma_sum!(- (x26643 * x30236) - x26599 * x29625;
+                x26592, x29614)); self.invariants[9], fma_sum!(x36450; -
+                0.6000000000000001, x36451); self.invariants[8], fma_sum!(x36457; -
+                0.3333333333333335, x36455); self.invariants[11], fma_sum!(x37468; 5.4,
+                x36591); self.invariants[10], fma_sum!(x36468; x35355, fma_sum!(4.8 *
+                x28983; 4.5, x28981))); u[5], fma_sum!(2.0 * fma_sum!(self.head[7] *
+                fma_sum!(x28939 * fma_sum!(3.0 * x36603; x26724, x27440; x26573, x27473);
+                x31407, x37486; x26620, x32349; x26743, x29669); self.head[6],
+                fma_sum!(x28945 * fma_sum!(3.0 * x36618; x25412, x26724; x25667, x26573);
+                x31436, x37499; x26607, x32362; x26752, x29679)); self.head[4],
+                fma_sum!(x35067; 2.0, fma_sum!(- (x26643 * x30871) - x26690 * x30327 -
+                x26599 * x31241 - x26733 * x29711; x26592, x33586; x26859, x29697)));
+                du[5], fma_sum!(2.0 * fma_sum!(self.head[7] * fma_sum!(x28939 * x37486;
+                x26620, x29669); self.head[6], fma_sum!(x28945 * x37499; x26607,
+                x29679)); self.head[4], fma_sum!(x35114; 2.0, fma_sum!(- (x26643 *
+                x30327) - x26599 * x29711; x26592, x29697))); 2.0 * u[4], fma_sum!(-
+                x34566; self.head[4], x30674); 2.0 * du[4], fma_sum!(- x34576; self
+                .head[4], x30129); x26875, x29800; x26632, x31202; x26920, x29748;
+                x26669, x30792; x26789, x33637; x26704, x30841; x26693, x30374); x4082,
+                fma_sum!(36.0 * (self.invariants[25] * x22030); 12.0 * self
+                .invariants[24], x22026); self.head[4], fma_sum!(x26859 * x29766; -
+                x26599, x31220; - x26733, x29793)
+            );
+        out[8] = dtau[8]
+            - fma_sum!(
+                0.5 * fma_sum!(a[9] * x37625; a[8], fma_sum!(4.0 *
+                fma_sum!(fma_sum!(fma_sum!(x26317 * (self.head[6] * x26169); x26209,
+                x26325); x26309, self.head[7] * x26180); self.head[4], fma_sum!(x26143 *
+                x26426; x26203, x26239; x26159, x26297)); x4082, fma_sum!(q[7] * x37609;
+                q[6], fma_sum!(48.0 * (self.invariants[18] * dq[7]); 32.0 * self
+                .invariants[17], dq[6]); x674, fma_sum!(q[9] * fma_sum!(x37618; 9.0,
+                x26020); q[8], fma_sum!(8.0 * x26454; 7.111111111111111, x26025))));
+                a[7], x36766; a[6], x35452; a[5], x34663; a[4], x34445; a[3], x26348);
+                a[2], x26518; a[1], x26561; a[0], x26563
+            )
+            - fma_sum!(
+                0.5 * fma_sum!(- fma_sum!(2.0 * fma_sum!(self.head[7] * fma_sum!(x28939 *
+                x31662; x29356, x31407); self.head[6], fma_sum!(x28945 * x31676; x29423,
+                x31436); self.head[5], fma_sum!(x28952 * x31647; x29366, x31928); self
+                .head[4], fma_sum!(x28807 * x33224; x29385, x30459; x28888, x30635;
+                x30041, x30936; x28852, x31101; x29408, x30541)); x316, fma_sum!(self
+                .invariants[11] * fma_sum!(3.0 * x37697; x674, fma_sum!(x28308 * x35574;
+                q[9], x35579)); self.invariants[10], fma_sum!(self.invariants[1] *
+                fma_sum!(2.6666666666666665 * x37707; 3.0, x37711); x674, fma_sum!(x28292
+                * x35595; x28288, x35597; q[9], x35602; q[8], x35606)); 2.0 * self
+                .invariants[19], fma_sum!(2.0 * x37725; 3.0, x37729); 6.0 * self
+                .invariants[20], x37735); x4274, fma_sum!(2.0 * fma_sum!(6.0 * x37741;
+                4.0, x37747); 8.0, x37751); self.invariants[15], fma_sum!(8.0 * x37758;
+                4.0, x37765); self.invariants[9], fma_sum!(x37777; x316, fma_sum!(x674 *
+                fma_sum!(x28298 * x35671; q[8], x35675); self.invariants[1], fma_sum!(3.0
+                * x37784; 2.6666666666666665, x37788; dq[9], x35691; q[9], x35699)));
+                self.invariants[8], fma_sum!(x37806; x2786, fma_sum!(3.0 * x37809;
+                2.6666666666666665, x37813; q[9], x35728; q[8], x35732; x28843,
+                fma_sum!(3.0 * x37821; 2.6666666666666665, x37827); x28793, x33886));
+                self.invariants[7], fma_sum!(x37842; x2786, fma_sum!(2.6666666666666665 *
+                x37845; 3.0, x37851; dq[8], x35770; x28281, x35772; q[9], x35777; q[8],
+                x35784)); self.invariants[6], fma_sum!(x37867; x2786, fma_sum!(3.0 *
+                x37870; 2.6666666666666665, x37876; dq[9], x35811; x13108, x35813; q[9],
+                x35818; q[8], x35822)); self.invariants[5], fma_sum!(x37895; x2786,
+                fma_sum!(2.6666666666666665 * x37898; dq[8], x35842; q[8], x35844)); self
+                .invariants[4], x37909; x34930, fma_sum!(fma_sum!(24.0 * x37921; 12.0,
+                x37923); 2.0, fma_sum!(3.0 * x37913; 2.0, x37917)); self.invariants[17],
+                fma_sum!(4.0 * x37931; 2.0, x316 * fma_sum!(6.0 * x37937; 2.0, x37941)))
+                - x26348 * x29737 - x26392 * x30752; u[9], fma_sum!(x36398 + x37960; 2.0,
+                fma_sum!(self.head[7] * fma_sum!(x28939 * fma_sum!(x37964; - 2.0,
+                x37965); x31407, x37972; x26180, x31398; x26309, x29207); self.head[6],
+                fma_sum!(x37978 * fma_sum!(3.0 * x37983; - 2.0, x25988); x31436, x37992;
+                x26169, x31427; x26317, x29298)); x27951, x38002; self.head[5],
+                fma_sum!(2.0 * fma_sum!(x26167 * x33076; x26174, x31366; x26325, x29220);
+                x25312, x38012); self.head[4], fma_sum!(x38019; 2.0, fma_sum!(- (x26203 *
+                x30601) - x26239 * x29922 - x26159 * x31056 - x26297 * x29278; x26143,
+                x33095; x26426, x29246)); self.invariants[9], fma_sum!(x38039;
+                0.6000000000000001 * x2786, x30938 + x30940); self.invariants[8],
+                fma_sum!(x36394; 0.3333333333333335 * x2786, x30962 + x30964); self
+                .invariants[10], fma_sum!(x36406; x35355, fma_sum!(4.8 * x38048; 4.5,
+                x38050))); du[9], fma_sum!(x36462 + x38063; 2.0, fma_sum!(self.head[7] *
+                fma_sum!(x28939 * x37972; x26180, x29207); self.head[6], fma_sum!(x28945
+                * x37992; x26169, x29298); self.head[5], fma_sum!(x26167 * x29223;
+                x26174, x29220)); self.head[4], fma_sum!(x38079; 2.0, fma_sum!(- (x26203
+                * x29922) - x26159 * x29278; x26143, x29246)); self.invariants[9],
+                fma_sum!(x38091; 0.6000000000000001, x38092); self.invariants[8],
+                fma_sum!(x36457; 0.3333333333333335, x38096); 5.4 * u[9], x35384; self
+                .invariants[10], fma_sum!(x36468; x35355, fma_sum!(4.8 * x28986; 4.5,
+                x28988))); u[8], fma_sum!(x36477; 2.0, fma_sum!(self.head[7] *
+                fma_sum!(x28939 * fma_sum!(x38111; - 2.0, x38112); x31407, x38119;
+                x26180, x31662; x26309, x29356); self.head[6], fma_sum!(2.0 * (x37978 *
+                (x37983 - x26424)); x31436, x38131; x26169, x31676; x26317, x29423));
+                x4082, fma_sum!(fma_sum!(36.0 * (self.invariants[19] * x30979); 16.0 *
+                self.invariants[17], x30952); 24.0 * self.invariants[18], x30998); self
+                .head[5], fma_sum!(2.0 * fma_sum!(x26167 * x33206; x26174, x31647;
+                x26325, x29366); x26151, x38012); self.head[4], fma_sum!(x36529; 2.0,
+                fma_sum!(- (x26203 * x30635) - x26239 * x30041 - x26159 * x31101 - x26297
+                * x29408 - x29395 * x30541; x26143, x33224; x26426, x29385; - x28852,
+                x31081)); self.invariants[8], fma_sum!(x36535; 3.5555555555555554,
+                x38171); self.invariants[10], fma_sum!(x36539; 4.5 * x35355, x38000);
+                self.invariants[9], fma_sum!(x36545; 4.0, x38179)); du[8],
+                fma_sum!(x36554; 2.0, fma_sum!(self.head[7] * fma_sum!(x28939 * x38119;
+                x26180, x29356); self.head[6], fma_sum!(x28945 * x38131; x26169, x29423);
+                self.head[5], fma_sum!(x26167 * x29369; x26174, x29366)); x4082,
+                fma_sum!(fma_sum!(- 36.0 * (self.invariants[19] * x28973); - 16.0 * self
+                .invariants[17], x29013); 24.0 * self.invariants[18], x28985); self
+                .head[4], fma_sum!(x36583; 2.0, fma_sum!(- (x26203 * x30041) - x26159 *
+                x29408 - x28852 * x29395; x26143, x29385)); self.invariants[8],
+                fma_sum!(x36586; 3.5555555555555554, x38089); self.invariants[10],
+                fma_sum!(x36590; 4.5, x38219); self.invariants[9], fma_sum!(x36598; 4.0,
+                x38224)); u[7], fma_sum!(x38255; 2.0, fma_sum!(self.head[7] *
+                fma_sum!(x28939 * fma_sum!(x38261; self.invariants[0], fma_sum!(3.0 *
+                x38256; - 2.0, x26844)); x31407, x38269; x26180, x31866; x26309, x29527);
+                self.head[6], fma_sum!(x28945 * fma_sum!(x37964 + x38277; - 2.0, x38275);
+                x31436, x38283; x26169, x31884; x26317, x29459); self.head[5],
+                fma_sum!(x28952 * fma_sum!(x38291; x26306, x26589; x26167, x26688);
+                x31928, x38297; x26174, x31917; x26325, x29472)); self.head[4],
+                fma_sum!(x36003; 2.0, fma_sum!(- (x26203 * x30681) - x26239 * x30134 -
+                x26159 * x31132 - x26297 * x29510; x26143, x33334; x26426, x29498)); self
+                .invariants[9], x38321 + x38326 + x38329; self.invariants[8], x38334 +
+                x38337; x35411, fma_sum!(4.8 * x35913; 4.5, x35914)); du[7],
+                fma_sum!(x38366; 2.0, fma_sum!(self.head[7] * fma_sum!(x28939 * x38269;
+                x26180, x29527); self.head[6], fma_sum!(x28945 * x38283; x26169, x29459);
+                self.head[5], fma_sum!(x28952 * x38297; x26174, x29472)); self.head[4],
+                fma_sum!(x36099; 2.0, fma_sum!(- (x26203 * x30134) - x26159 * x29510;
+                x26143, x29498)); self.invariants[9], x38390 + x38392 + x38393; self
+                .invariants[8], x38396 + x38397; x35411, fma_sum!(4.8 * x28919; 4.5,
+                x28917)); u[6], fma_sum!(2.0 * fma_sum!(fma_sum!(fma_sum!(self
+                .invariants[18] * fma_sum!(12.0 * x38243; 2.0, x35918); self
+                .invariants[17], fma_sum!(8.0 * x38248; 2.0, x35925)); self
+                .invariants[19], fma_sum!(18.0 * x36202; 2.0, x36192)); self.head[7],
+                fma_sum!(2.0 * (x28939 * fma_sum!(x35938; self.invariants[0], x38256 -
+                x27242)); x31407, x38415; x26180, x32157; x26309, x29639); self.head[6],
+                fma_sum!(x28945 * fma_sum!(x38111; 2.0, x35962 - x38421); x31436, x38431;
+                x26169, x32171; x26317, x29581); self.head[5], fma_sum!(x28952 *
+                fma_sum!(2.0 * x35981; x26306, x27011; x26167, x27098); x31928, x38444;
+                x26174, x32214; x26325, x29591)); x674, fma_sum!(4.0 * (x35915 * x36199);
+                4.5 * self.invariants[10], x36190); x26189, x30429; self.head[4],
+                fma_sum!(x36213; 2.0, fma_sum!(- (x26203 * x30715) - x26239 * x30236 -
+                x26159 * x31166 - x26297 * x29625; x26143, x33473; x26426, x29614)); self
+                .invariants[8], fma_sum!(x38329 + x38487; 3.5555555555555554, x38488);
+                self.invariants[7], x38337 + x38494); du[6], fma_sum!(2.0 *
+                fma_sum!(fma_sum!(fma_sum!(self.invariants[18] * fma_sum!(12.0 * x38350;
+                2.0, x36065); self.invariants[17], fma_sum!(8.0 * x38357; 2.0, x36073));
+                self.invariants[19], fma_sum!(2.0 * x36263; 18.0 * u[9], x35362)); self
+                .head[7], fma_sum!(x28939 * x38415; x26180, x29639); self.head[6],
+                fma_sum!(x28945 * x38431; x26169, x29581); self.head[5], fma_sum!(x28952
+                * x38444; x26174, x29591)); x35355, fma_sum!(4.5 * (self.invariants[10] *
+                x28925); 4.0 * self.invariants[9], x36062); x26189, x28789; self.head[4],
+                fma_sum!(x36279; 2.0, fma_sum!(- (x26203 * x30236) - x26159 * x29625;
+                x26143, x29614)); self.invariants[8], fma_sum!(x38393 + x38541;
+                3.5555555555555554, x38391); self.invariants[7], x38397 + x38545); u[5],
+                fma_sum!(2.0 * fma_sum!(self.head[7] * fma_sum!(x28939 * fma_sum!(- 2.0 *
+                x38550; x26306, x27440; x26167, x27473); x31407, x38559; x26180, x32349;
+                x26309, x29669); self.head[6], fma_sum!(x28945 * fma_sum!(- 2.0 * x38565;
+                x25412, x26306; x25667, x26167); x31436, x38574; x26169, x32362; x26317,
+                x29679)); self.head[4], fma_sum!(x34942; 2.0, fma_sum!(- (x26203 *
+                x30871) - x26239 * x30327 - x26159 * x31241 - x26297 * x29711; x26143,
+                x33586; x26426, x29697))); du[5], fma_sum!(2.0 * fma_sum!(self.head[7] *
+                fma_sum!(x28939 * x38559; x26180, x29669); self.head[6], fma_sum!(x28945
+                * x38574; x26169, x29679)); self.head[4], fma_sum!(x34985; 2.0,
+                fma_sum!(- (x26203 * x30327) - x26159 * x29711; x26143, x29697))); u[4],
+                fma_sum!(x30605; 2.0 * self.head[4], x30630); du[4], fma_sum!(x30617; 2.0
+                * self.head[4], x30031); x26446, x29800; x26191, x31202; x26499, x29748;
+                x26221, x30792; x26258, x30841; x26242, x30374; x26248, x31220); x4082,
+                fma_sum!(12.0 * (self.invariants[24] * x24306); 4.0 * self
+                .invariants[23], x24302); self.head[4], fma_sum!(x26143 * x33637; x26426,
+                x29766; - x26297, x29793)
+            );
+        out[9] = dtau[9]
+            - fma_sum!(
+                0.5 * fma_sum!(a[9] * fma_sum!(4.0 * fma_sum!(fma_sum!(fma_sum!(x25752 *
+                (self.head[6] * x25377); x25475, x25782); x25674, self.head[7] * x25418);
+                self.head[4], fma_sum!(x25251 * x25990; x25468, x25513; x25320, x25587));
+                x4082, fma_sum!(q[7] * fma_sum!(108.0 * (self.invariants[20] * dq[6]);
+                162.0 * self.invariants[21], dq[7]); q[6], x37603; x674, fma_sum!(q[9] *
+                fma_sum!(12.96 * (self.invariants[12] * dq[9]); 10.8 * self
+                .invariants[11], dq[8]); q[8], fma_sum!(x37612; 9.0, x37613)))); a[8],
+                x37625; a[7], x36738; a[6], x35416; a[5], x34640; a[4], x34438; a[3],
+                x25898); a[2], x26086; a[1], x26130; a[0], x26132
+            )
+            - fma_sum!(
+                0.5 * fma_sum!(- fma_sum!(2.0 * fma_sum!(self.head[7] * fma_sum!(x28939 *
+                x31398; x29207, x31407); self.head[6], fma_sum!(x28945 * x31427; x29298,
+                x31436); self.head[5], fma_sum!(x28952 * x31366; x29220, x31928); self
+                .head[4], fma_sum!(x28807 * x33095; x29246, x30459; x28888, x30601;
+                x29922, x30936; x28852, x31056; x29278, x30541)); x316,
+                fma_sum!(fma_sum!(9.0 * (self.invariants[21] * x37735); self
+                .invariants[20], fma_sum!(9.0 * x37729; 6.0, x37725)); self
+                .invariants[12], fma_sum!(3.6 * x37697; x674, fma_sum!(x28308 * x36834;
+                q[9], x36838)); self.invariants[11], fma_sum!(self.invariants[1] *
+                fma_sum!(3.6 * x37711; 3.0, x37707); x674, fma_sum!(x28292 * x35574;
+                x28288, x36849; q[9], x36853; q[8], x35579))); x4317, fma_sum!(2.0 *
+                fma_sum!(9.0 * x37741; 6.0, x37747); 12.0, x37751); self.invariants[16],
+                fma_sum!(12.0 * x37758; 6.0, x37765); self.invariants[10],
+                fma_sum!(x37777; x316, fma_sum!(x674 * fma_sum!(x28298 * x35597; q[8],
+                x35602); self.invariants[1], fma_sum!(3.6 * x37784; 3.0, x37788; dq[9],
+                x36885; q[9], x36888))); self.invariants[9], fma_sum!(x37806; x2786,
+                fma_sum!(3.0 * x37813; 3.6, x37809; q[9], x36898; q[8], x35698; x28843,
+                fma_sum!(3.0 * x37827; 3.6, x37821); x28793, x33758)); self
+                .invariants[8], fma_sum!(x37842; x2786, fma_sum!(3.0 * x37845; 3.6,
+                x37851; dq[8], x36912; x28281, x36914; q[9], x36918; q[8], x36921)); self
+                .invariants[7], fma_sum!(x37867; x2786, fma_sum!(3.6 * x37870; 3.0,
+                x37876; dq[9], x36929; x13108, x35772; q[9], x36932; q[8], x35777)); self
+                .invariants[6], fma_sum!(x37895; x2786, fma_sum!(3.0 * x37898; dq[8],
+                x35811; q[8], x35818)); self.invariants[5], x37909; x34802,
+                fma_sum!(fma_sum!(36.0 * x37921; 18.0, x37923); 2.0, fma_sum!(4.5 *
+                x37913; 3.0, x37917)); self.invariants[18], fma_sum!(6.0 * x37931; 2.0,
+                x316 * fma_sum!(3.0 * x37941; 9.0, x37937))) - x25898 * x29737 - x25955 *
+                x30752; u[9], fma_sum!(x37249; 2.0, fma_sum!(self.head[7] *
+                fma_sum!(x28939 * fma_sum!(x38832; - 3.0, x37965); x31407, x38838;
+                x25418, x31398; x25674, x29207); self.head[6], fma_sum!(3.0 * (x37978 *
+                (- x25988 + x38849)); x31436, x38856; x25377, x31427; x25752, x29298));
+                self.head[5], fma_sum!(2.0 * fma_sum!(x25375 * x33076; x25399, x31366;
+                x25782, x29220); x25312, x38872); x4082, fma_sum!(81.0 * (self
+                .invariants[21] * x30979); 36.0 * self.invariants[19], x30952; 6.48 *
+                x27948, x38000; 54.0 * self.invariants[20], x30998); self.head[4],
+                fma_sum!(x37304; 2.0, fma_sum!(- (x25468 * x30601) - x25513 * x29922 -
+                x25320 * x31056 - x25587 * x29278 - x29255 * x30541; x25251, x33095;
+                x25990, x29246; - x28852, x31034)); self.invariants[10], fma_sum!(x37308;
+                4.5, x38171); self.invariants[11], fma_sum!(x37312; 5.4, x38179)); du[9],
+                fma_sum!(x37323; 2.0, fma_sum!(self.head[7] * fma_sum!(x28939 * x38838;
+                x25418, x29207); self.head[6], fma_sum!(x28945 * x38856; x25377, x29298);
+                self.head[5], fma_sum!(x25375 * x29223; x25399, x29220)); x4082,
+                fma_sum!(q[7] * fma_sum!(- 81.0 * (u[7] * self.invariants[21]); - 54.0 *
+                u[6], self.invariants[20]); q[6], fma_sum!(- 54.0 * (u[7] * self
+                .invariants[20]); - 36.0, u[6] * self.invariants[19]); 6.48 * x27948,
+                x28971); self.head[4], fma_sum!(x37360; 2.0, fma_sum!(- (x25468 * x29922)
+                - x25320 * x29278 - x28852 * x29255; x25251, x29246)); self
+                .invariants[10], fma_sum!(x37363; 4.5, x38089); self.invariants[11],
+                fma_sum!(x37368; 5.4, x38224)); u[8], fma_sum!(x37960; 2.0, fma_sum!(self
+                .head[7] * fma_sum!(x28939 * fma_sum!(x38954; - 3.0, x38112); x31407,
+                x38960; x25418, x31662; x25674, x29356); self.head[6], fma_sum!(x37978 *
+                fma_sum!(2.0 * x38849; - 3.0, x26424); x31436, x38973; x25377, x31676;
+                x25752, x29423)); self.head[5], fma_sum!(2.0 * fma_sum!(x25375 * x33206;
+                x25399, x31647; x25782, x29366); x26151, x38872); self.head[4],
+                fma_sum!(x38019; 2.0, fma_sum!(- (x25468 * x30635) - x25513 * x30041 -
+                x25320 * x31101 - x25587 * x29408; x25251, x33224; x25990, x29385)); self
+                .invariants[9], fma_sum!(x38039; 0.6000000000000001 * x2786, x30942);
+                self.invariants[8], fma_sum!(x36394; 0.3333333333333335 * x2786, x30966);
+                self.invariants[11], fma_sum!(x37427; x674, x38002); self.invariants[10],
+                fma_sum!(x36406; x35355, fma_sum!(4.8 * x38050; 4.5, x38048))); du[8],
+                fma_sum!(x38063; 2.0, fma_sum!(self.head[7] * fma_sum!(x28939 * x38960;
+                x25418, x29356); self.head[6], fma_sum!(x28945 * x38973; x25377, x29423);
+                self.head[5], fma_sum!(x25375 * x29369; x25399, x29366)); self.head[4],
+                fma_sum!(x38079; 2.0, fma_sum!(- (x25468 * x30041) - x25320 * x29408;
+                x25251, x29385)); self.invariants[9], fma_sum!(x38091; -
+                0.6000000000000001, x38092); self.invariants[8], fma_sum!(x36457; -
+                0.3333333333333335, x38096); self.invariants[11], fma_sum!(x37468; 5.4,
+                x38219); self.invariants[10], fma_sum!(x36468; x35355, fma_sum!(4.8 *
+                x28988; 4.5, x28986))); u[7], fma_sum!(2.0 * fma_sum!(fma_sum!(- x37019;
+                self.invariants[19], fma_sum!(18.0 * x38248; 4.5, x35925)); self.head[7],
+                fma_sum!(x28939 * fma_sum!(3.0 * (self.invariants[0] * (- x26844 +
+                x39061)); 4.5, x35938); x31407, x39071; x25418, x31866; x25674, x29527);
+                self.head[6], fma_sum!(x28945 * fma_sum!(x38832; - 3.0, x38275; 4.5,
+                x35962); x31436, x39083; x25377, x31884; x25752, x29459); self.head[5],
+                fma_sum!(x28952 * fma_sum!(4.5 * x35981; x25651, x26589; x25375, x26688);
+                x31928, x39096; x25399, x31917; x25782, x29472)); x4082,
+                fma_sum!(fma_sum!(fma_sum!(6.48 * (x27948 * x36189); 54.0 * self
+                .invariants[20], x36200); 81.0 * self.invariants[21], x31341); 5.4 *
+                x27951, x35915); x316, fma_sum!(9.0 * (x37035 + x37037); - 18.0, x37041);
+                self.head[4], fma_sum!(x37051; 2.0, fma_sum!(- (x25468 * x30681) - x25513
+                * x30134 - x25320 * x31132 - x25587 * x29510; x25251, x33334; x25990,
+                x29498)); self.invariants[10], fma_sum!(x38321 + x39139; 4.5, x38488);
+                self.invariants[9], x38334 + x39145); du[7], fma_sum!(2.0 *
+                fma_sum!(fma_sum!(- x37091; self.invariants[19], fma_sum!(4.5 * x36073;
+                18.0, x38357)); self.head[7], fma_sum!(x28939 * x39071; x25418, x29527);
+                self.head[6], fma_sum!(x28945 * x39083; x25377, x29459); self.head[5],
+                fma_sum!(x28952 * x39096; x25399, x29472)); x4082,
+                fma_sum!(fma_sum!(fma_sum!(54.0 * (self.invariants[20] * x28913); 6.48 *
+                x27948, x28925); q[7], fma_sum!(81.0 * x37338; 54.0, x37340)); 5.4 *
+                x27951, x36062); x316, fma_sum!(9.0 * (x37110 + x37112); - 18.0, x37116);
+                self.head[4], fma_sum!(x37122; 2.0, fma_sum!(- (x25468 * x30134) - x25320
+                * x29510; x25251, x29498)); self.invariants[10], fma_sum!(x38390 +
+                x39196; 4.5, x38391); self.invariants[9], x38396 + x39199); u[6],
+                fma_sum!(x38255; 2.0, fma_sum!(self.head[7] * fma_sum!(x28939 *
+                fma_sum!(x38261; self.invariants[0], fma_sum!(2.0 * x39061; - 3.0,
+                x27242)); x31407, x39214; x25418, x32157; x25674, x29639); self.head[6],
+                fma_sum!(x28945 * fma_sum!(x38277 + x38954; - 3.0, x38421); x31436,
+                x39224; x25377, x32171; x25752, x29581); self.head[5], fma_sum!(x28952 *
+                fma_sum!(x38291; x25651, x27011; x25375, x27098); x31928, x39235; x25399,
+                x32214; x25782, x29591)); self.head[4], fma_sum!(x36003; 2.0, fma_sum!(-
+                (x25468 * x30715) - x25513 * x30236 - x25320 * x31166 - x25587 * x29625;
+                x25251, x33473; x25990, x29614)); self.invariants[9], x38326 + x38487 +
+                x39139; self.invariants[8], x38494 + x39145; x35411, fma_sum!(4.8 *
+                x35914; 4.5, x35913)); du[6], fma_sum!(x38366; 2.0, fma_sum!(self.head[7]
+                * fma_sum!(x28939 * x39214; x25418, x29639); self.head[6],
+                fma_sum!(x28945 * x39224; x25377, x29581); self.head[5], fma_sum!(x28952
+                * x39235; x25399, x29591)); self.head[4], fma_sum!(x36099; 2.0,
+                fma_sum!(- (x25468 * x30236) - x25320 * x29625; x25251, x29614)); self
+                .invariants[9], x38392 + x38541 + x39196; self.invariants[8], x38545 +
+                x39199; x35411, fma_sum!(4.8 * x28917; 4.5, x28919)); u[5], fma_sum!(2.0
+                * fma_sum!(self.head[7] * fma_sum!(x28939 * fma_sum!(- 3.0 * x38550;
+                x25651, x27440; x25375, x27473); x31407, x39307; x25418, x32349; x25674,
+                x29669); self.head[6], fma_sum!(x28945 * fma_sum!(- 3.0 * x38565; x25412,
+                x25651; x25375, x25667); x31436, x39320; x25377, x32362; x25752,
+                x29679)); self.head[4], fma_sum!(x34815; 2.0, fma_sum!(- (x25468 *
+                x30871) - x25513 * x30327 - x25320 * x31241 - x25587 * x29711; x25251,
+                x33586; x25990, x29697))); du[5], fma_sum!(2.0 * fma_sum!(self.head[7] *
+                fma_sum!(x28939 * x39307; x25418, x29669); self.head[6], fma_sum!(x28945
+                * x39320; x25377, x29679)); self.head[4], fma_sum!(x34863; 2.0,
+                fma_sum!(- (x25468 * x30327) - x25320 * x29711; x25251, x29697))); 2.0 *
+                u[4], fma_sum!(- x34528; self.head[4], x30594); 2.0 * du[4], fma_sum!(-
+                x34538; self.head[4], x29908); x26012, x29800; x25432, x31202; x26067,
+                x29748; x25491, x30792; x25532, x30841; x25516, x30374; x25522, x31220);
+                x4082, fma_sum!(36.0 * (self.invariants[25] * x24306); 12.0 * self
+                .invariants[24], x24302); self.head[4], fma_sum!(x25251 * x33637; x25990,
+                x29766; - x25587, x29793)
+            );
     }
 }
 impl crate::Club<DOF> for Simulator {

@@ -89,7 +89,8 @@ pub fn swing_failure(e: SwingError) -> Failure {
         | SwingError::DimensionMismatch { .. }
         | SwingError::StaleSimulator { .. }
         | SwingError::StaleShaft { .. }
-        | SwingError::ShaftFile { .. } => Failure::Input(e.to_string()),
+        | SwingError::ShaftFile { .. }
+        | SwingError::NoSensitivities { .. } => Failure::Input(e.to_string()),
         SwingError::NoImpact { max_time_s } => {
             Failure::Swing { message: format!("swing: {e}"), time_s: Some(max_time_s) }
         }

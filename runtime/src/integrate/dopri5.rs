@@ -17,7 +17,7 @@ use super::{FixedStep, IntegrateError, Options, Stats};
 
 /// Stage rows of the Butcher matrix, row s giving stage s + 1 (the first stage is f(t, y)).
 /// The last row holds the fifth-order weights b: that "stage" is the new state (FSAL).
-const A: [&[f64]; 6] = [
+pub(crate) const A: [&[f64]; 6] = [
     &[1.0 / 5.0],
     &[3.0 / 40.0, 9.0 / 40.0],
     &[44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0],
@@ -27,11 +27,11 @@ const A: [&[f64]; 6] = [
 ];
 
 /// Nodes of stages 2 to 6 (stage 7 sits at the end of the step, taken exactly).
-const C: [f64; 5] = [1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0];
+pub(crate) const C: [f64; 5] = [1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0];
 
 /// Fifth- minus fourth-order weights: h Σ E_j k_j estimates the local error of the fourth-order
 /// solution, an upper bound for that of the fifth-order one we keep.
-const E: [f64; 7] = [
+pub(crate) const E: [f64; 7] = [
     71.0 / 57600.0,
     0.0,
     -71.0 / 16695.0,

@@ -57,6 +57,9 @@ mod step;
 
 pub use cholesky::Cholesky;
 pub use dopri5::dopri5_step;
+/// The Dormand–Prince tableau (stage rows, nodes, error weights), for a solve that carries more
+/// through the stages than a state (the swing's sensitivities).
+pub(crate) use dopri5::{A as DOPRI5_A, C as DOPRI5_C, E as DOPRI5_E};
 pub use error::IntegrateError;
 pub use event::Direction;
 pub use lu::Lu;

@@ -55,12 +55,14 @@ use crate::muscle::{MuscleError, MuscleSet, Timing, switch_times};
 
 mod accuracy;
 mod deflection;
+mod sensitivity;
 mod stretch;
 
 pub use accuracy::{
     TYPICAL_MAGNITUDES, TypicalMagnitudes, flexible_options, flexible_search_options, rigid_options,
 };
 use deflection::step_max_deflection;
+pub use sensitivity::Sensitivities;
 
 /// The golfer with the rigid club: 4 coordinates, state of 8.
 pub type RigidSwing =
@@ -136,6 +138,12 @@ pub enum SwingError {
     /// The flexible shaft's static equilibrium at the top of the backswing was not found.
     #[error("initial shaft equilibrium: {0}")]
     Equilibrium(#[from] EquilibriumError),
+    /// The swing's forward sensitivities cannot be solved.
+    #[error("no sensitivities: {why}")]
+    NoSensitivities {
+        /// Why not.
+        why: &'static str,
+    },
     /// A time limit or sample interval is not positive and finite.
     #[error("{name} = {value:?} must be positive and finite")]
     InvalidSetting {

@@ -112,6 +112,9 @@ pub struct Equations {
     /// The folded-in shaft's name and [`model_spec::Shaft::fingerprint`] (`None` for a
     /// parametric simulator or a model without a club).
     pub shaft: Option<(String, u64)>,
+    /// Whether the model has a swing to time (a club, torque generators, no prescribed
+    /// motions), whose optimisation by forward sensitivities needs the equations' tangent.
+    pub timed_swing: bool,
     /// Whether the shaft keeps the foreshortening term, for a club with shape functions.
     pub foreshortening: Option<bool>,
     /// Whether the sections' rotary inertia is taken along the grip axes, for a club with
@@ -208,6 +211,9 @@ pub fn derive(model: &Model, options: BeamOptions) -> Equations {
         q: q.iter().map(|p| p.0).collect(),
         u: u.iter().map(|p| p.0).collect(),
         tau: tau.iter().map(|p| p.0).collect(),
+        timed_swing: model.club.is_some()
+            && !model.torque_generators.is_empty()
+            && model.drives.is_empty(),
         mass_matrix,
         forces,
         energy,

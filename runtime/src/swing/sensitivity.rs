@@ -1,0 +1,464 @@
+//! Forward sensitivities of a swing: how what the impact reads, and the shaft tip's largest
+//! deflection, change with each timing, so that a gradient-based optimiser sees exact slopes.
+//!
+//! With y = (q, q̇) and ẏ = F(t, y, p) for the timings p, the sensitivity S_k = ∂y/∂p_k obeys
+//!
+//! ```text
+//! Ṡ_k = (S_k,q̇ ,  M⁻¹ [∂(f − M a)/∂q · S_k,q + ∂f/∂q̇ · S_k,q̇ + ∂τ/∂p_k + ∂τ/∂ω · S_k,ω])
+//! ```
+//!
+//! at a = q̈, the bracket being the simulator's emitted tangent ([`Multibody::tangent`]) along
+//! (S_k,q, S_k,q̇, dτ). τ is continuous in t at every switch (each ramp starts from zero), so S
+//! does not jump there; ∂τ/∂t_on and ∂τ/∂t_off do, and every switch time ends a step.
+//!
+//! **The solve** is Dormand–Prince 5(4) on y with S carried through the same stages (the
+//! derivative of the step itself, "internal differentiation"), the step size controlled on y
+//! alone with the swing's tolerances. The axial mode is integrated like the rest (an explicit
+//! method's steps are then bound by its 900 Hz period; the stretch condensed quasi-statically is
+//! refused, its tangent is not the equations').
+//!
+//! **Impact** is where g = F_x − F_address,x rises through zero: located by Brent's method on
+//! the step from the last step end (the step re-taken to each trial time), then reached by a
+//! step carrying S. Its time moves by dt/dp = −(g_y·S)/(g_y·ẏ), and the impact state by
+//! S + ẏ dt/dp. **The largest deflection** is refined inside the steps on either side of the
+//! largest step end the same way (golden section on re-taken steps), and moves by
+//! ∂δ/∂q·S there (an interior maximum does not move to first order with its time).
+//!
+//! The gradients of the readouts (g, δ, and a caller's impact metrics) with respect to the state
+//! are central differences of those algebraic functions of (q, q̇), accurate to about 1e-9
+//! relative: the differential equation's part, the one finite differences of whole swings
+//! cannot give, is exact to the solve's tolerance.
+
+use generated::{Club, ClubheadState};
+
+use super::{Swing, SwingError, SwingResult, TYPICAL_MAGNITUDES, TypicalMagnitudes, split};
+use crate::dynamics::DynamicsError;
+use crate::integrate::{Cholesky, IntegrateError, Options, Stats, find_root};
+use crate::integrate::{DOPRI5_A as A, DOPRI5_C as C, DOPRI5_E as E};
+use crate::muscle::{Timing, switch_times};
+
+/// A swing and the derivatives of its readings along each timing of the flat list
+/// `[t_on, t_off]` per generator.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sensitivities<const N: usize> {
+    /// The swing, as the sensitivity solve flew it (no trajectory).
+    pub swing: SwingResult<N>,
+    /// d(impact time)/d(timing) per timing (dimensionless).
+    pub impact_time: Vec<f64>,
+    /// d(q, q̇ at impact)/d(timing) per timing, the impact time's own move included (1/s and
+    /// 1/s², or m/s and m/s² for a shaft's coordinates).
+    pub impact_state: Vec<([f64; N], [f64; N])>,
+    /// d(largest tip deflection)/d(timing) per timing (m/s).
+    pub max_tip_deflection: Vec<f64>,
+}
+
+impl<const N: usize> Sensitivities<N> {
+    /// d r/d(timing) per timing of a readout r(q, q̇) of the impact state (a clubhead metric,
+    /// a ball's carry…): its state gradient by central differences, times the impact state's
+    /// sensitivities.
+    pub fn readout_gradient(&self, readout: impl Fn(&[f64; N], &[f64; N]) -> f64) -> Vec<f64> {
+        let (q, u) = (self.swing.q, self.swing.u);
+        let bump = |i: usize, h: f64| {
+            let (mut q, mut u) = (q, u);
+            if i < N {
+                q[i] += h
+            } else {
+                u[i - N] += h
+            }
+            readout(&q, &u)
+        };
+        let slope: Vec<f64> = (0..2 * N)
+            .map(|i| {
+                let x = if i < N { q[i] } else { u[i - N] };
+                let h = READOUT_STEP * x.abs().max(1e-3);
+                (bump(i, h) - bump(i, -h)) / (2.0 * h)
+            })
+            .collect();
+        self.impact_state
+            .iter()
+            .map(|(dq, du)| dq.iter().chain(du).zip(&slope).map(|(d, g)| d * g).sum())
+            .collect()
+    }
+}
+
+/// Safety factor, and the bounds on a step's change, of the step-size controller.
+const SAFETY: f64 = 0.9;
+const SHRINK_LIMIT: f64 = 0.2;
+const GROW_LIMIT: f64 = 5.0;
+/// The timing change (s) over which a sensitivity's error is weighed like the state's: S's
+/// absolute tolerances are the state's divided by it. Without S in the error norm, the steps
+/// suit y but not S, which bends sharply after each switch (measured on the rigid club at rtol
+/// 1e-9: errors of 3e-4 of the largest slope, 2e-5 at 1e-11).
+const SENSITIVITY_SCALE: f64 = 0.01;
+/// Golden-section iterations of the deflection maximum's refinement: 0.618⁴⁰ of a step.
+const GOLDEN_ITERATIONS: usize = 40;
+/// Relative step of the readouts' central differences: about the cube root of the rounding
+/// error, where truncation and rounding errors balance.
+const READOUT_STEP: f64 = 6e-6;
+
+/// Sensitivities at a point and where their derivatives go.
+type Tangents<'a, const M: usize> = (&'a [[f64; M]], &'a mut [[f64; M]]);
+
+/// One point of the flow: time, state and sensitivities.
+#[derive(Clone)]
+struct Point<const M: usize> {
+    t: f64,
+    y: [f64; M],
+    s: Vec<[f64; M]>,
+}
+
+/// The flow of one swing's timings, with its sensitivities.
+struct Flow<'a, S, const N: usize, const M: usize> {
+    swing: &'a Swing<S, N, M>,
+    timings: Vec<Timing>,
+    atol: [f64; M],
+    rtol: f64,
+    stats: Stats,
+    /// The sensitivities' stage derivatives, kept across steps so that a step allocates nothing.
+    stages: [Vec<[f64; M]>; 7],
+}
+
+impl<S: Club<N>, const N: usize, const M: usize> Flow<'_, S, N, M> {
+    /// ẏ at (t, y), and when `s` is given, Ṡ into `ds`. `after`: t is a step's start, where
+    /// the torques' timing slopes take their limit from later times.
+    fn derivative(
+        &mut self,
+        t: f64,
+        y: &[f64; M],
+        s: Option<Tangents<'_, M>>,
+        after: bool,
+    ) -> Result<[f64; M], IntegrateError<DynamicsError>> {
+        self.stats.rhs_evaluations += 1;
+        let (q, u) = split::<N, M>(y);
+        let tau = self.swing.torques(&self.timings, t, &u);
+        let model = &self.swing.dynamics.model;
+        let (mut m, mut f) = ([[0.0; N]; N], [0.0; N]);
+        model.dynamics(&q, &u, &tau, &mut m, &mut f);
+        let Some(cholesky) = Cholesky::new(m) else {
+            let source = DynamicsError::MassMatrixNotPositiveDefinite { q: q.to_vec() };
+            return Err(IntegrateError::Rhs { t, y: y.to_vec(), source });
+        };
+        cholesky.solve(&mut f);
+        let mut dy = [0.0; M];
+        dy[..N].copy_from_slice(&u);
+        dy[N..].copy_from_slice(&f);
+        if !dy.iter().all(|v| v.is_finite()) {
+            return Err(IntegrateError::NonFinite { t, y: y.to_vec() });
+        }
+        let Some((s, ds)) = s else { return Ok(dy) };
+        let generators = self.swing.muscles.generators();
+        for (k, (sk, dsk)) in s.iter().zip(ds.iter_mut()).enumerate() {
+            let (dq, du) = split::<N, M>(sk);
+            let mut dtau = [0.0; N];
+            for (g, (generator, &timing)) in generators.iter().zip(&self.timings).enumerate() {
+                let i = generator.coordinate();
+                dtau[i] += generator.rate_slope(timing, t, u[i]) * du[i];
+                if k / 2 == g {
+                    dtau[i] += generator.timing_slopes(timing, t, u[i], after)[k % 2];
+                }
+            }
+            let mut w = [0.0; N];
+            model.tangent(&[q, u, tau, f], &[dq, du, dtau], &mut w);
+            cholesky.solve(&mut w);
+            dsk[..N].copy_from_slice(&du);
+            dsk[N..].copy_from_slice(&w);
+        }
+        Ok(dy)
+    }
+
+    /// One Dormand–Prince step of length `h` from `from` (whose derivative is `k0`) into `to`,
+    /// with the sensitivities if `with_s`; returns the scaled error estimate of y.
+    fn step(
+        &mut self,
+        from: &Point<M>,
+        k0: &[f64; M],
+        h: f64,
+        with_s: bool,
+        to: &mut Point<M>,
+    ) -> Result<f64, IntegrateError<DynamicsError>> {
+        let mut ks = std::mem::take(&mut self.stages);
+        let result = self.stages_into(from, k0, h, with_s, to, &mut ks);
+        self.stages = ks;
+        result
+    }
+
+    fn stages_into(
+        &mut self,
+        from: &Point<M>,
+        k0: &[f64; M],
+        h: f64,
+        with_s: bool,
+        to: &mut Point<M>,
+        ks: &mut [Vec<[f64; M]>; 7],
+    ) -> Result<f64, IntegrateError<DynamicsError>> {
+        let p = if with_s { from.s.len() } else { 0 };
+        let mut k = [[0.0; M]; 7];
+        k[0] = *k0;
+        if with_s {
+            self.derivative(from.t, &from.y, Some((&from.s, &mut ks[0])), true)?;
+        }
+        for (stage, row) in A.iter().enumerate() {
+            let t = if stage == 5 { from.t + h } else { from.t + C[stage] * h };
+            for i in 0..M {
+                to.y[i] = from.y[i] + h * row.iter().zip(&k).map(|(a, kj)| a * kj[i]).sum::<f64>();
+            }
+            for d in 0..p {
+                for i in 0..M {
+                    to.s[d][i] = from.s[d][i]
+                        + h * row.iter().zip(ks.iter()).map(|(a, kj)| a * kj[d][i]).sum::<f64>();
+                }
+            }
+            let sens = with_s.then(|| (&to.s[..], &mut ks[stage + 1][..]));
+            k[stage + 1] = self.derivative(t, &to.y, sens, false)?;
+        }
+        to.t = from.t + h;
+        let scaled = |e: f64, atol: f64, a: f64, b: f64| {
+            (e / (atol + self.rtol * a.abs().max(b.abs()))).powi(2)
+        };
+        let mut err: f64 = (0..M)
+            .map(|i| {
+                let e = h * E.iter().zip(&k).map(|(e, kj)| e * kj[i]).sum::<f64>();
+                scaled(e, self.atol[i], from.y[i], to.y[i])
+            })
+            .sum::<f64>();
+        for d in 0..p {
+            for i in 0..M {
+                let e = h * E.iter().zip(ks.iter()).map(|(e, kj)| e * kj[d][i]).sum::<f64>();
+                err += scaled(e, self.atol[i] / SENSITIVITY_SCALE, from.s[d][i], to.s[d][i]);
+            }
+        }
+        let err = err / ((p + 1) * M) as f64;
+        Ok(err.sqrt())
+    }
+}
+
+impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
+    /// Flies the swing of the flat timings `[t_on, t_off]` per generator with its forward
+    /// sensitivities, solved to `options` (see the module doc). The simulator must carry the
+    /// emitted tangent, and the stretch must be integrated.
+    pub fn simulate_with_sensitivities(
+        &self,
+        values: &[f64],
+        options: &Options,
+    ) -> Result<Sensitivities<N>, SwingError> {
+        if !S::TANGENT {
+            return Err(SwingError::NoSensitivities {
+                why: "the simulator has no emitted tangent (run `cargo xtask gen`)",
+            });
+        }
+        if self.quasi_static.is_some() {
+            return Err(SwingError::NoSensitivities {
+                why: "the stretch is condensed quasi-statically (`\"axial\": \"quasi_static\"`)",
+            });
+        }
+        let timings = self.muscles.timings(values)?;
+        let breaks = switch_times(&timings);
+        let p = values.len();
+        let TypicalMagnitudes { joint_angle, joint_rate, shaft_coordinate, shaft_rate } =
+            TYPICAL_MAGNITUDES;
+        let atol: [f64; M] = std::array::from_fn(|i| {
+            let shaft = i % N >= self.first_shaft_coordinate;
+            let typical = match (i < N, shaft) {
+                (true, false) => joint_angle,
+                (false, false) => joint_rate,
+                (true, true) => shaft_coordinate,
+                (false, true) => shaft_rate,
+            };
+            options.atol.max(options.rtol * typical)
+        });
+        let stages = std::array::from_fn(|_| vec![[0.0; M]; p]);
+        let mut flow = Flow {
+            swing: self,
+            timings,
+            atol,
+            rtol: options.rtol,
+            stats: Stats::default(),
+            stages,
+        };
+        let mut y0 = [0.0; M];
+        y0[..N].copy_from_slice(&self.q0);
+        y0[N..].copy_from_slice(&self.u0);
+        let mut at = Point { t: 0.0, y: y0, s: vec![[0.0; M]; p] };
+        let mut next = at.clone();
+        let mut k0 = flow.derivative(0.0, &at.y, None, true)?;
+        let simulator = &self.dynamics.model;
+        let plane = |y: &[f64; M]| {
+            let (q, u) = split::<N, M>(y);
+            let mut head = ClubheadState::default();
+            simulator.clubhead(&q, &u, &mut head);
+            head.face_centre[0] - self.address.face_centre[0]
+        };
+        let deflection = |y: &[f64; M]| simulator.tip_deflection(&split::<N, M>(y).0);
+        let mut h = options.initial_step.unwrap_or(1e-4).min(options.max_step);
+        let mut g = plane(&at.y);
+        // The largest step-end deflection, the step start before it and the step after it.
+        let mut largest = (deflection(&at.y), None::<(Point<M>, f64)>, None::<(Point<M>, f64)>);
+        let mut after_largest = false;
+        let mut attempts = 0;
+        let impact = loop {
+            if at.t >= self.max_time {
+                return Err(SwingError::NoImpact { max_time_s: self.max_time });
+            }
+            attempts += 1;
+            if attempts > options.max_steps {
+                let y = at.y.to_vec();
+                let max_steps = options.max_steps;
+                return Err(IntegrateError::TooManySteps { t: at.t, max_steps, y }.into());
+            }
+            let next_break = breaks.iter().copied().find(|&b| b > at.t).unwrap_or(self.max_time);
+            let landing = at.t + h >= next_break;
+            let h_try = if landing { next_break - at.t } else { h };
+            if h_try <= 1e-14 * at.t.max(1e-3) {
+                let y = at.y.to_vec();
+                return Err(IntegrateError::StepSizeUnderflow { t: at.t, h: h_try, y }.into());
+            }
+            let err = match flow.step(&at, &k0, h_try, true, &mut next) {
+                Ok(err) => err,
+                Err(IntegrateError::NonFinite { .. }) => f64::INFINITY,
+                Err(e) => return Err(e.into()),
+            };
+            let factor = if err.is_finite() {
+                (SAFETY * err.max(1e-10).powf(-0.2)).clamp(SHRINK_LIMIT, GROW_LIMIT)
+            } else {
+                SHRINK_LIMIT
+            };
+            // NaN (a step that left the equations' domain) is rejected too.
+            if err.is_nan() || err > 1.0 {
+                flow.stats.rejected_steps += 1;
+                h = h_try * factor;
+                continue;
+            }
+            flow.stats.accepted_steps += 1;
+            if landing {
+                next.t = next_break;
+            }
+            let g_next = plane(&next.y);
+            if g < 0.0 && g_next >= 0.0 {
+                break (at, k0, h_try, g, g_next);
+            }
+            if after_largest {
+                largest.2 = Some((at.clone(), h_try));
+                after_largest = false;
+            }
+            let d = deflection(&next.y);
+            if d > largest.0 {
+                largest = (d, Some((at.clone(), h_try)), None);
+                after_largest = true;
+            }
+            h = (h_try * factor).min(options.max_step);
+            g = g_next;
+            k0 = flow.derivative(next.t, &next.y, None, true)?;
+            std::mem::swap(&mut at, &mut next);
+        };
+        let (from, k_from, span, g_from, g_to) = impact;
+        let mut trial = from.clone();
+        let mut landed = |flow: &mut Flow<'_, S, N, M>, dt: f64| match flow
+            .step(&from, &k_from, dt, false, &mut trial)
+        {
+            Ok(_) => plane(&trial.y),
+            Err(_) => f64::NAN,
+        };
+        let dt =
+            find_root(|dt| landed(&mut flow, dt), 0.0, span, g_from, g_to, options.event_tolerance);
+        let mut hit = from.clone();
+        flow.step(&from, &k_from, dt, true, &mut hit)?;
+        let velocity = flow.derivative(hit.t, &hit.y, None, false)?;
+        let g_y = gradient(&plane, &hit.y);
+        let rate: f64 = dot(&g_y, &velocity);
+        let impact_time: Vec<f64> = hit.s.iter().map(|s| -dot(&g_y, s) / rate).collect();
+        let impact_state: Vec<([f64; N], [f64; N])> = hit
+            .s
+            .iter()
+            .zip(&impact_time)
+            .map(|(s, dt)| {
+                let total: [f64; M] = std::array::from_fn(|i| s[i] + velocity[i] * dt);
+                split::<N, M>(&total)
+            })
+            .collect();
+
+        // The largest deflection: at impact, or refined around the largest step end.
+        let mut max_deflection = (largest.0, vec![0.0; p]);
+        let d_hit = deflection(&hit.y);
+        if d_hit > max_deflection.0 {
+            let d_y = gradient(&deflection, &hit.y);
+            let total = impact_state.iter().map(|(dq, du)| {
+                let s: [f64; M] = std::array::from_fn(|i| if i < N { dq[i] } else { du[i - N] });
+                dot(&d_y, &s)
+            });
+            max_deflection = (d_hit, total.collect());
+        } else {
+            for (start, span) in [largest.1, largest.2].into_iter().flatten() {
+                let k_start = flow.derivative(start.t, &start.y, None, true)?;
+                let mut peak = start.clone();
+                let dt = golden_maximum(
+                    |dt| match flow.step(&start, &k_start, dt, false, &mut peak) {
+                        Ok(_) => deflection(&peak.y),
+                        Err(_) => f64::NEG_INFINITY,
+                    },
+                    span,
+                );
+                flow.step(&start, &k_start, dt, true, &mut peak)?;
+                let d = deflection(&peak.y);
+                if d > max_deflection.0 {
+                    let d_y = gradient(&deflection, &peak.y);
+                    max_deflection = (d, peak.s.iter().map(|s| dot(&d_y, s)).collect());
+                }
+            }
+        }
+        let (q, u) = split::<N, M>(&hit.y);
+        let mut clubhead = ClubheadState::default();
+        simulator.clubhead(&q, &u, &mut clubhead);
+        let swing = SwingResult {
+            timings: values.to_vec(),
+            impact_time: hit.t,
+            q,
+            u,
+            clubhead,
+            stats: flow.stats,
+            max_tip_deflection_m: max_deflection.0,
+            trajectory: None,
+        };
+        Ok(Sensitivities { swing, impact_time, impact_state, max_tip_deflection: max_deflection.1 })
+    }
+}
+
+/// The largest of `f` on [0, span] by golden-section search (f smooth and single-peaked there).
+fn golden_maximum(mut f: impl FnMut(f64) -> f64, span: f64) -> f64 {
+    let ratio = (5f64.sqrt() - 1.0) / 2.0;
+    let (mut a, mut b) = (0.0, span);
+    let (mut c, mut d) = (b - ratio * (b - a), a + ratio * (b - a));
+    let (mut fc, mut fd) = (f(c), f(d));
+    for _ in 0..GOLDEN_ITERATIONS {
+        if fc > fd {
+            b = d;
+            (d, fd) = (c, fc);
+            c = b - ratio * (b - a);
+            fc = f(c);
+        } else {
+            a = c;
+            (c, fc) = (d, fd);
+            d = a + ratio * (b - a);
+            fd = f(d);
+        }
+    }
+    let (e0, e1) = (f(0.0), f(span));
+    [(0.0, e0), (c, fc), (d, fd), (span, e1)]
+        .into_iter()
+        .fold((0.0, f64::NEG_INFINITY), |best, (x, v)| if v > best.1 { (x, v) } else { best })
+        .0
+}
+
+/// ∂r/∂y of a readout r of the state, by central differences.
+pub(crate) fn gradient<const M: usize>(r: &impl Fn(&[f64; M]) -> f64, y: &[f64; M]) -> [f64; M] {
+    std::array::from_fn(|i| {
+        let h = READOUT_STEP * y[i].abs().max(1e-3);
+        let (mut up, mut down) = (*y, *y);
+        up[i] += h;
+        down[i] -= h;
+        (r(&up) - r(&down)) / (up[i] - down[i])
+    })
+}
+
+fn dot<const M: usize>(a: &[f64; M], b: &[f64; M]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
