@@ -134,8 +134,9 @@ fn optimizer_name(name: &str) -> PyResult<OptimizerName> {
     match name {
         "cobyla" => Ok(OptimizerName::Cobyla),
         "nelder-mead" => Ok(OptimizerName::NelderMead),
+        "sqp" => Ok(OptimizerName::Sqp),
         other => Err(PyValueError::new_err(format!(
-            "optimizer must be \"cobyla\" or \"nelder-mead\", got {other:?}"
+            "optimizer must be \"cobyla\", \"nelder-mead\" or \"sqp\", got {other:?}"
         ))),
     }
 }

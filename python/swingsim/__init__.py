@@ -151,7 +151,7 @@ def optimize(
     """One shaft's timings optimised: `swingsim optimize --json`.
 
     `objective` is `"clubhead"` (the paper's M, eq. 3) or `"carry"` (carry minus
-    `lateral_weight` times the lateral deviation); `optimizer` `"cobyla"` or `"nelder-mead"`
+    `lateral_weight` times the lateral deviation); `optimizer` `"cobyla"`, `"sqp"` or `"nelder-mead"`
     (whose `restarts`, `tol_x_s` and `tol_fun` default to 5, 1e-4 s and 1e-4). `start` is the
     first timings (a sequence or a timings file; default the proximal-to-distal sequence).
     Returns the best swing as `simulate` does, with the optimiser's counts."""

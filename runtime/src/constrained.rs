@@ -20,7 +20,9 @@
 //! constraints, so the linear models see it as worse than any swing that reaches the ball.
 
 use crate::objective::{Goal, Objective};
-use crate::optimize::{ConstrainedSearch, minimize_constrained, same_point};
+use crate::optimize::{
+    ConstrainedSearch, GradientSearch, minimize_constrained, minimize_sqp, same_point,
+};
 use crate::study::Evaluation;
 
 /// The objective of a swing with no value, above any −M (m/s) or −carry (m).
@@ -184,6 +186,209 @@ impl TimingProblem {
             }
         }
     }
+}
+
+/// The slopes of what the constrained problem reads, d(reading)/d(timing) per timing of the
+/// flat `[t_on, t_off]` list: from a swing's forward sensitivities
+/// ([`crate::swing::Sensitivities`]).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ReadingSlopes {
+    /// Clubhead speed (m/s per s).
+    pub speed: Vec<f64>,
+    /// Attack angle (degrees per s).
+    pub attack_deg: Vec<f64>,
+    /// Path angle (degrees per s).
+    pub path_deg: Vec<f64>,
+    /// Face angle (degrees per s).
+    pub face_deg: Vec<f64>,
+    /// Dynamic loft (degrees per s).
+    pub loft_deg: Vec<f64>,
+    /// Face-centre offset from the ball (m per s).
+    pub face_offset: Vec<f64>,
+    /// Largest tip deflection (m per s).
+    pub max_tip_deflection: Vec<f64>,
+    /// The carry goal's carry and lateral deviation (m per s); empty for the clubhead goal.
+    pub carry: Vec<f64>,
+    /// See `carry`.
+    pub lateral: Vec<f64>,
+}
+
+impl TimingProblem {
+    /// The gradients at `z` of [`assess`](Self::assess)'s objective (into `gradient`) and
+    /// constraints (one row each into `jacobian`) from the swing's reading `slopes`; zero for
+    /// a swing with no value, whose values are flat penalties.
+    pub fn assess_gradient(
+        &self,
+        z: &[f64],
+        slopes: Option<&ReadingSlopes>,
+        gradient: &mut [f64],
+        jacobian: &mut [Vec<f64>],
+    ) {
+        gradient.fill(0.0);
+        jacobian.iter_mut().for_each(|row| row.fill(0.0));
+        let Some(r) = slopes else { return };
+        let timing_vars = 2 * self.generators;
+        // t_on = z_on and t_off = min(z_on + z_d, T): d/dz_on = d/dt_on + d/dt_off below T.
+        let to_z = |g: &[f64]| -> Vec<f64> {
+            let mut out = vec![0.0; z.len()];
+            for i in 0..self.generators {
+                let open = if z[2 * i] + z[2 * i + 1] < self.max_time { 1.0 } else { 0.0 };
+                out[2 * i] = g[2 * i] + open * g[2 * i + 1];
+                out[2 * i + 1] = open * g[2 * i + 1];
+            }
+            out
+        };
+        let set = |row: &mut [f64], sign: f64, g: &[f64], slack: Option<(usize, f64)>| {
+            for (o, v) in row.iter_mut().zip(to_z(g)) {
+                *o += sign * v;
+            }
+            if let Some((k, w)) = slack {
+                row[timing_vars + k] += w;
+            }
+        };
+        set(&mut jacobian[0], -DEFLECTION_SCALE, &r.max_tip_deflection, None);
+        match self.goal {
+            Goal::Carry { lateral_weight } => {
+                set(gradient, -1.0, &r.carry, Some((0, lateral_weight)));
+                set(&mut jacobian[1], -1.0, &r.lateral, Some((0, 1.0)));
+                set(&mut jacobian[2], 1.0, &r.lateral, Some((0, 1.0)));
+            }
+            Goal::Clubhead => {
+                set(gradient, -1.0, &r.speed, None);
+                let offset = self.objective.face_offset_weight;
+                set(gradient, offset, &r.face_offset, None);
+                for (k, w) in self.objective.weights.iter().enumerate() {
+                    gradient[timing_vars + k] += w;
+                }
+                let beyond: [(f64, &[f64]); 8] = [
+                    (-1.0, &r.attack_deg),
+                    (1.0, &r.attack_deg),
+                    (1.0, &r.path_deg),
+                    (-1.0, &r.path_deg),
+                    (1.0, &r.face_deg),
+                    (-1.0, &r.face_deg),
+                    (-1.0, &r.loft_deg),
+                    (1.0, &r.loft_deg),
+                ];
+                for (k, (sign, g)) in beyond.into_iter().enumerate() {
+                    set(&mut jacobian[1 + k], -sign, g, Some((k / 2, 1.0)));
+                }
+            }
+        }
+    }
+}
+
+/// The settings of the SQP search ([`sqp_search`]): from the distal scan's best swings (as
+/// COBYLA's), SLSQP with the gradients of forward sensitivities. Not the default: measured on
+/// the paper's golfer (README's *Speed*), it reaches a higher optimum than COBYLA for the blue
+/// shaft but takes 20–30 times as long, its sensitivity solves being explicit and so bound by
+/// the shaft's stiff modes, and with the rigid club it stops below Nelder–Mead's optimum.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SqpOptions {
+    /// Starting points, the best of the global phase (run in parallel).
+    pub starts: usize,
+    /// Evaluations (sensitivity solves) per start.
+    pub start_evaluations: usize,
+    /// A run stops when a step changes the objective by less than this (m/s or m).
+    pub tol_fun: f64,
+    /// The sensitivity solves' rtol as a multiple of the swing's candidate rtol
+    /// ([`crate::swing::Swing::search_options`]; the sensitivities are in the error norm).
+    /// At 0.1 (1e-5 with a flexible shaft) the blue shaft's search ends at M = 46.37 m/s,
+    /// at 1e-4 and 1e-6 at 46.06 and 46.08: the local optima reached differ more than the
+    /// tolerance's own effect.
+    pub rtol_factor: f64,
+    /// The distal scan's swings are solved at this many times the swing's candidate rtol (as
+    /// [`CobylaOptions::scan_rtol_factor`]).
+    pub scan_rtol_factor: f64,
+    /// How far below the deflection limit the search holds the swing (m).
+    pub deflection_margin_m: f64,
+}
+
+impl Default for SqpOptions {
+    fn default() -> Self {
+        Self {
+            starts: 4,
+            start_evaluations: 40,
+            tol_fun: 1e-5,
+            rtol_factor: 0.1,
+            scan_rtol_factor: 100.0,
+            deflection_margin_m: 2.5e-4,
+        }
+    }
+}
+
+/// A swing flown with its reading slopes (`None` when it has no value).
+pub type FlownWithSlopes<const N: usize> = (Flown<N>, Option<ReadingSlopes>);
+
+/// The SQP search: one SLSQP run from each of `starts` (in parallel), every swing passed to
+/// `book` in the runs' start order. Returns the best feasible swing's cost and timings.
+pub fn sqp_search<const N: usize>(
+    problem: &TimingProblem,
+    starts: &[Vec<f64>],
+    options: &SqpOptions,
+    fly: &(dyn Fn(&[f64]) -> FlownWithSlopes<N> + Sync),
+    book: &mut dyn FnMut(Flown<N>),
+) -> Option<(f64, Vec<f64>)> {
+    use rayon::prelude::*;
+    let runs: Vec<Run<N>> =
+        starts.par_iter().map(|start| gradient_run(problem, start, options, fly)).collect();
+    let mut best: Option<(f64, Vec<f64>)> = None;
+    for r in runs {
+        r.flown.into_iter().for_each(&mut *book);
+        keep_better(&mut best, r.best);
+    }
+    best
+}
+
+/// One SLSQP run from `start` (timings).
+fn gradient_run<const N: usize>(
+    problem: &TimingProblem,
+    start: &[f64],
+    options: &SqpOptions,
+    fly: &(dyn Fn(&[f64]) -> FlownWithSlopes<N> + Sync),
+) -> Run<N> {
+    let mut flown = Vec::with_capacity(options.start_evaluations + 1);
+    let mut best: Option<(f64, Vec<f64>)> = None;
+    let start = problem.timings(&problem.point::<N>(start, None));
+    let first = fly(&start);
+    let z0 = problem.point(&start, first.0.as_ref().ok());
+    let mut pending = Some(first);
+    let bounds = problem.bounds();
+    let search = GradientSearch {
+        bounds: &bounds,
+        constraints: problem.constraints(),
+        max_evaluations: options.start_evaluations,
+        tol_fun: options.tol_fun,
+    };
+    minimize_sqp(
+        &mut |z, c, gradient, jacobian| {
+            let timings = problem.timings(z);
+            let (outcome, slopes) = match pending.take() {
+                Some(first) if same_point(&timings, &start) => first,
+                other => {
+                    pending = other;
+                    fly(&timings)
+                }
+            };
+            let value = problem.assess(z, outcome.as_ref().ok(), c);
+            let valued = value != FAILED_OBJECTIVE;
+            problem.assess_gradient(z, slopes.as_ref().filter(|_| valued), gradient, jacobian);
+            if let Ok(e) = &outcome {
+                keep_better(&mut best, e.cost.is_finite().then_some((e.cost, timings)));
+            }
+            flown.push(outcome);
+            value
+        },
+        &z0,
+        &search,
+    );
+    if let Some((first, _)) = pending {
+        if let Ok(e) = &first {
+            keep_better(&mut best, e.cost.is_finite().then_some((e.cost, start)));
+        }
+        flown.push(first);
+    }
+    Run { best, flown }
 }
 
 /// The settings of the COBYLA search ([`search`]). The defaults are measured on the paper's

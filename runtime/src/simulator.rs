@@ -97,7 +97,7 @@ pub enum Job {
 /// Optimisation work behind an [`Outcome`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OptimizationSummary {
-    /// The optimiser: `cobyla` or `nelder-mead` ([`Optimizer::name`]).
+    /// The optimiser: `cobyla`, `nelder-mead` or `sqp` ([`Optimizer::name`]).
     pub optimizer: &'static str,
     /// Objective evaluations (swings flown) over all runs, the feasibility phase's included.
     pub evaluations: usize,

@@ -207,3 +207,32 @@ fn other_readings_of_the_force_velocity_factor() {
     assert_eq!(unbounded.force_velocity(-10.0), f64::INFINITY);
     assert_eq!(unbounded.plateau_rate(), -10.0);
 }
+
+/// The slopes a swing's sensitivities use, against central differences of the torque: along
+/// t_on and t_off on each side of the switches, and along the rate on the rational part and
+/// past ωmax.
+#[test]
+fn the_torques_slopes_are_its_derivatives() {
+    let g = torso();
+    let (on, off) = (0.05, 0.15);
+    let torque = |on: f64, off: f64, t: f64, w: f64| g.torque(Timing::new(on, off).unwrap(), t, w);
+    let timing = Timing::new(on, off).unwrap();
+    let h = 1e-7;
+    for (t, w) in [(0.07, 2.0), (0.2, -1.0), (0.16, 10.0), (0.12, 0.0)] {
+        let [d_on, d_off] = g.timing_slopes(timing, t, w, false);
+        let fd_on = (torque(on + h, off, t, w) - torque(on - h, off, t, w)) / (2.0 * h);
+        let fd_off = (torque(on, off + h, t, w) - torque(on, off - h, t, w)) / (2.0 * h);
+        assert!((d_on - fd_on).abs() < 1e-5 * fd_on.abs().max(1.0), "t_on at {t}: {d_on} {fd_on}");
+        assert!((d_off - fd_off).abs() < 1e-5 * fd_off.abs().max(1.0), "t_off at {t}: {d_off}");
+        let d_w = g.rate_slope(timing, t, w);
+        let fd_w = (torque(on, off, t, w + h) - torque(on, off, t, w - h)) / (2.0 * h);
+        assert!((d_w - fd_w).abs() < 1e-5 * fd_w.abs().max(1.0), "ω at {t}, {w}: {d_w} {fd_w}");
+    }
+    // At the switch-on itself: zero from before, the ramp's full slope −Tm/τ_act from after.
+    assert_eq!(g.timing_slopes(timing, on, 0.0, false)[0], 0.0);
+    let after = g.timing_slopes(timing, on, 0.0, true)[0];
+    assert!((after + 200.0 / 0.02).abs() < 1e-9, "{after}");
+    // Past ωmax the generator gives nothing, so nothing changes it.
+    assert_eq!(g.rate_slope(timing, 0.1, 31.0), 0.0);
+    assert_eq!(g.timing_slopes(timing, 0.1, 31.0, false), [0.0, 0.0]);
+}

@@ -86,3 +86,26 @@ fn the_loose_scan_picks_the_starts_a_tighter_one_picks() {
         assert_eq!(optimum(CobylaOptions::default()), optimum(tighter), "{simulator:?}");
     }
 }
+
+/// SQP with the sensitivities' gradients (`--optimizer sqp`) on the rigid club: a feasible
+/// optimum above the start's value, the same to the bit on a second run.
+#[test]
+fn sqp_climbs_from_the_scan_and_repeats_itself() {
+    use runtime::constrained::SqpOptions;
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../model-spec/models/golfer.json");
+    let model = model_spec::load_model(&path).expect("the golfer model loads");
+    let run = || {
+        let optimizer = Optimizer::Sqp(SqpOptions::default());
+        let job = Job::Optimize { start: DEFAULT_START.to_vec(), goal: Goal::Clubhead, optimizer };
+        let runs = run_simulators(&[Simulator::Rigid], &model, &job, None, &|_, _| {});
+        runs.into_iter().next().expect("one run").result.expect("it optimises")
+    };
+    let (first, second) = (run(), run());
+    let start = Job::Simulate(DEFAULT_START.to_vec());
+    let runs = run_simulators(&[Simulator::Rigid], &model, &start, None, &|_, _| {});
+    let start = runs.into_iter().next().expect("one run").result.expect("it flies");
+    assert!(first.objective.feasible, "{:?}", first.objective);
+    assert!(first.score > start.score + 1.0, "{} from {}", first.score, start.score);
+    assert_eq!(first.optimization.map(|o| o.optimizer), Some("sqp"));
+    assert_eq!((first.timings, first.score.to_bits()), (second.timings, second.score.to_bits()));
+}

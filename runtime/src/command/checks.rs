@@ -4,6 +4,7 @@
 use serde::Deserialize;
 
 use super::failure::Failure;
+use crate::constrained::SqpOptions;
 use crate::objective::{Goal, MAX_LATERAL_WEIGHT};
 use crate::optimize::{NelderMeadOptions, Optimizer};
 
@@ -76,6 +77,8 @@ pub enum OptimizerName {
     Cobyla,
     /// fminsearch with restarts on the penalised objective, as the paper.
     NelderMead,
+    /// SLSQP with the gradients of the swing's forward sensitivities.
+    Sqp,
 }
 
 /// Which optimiser flies the timings, and how hard Nelder–Mead works: fminsearch's stopping
@@ -119,12 +122,13 @@ impl Search {
         let given = self.restarts.is_some() || self.tol_x_s.is_some() || self.tol_fun.is_some();
         match self.optimizer {
             OptimizerName::NelderMead => Ok(Optimizer::NelderMead(nelder_mead)),
-            OptimizerName::Cobyla if given => Err(Failure::Input(
+            OptimizerName::Cobyla | OptimizerName::Sqp if given => Err(Failure::Input(
                 "--restarts, --tol-x-s and --tol-fun set Nelder–Mead's search: add \
                  `--optimizer nelder-mead`"
                     .into(),
             )),
             OptimizerName::Cobyla => Ok(Optimizer::default()),
+            OptimizerName::Sqp => Ok(Optimizer::Sqp(SqpOptions::default())),
         }
     }
 
@@ -134,6 +138,7 @@ impl Search {
         Ok(match self.optimizer {
             OptimizerName::NelderMead => Optimizer::NelderMead(self.nelder_mead()?),
             OptimizerName::Cobyla => Optimizer::default(),
+            OptimizerName::Sqp => Optimizer::Sqp(SqpOptions::default()),
         })
     }
 }

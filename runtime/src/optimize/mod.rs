@@ -4,11 +4,13 @@
 
 mod cobyla;
 mod nelder_mead;
+mod sqp;
 
 pub use cobyla::{ConstrainedRun, ConstrainedSearch, minimize_constrained};
 pub use nelder_mead::{CostFunction, Minimum, NelderMeadOptions, Parallel, Termination, minimize};
+pub use sqp::{GradientSearch, WithGradients, minimize_sqp};
 
-use crate::constrained::CobylaOptions;
+use crate::constrained::{CobylaOptions, SqpOptions};
 
 /// Which optimiser a study runs, with its settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -18,6 +20,9 @@ pub enum Optimizer {
     Cobyla(CobylaOptions),
     /// fminsearch's Nelder–Mead with restarts on the penalised objective, as the paper ran it.
     NelderMead(NelderMeadOptions),
+    /// SLSQP on the constrained problem with exact gradients from the swing's forward
+    /// sensitivities, from the distal scan's best swings.
+    Sqp(SqpOptions),
 }
 
 impl Default for Optimizer {
@@ -45,11 +50,13 @@ pub(crate) fn same_point(a: &[f64], b: &[f64]) -> bool {
 }
 
 impl Optimizer {
-    /// The name used on the command line and in output files: `cobyla` or `nelder-mead`.
+    /// The name used on the command line and in output files: `cobyla`, `nelder-mead` or
+    /// `sqp`.
     pub fn name(&self) -> &'static str {
         match self {
             Optimizer::Cobyla(_) => "cobyla",
             Optimizer::NelderMead(_) => "nelder-mead",
+            Optimizer::Sqp(_) => "sqp",
         }
     }
 }

@@ -6,10 +6,15 @@ use generated::Club;
 use model_spec::Model;
 
 use super::{Optimized, Progress, Study, StudyError, check_start};
-use crate::constrained::{CobylaOptions, Flown, TimingProblem, search};
+use crate::constrained::{
+    CobylaOptions, Flown, FlownWithSlopes, ReadingSlopes, SqpOptions, TimingProblem, search,
+    sqp_search,
+};
 use crate::integrate::Options;
+use crate::metrics::ImpactMetrics;
 use crate::objective::Goal;
 use crate::optimize::{CostFunction, Minimum, NelderMeadOptions, Optimizer, Parallel, minimize};
+use crate::swing::Sensitivities;
 
 /// The feasibility phase's cost of an infeasible swing, above any −M (M is a speed in m/s).
 const INFEASIBLE_RANK: f64 = 1e6;
@@ -111,6 +116,24 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
                     }
                 };
                 self.cobyla(goal, start, options, &fly_at(scan), &fly_at(loose), &mut books)
+            }
+            Optimizer::Sqp(options) => {
+                let candidates = self.swing.search_options();
+                let scan =
+                    Options { rtol: candidates.rtol * options.scan_rtol_factor, ..*candidates };
+                let fly_scan = |x: &[f64]| {
+                    self.swing.simulate_with(x, &scan).map(|swing| self.assess_for(goal, swing))
+                };
+                let sensitive =
+                    Options { rtol: candidates.rtol * options.rtol_factor, ..*candidates };
+                let fly = |x: &[f64]| match self.swing.simulate_with_sensitivities(x, &sensitive) {
+                    Ok(s) => {
+                        let slopes = self.slopes(goal, &s);
+                        (Ok(self.assess_for(goal, s.swing)), Some(slopes))
+                    }
+                    Err(e) => (Err(e), None),
+                };
+                self.sqp(goal, start, options, &fly_scan, &fly, &mut books)
             }
         };
         if !found.cost.is_finite() {
@@ -233,6 +256,74 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
             evaluations: books.status.evaluations - before,
             nelder_mead: None,
             feasibility: None,
+        }
+    }
+}
+
+impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
+    /// SLSQP from the distal scan's best candidates, with the gradients of forward
+    /// sensitivities.
+    fn sqp(
+        &self,
+        goal: Goal,
+        start: &[f64],
+        options: &SqpOptions,
+        scan: &(dyn Fn(&[f64]) -> Flown<N> + Sync),
+        fly: &(dyn Fn(&[f64]) -> FlownWithSlopes<N> + Sync),
+        books: &mut Books<'_>,
+    ) -> Found {
+        let scanned = self.scanned(start, Rank::Feasibility, scan, books);
+        let before = books.status.evaluations;
+        let starts = best_distinct(scanned, options.starts);
+        let problem = TimingProblem::new(
+            self.objective,
+            goal,
+            self.swing.muscles().generators().len(),
+            self.swing.max_time(),
+            options.deflection_margin_m,
+        );
+        let best = sqp_search(&problem, &starts, options, fly, &mut |f| {
+            books.book(f, Rank::Cost);
+        });
+        let (cost, timings) = best.unwrap_or((f64::INFINITY, start.to_vec()));
+        Found {
+            timings,
+            cost,
+            evaluations: books.status.evaluations - before,
+            nelder_mead: None,
+            feasibility: None,
+        }
+    }
+
+    /// The slopes of what the constrained problem reads, from a swing's sensitivities.
+    fn slopes(&self, goal: Goal, s: &Sensitivities<N>) -> ReadingSlopes {
+        let address = self.swing.address().face_centre;
+        let simulator = self.swing.simulator();
+        let head = |q: &[f64; N], u: &[f64; N]| {
+            let mut head = generated::ClubheadState::default();
+            simulator.clubhead(q, u, &mut head);
+            head
+        };
+        let metric = |f: fn(&ImpactMetrics) -> f64| {
+            s.readout_gradient(|q, u| f(&ImpactMetrics::new(&head(q, u), &address)))
+        };
+        let drive = |f: fn(&crate::ball::Flight) -> f64| {
+            s.readout_gradient(|q, u| self.ball(&head(q, u)).map_or(f64::NAN, |b| f(&b.flight)))
+        };
+        let (carry, lateral) = match goal {
+            Goal::Clubhead => (Vec::new(), Vec::new()),
+            Goal::Carry { .. } => (drive(|f| f.carry_m), drive(|f| f.lateral_m)),
+        };
+        ReadingSlopes {
+            speed: metric(|m| m.speed),
+            attack_deg: metric(|m| m.attack_angle.to_degrees()),
+            path_deg: metric(|m| m.path_angle.to_degrees()),
+            face_deg: metric(|m| m.face_angle.to_degrees()),
+            loft_deg: metric(|m| m.dynamic_loft.to_degrees()),
+            face_offset: metric(|m| m.face_offset()),
+            max_tip_deflection: s.max_tip_deflection.clone(),
+            carry,
+            lateral,
         }
     }
 }

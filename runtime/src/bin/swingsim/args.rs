@@ -122,8 +122,9 @@ impl GoalArgs {
 #[derive(clap::Args)]
 pub struct SearchArgs {
     /// The timings' optimiser: `cobyla` (the bands and the deflection limit as constraints,
-    /// from the distal scan's four best swings: about 800 swings) or `nelder-mead`
-    /// (fminsearch with restarts on the penalised objective, as the paper: 3,000–6,000).
+    /// from the distal scan's four best swings: about 800 swings), `nelder-mead` (fminsearch
+    /// with restarts on the penalised objective, as the paper: 3,000–6,000) or `sqp` (SLSQP on
+    /// COBYLA's problem with exact gradients from forward sensitivities, from the same starts).
     #[arg(long, value_enum, default_value_t = OptimizerName::Cobyla)]
     pub optimizer: OptimizerName,
     /// Nelder–Mead restarts from the best point after the first run: the first always, each
@@ -146,6 +147,7 @@ pub struct SearchArgs {
 pub enum OptimizerName {
     Cobyla,
     NelderMead,
+    Sqp,
 }
 
 impl SearchArgs {
@@ -154,6 +156,7 @@ impl SearchArgs {
             optimizer: match self.optimizer {
                 OptimizerName::Cobyla => command::OptimizerName::Cobyla,
                 OptimizerName::NelderMead => command::OptimizerName::NelderMead,
+                OptimizerName::Sqp => command::OptimizerName::Sqp,
             },
             restarts: self.restarts,
             tol_x_s: self.tol_x_s,
