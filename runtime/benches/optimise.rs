@@ -3,14 +3,14 @@
 //! and the blue shaft for the clubhead objective (eq. 3) and for carry, each with COBYLA (the
 //! default) beside Nelder–Mead with the default five restarts and as plain fminsearch, and the
 //! blue clubhead optimisation with COBYLA's earlier budget (4 × 150 + 150 swings, the scan at
-//! the candidates' rtol).
+//! the candidates' rtol), and SQP with the sensitivities' gradients for the blue shaft.
 //!
 //! Ten samples each: the blue shaft's Nelder–Mead clubhead optimisation takes 15–25 s, so the
 //! whole bench takes about six minutes. `cargo bench -p runtime --bench optimise -- cobyla`
-//! runs the COBYLA ones only.
+//! runs the COBYLA ones only, `-- blue` the blue shaft's.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use runtime::constrained::CobylaOptions;
+use runtime::constrained::{CobylaOptions, SqpOptions};
 use runtime::objective::Goal;
 use runtime::optimize::{NelderMeadOptions, Optimizer};
 use runtime::simulator::{Job, Simulator, run_simulator};
@@ -32,14 +32,17 @@ fn bench(c: &mut Criterion) {
         scan_rtol_factor: 10.0,
         ..CobylaOptions::default()
     });
+    let sqp = Optimizer::Sqp(SqpOptions::default());
     let cases = [
         ("rigid clubhead, cobyla", Simulator::Rigid, Goal::Clubhead, cobyla),
         ("rigid clubhead, nelder-mead", Simulator::Rigid, Goal::Clubhead, nelder_mead(5)),
         ("blue carry, cobyla", Simulator::Blue, carry, cobyla),
+        ("blue carry, sqp", Simulator::Blue, carry, sqp),
         ("blue carry, fminsearch", Simulator::Blue, carry, nelder_mead(0)),
         ("blue carry, nelder-mead", Simulator::Blue, carry, nelder_mead(5)),
         ("blue clubhead, cobyla", Simulator::Blue, Goal::Clubhead, cobyla),
         ("blue clubhead, cobyla 4x150+150", Simulator::Blue, Goal::Clubhead, cobyla_before),
+        ("blue clubhead, sqp", Simulator::Blue, Goal::Clubhead, sqp),
         ("blue clubhead, fminsearch", Simulator::Blue, Goal::Clubhead, nelder_mead(0)),
         ("blue clubhead, nelder-mead", Simulator::Blue, Goal::Clubhead, nelder_mead(5)),
     ];

@@ -280,9 +280,9 @@ impl TimingProblem {
 
 /// The settings of the SQP search ([`sqp_search`]): from the distal scan's best swings (as
 /// COBYLA's), SLSQP with the gradients of forward sensitivities. Not the default: measured on
-/// the paper's golfer (README's *Speed*), it reaches a higher optimum than COBYLA for the blue
-/// shaft but takes 20–30 times as long, its sensitivity solves being explicit and so bound by
-/// the shaft's stiff modes, and with the rigid club it stops below Nelder–Mead's optimum.
+/// the paper's golfer (README's *Speed*), it finds longer drives than COBYLA for four of the
+/// five simulators but lower clubhead optima for three (the rigid club's below Nelder–Mead's),
+/// in 2–3 times COBYLA's time with a flexible shaft.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SqpOptions {
     /// Starting points, the best of the global phase (run in parallel).
@@ -292,10 +292,10 @@ pub struct SqpOptions {
     /// A run stops when a step changes the objective by less than this (m/s or m).
     pub tol_fun: f64,
     /// The sensitivity solves' rtol as a multiple of the swing's candidate rtol
-    /// ([`crate::swing::Swing::search_options`]; the sensitivities are in the error norm).
-    /// At 0.1 (1e-5 with a flexible shaft) the blue shaft's search ends at M = 46.37 m/s,
-    /// at 1e-4 and 1e-6 at 46.06 and 46.08: the local optima reached differ more than the
-    /// tolerance's own effect.
+    /// ([`crate::swing::Swing::search_options`]: 1e-4 with a flexible shaft, 1e-6 with the
+    /// rigid club; the sensitivities are in the error norm, more loosely). At 0.1 the four
+    /// shafts' searches take 1.6–2.1 times as long for optima no higher in sum (M 182.82
+    /// against 183.25 m/s, carry scores 888.29 against 888.13 m).
     pub rtol_factor: f64,
     /// The distal scan's swings are solved at this many times the swing's candidate rtol (as
     /// [`CobylaOptions::scan_rtol_factor`]).
@@ -310,7 +310,7 @@ impl Default for SqpOptions {
             starts: 4,
             start_evaluations: 40,
             tol_fun: 1e-5,
-            rtol_factor: 0.1,
+            rtol_factor: 1.0,
             scan_rtol_factor: 100.0,
             deflection_margin_m: 2.5e-4,
         }

@@ -1,6 +1,7 @@
 //! The swing's forward sensitivities against central differences of tight solves: the
 //! derivatives of the impact time, the clubhead speed, the face angle and the largest tip
-//! deflection along every timing, for the flexible blue shaft and the rigid club.
+//! deflection along every timing, for the flexible blue shaft (Rosenbrock–W sensitivities) and
+//! the rigid club (Dormand–Prince).
 
 use std::path::Path;
 
@@ -26,10 +27,16 @@ fn readings<const N: usize>(r: &SwingResult<N>, address: &[f64; 3]) -> [f64; 4] 
     [r.impact_time, m.speed, m.face_angle, r.max_tip_deflection_m]
 }
 
-fn check<S: Club<N>, const N: usize, const M: usize>(swing: Swing<S, N, M>, label: &str) {
+/// Checks the sensitivities of `swing`'s own method, solved at `rtol` (the sensitivities ten
+/// times more loosely).
+fn check<S: Club<N>, const N: usize, const M: usize>(
+    swing: Swing<S, N, M>,
+    rtol: f64,
+    label: &str,
+) {
     let address = swing.address().face_centre;
     let sensitive = swing
-        .simulate_with_sensitivities(&TIMINGS, &Options { rtol: 1e-9, ..Options::default() })
+        .simulate_with_sensitivities(&TIMINGS, &Options { rtol, ..Options::default() })
         .expect("the sensitivities solve");
     println!(
         "{label}: sensitivity solve {} steps, {} right-hand sides",
@@ -97,12 +104,12 @@ fn check<S: Club<N>, const N: usize, const M: usize>(swing: Swing<S, N, M>, labe
 fn the_rigid_clubs_sensitivities_are_the_swings_slopes() {
     let swing: runtime::swing::RigidSwing =
         Swing::new(golfer_rigid::Simulator, &model()).expect("builds");
-    check(swing, "rigid");
+    check(swing, 1e-10, "rigid");
 }
 
 #[test]
 fn the_blue_shafts_sensitivities_are_the_swings_slopes() {
     let swing: Swing<_, { golfer_blue::DOF }, { 2 * golfer_blue::DOF }> =
         Swing::new(golfer_blue::Simulator, &model()).expect("builds");
-    check(swing, "blue");
+    check(swing, 1e-9, "blue");
 }

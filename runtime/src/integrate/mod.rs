@@ -68,6 +68,8 @@ pub use record::Recorder;
 pub use rk4::{rk4_step, rk4_step_from};
 pub use root::find_root;
 pub use rosenbrock::{DenseJacobian, Linearization, ros34pw2_step};
+/// ROS34PW2 in transformed variables and its γ, for the swing's sensitivities.
+pub(crate) use rosenbrock::{GAMMA as ROS34PW2_GAMMA, TABLEAU as ROS34PW2};
 pub use solution::{FixedStep, Solution, Stats, Stop};
 pub use solver::Solver;
 pub use step::Step;

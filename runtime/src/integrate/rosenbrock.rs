@@ -88,7 +88,7 @@ where
 }
 
 /// The diagonal γ of Γ.
-const GAMMA: f64 = 4.358_665_215_084_59e-1;
+pub(crate) const GAMMA: f64 = 4.358_665_215_084_59e-1;
 
 /// Γ of ROS34PW2, lower triangular (Rang & Angermann 2005, Table 4.1).
 const GAMMA_MATRIX: [[f64; 4]; 4] = [
@@ -115,17 +115,17 @@ const B_HAT: [f64; 4] =
     [3.781_090_314_581_937e-1, -9.604_229_221_242_318e-2, 0.5, 2.179_332_607_542_295e-1];
 
 /// The method in transformed variables.
-struct Tableau {
-    a: [[f64; 4]; 4],
-    c: [[f64; 4]; 4],
+pub(crate) struct Tableau {
+    pub(crate) a: [[f64; 4]; 4],
+    pub(crate) c: [[f64; 4]; 4],
     /// Stage times as fractions of h: row sums of α.
-    nodes: [f64; 4],
-    m: [f64; 4],
+    pub(crate) nodes: [f64; 4],
+    pub(crate) m: [f64; 4],
     /// m − m̂: the weights of the local error estimate.
-    e: [f64; 4],
+    pub(crate) e: [f64; 4],
 }
 
-const TABLEAU: Tableau = transform();
+pub(crate) const TABLEAU: Tableau = transform();
 
 /// A = αΓ⁻¹, C = diag(1/γ) − Γ⁻¹, m = bΓ⁻¹, m̂ = b̂Γ⁻¹, evaluated at compile time.
 const fn transform() -> Tableau {
