@@ -974,8 +974,9 @@ fn shaft_from_a_bend_profile() {
 }
 
 /// The model's `"axial": "quasi_static"` flies the blue shaft with its stretch condensed: the
-/// same swing as the integrated stretch's within the accuracy contract, and a stretch basis
-/// of two terms is refused naming the switch.
+/// same swing as the integrated stretch's within the accuracy contract, a stretch basis of two
+/// terms is refused naming the switch, and so is SQP, whose sensitivities need the stretch
+/// integrated.
 #[test]
 fn the_quasi_static_stretch_is_a_model_switch() {
     let dir = Scratch::new("quasi-static");
@@ -1001,5 +1002,12 @@ fn the_quasi_static_stretch_is_a_model_switch() {
         &["simulate", "--shaft", "blue", "--timings", timings, "--model", arg(&two_terms)],
         2,
         &["$.club.shaft.axial", "one term"],
+    );
+    // SQP's sensitivities need the stretch integrated: refused before any swing is flown.
+    fails(
+        &dir,
+        &["optimize", "--shaft", "blue", "--optimizer", "sqp", "--model", arg(&condensed)],
+        2,
+        &["quasi_static", "--optimizer sqp"],
     );
 }

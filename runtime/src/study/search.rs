@@ -118,6 +118,7 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
                 self.cobyla(goal, start, options, &fly_at(scan), &fly_at(loose), &mut books)
             }
             Optimizer::Sqp(options) => {
+                self.swing.check_sensitivities()?;
                 let candidates = self.swing.search_options();
                 let scan =
                     Options { rtol: candidates.rtol * options.scan_rtol_factor, ..*candidates };

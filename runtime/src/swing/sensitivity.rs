@@ -379,6 +379,23 @@ impl<S: Club<N>, const N: usize, const M: usize> Flow<'_, S, N, M> {
 }
 
 impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
+    /// Whether this swing can be flown with its sensitivities: the simulator carries the
+    /// emitted tangent and the stretch is integrated.
+    pub fn check_sensitivities(&self) -> Result<(), SwingError> {
+        if !S::TANGENT {
+            return Err(SwingError::NoSensitivities {
+                why: "the simulator has no emitted tangent (run `cargo xtask gen`)",
+            });
+        }
+        if self.quasi_static.is_some() {
+            return Err(SwingError::NoSensitivities {
+                why: "the stretch is condensed quasi-statically (`\"axial\": \"quasi_static\"`); \
+                      `--optimizer sqp` needs it integrated",
+            });
+        }
+        Ok(())
+    }
+
     /// Flies the swing of the flat timings `[t_on, t_off]` per generator with its forward
     /// sensitivities, solved to `options` (see the module doc). The simulator must carry the
     /// emitted tangent, and the stretch must be integrated.
@@ -387,16 +404,7 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
         values: &[f64],
         options: &Options,
     ) -> Result<Sensitivities<N>, SwingError> {
-        if !S::TANGENT {
-            return Err(SwingError::NoSensitivities {
-                why: "the simulator has no emitted tangent (run `cargo xtask gen`)",
-            });
-        }
-        if self.quasi_static.is_some() {
-            return Err(SwingError::NoSensitivities {
-                why: "the stretch is condensed quasi-statically (`\"axial\": \"quasi_static\"`)",
-            });
-        }
+        self.check_sensitivities()?;
         let timings = self.muscles.timings(values)?;
         let breaks = switch_times(&timings);
         let p = values.len();
