@@ -97,8 +97,9 @@ const GROW_LIMIT: f64 = 5.0;
 const SENSITIVITY_SCALE: f64 = 0.01;
 /// How much more loosely than y the sensitivities are solved: a gradient a thousandth off
 /// steers SQP as well as an exact one. Measured on the paper's golfer with SQP's candidates at
-/// rtol 1e-4 (four shafts, both goals): at 1 the blue clubhead search takes 10.1 s, at 10
-/// 5.9 s; at 100 a further fifth less, but its clubhead optima are 1.7 m/s lower in sum.
+/// rtol 1e-4 (four shafts, both goals): at 1 the blue clubhead search took 10.1 s, at 10
+/// 5.9 s (one busy run each); at 100 a further fifth less, but the clubhead optima were
+/// 1.7 m/s lower in sum.
 const SENSITIVITY_LOOSENESS: f64 = 10.0;
 /// Golden-section iterations of the deflection maximum's refinement: 0.618⁴⁰ of a step.
 const GOLDEN_ITERATIONS: usize = 40;
