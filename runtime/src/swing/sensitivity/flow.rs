@@ -32,6 +32,15 @@ pub(super) struct Point<const M: usize> {
     pub(super) s: Vec<[f64; M]>,
 }
 
+impl<const M: usize> Point<M> {
+    /// Becomes a copy of `other` (with as many sensitivities), in place: no allocation.
+    pub(super) fn assign(&mut self, other: &Point<M>) {
+        self.t = other.t;
+        self.y = other.y;
+        self.s.copy_from_slice(&other.s);
+    }
+}
+
 /// The flow of one swing's timings, with its sensitivities.
 pub(super) struct Flow<'a, S, const N: usize, const M: usize> {
     pub(super) swing: &'a Swing<S, N, M>,

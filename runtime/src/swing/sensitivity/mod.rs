@@ -173,8 +173,10 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
         let deflection = |y: &[f64; M]| simulator.tip_deflection(&split::<N, M>(y).0);
         let mut h = options.initial_step.unwrap_or(1e-4).min(options.max_step);
         let mut g = plane(&at.y);
-        // The largest step-end deflection, the step start before it and the step after it.
-        let mut largest = (deflection(&at.y), None::<(Point<M>, f64)>, None::<(Point<M>, f64)>);
+        // The largest step-end deflection, and the starts and lengths of the step before it
+        // and the step after it (`None` until known), in buffers kept for the whole solve.
+        let mut largest = (deflection(&at.y), None::<f64>, None::<f64>);
+        let (mut before_largest, mut after) = (at.clone(), at.clone());
         let mut after_largest = false;
         let mut attempts = 0;
         let impact = loop {
@@ -219,12 +221,14 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
                 break (at, k0, h_try, g, g_next);
             }
             if after_largest {
-                largest.2 = Some((at.clone(), h_try));
+                after.assign(&at);
+                largest.2 = Some(h_try);
                 after_largest = false;
             }
             let d = deflection(&next.y);
             if d > largest.0 {
-                largest = (d, Some((at.clone(), h_try)), None);
+                before_largest.assign(&at);
+                largest = (d, Some(h_try), None);
                 after_largest = true;
             }
             h = (h_try * factor).min(options.max_step);
@@ -269,17 +273,18 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
             });
             max_deflection = (d_hit, total.collect());
         } else {
-            for (start, span) in [largest.1, largest.2].into_iter().flatten() {
+            let sides = [(&before_largest, largest.1), (&after, largest.2)];
+            for (start, span) in sides.into_iter().filter_map(|(p, h)| h.map(|h| (p, h))) {
                 let k_start = flow.derivative(start.t, &start.y, None, true)?;
                 let mut peak = start.clone();
                 let dt = golden_maximum(
-                    |dt| match flow.step(&start, &k_start, dt, false, &mut peak) {
+                    |dt| match flow.step(start, &k_start, dt, false, &mut peak) {
                         Ok(_) => deflection(&peak.y),
                         Err(_) => f64::NEG_INFINITY,
                     },
                     span,
                 );
-                flow.step(&start, &k_start, dt, true, &mut peak)?;
+                flow.step(start, &k_start, dt, true, &mut peak)?;
                 let d = deflection(&peak.y);
                 if d > max_deflection.0 {
                     let d_y = gradient(&deflection, &peak.y);
