@@ -44,19 +44,14 @@ fn check<S: Club<N>, const N: usize, const M: usize>(
         sensitive.swing.stats.rhs_evaluations
     );
     let simulator = swing.simulator();
-    let metric = |f: fn(&ImpactMetrics) -> f64| {
-        sensitive.readout_gradient(|q, u| {
-            let mut head = generated::ClubheadState::default();
-            simulator.clubhead(q, u, &mut head);
-            f(&ImpactMetrics::new(&head, &address))
-        })
-    };
-    let gradients = [
-        sensitive.impact_time.clone(),
-        metric(|m| m.speed),
-        metric(|m| m.face_angle),
-        sensitive.max_tip_deflection.clone(),
-    ];
+    let [speed, face] = sensitive.readout_gradients(|q, u| {
+        let mut head = generated::ClubheadState::default();
+        simulator.clubhead(q, u, &mut head);
+        let m = ImpactMetrics::new(&head, &address);
+        [m.speed, m.face_angle]
+    });
+    let gradients =
+        [sensitive.impact_time.clone(), speed, face, sensitive.max_tip_deflection.clone()];
     // The references: Dormand–Prince at rtol 1e-11, 20 µs either side of each timing (at
     // 0.1 ms the differences' own truncation error is five times larger than what is checked).
     let tight = swing.with_method(Method::DormandPrince);

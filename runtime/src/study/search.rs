@@ -305,23 +305,32 @@ impl<S: Club<N> + Sync, const N: usize, const M: usize> Study<S, N, M> {
             simulator.clubhead(q, u, &mut head);
             head
         };
-        let metric = |f: fn(&ImpactMetrics) -> f64| {
-            s.readout_gradient(|q, u| f(&ImpactMetrics::new(&head(q, u), &address)))
-        };
-        let drive = |f: fn(&crate::ball::Flight) -> f64| {
-            s.readout_gradient(|q, u| self.ball(&head(q, u)).map_or(f64::NAN, |b| f(&b.flight)))
-        };
-        let (carry, lateral) = match goal {
-            Goal::Clubhead => (Vec::new(), Vec::new()),
-            Goal::Carry { .. } => (drive(|f| f.carry_m), drive(|f| f.lateral_m)),
+        let [speed, attack_deg, path_deg, face_deg, loft_deg, face_offset] =
+            s.readout_gradients(|q, u| {
+                let m = ImpactMetrics::new(&head(q, u), &address);
+                [
+                    m.speed,
+                    m.attack_angle.to_degrees(),
+                    m.path_angle.to_degrees(),
+                    m.face_angle.to_degrees(),
+                    m.dynamic_loft.to_degrees(),
+                    m.face_offset(),
+                ]
+            });
+        let [carry, lateral] = match goal {
+            Goal::Clubhead => [Vec::new(), Vec::new()],
+            Goal::Carry { .. } => s.readout_gradients(|q, u| {
+                self.ball(&head(q, u))
+                    .map_or([f64::NAN; 2], |b| [b.flight.carry_m, b.flight.lateral_m])
+            }),
         };
         ReadingSlopes {
-            speed: metric(|m| m.speed),
-            attack_deg: metric(|m| m.attack_angle.to_degrees()),
-            path_deg: metric(|m| m.path_angle.to_degrees()),
-            face_deg: metric(|m| m.face_angle.to_degrees()),
-            loft_deg: metric(|m| m.dynamic_loft.to_degrees()),
-            face_offset: metric(|m| m.face_offset()),
+            speed,
+            attack_deg,
+            path_deg,
+            face_deg,
+            loft_deg,
+            face_offset,
             max_tip_deflection: s.max_tip_deflection.clone(),
             carry,
             lateral,

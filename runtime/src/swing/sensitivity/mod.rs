@@ -59,31 +59,23 @@ pub struct Sensitivities<const N: usize> {
 }
 
 impl<const N: usize> Sensitivities<N> {
-    /// d r/d(timing) per timing of a readout r(q, q̇) of the impact state (a clubhead metric,
-    /// a ball's carry…): its state gradient by central differences, times the impact state's
-    /// sensitivities.
-    pub fn readout_gradient(&self, readout: impl Fn(&[f64; N], &[f64; N]) -> f64) -> Vec<f64> {
-        let (q, u) = (self.swing.q, self.swing.u);
-        let bump = |i: usize, h: f64| {
-            let (mut q, mut u) = (q, u);
-            if i < N {
-                q[i] += h
-            } else {
-                u[i - N] += h
-            }
-            readout(&q, &u)
-        };
-        let slope: Vec<f64> = (0..2 * N)
-            .map(|i| {
-                let x = if i < N { q[i] } else { u[i - N] };
-                let h = READOUT_STEP * x.abs().max(1e-3);
-                (bump(i, h) - bump(i, -h)) / (2.0 * h)
-            })
-            .collect();
-        self.impact_state
-            .iter()
-            .map(|(dq, du)| dq.iter().chain(du).zip(&slope).map(|(d, g)| d * g).sum())
-            .collect()
+    /// d r_k/d(timing) per timing of K readouts r(q, q̇) of the impact state (clubhead
+    /// metrics, a ball's carry…), evaluated together: their state gradients by central
+    /// differences, times the impact state's sensitivities.
+    pub fn readout_gradients<const K: usize>(
+        &self,
+        readout: impl Fn(&[f64; N], &[f64; N]) -> [f64; K],
+    ) -> [Vec<f64>; K] {
+        let state: Vec<f64> = self.swing.q.iter().chain(&self.swing.u).copied().collect();
+        let slopes = central_differences(&state, |x| {
+            readout(&std::array::from_fn(|i| x[i]), &std::array::from_fn(|i| x[N + i]))
+        });
+        std::array::from_fn(|k| {
+            self.impact_state
+                .iter()
+                .map(|(dq, du)| dq.iter().chain(du).zip(&slopes).map(|(d, g)| d * g[k]).sum())
+                .collect()
+        })
     }
 }
 
@@ -337,13 +329,25 @@ fn golden_maximum(mut f: impl FnMut(f64) -> f64, span: f64) -> f64 {
 
 /// ∂r/∂y of a readout r of the state, by central differences.
 pub(crate) fn gradient<const M: usize>(r: &impl Fn(&[f64; M]) -> f64, y: &[f64; M]) -> [f64; M] {
-    std::array::from_fn(|i| {
-        let h = READOUT_STEP * y[i].abs().max(1e-3);
-        let (mut up, mut down) = (*y, *y);
-        up[i] += h;
-        down[i] -= h;
-        (r(&up) - r(&down)) / (up[i] - down[i])
-    })
+    let slopes = central_differences(y, |x| [r(x.try_into().expect("a whole state"))]);
+    std::array::from_fn(|i| slopes[i][0])
+}
+
+/// The slopes of K readouts along each component of `x`, by central differences with a step
+/// of [`READOUT_STEP`] of the component (at least of 1e-3), divided by the step as represented.
+fn central_differences<const K: usize>(x: &[f64], r: impl Fn(&[f64]) -> [f64; K]) -> Vec<[f64; K]> {
+    let mut bumped = x.to_vec();
+    (0..x.len())
+        .map(|i| {
+            let h = READOUT_STEP * x[i].abs().max(1e-3);
+            bumped[i] = x[i] + h;
+            let (up, high) = (r(&bumped), bumped[i]);
+            bumped[i] = x[i] - h;
+            let (down, width) = (r(&bumped), high - bumped[i]);
+            bumped[i] = x[i];
+            std::array::from_fn(|k| (up[k] - down[k]) / width)
+        })
+        .collect()
 }
 
 fn dot<const M: usize>(a: &[f64; M], b: &[f64; M]) -> f64 {
