@@ -19,6 +19,7 @@
 //! time limit, a failed integration, a failed ball) gets [`FAILED_OBJECTIVE`] and violated
 //! constraints, so the linear models see it as worse than any swing that reaches the ball.
 
+use crate::ball::Flight;
 use crate::objective::{Goal, Objective};
 use crate::optimize::{
     ConstrainedSearch, GradientSearch, minimize_constrained, minimize_sqp, same_point,
@@ -131,6 +132,22 @@ impl TimingProblem {
         z
     }
 
+    /// The swing and its drive when the goal can value it: a finite score and, for the carry
+    /// goal, a ball in the air (one driven into the ground is no drive, see `Study::assess`).
+    fn valued<'e, const N: usize>(
+        &self,
+        evaluation: Option<&'e Evaluation<N>>,
+    ) -> Option<(&'e Evaluation<N>, Option<&'e Flight>)> {
+        let e = evaluation.filter(|e| e.score.is_finite())?;
+        match self.goal {
+            Goal::Clubhead => Some((e, None)),
+            Goal::Carry { .. } => {
+                let drive = e.ball.as_ref().map(|b| &b.flight);
+                drive.filter(|f| f.flight_time_s > 0.0).map(|f| (e, Some(f)))
+            }
+        }
+    }
+
     /// The objective at point `z` whose swing was `evaluation` (`None`: no value), filling
     /// the constraints `c`.
     pub fn assess<const N: usize>(
@@ -140,16 +157,7 @@ impl TimingProblem {
         c: &mut [f64],
     ) -> f64 {
         let s = &z[2 * self.generators..];
-        let drive = evaluation.and_then(|e| e.ball.as_ref()).map(|b| &b.flight);
-        let valued = match (self.goal, evaluation) {
-            (Goal::Clubhead, Some(e)) => e.score.is_finite().then_some((e, None)),
-            // A ball driven into the ground is no drive (see `Study::assess`).
-            (Goal::Carry { .. }, Some(e)) => {
-                drive.filter(|f| f.flight_time_s > 0.0 && e.score.is_finite()).map(|f| (e, Some(f)))
-            }
-            (_, None) => None,
-        };
-        let Some((e, drive)) = valued else {
+        let Some((e, drive)) = self.valued(evaluation) else {
             c.fill(FAILED_CONSTRAINT);
             return FAILED_OBJECTIVE;
         };
@@ -281,8 +289,9 @@ impl TimingProblem {
 /// The settings of the SQP search ([`sqp_search`]): from the distal scan's best swings (as
 /// COBYLA's), SLSQP with the gradients of forward sensitivities. Not the default: measured on
 /// the paper's golfer (README's *Speed*), it finds longer drives than COBYLA for four of the
-/// five simulators but lower clubhead optima for three (the rigid club's below Nelder–Mead's),
-/// in 2–3 times COBYLA's time with a flexible shaft.
+/// five simulators, but its clubhead optima move by up to 0.8 m/s with the gradients' last
+/// bits and the rigid club's falls below Nelder–Mead's; it takes about twice COBYLA's time
+/// with a flexible shaft.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SqpOptions {
     /// Starting points, the best of the global phase (run in parallel).
@@ -371,7 +380,7 @@ fn gradient_run<const N: usize>(
                 }
             };
             let value = problem.assess(z, outcome.as_ref().ok(), c);
-            let valued = value != FAILED_OBJECTIVE;
+            let valued = problem.valued(outcome.as_ref().ok()).is_some();
             problem.assess_gradient(z, slopes.as_ref().filter(|_| valued), gradient, jacobian);
             if let Ok(e) = &outcome {
                 keep_better(&mut best, e.cost.is_finite().then_some((e.cost, timings)));
