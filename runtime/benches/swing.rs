@@ -1,11 +1,12 @@
 //! One swing, top of the backswing to impact, with the optimised timings of the four-shaft
 //! comparison, at each accuracy a swing is flown to: the reported swing (the accuracy
-//! contract: Rosenbrock–W at rtol 3e-5 for the blue shaft, Dormand–Prince at 1e-7 for the
-//! rigid club), Nelder–Mead's candidates (1e-4; 1e-6) and COBYLA's (1e-3; 1e-5), the blue
-//! shaft on the parametric simulator (its properties read at run time, as a shaft file
-//! flies), the blue shaft with its stretch condensed quasi-statically (Dormand–Prince at each
-//! accuracy), and the blue shaft with Dormand–Prince at 1e-4 for the explicit method's ratio in
-//! the same run.
+//! contract: the additive Runge–Kutta pair at rtol 1e-4 for the blue shaft, Dormand–Prince at
+//! 1e-7 for the rigid club), Nelder–Mead's candidates (Rosenbrock–W at 1e-4; 1e-6) and
+//! COBYLA's (1e-3; 1e-5), the blue shaft on the parametric simulator (its properties read at
+//! run time, as a shaft file flies), the blue shaft with its stretch condensed quasi-statically
+//! (Dormand–Prince at each accuracy), and, for the ratios in the same run, the blue shaft's
+//! reported swing by Rosenbrock–W at 3e-5 (the setting that kept the contract with that method)
+//! and by Dormand–Prince at 1e-4.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use generated::models::{golfer_blue, golfer_rigid};
@@ -31,11 +32,12 @@ fn accuracies<S: generated::Club<N>, const N: usize, const M: usize>(
         rtol: candidates.rtol * CobylaOptions::default().candidate_rtol_factor,
         ..candidates
     };
-    let cases = [
-        ("reported", *swing.options()),
-        ("nelder-mead candidate", candidates),
-        ("cobyla candidate", cobyla),
-    ];
+    let r = swing.simulate(timings).expect("the swing reaches the ball");
+    println!("{club} reported: {} steps, {} RHS evaluations", r.steps(), r.stats.rhs_evaluations);
+    c.bench_function(&format!("swing {club} reported"), |b| {
+        b.iter(|| swing.simulate(black_box(timings)))
+    });
+    let cases = [("nelder-mead candidate", candidates), ("cobyla candidate", cobyla)];
     for (name, options) in cases {
         let r = swing.simulate_with(timings, &options).expect("the swing reaches the ball");
         println!("{club} {name}: {} steps, {} RHS evaluations", r.steps(), r.stats.rhs_evaluations);
@@ -61,6 +63,19 @@ fn bench(c: &mut Criterion) {
         b.iter(|| parametric.simulate(black_box(&BLUE)))
     });
     accuracies(c, "rigid", &rigid, &RIGID);
+    let rosenbrock = blue
+        .clone()
+        .with_method(Method::RosenbrockW)
+        .with_options(Options { rtol: 3e-5, ..Options::default() });
+    let r = rosenbrock.simulate(&BLUE).expect("the blue swing reaches the ball");
+    println!(
+        "blue rosenbrock-w 3e-5: {} steps, {} RHS evaluations",
+        r.steps(),
+        r.stats.rhs_evaluations
+    );
+    c.bench_function("swing blue rosenbrock-w reported", |b| {
+        b.iter(|| rosenbrock.simulate(black_box(&BLUE)))
+    });
     let explicit = blue
         .with_method(Method::DormandPrince)
         .with_options(Options { rtol: 1e-4, ..Options::default() });

@@ -280,6 +280,21 @@ impl<S: Multibody<N>, const N: usize, const M: usize> Linearization<M>
         self.lu.is_some()
     }
 
+    /// W (x, v) = (v, −M⁻¹(K x + D v)); NaN where M cannot be factored, so that the step is
+    /// refused as non-finite.
+    fn apply(&self, x: &[f64; M], out: &mut [f64; M]) {
+        let Stiffness { k, d } = self.stiffness;
+        let mut load: [f64; N] = std::array::from_fn(|r| {
+            -(0..N).map(|c| k[r][c] * x[c] + d[r][c] * x[N + c]).sum::<f64>()
+        });
+        match Cholesky::new(self.mass) {
+            Some(cholesky) => cholesky.solve(&mut load),
+            None => load = [f64::NAN; N],
+        }
+        out[..N].copy_from_slice(&x[N..]);
+        out[N..].copy_from_slice(&load);
+    }
+
     fn solve(&self, x: &mut [f64; M]) {
         let Some(lu) = &self.lu else { return };
         let gh = self.gamma_h;

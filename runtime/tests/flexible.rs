@@ -173,7 +173,7 @@ fn rosenbrock_swing_matches_a_tight_dormand_prince_swing_in_fewer_evaluations() 
     use runtime::integrate::Options;
     use runtime::swing::{Method, Swing};
     let swing = Swing::<Blue, 10, 20>::new(Blue, &model()).unwrap();
-    assert_eq!(swing.method(), Method::RosenbrockW);
+    assert_eq!(swing.search_method(), Method::RosenbrockW);
     // The candidates' setting, rtol 1e-4.
     let fast = swing.simulate_candidate(&DEFAULT_START).unwrap();
     let reference = swing
@@ -199,6 +199,7 @@ fn rosenbrock_swing_matches_a_tight_dormand_prince_swing_in_fewer_evaluations() 
     // time and 18× in the speed).
     let tight = swing
         .clone()
+        .with_method(Method::RosenbrockW)
         .with_options(Options { rtol: 1e-6, ..Options::default() })
         .simulate(&DEFAULT_START)
         .unwrap();

@@ -159,4 +159,15 @@ fn beam_stiffness_is_the_closed_form_and_the_mechanical_solve_inverts_i_minus_ga
             mv + gamma_h * kx
         );
     }
+    // W itself, as the additive method applies it: W (x, v) = (v, −M⁻¹(K x + D v)), checked
+    // multiplied through by M (M is ill-conditioned for this many polynomial terms).
+    let mut wx = [0.0; 18];
+    w.apply(&x, &mut wx);
+    for i in 0..N {
+        assert_eq!(wx[i], xv[i], "row {i}");
+        let load: f64 = (0..N).map(|j| stiffness.k[i][j] * xq[j] + stiffness.d[i][j] * xv[j]).sum();
+        let mw: f64 = (0..N).map(|j| m[i][j] * wx[N + j]).sum();
+        let scale = (0..N).map(|j| (stiffness.k[i][j] * xq[j]).abs()).sum::<f64>();
+        assert!((mw + load).abs() < 1e-9 * scale.max(1.0), "row {}: {}", N + i, mw + load);
+    }
 }

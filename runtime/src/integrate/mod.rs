@@ -1,7 +1,7 @@
 //! Time integration of the equations of motion: adaptive one-step solvers with dense output,
 //! event location and breakpoints, for state vectors of fixed size `[f64; N]`.
 //!
-//! Two methods share the step-size control, the events, the breakpoints and the observer:
+//! Three methods share the step-size control, the events, the breakpoints and the observer:
 //!
 //! - **Dormand–Prince 5(4)** ([`Solver::solve`]): the explicit pair with FSAL, PI step-size
 //!   control and its fourth-order continuous extension, as in Hairer's DOPRI5 (Hairer, Nørsett
@@ -10,8 +10,12 @@
 //! - **Rosenbrock–W ROS34PW2** ([`Solver::solve_stiff`]): linearly implicit, third order with
 //!   an embedded second-order estimate, L-stable (Rang & Angermann 2005), whatever W
 //!   approximates the Jacobian; its dense output is the cubic Hermite interpolant. See
-//!   [`ros34pw2_step`]. The swing's default with a flexible shaft, whose stiff axial mode would
-//!   otherwise bind an explicit method's steps.
+//!   [`ros34pw2_step`]. The method of an optimiser's candidate swings with a flexible shaft,
+//!   whose stiff axial mode would otherwise bind an explicit method's steps.
+//! - **Additive Runge–Kutta ARK4(3)6L[2]SA** ([`Solver::solve_additive`]): the same W's part
+//!   of F implicit (one solve with I − γhW a stage), the rest explicit, fourth order with an
+//!   embedded third-order estimate whatever W is (Kennedy & Carpenter 2003); see
+//!   [`ark436_step`]. The swing a user reads with a flexible shaft.
 //!
 //! Classical fixed-step RK4 ([`rk4_step`]) is the independent reference the tests check the
 //! adaptive solvers against, and the ball flight's integrator. The swing needs three things
@@ -39,6 +43,7 @@
 //! leave the right-hand side's domain); if that does not help before the step size underflows,
 //! the error names the point where the values went non-finite.
 
+mod additive;
 mod cholesky;
 mod control;
 mod dense;
@@ -54,7 +59,9 @@ mod rosenbrock;
 mod solution;
 mod solver;
 mod step;
+mod stiff;
 
+pub use additive::ark436_step;
 pub use cholesky::Cholesky;
 pub use dopri5::dopri5_step;
 /// The Dormand–Prince tableau (stage rows, nodes, error weights), for a solve that carries more

@@ -1,7 +1,7 @@
 //! The Rosenbrock–W method ROS34PW2 (Rang & Angermann 2005, "New Rosenbrock W-methods of
 //! order 3 for partial differential algebraic equations of index 1", BIT 45: 4 stages, order 3
-//! with an embedded order-2 solution, L-stable, stiffly accurate) and the adaptive stepper
-//! built on it.
+//! with an embedded order-2 solution, L-stable, stiffly accurate), and the linearization W
+//! that it and the additive method ([`super::additive`]) solve with.
 //!
 //! Each stage solves a linear system with I − γhW, where W approximates ∂F/∂y. It is a
 //! W-method: the order conditions hold for *any* W, so W may be stale or leave out the
@@ -23,13 +23,9 @@
 //! cubic Hermite interpolant, with F at the step's end evaluated for it (and reused as the
 //! next step's first stage): four right-hand-side evaluations per step.
 
-use super::control::{
-    Halt, Position, Span, Tolerances, all_finite, error_norm, initial_step, next_span, non_finite,
-    rhs_error, too_many_steps, underflow,
-};
-use super::dense::Dense;
+use super::control::{Halt, Span, all_finite, non_finite, rhs_error};
 use super::lu::Lu;
-use super::{FixedStep, IntegrateError, Options, Stats};
+use super::{FixedStep, IntegrateError};
 
 /// An approximation W of the Jacobian ∂F/∂y of y' = F(t, y), and solves with I − γhW.
 pub trait Linearization<const N: usize> {
@@ -45,6 +41,9 @@ pub trait Linearization<const N: usize> {
 
     /// x ← (I − γhW)⁻¹ x with the last factorization.
     fn solve(&self, x: &mut [f64; N]);
+
+    /// out ← W x, with W as last updated: the stiff part an additive method treats implicitly.
+    fn apply(&self, x: &[f64; N], out: &mut [f64; N]);
 }
 
 /// A dense W from a function that fills the N × N Jacobian (row-major) at (t, y), factored by
@@ -84,6 +83,10 @@ where
         if let Some(lu) = &self.lu {
             lu.solve(x);
         }
+    }
+
+    fn apply(&self, x: &[f64; N], out: &mut [f64; N]) {
+        *out = std::array::from_fn(|r| super::lu::dot(&self.w[r], x));
     }
 }
 
@@ -173,21 +176,9 @@ const fn transform() -> Tableau {
     t
 }
 
-/// Steps grow by at most this factor…
-const GROW_LIMIT: f64 = 6.0;
-/// …and shrink by at most this one.
-const SHRINK_LIMIT: f64 = 0.2;
-/// Safety factor on the predicted optimal step.
-const SAFETY: f64 = 0.9;
-/// Exponent of the step-size rule: the embedded solution is second order, so the estimate is
-/// O(h³).
-const EXPONENT: f64 = 1.0 / 3.0;
-/// A trial that produced non-finite values or a singular I − γhW is retried this much shorter.
-const NON_FINITE_SHRINK: f64 = 0.25;
-
 /// The four stages of one step from (t, y) with `f0` = F(t, y): `y_new` and `error` (the
 /// embedded difference), and `f_new` = F(t_new, y_new) for the continuous extension.
-fn stages<const N: usize, E, F, W>(
+pub(super) fn stages<const N: usize, E, F, W>(
     rhs: &mut F,
     w: &W,
     Span { t, h, t_new }: Span,
@@ -244,10 +235,10 @@ where
 }
 
 /// What a trial step produces.
-struct StepOut<const N: usize> {
-    y_new: [f64; N],
-    error: [f64; N],
-    f_new: [f64; N],
+pub(super) struct StepOut<const N: usize> {
+    pub(super) y_new: [f64; N],
+    pub(super) error: [f64; N],
+    pub(super) f_new: [f64; N],
 }
 
 /// One fixed step of ROS34PW2 from (t, y) with step h and no error control, W updated at
@@ -277,136 +268,4 @@ where
         Halt::NonFinite { t, y } => non_finite(t, &y),
     })?;
     Ok(FixedStep { y: out.y_new, error: out.error })
-}
-
-/// The adaptive stepper: current point and F there, proposed step, and the continuous
-/// extension of the last accepted step. A step allocates nothing.
-pub(crate) struct RosenbrockW<const N: usize> {
-    pub(super) at: Position<N>,
-    f: [f64; N],
-    h: f64,
-    rejected_last: bool,
-    /// Where the last rejected trial went non-finite, reported if the step size underflows.
-    non_finite: Option<(f64, [f64; N])>,
-}
-
-impl<const N: usize> RosenbrockW<N> {
-    /// Evaluates F and W at (t0, y0) and chooses the first step.
-    pub(crate) fn new<E, F, W>(
-        rhs: &mut F,
-        w: &mut W,
-        t0: f64,
-        y0: [f64; N],
-        t_end: f64,
-        options: &Options,
-        tol: &Tolerances<N>,
-    ) -> Result<Self, IntegrateError<E>>
-    where
-        F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
-        W: Linearization<N, Error = E>,
-    {
-        if !all_finite(&y0) {
-            return Err(non_finite(t0, &y0));
-        }
-        let mut f = [0.0; N];
-        rhs(t0, &y0, &mut f).map_err(|source| rhs_error(t0, &y0, source))?;
-        if !all_finite(&f) {
-            return Err(non_finite(t0, &y0));
-        }
-        w.update(t0, &y0).map_err(|source| rhs_error(t0, &y0, source))?;
-        let mut stats = Stats { rhs_evaluations: 1, jacobian_updates: 1, ..Stats::default() };
-        let h = match options.initial_step {
-            Some(h) => h,
-            None => {
-                initial_step(rhs, t0, &y0, &f, options.max_step.min(t_end - t0), tol, &mut stats)?
-            }
-        };
-        Ok(Self {
-            at: Position { t: t0, y: y0, dense: Dense::point(t0, &y0), stats },
-            f,
-            h,
-            rejected_last: false,
-            non_finite: None,
-        })
-    }
-
-    /// Forgets the last rejection after a discontinuity in the right-hand side's derivatives.
-    pub(crate) fn restart(&mut self) {
-        self.rejected_last = false;
-    }
-
-    /// Takes one accepted step towards `target` without passing it ([`next_span`]).
-    pub(crate) fn step<E, F, W>(
-        &mut self,
-        rhs: &mut F,
-        w: &mut W,
-        target: f64,
-        options: &Options,
-        tol: &Tolerances<N>,
-    ) -> Result<(), IntegrateError<E>>
-    where
-        F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
-        W: Linearization<N, Error = E>,
-    {
-        let mut out = StepOut { y_new: [0.0; N], error: [0.0; N], f_new: [0.0; N] };
-        loop {
-            if self.at.stats.accepted_steps + self.at.stats.rejected_steps >= options.max_steps {
-                return Err(too_many_steps(self.at.t, &self.at.y, options));
-            }
-            let Some(span) = next_span(self.at.t, self.h, target, options) else {
-                return Err(underflow(self.non_finite.take(), self.at.t, self.h, &self.at.y));
-            };
-            let Span { h, t_new, .. } = span;
-            self.at.stats.factorizations += 1;
-            let outcome = if w.factor(GAMMA * h) {
-                stages(
-                    rhs,
-                    w,
-                    span,
-                    &self.at.y,
-                    &self.f,
-                    &mut out,
-                    &mut self.at.stats.rhs_evaluations,
-                )
-            } else {
-                Err(Halt::NonFinite { t: self.at.t, y: self.at.y })
-            };
-            match outcome {
-                Ok(()) => {}
-                Err(Halt::Rhs { t, y, source }) => return Err(rhs_error(t, &y, source)),
-                Err(Halt::NonFinite { t, y }) => {
-                    self.at.stats.rejected_steps += 1;
-                    self.non_finite = Some((t, y));
-                    self.rejected_last = true;
-                    self.h = NON_FINITE_SHRINK * h;
-                    continue;
-                }
-            }
-            let err = error_norm(&out.error, &self.at.y, &out.y_new, tol);
-            let factor = if err == 0.0 { GROW_LIMIT } else { SAFETY * err.powf(-EXPONENT) };
-            let factor = factor.clamp(SHRINK_LIMIT, GROW_LIMIT);
-            self.non_finite = None;
-            if err <= 1.0 {
-                let mut h_next = h * factor;
-                if self.rejected_last {
-                    h_next = h_next.min(h);
-                }
-                self.rejected_last = false;
-                self.at.dense =
-                    Dense::hermite(self.at.t, h, &self.at.y, &out.y_new, &self.f, &out.f_new);
-                self.at.t = t_new;
-                self.at.y = out.y_new;
-                self.f = out.f_new;
-                self.h = h_next;
-                self.at.stats.accepted_steps += 1;
-                self.at.stats.jacobian_updates += 1;
-                w.update(self.at.t, &self.at.y)
-                    .map_err(|source| rhs_error(self.at.t, &self.at.y, source))?;
-                return Ok(());
-            }
-            self.at.stats.rejected_steps += 1;
-            self.rejected_last = true;
-            self.h = h * factor.min(1.0);
-        }
-    }
 }

@@ -7,7 +7,7 @@ use super::control::{Position, Tolerances};
 use super::dopri5::Dopri5;
 use super::event::finite_event;
 use super::options::check_problem;
-use super::rosenbrock::RosenbrockW;
+use super::stiff::{LinearlyImplicit, Scheme};
 use super::{
     Direction, IntegrateError, Linearization, Options, Solution, Stats, Step, Stop, find_root,
 };
@@ -129,6 +129,41 @@ impl<'a, const N: usize> Solver<'a, N> {
     /// slow part of the solution only; the dense output is third-order (cubic Hermite).
     pub fn solve_stiff<E, F, W>(
         self,
+        rhs: F,
+        w: W,
+        t0: f64,
+        y0: [f64; N],
+        t_end: f64,
+    ) -> Result<Solution<N>, IntegrateError<E>>
+    where
+        F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
+        W: Linearization<N, Error = E>,
+    {
+        self.linearly_implicit(Scheme::Rosenbrock, rhs, w, t0, y0, t_end)
+    }
+
+    /// As [`solve_stiff`](Self::solve_stiff), with the additive Runge–Kutta pair
+    /// ARK4(3)6L[2]SA: W y implicit, F − W y explicit, fourth order whatever W is (see
+    /// [`ark436_step`](super::ark436_step)). Six evaluations of F a step against ROS34PW2's four,
+    /// for an order more.
+    pub fn solve_additive<E, F, W>(
+        self,
+        rhs: F,
+        w: W,
+        t0: f64,
+        y0: [f64; N],
+        t_end: f64,
+    ) -> Result<Solution<N>, IntegrateError<E>>
+    where
+        F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
+        W: Linearization<N, Error = E>,
+    {
+        self.linearly_implicit(Scheme::Additive, rhs, w, t0, y0, t_end)
+    }
+
+    fn linearly_implicit<E, F, W>(
+        self,
+        scheme: Scheme,
         mut rhs: F,
         mut w: W,
         t0: f64,
@@ -140,8 +175,9 @@ impl<'a, const N: usize> Solver<'a, N> {
         W: Linearization<N, Error = E>,
     {
         let tol = self.tolerances(t0, t_end)?;
-        let method = RosenbrockW::new(&mut rhs, &mut w, t0, y0, t_end, &self.options, &tol)?;
-        self.drive(LinearlyImplicit { method, rhs, w }, &tol, t0, y0, t_end)
+        let method =
+            LinearlyImplicit::new(scheme, &mut rhs, &mut w, t0, y0, t_end, &self.options, &tol)?;
+        self.drive(Implicit { method, rhs, w }, &tol, t0, y0, t_end)
     }
 
     /// The solve loop common to both methods: steps, breakpoints, events and the observer.
@@ -282,14 +318,14 @@ where
     }
 }
 
-/// Rosenbrock–W with its right-hand side and linearization.
-struct LinearlyImplicit<F, W, const N: usize> {
-    method: RosenbrockW<N>,
+/// A linearly implicit method with its right-hand side and linearization.
+struct Implicit<F, W, const N: usize> {
+    method: LinearlyImplicit<N>,
     rhs: F,
     w: W,
 }
 
-impl<E, F, W, const N: usize> Stepper<N, E> for LinearlyImplicit<F, W, N>
+impl<E, F, W, const N: usize> Stepper<N, E> for Implicit<F, W, N>
 where
     F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
     W: Linearization<N, Error = E>,

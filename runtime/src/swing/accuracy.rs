@@ -33,12 +33,20 @@ pub const TYPICAL_MAGNITUDES: TypicalMagnitudes = TypicalMagnitudes {
 };
 
 /// The integrator settings of a swing with a flexible shaft that a user reads:
-/// [`Method::RosenbrockW`](super::Method::RosenbrockW) at a relative tolerance of 3e-5 (absolute tolerances from
-/// [`TYPICAL_MAGNITUDES`]), the loosest that keeps the accuracy contract (README *Speed*:
-/// impact time 1e-5 s, speed 5e-3 m/s, angles 0.01°, deflection 0.1 mm, carry 5 cm against
-/// Dormand–Prince at 1e-10) on the contract's 36 swings: measured worst 4.2e-3° of loft and
-/// 3.0 cm of carry, where 1e-4 errs 0.013° and 9.4 cm (see `tests/contract.rs`).
+/// [`Method::AdditiveRungeKutta`](super::Method::AdditiveRungeKutta) at a relative tolerance of
+/// 1e-4 (absolute tolerances from [`TYPICAL_MAGNITUDES`]), the loosest of 5e-5, 7e-5, 1e-4 and
+/// 2e-4 that keeps the accuracy contract (README *Speed*: impact time 1e-5 s, speed 5e-3 m/s,
+/// angles 0.01°, deflection 0.1 mm, carry 5 cm against Dormand–Prince at 1e-10) on the
+/// contract's 36 swings: measured worst 4.1e-3° of face angle, 3.8e-3° of loft and 3.9 cm of
+/// carry, where 2e-4 errs 0.011° of loft and 7.9 cm (see `tests/contract.rs`).
 pub fn flexible_options() -> Options {
+    Options { rtol: 1e-4, ..Options::default() }
+}
+
+/// The integrator settings of a swing with the stretch condensed quasi-statically that a user
+/// reads: Dormand–Prince at 3e-5, which keeps the contract against the integrated stretch on
+/// the flexible shafts' optima (measured worst 3.1e-3 m/s of speed and 6.6e-3° of loft).
+pub fn condensed_options() -> Options {
     Options { rtol: 3e-5, ..Options::default() }
 }
 

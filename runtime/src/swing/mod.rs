@@ -59,7 +59,8 @@ mod sensitivity;
 mod stretch;
 
 pub use accuracy::{
-    TYPICAL_MAGNITUDES, TypicalMagnitudes, flexible_options, flexible_search_options, rigid_options,
+    TYPICAL_MAGNITUDES, TypicalMagnitudes, condensed_options, flexible_options,
+    flexible_search_options, rigid_options,
 };
 use deflection::step_max_deflection;
 pub use error::SwingError;
@@ -125,7 +126,10 @@ pub struct Swing<S, const N: usize, const M: usize> {
     search_options: Options,
     address: ClubheadState,
     equilibrium: Option<Equilibrium<N>>,
+    /// The method of the swings a user reads…
     method: Method,
+    /// …and of an optimiser's candidates.
+    search_method: Method,
     stiffness: Stiffness<N>,
     /// Coordinates from this index on are the shaft's.
     first_shaft_coordinate: usize,
@@ -139,10 +143,15 @@ pub enum Method {
     /// Dormand–Prince 5(4): the default for a rigid club, whose equations are not stiff.
     DormandPrince,
     /// Rosenbrock–W ROS34PW2 with W from the mass matrix and the stiffness at the initial
-    /// state ([`MechanicalJacobian`]): the default with a flexible shaft, whose axial mode
-    /// (about 950 Hz for the blue shaft in the golfer's hands) would otherwise be resolved
-    /// step by step.
+    /// state ([`MechanicalJacobian`]): the method of an optimiser's candidates with a flexible
+    /// shaft, whose axial mode (about 950 Hz for the blue shaft in the golfer's hands) would
+    /// otherwise be resolved step by step (Nelder–Mead's search stays the same to the bit).
     RosenbrockW,
+    /// The additive Runge–Kutta pair ARK4(3)6L[2]SA with the same W's part of the equations
+    /// implicit and the rest explicit: fourth order where ROS34PW2 is third, so the swing a user
+    /// reads with a flexible shaft (its default) keeps the accuracy contract in about half the
+    /// right-hand sides.
+    AdditiveRungeKutta,
 }
 
 impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
@@ -210,7 +219,11 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
         };
         let mut address = ClubheadState::default();
         simulator.clubhead(&[0.0; N], &[0.0; N], &mut address);
-        let method = if joints < N { Method::RosenbrockW } else { Method::DormandPrince };
+        let (method, search_method) = if joints < N {
+            (Method::AdditiveRungeKutta, Method::RosenbrockW)
+        } else {
+            (Method::DormandPrince, Method::DormandPrince)
+        };
         let stiffness = Stiffness::at(&simulator, &q0, &u0);
         let swing = Self {
             dynamics: StateSpace::new(simulator),
@@ -223,6 +236,7 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
             address,
             equilibrium,
             method,
+            search_method,
             stiffness,
             first_shaft_coordinate: joints,
             quasi_static: None,
@@ -240,16 +254,23 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
         Ok(self)
     }
 
-    /// Replaces the integration method (default: [`Method::RosenbrockW`] with a flexible shaft,
-    /// [`Method::DormandPrince`] with a rigid club).
+    /// Replaces the integration method of every swing (defaults: with a flexible shaft
+    /// [`Method::AdditiveRungeKutta`] for the swings a user reads and [`Method::RosenbrockW`]
+    /// for an optimiser's candidates, with a rigid club [`Method::DormandPrince`] for both).
     pub fn with_method(mut self, method: Method) -> Self {
         self.method = method;
+        self.search_method = method;
         self
     }
 
-    /// The integration method.
+    /// The integration method of the swings a user reads.
     pub fn method(&self) -> Method {
         self.method
+    }
+
+    /// The integration method of an optimiser's candidates.
+    pub fn search_method(&self) -> Method {
+        self.search_method
     }
 
     /// Replaces the integrator settings of the swings a user reads (defaults:
@@ -317,7 +338,7 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
 
     /// Flies one swing with the flat timings `[t_on, t_off]` per generator, in model order.
     pub fn simulate(&self, timings: &[f64]) -> Result<SwingResult<N>, SwingError> {
-        self.run(timings, None, &self.options)
+        self.run(timings, None, &self.options, self.method)
     }
 
     /// As [`simulate`](Self::simulate), solved as an optimiser's candidate: to the looser
@@ -325,16 +346,16 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
     /// but need not keep the contract on what the user reads. An optimiser flies its best
     /// candidate again with [`simulate`](Self::simulate).
     pub fn simulate_candidate(&self, timings: &[f64]) -> Result<SwingResult<N>, SwingError> {
-        self.run(timings, None, &self.search_options)
+        self.run(timings, None, &self.search_options, self.search_method)
     }
 
-    /// As [`simulate`](Self::simulate), solved to `options` instead of the swing's own.
+    /// As [`simulate_candidate`](Self::simulate_candidate), solved to `options` instead.
     pub fn simulate_with(
         &self,
         timings: &[f64],
         options: &Options,
     ) -> Result<SwingResult<N>, SwingError> {
-        self.run(timings, None, options)
+        self.run(timings, None, options, self.search_method)
     }
 
     /// As [`simulate`](Self::simulate), also recording the trajectory every `sample_interval`
@@ -350,7 +371,7 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
                 value: sample_interval,
             });
         }
-        self.run(timings, Some(sample_interval), &self.options)
+        self.run(timings, Some(sample_interval), &self.options, self.method)
     }
 
     /// The generator torques at time t for rates u.
@@ -365,6 +386,7 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
         values: &[f64],
         sample_interval: Option<f64>,
         options: &Options,
+        method: Method,
     ) -> Result<SwingResult<N>, SwingError> {
         let timings = self.muscles.timings(values)?;
         let mut y0 = [0.0; M];
@@ -424,11 +446,15 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
                 }
                 ControlFlow::Continue(())
             });
-        let solution = match self.method {
+        let solution = match method {
             Method::DormandPrince => solver.solve(rhs, 0.0, y0, self.max_time)?,
             Method::RosenbrockW => {
                 let w = MechanicalJacobian::<S, N, M>::new(simulator, &self.stiffness);
                 solver.solve_stiff(rhs, w, 0.0, y0, self.max_time)?
+            }
+            Method::AdditiveRungeKutta => {
+                let w = MechanicalJacobian::<S, N, M>::new(simulator, &self.stiffness);
+                solver.solve_additive(rhs, w, 0.0, y0, self.max_time)?
             }
         };
         if solution.stop != (Stop::Event { index: 0 }) {

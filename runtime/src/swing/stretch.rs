@@ -3,15 +3,16 @@
 
 use generated::Club;
 
-use super::{Method, Swing, split};
+use super::{Method, Swing, condensed_options, flexible_options, split};
 use crate::dynamics::{DynamicsError, QuasiStaticStretch};
 use crate::muscle::Timing;
 
 impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
     /// Condenses the shaft's stretch quasi-statically ([`QuasiStaticStretch`], the model's
-    /// `"axial": "quasi_static"`) and flies the swing with Dormand–Prince, which the stretch's
-    /// mode no longer bounds; or integrates the stretch again with Rosenbrock–W. A club without
-    /// a stretch coordinate is left as it is.
+    /// `"axial": "quasi_static"`) and flies every swing with Dormand–Prince, which the stretch's
+    /// mode no longer bounds, the swing a user reads to [`condensed_options`]; or integrates
+    /// the stretch again with the flexible shaft's methods and [`flexible_options`]. A club
+    /// without a stretch coordinate is left as it is.
     pub fn with_quasi_static_stretch(mut self, on: bool) -> Self {
         let coordinates = self.simulator().coordinates();
         let Some(index) = coordinates.iter().position(|c| c.starts_with("shaft_stretch")) else {
@@ -19,8 +20,13 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
         };
         self.quasi_static =
             on.then(|| QuasiStaticStretch { index, stiffness: self.stiffness.k[index][index] });
-        self.method = if on { Method::DormandPrince } else { Method::RosenbrockW };
-        self
+        if on {
+            self.with_method(Method::DormandPrince).with_options(condensed_options())
+        } else {
+            self.method = Method::AdditiveRungeKutta;
+            self.search_method = Method::RosenbrockW;
+            self.with_options(flexible_options())
+        }
     }
 
     /// (q, q̇) with the quasi-static stretch filled in and its rate left at zero (unchanged when

@@ -132,9 +132,9 @@ impl<S: Club<N>, const N: usize, const M: usize> Swing<S, N, M> {
             options.atol.max(options.rtol * typical)
         });
         let stages = std::array::from_fn(|_| vec![[0.0; M]; p]);
-        let w = match self.method {
+        let w = match self.search_method {
             Method::DormandPrince => None,
-            Method::RosenbrockW => {
+            Method::RosenbrockW | Method::AdditiveRungeKutta => {
                 Some(MechanicalJacobian::new(&self.dynamics.model, &self.stiffness))
             }
         };
