@@ -37,8 +37,16 @@ fn accuracies<S: generated::Club<N>, const N: usize, const M: usize>(
     c.bench_function(&format!("swing {club} reported"), |b| {
         b.iter(|| swing.simulate(black_box(timings)))
     });
-    let cases = [("nelder-mead candidate", candidates), ("cobyla candidate", cobyla)];
-    for (name, options) in cases {
+    let r = swing.simulate_candidate(timings).expect("the swing reaches the ball");
+    println!(
+        "{club} nelder-mead candidate: {} steps, {} RHS evaluations",
+        r.steps(),
+        r.stats.rhs_evaluations
+    );
+    c.bench_function(&format!("swing {club} nelder-mead candidate"), |b| {
+        b.iter(|| swing.simulate_candidate(black_box(timings)))
+    });
+    for (name, options) in [("cobyla candidate", cobyla)] {
         let r = swing.simulate_with(timings, &options).expect("the swing reaches the ball");
         println!("{club} {name}: {} steps, {} RHS evaluations", r.steps(), r.stats.rhs_evaluations);
         c.bench_function(&format!("swing {club} {name}"), |b| {

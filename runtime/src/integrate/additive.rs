@@ -7,6 +7,14 @@
 //! is linear, so each implicit stage is one solve with I − γhW (γ = 1/4 for every stage, one
 //! factorization a step), and the split is exact whatever W is, so the order holds for any W;
 //! W decides only which part is treated implicitly.
+//!
+//! Its stages are second order at best (stage order 2), and a stiff component that follows a
+//! fast-changing forcing held in the explicit part loses the method's order: on
+//! y' = λy + cos t with λ in W and the tolerance scaled to the solution, its steps grow as
+//! √|λ| (52,019 at λ = −1e6 and rtol 1e-4, where ROS34PW2, stiffly accurate for
+//! differential-algebraic problems, takes 45). The swing's stiff mode is the shaft's stretch,
+//! and on the swing the pair keeps the accuracy contract in half ROS34PW2's right-hand sides
+//! (README *Speed*); ROS34PW2 stays the method of candidates and of the sensitivities.
 
 use super::control::{Halt, Span, all_finite, non_finite, rhs_error};
 use super::rosenbrock::{Linearization, StepOut};

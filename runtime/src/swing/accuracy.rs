@@ -11,7 +11,7 @@ use crate::integrate::Options;
 /// swing's rtol of 1e-4 the magnitudes below give a micro-radian and a micrometre at the tip,
 /// a milliradian and a millimetre per second: far below what moves the metrics (mm, 0.01 m/s
 /// and 0.01°), and for the shaft large against the axial mode's oscillation (about 0.1 µm),
-/// which the Rosenbrock–W steps can then damp instead of resolve.
+/// which the linearly implicit steps can then damp instead of resolve.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TypicalMagnitudes {
     /// Joint angles (rad).
@@ -58,11 +58,12 @@ pub fn rigid_options() -> Options {
     Options { rtol: 1e-7, ..Options::default() }
 }
 
-/// The integrator settings of an optimiser's candidate swings with a flexible shaft: rtol
-/// 1e-4, with 1.5 times fewer right-hand sides than [`flexible_options`] (measured 1715
-/// against 2557 a swing on the contract's swings). Its worst errors there, 9e-4 m/s of speed,
-/// 0.013° of loft and 9 cm of carry, move M by about 0.01 m/s: enough to rank candidates, and
-/// the optimum is flown again to the contract.
+/// The integrator settings of an optimiser's candidate swings with a flexible shaft:
+/// [`Method::RosenbrockW`](super::Method::RosenbrockW) at rtol 1e-4, as the paper's search has
+/// always flown them, so that Nelder–Mead's search stays the same to the bit (COBYLA's and
+/// SQP's candidates are solved looser still). Its worst errors on the contract's swings, 9e-4
+/// m/s of speed, 0.013° of loft and 9 cm of carry, move M by about 0.01 m/s: enough to rank
+/// candidates, and the optimum is flown again to the contract.
 pub fn flexible_search_options() -> Options {
     Options { rtol: 1e-4, ..Options::default() }
 }
