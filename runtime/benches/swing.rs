@@ -12,13 +12,24 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use generated::models::{golfer_blue, golfer_rigid};
 use runtime::constrained::CobylaOptions;
 use runtime::integrate::Options;
-use runtime::swing::{Method, Swing};
+use runtime::swing::{Method, Swing, SwingError, SwingResult};
 use std::hint::black_box;
 use std::path::Path;
 
 /// `swingsim compare` optima (rounded to 0.1 ms): feasible swings for both clubs.
 const BLUE: [f64; 8] = [0.0136, 0.373, 0.0324, 0.2348, 0.0787, 0.0791, 0.0, 0.0068];
 const RIGID: [f64; 8] = [0.0012, 0.2847, 0.0227, 0.2499, 0.114, 0.146, 0.0004, 0.006];
+
+/// Prints the counts of one swing and benchmarks it as `swing <name>`.
+fn row<const N: usize>(
+    c: &mut Criterion,
+    name: &str,
+    fly: impl Fn() -> Result<SwingResult<N>, SwingError>,
+) {
+    let r = fly().expect("the swing reaches the ball");
+    println!("{name}: {} steps, {} RHS evaluations", r.steps(), r.stats.rhs_evaluations);
+    c.bench_function(&format!("swing {name}"), |b| b.iter(&fly));
+}
 
 /// The swing of `club` at each accuracy.
 fn accuracies<S: generated::Club<N>, const N: usize, const M: usize>(
@@ -32,27 +43,13 @@ fn accuracies<S: generated::Club<N>, const N: usize, const M: usize>(
         rtol: candidates.rtol * CobylaOptions::default().candidate_rtol_factor,
         ..candidates
     };
-    let r = swing.simulate(timings).expect("the swing reaches the ball");
-    println!("{club} reported: {} steps, {} RHS evaluations", r.steps(), r.stats.rhs_evaluations);
-    c.bench_function(&format!("swing {club} reported"), |b| {
-        b.iter(|| swing.simulate(black_box(timings)))
+    row(c, &format!("{club} reported"), || swing.simulate(black_box(timings)));
+    row(c, &format!("{club} nelder-mead candidate"), || {
+        swing.simulate_candidate(black_box(timings))
     });
-    let r = swing.simulate_candidate(timings).expect("the swing reaches the ball");
-    println!(
-        "{club} nelder-mead candidate: {} steps, {} RHS evaluations",
-        r.steps(),
-        r.stats.rhs_evaluations
-    );
-    c.bench_function(&format!("swing {club} nelder-mead candidate"), |b| {
-        b.iter(|| swing.simulate_candidate(black_box(timings)))
+    row(c, &format!("{club} cobyla candidate"), || {
+        swing.simulate_with(black_box(timings), &cobyla)
     });
-    for (name, options) in [("cobyla candidate", cobyla)] {
-        let r = swing.simulate_with(timings, &options).expect("the swing reaches the ball");
-        println!("{club} {name}: {} steps, {} RHS evaluations", r.steps(), r.stats.rhs_evaluations);
-        c.bench_function(&format!("swing {club} {name}"), |b| {
-            b.iter(|| swing.simulate_with(black_box(timings), &options))
-        });
-    }
 }
 
 fn bench(c: &mut Criterion) {
@@ -67,35 +64,17 @@ fn bench(c: &mut Criterion) {
     // The model's shaft (blue) read at run time, as a shaft file flies.
     let simulator = runtime::simulator::parametric(&model).expect("the blue shaft fits");
     let parametric = Swing::<_, 10, 20>::new(simulator, &model).expect("parametric swing");
-    c.bench_function("swing blue parametric reported", |b| {
-        b.iter(|| parametric.simulate(black_box(&BLUE)))
-    });
+    row(c, "blue parametric reported", || parametric.simulate(black_box(&BLUE)));
     accuracies(c, "rigid", &rigid, &RIGID);
     let rosenbrock = blue
         .clone()
         .with_method(Method::RosenbrockW)
         .with_options(Options { rtol: 3e-5, ..Options::default() });
-    let r = rosenbrock.simulate(&BLUE).expect("the blue swing reaches the ball");
-    println!(
-        "blue rosenbrock-w 3e-5: {} steps, {} RHS evaluations",
-        r.steps(),
-        r.stats.rhs_evaluations
-    );
-    c.bench_function("swing blue rosenbrock-w reported", |b| {
-        b.iter(|| rosenbrock.simulate(black_box(&BLUE)))
-    });
+    row(c, "blue rosenbrock-w reported", || rosenbrock.simulate(black_box(&BLUE)));
     let explicit = blue
         .with_method(Method::DormandPrince)
         .with_options(Options { rtol: 1e-4, ..Options::default() });
-    let r = explicit.simulate(&BLUE).expect("the blue swing reaches the ball");
-    println!(
-        "blue dormand-prince: {} steps, {} RHS evaluations",
-        r.steps(),
-        r.stats.rhs_evaluations
-    );
-    c.bench_function("swing blue dormand-prince", |b| {
-        b.iter(|| explicit.simulate(black_box(&BLUE)))
-    });
+    row(c, "blue dormand-prince", || explicit.simulate(black_box(&BLUE)));
 }
 
 criterion_group! {
