@@ -223,3 +223,46 @@ fn rosenbrock_swing_matches_a_tight_dormand_prince_swing_in_fewer_evaluations() 
         explicit.stats
     );
 }
+
+#[test]
+fn the_reported_swing_keeps_the_bounds_in_fewer_evaluations_than_rosenbrock() {
+    use generated::models::golfer_blue::Simulator as Blue;
+    use runtime::integrate::Options;
+    use runtime::swing::{Method, Swing};
+    let swing = Swing::<Blue, 10, 20>::new(Blue, &model()).unwrap();
+    assert_eq!(swing.method(), Method::AdditiveRungeKutta);
+    let reference = swing
+        .clone()
+        .with_method(Method::DormandPrince)
+        .with_options(Options { rtol: 1e-10, atol: 1e-12, ..Options::default() })
+        .simulate(&DEFAULT_START)
+        .unwrap();
+    let speed = |h: &generated::ClubheadState| {
+        h.face_centre_velocity.iter().map(|v| v * v).sum::<f64>().sqrt()
+    };
+    // Errors in speed (m/s) and in the face normal (a unit vector: 1.7e-4 is about 0.01°).
+    let errors = |r: &runtime::swing::SwingResult<10>| {
+        let normal = (0..3)
+            .map(|k| (r.clubhead.face_normal[k] - reference.clubhead.face_normal[k]).abs())
+            .fold(0.0, f64::max);
+        ((speed(&r.clubhead) - speed(&reference.clubhead)).abs(), normal)
+    };
+    // The additive pair at its reported setting against ROS34PW2 at the setting that kept the
+    // contract with it: inside the contract's speed and angle bounds (measured 1.1e-4 m/s and
+    // 3.2e-6 in the normal, against 2.1e-6 m/s and 5.2e-6), in fewer evaluations.
+    let additive = swing.simulate(&DEFAULT_START).unwrap();
+    let rosenbrock = swing
+        .clone()
+        .with_method(Method::RosenbrockW)
+        .with_options(Options { rtol: 3e-5, ..Options::default() })
+        .simulate(&DEFAULT_START)
+        .unwrap();
+    let (speed_error, normal_error) = errors(&additive);
+    assert!(speed_error < 5e-3 && normal_error < 1.7e-4, "{speed_error:e} m/s, {normal_error:e}");
+    assert!(
+        additive.stats.rhs_evaluations < rosenbrock.stats.rhs_evaluations,
+        "additive {:?}, Rosenbrock–W {:?}",
+        additive.stats,
+        rosenbrock.stats
+    );
+}

@@ -3,10 +3,9 @@
 //! error norm, the step-size rule and the cubic Hermite continuous extension.
 
 use super::additive::{self, ARK436};
-use super::control::all_finite;
 use super::control::{
-    Halt, Position, Span, Tolerances, error_norm, initial_step, next_span, non_finite, rhs_error,
-    too_many_steps, underflow,
+    Halt, Position, Span, Tolerances, all_finite, error_norm, initial_step, next_span, non_finite,
+    rhs_error, too_many_steps, underflow,
 };
 use super::dense::Dense;
 use super::rosenbrock::{self, GAMMA, Linearization, StepOut};
