@@ -167,6 +167,25 @@ fn optimized_blue_swing_is_square_in_time_and_proximal_to_distal() {
     assert!(torso < shoulder && shoulder < wrist, "peaks at {torso}, {shoulder}, {wrist} s");
 }
 
+/// The blue swing from the default start, solved tightly by Dormand–Prince (rtol 1e-10).
+fn tight_reference(
+    swing: &runtime::swing::Swing<generated::models::golfer_blue::Simulator, 10, 20>,
+) -> runtime::swing::SwingResult<10> {
+    use runtime::integrate::Options;
+    use runtime::swing::Method;
+    swing
+        .clone()
+        .with_method(Method::DormandPrince)
+        .with_options(Options { rtol: 1e-10, atol: 1e-12, ..Options::default() })
+        .simulate(&DEFAULT_START)
+        .unwrap()
+}
+
+/// The face centre's speed (m/s).
+fn speed(h: &generated::ClubheadState) -> f64 {
+    h.face_centre_velocity.iter().map(|v| v * v).sum::<f64>().sqrt()
+}
+
 #[test]
 fn rosenbrock_swing_matches_a_tight_dormand_prince_swing_in_fewer_evaluations() {
     use generated::models::golfer_blue::Simulator as Blue;
@@ -176,15 +195,7 @@ fn rosenbrock_swing_matches_a_tight_dormand_prince_swing_in_fewer_evaluations() 
     assert_eq!(swing.search_method(), Method::RosenbrockW);
     // The candidates' setting, rtol 1e-4.
     let fast = swing.simulate_candidate(&DEFAULT_START).unwrap();
-    let reference = swing
-        .clone()
-        .with_method(Method::DormandPrince)
-        .with_options(Options { rtol: 1e-10, atol: 1e-12, ..Options::default() })
-        .simulate(&DEFAULT_START)
-        .unwrap();
-    let speed = |h: &generated::ClubheadState| {
-        h.face_centre_velocity.iter().map(|v| v * v).sum::<f64>().sqrt()
-    };
+    let reference = tight_reference(&swing);
     // Measured: 8e-7 s, 6e-5 m/s and 2e-5 in the face normal; the bounds are what the reported
     // precision needs (1 µs, 0.01 m/s, 0.01° ≈ 1.7e-4).
     assert!((fast.impact_time - reference.impact_time).abs() < 1e-6);
@@ -231,15 +242,7 @@ fn the_reported_swing_keeps_the_bounds_in_fewer_evaluations_than_rosenbrock() {
     use runtime::swing::{Method, Swing};
     let swing = Swing::<Blue, 10, 20>::new(Blue, &model()).unwrap();
     assert_eq!(swing.method(), Method::AdditiveRungeKutta);
-    let reference = swing
-        .clone()
-        .with_method(Method::DormandPrince)
-        .with_options(Options { rtol: 1e-10, atol: 1e-12, ..Options::default() })
-        .simulate(&DEFAULT_START)
-        .unwrap();
-    let speed = |h: &generated::ClubheadState| {
-        h.face_centre_velocity.iter().map(|v| v * v).sum::<f64>().sqrt()
-    };
+    let reference = tight_reference(&swing);
     // Errors in speed (m/s) and in the face normal (a unit vector: 1.7e-4 is about 0.01°).
     let errors = |r: &runtime::swing::SwingResult<10>| {
         let normal = (0..3)

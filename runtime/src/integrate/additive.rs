@@ -16,8 +16,9 @@
 //! and on the swing the pair keeps the accuracy contract in half ROS34PW2's right-hand sides
 //! (README *Speed*); ROS34PW2 stays the method of candidates and of the sensitivities.
 
-use super::control::{Halt, Span, all_finite, non_finite, rhs_error};
+use super::control::{Halt, Span, all_finite, evaluate_end};
 use super::rosenbrock::{Linearization, StepOut};
+use super::stiff::{Scheme, fixed_step};
 use super::{FixedStep, IntegrateError};
 
 /// An additive pair of S stages: explicit `explicit`, implicit `implicit` (diagonal γ after
@@ -154,19 +155,7 @@ where
     out.y_new =
         std::array::from_fn(|i| y[i] + h * (0..S).map(|s| tableau.b[s] * full[s][i]).sum::<f64>());
     out.error = std::array::from_fn(|i| h * (0..S).map(|s| tableau.e[s] * full[s][i]).sum::<f64>());
-    if !all_finite(&out.y_new) {
-        return Err(Halt::NonFinite { t: t_new, y: out.y_new });
-    }
-    *rhs_evaluations += 1;
-    rhs(t_new, &out.y_new, &mut out.f_new).map_err(|source| Halt::Rhs {
-        t: t_new,
-        y: out.y_new,
-        source,
-    })?;
-    if !all_finite(&out.f_new) {
-        return Err(Halt::NonFinite { t: t_new, y: out.y_new });
-    }
-    Ok(())
+    evaluate_end(rhs, t_new, &out.y_new, &mut out.f_new, rhs_evaluations)
 }
 
 /// One fixed step of ARK4(3)6L[2]SA from (t, y) with step h and no error control, W updated
@@ -182,22 +171,7 @@ where
     F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
     W: Linearization<N, Error = E>,
 {
-    let mut f0 = [0.0; N];
-    rhs(t, y, &mut f0).map_err(|source| rhs_error(t, y, source))?;
-    w.update(t, y).map_err(|source| rhs_error(t, y, source))?;
-    if !all_finite(&f0) || !w.factor(ARK436.gamma * h) {
-        return Err(non_finite(t, y));
-    }
-    let mut out = StepOut { y_new: [0.0; N], error: [0.0; N], f_new: [0.0; N] };
-    let mut evaluations = 1;
-    let span = Span { t, h, t_new: t + h };
-    stages(&ARK436, rhs, w, span, y, &f0, &mut out, &mut evaluations).map_err(
-        |halt| match halt {
-            Halt::Rhs { t, y, source } => rhs_error(t, &y, source),
-            Halt::NonFinite { t, y } => non_finite(t, &y),
-        },
-    )?;
-    Ok(FixedStep { y: out.y_new, error: out.error })
+    fixed_step(Scheme::Additive, rhs, w, t, y, h)
 }
 
 #[cfg(test)]

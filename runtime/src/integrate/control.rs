@@ -148,3 +148,26 @@ pub(super) fn too_many_steps<E, const N: usize>(
 ) -> IntegrateError<E> {
     IntegrateError::TooManySteps { t, max_steps: options.max_steps, y: y.to_vec() }
 }
+
+/// The end of a trial step: `y_new` checked finite, then F(t_new, y_new) into `f_new` (for the
+/// continuous extension, and the next step's first stage), checked too.
+pub(super) fn evaluate_end<const N: usize, E, F>(
+    rhs: &mut F,
+    t_new: f64,
+    y_new: &[f64; N],
+    f_new: &mut [f64; N],
+    rhs_evaluations: &mut usize,
+) -> Result<(), Halt<E, N>>
+where
+    F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
+{
+    if !all_finite(y_new) {
+        return Err(Halt::NonFinite { t: t_new, y: *y_new });
+    }
+    *rhs_evaluations += 1;
+    rhs(t_new, y_new, f_new).map_err(|source| Halt::Rhs { t: t_new, y: *y_new, source })?;
+    if !all_finite(f_new) {
+        return Err(Halt::NonFinite { t: t_new, y: *y_new });
+    }
+    Ok(())
+}

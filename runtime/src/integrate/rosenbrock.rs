@@ -23,8 +23,9 @@
 //! cubic Hermite interpolant, with F at the step's end evaluated for it (and reused as the
 //! next step's first stage): four right-hand-side evaluations per step.
 
-use super::control::{Halt, Span, all_finite, non_finite, rhs_error};
+use super::control::{Halt, Span, all_finite, evaluate_end};
 use super::lu::Lu;
+use super::stiff::{Scheme, fixed_step};
 use super::{FixedStep, IntegrateError};
 
 /// An approximation W of the Jacobian ∂F/∂y of y' = F(t, y), and solves with I − γhW.
@@ -219,19 +220,7 @@ where
     }
     out.y_new = std::array::from_fn(|i| y[i] + (0..4).map(|s| TABLEAU.m[s] * u[s][i]).sum::<f64>());
     out.error = std::array::from_fn(|i| (0..4).map(|s| TABLEAU.e[s] * u[s][i]).sum());
-    if !all_finite(&out.y_new) {
-        return Err(Halt::NonFinite { t: t_new, y: out.y_new });
-    }
-    *rhs_evaluations += 1;
-    rhs(t_new, &out.y_new, &mut out.f_new).map_err(|source| Halt::Rhs {
-        t: t_new,
-        y: out.y_new,
-        source,
-    })?;
-    if !all_finite(&out.f_new) {
-        return Err(Halt::NonFinite { t: t_new, y: out.y_new });
-    }
-    Ok(())
+    evaluate_end(rhs, t_new, &out.y_new, &mut out.f_new, rhs_evaluations)
 }
 
 /// What a trial step produces.
@@ -254,18 +243,5 @@ where
     F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
     W: Linearization<N, Error = E>,
 {
-    let mut f0 = [0.0; N];
-    rhs(t, y, &mut f0).map_err(|source| rhs_error(t, y, source))?;
-    w.update(t, y).map_err(|source| rhs_error(t, y, source))?;
-    if !all_finite(&f0) || !w.factor(GAMMA * h) {
-        return Err(non_finite(t, y));
-    }
-    let mut out = StepOut { y_new: [0.0; N], error: [0.0; N], f_new: [0.0; N] };
-    let mut evaluations = 1;
-    let span = Span { t, h, t_new: t + h };
-    stages(rhs, w, span, y, &f0, &mut out, &mut evaluations).map_err(|halt| match halt {
-        Halt::Rhs { t, y, source } => rhs_error(t, &y, source),
-        Halt::NonFinite { t, y } => non_finite(t, &y),
-    })?;
-    Ok(FixedStep { y: out.y_new, error: out.error })
+    fixed_step(Scheme::Rosenbrock, rhs, w, t, y, h)
 }

@@ -9,7 +9,7 @@ use super::control::{
 };
 use super::dense::Dense;
 use super::rosenbrock::{self, GAMMA, Linearization, StepOut};
-use super::{IntegrateError, Options, Stats};
+use super::{FixedStep, IntegrateError, Options, Stats};
 
 /// Which linearly implicit method a stepper takes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -37,6 +37,60 @@ impl Scheme {
             Scheme::Additive => 0.25,
         }
     }
+
+    /// The stages of one trial step from (t, y) with `f0` = F(t, y), I − γhW factored.
+    #[allow(clippy::too_many_arguments)]
+    fn stages<const N: usize, E, F, W>(
+        self,
+        rhs: &mut F,
+        w: &W,
+        span: Span,
+        y: &[f64; N],
+        f0: &[f64; N],
+        out: &mut StepOut<N>,
+        rhs_evaluations: &mut usize,
+    ) -> Result<(), Halt<E, N>>
+    where
+        F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
+        W: Linearization<N>,
+    {
+        match self {
+            Scheme::Rosenbrock => rosenbrock::stages(rhs, w, span, y, f0, out, rhs_evaluations),
+            Scheme::Additive => {
+                additive::stages(&ARK436, rhs, w, span, y, f0, out, rhs_evaluations)
+            }
+        }
+    }
+}
+
+/// One fixed step of `scheme` from (t, y) with step h and no error control, W updated at
+/// (t, y): for convergence tests.
+pub(super) fn fixed_step<const N: usize, E, F, W>(
+    scheme: Scheme,
+    rhs: &mut F,
+    w: &mut W,
+    t: f64,
+    y: &[f64; N],
+    h: f64,
+) -> Result<FixedStep<N>, IntegrateError<E>>
+where
+    F: FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E>,
+    W: Linearization<N, Error = E>,
+{
+    let mut f0 = [0.0; N];
+    rhs(t, y, &mut f0).map_err(|source| rhs_error(t, y, source))?;
+    w.update(t, y).map_err(|source| rhs_error(t, y, source))?;
+    if !all_finite(&f0) || !w.factor(scheme.gamma() * h) {
+        return Err(non_finite(t, y));
+    }
+    let mut out = StepOut { y_new: [0.0; N], error: [0.0; N], f_new: [0.0; N] };
+    let mut evaluations = 1;
+    let span = Span { t, h, t_new: t + h };
+    scheme.stages(rhs, w, span, y, &f0, &mut out, &mut evaluations).map_err(|halt| match halt {
+        Halt::Rhs { t, y, source } => rhs_error(t, &y, source),
+        Halt::NonFinite { t, y } => non_finite(t, &y),
+    })?;
+    Ok(FixedStep { y: out.y_new, error: out.error })
 }
 
 /// Steps grow by at most this factor…
@@ -132,16 +186,8 @@ impl<const N: usize> LinearlyImplicit<N> {
             let Span { h, t_new, .. } = span;
             self.at.stats.factorizations += 1;
             let outcome = if w.factor(self.scheme.gamma() * h) {
-                let (y, f) = (&self.at.y, &self.f);
                 let evaluations = &mut self.at.stats.rhs_evaluations;
-                match self.scheme {
-                    Scheme::Rosenbrock => {
-                        rosenbrock::stages(rhs, w, span, y, f, &mut out, evaluations)
-                    }
-                    Scheme::Additive => {
-                        additive::stages(&ARK436, rhs, w, span, y, f, &mut out, evaluations)
-                    }
-                }
+                self.scheme.stages(rhs, w, span, &self.at.y, &self.f, &mut out, evaluations)
             } else {
                 Err(Halt::NonFinite { t: self.at.t, y: self.at.y })
             };
